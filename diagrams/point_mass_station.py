@@ -1,0 +1,96 @@
+"""The paper's simulation loop (Section 4) as one Drake diagram: point-mass
+plant, thresholded force sensor, impedance estimator and hybrid controller."""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.common import RandomDistribution
+from pydrake.polynomial import Polynomial
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
+                                        RandomSource, TrajectorySource)
+from pydrake.trajectories import PiecewisePolynomial
+
+from diagrams.estimators import make_estimator
+from systems.hybrid_controller import HybridController
+from systems.point_mass_plant import PointMassPlant
+from systems.thresholded_force_sensor import ThresholdedForceSensor
+
+# What every run logs: name -> (system name, output port name).
+LOGGED = {
+    "state": ("plant", "state"),
+    "true_force": ("plant", "contact_force"),
+    "measured_force": ("force_sensor", "measured_force"),
+    "control_force": ("controller", "control_force"),
+    "stiffness": ("estimator", "stiffness"),
+    "damping": ("estimator", "damping"),
+    "surface_position": ("estimator", "surface_position"),
+    "virtual_desired_position": ("estimator", "virtual_desired_position"),
+    "has_estimate": ("estimator", "has_estimate"),
+}
+
+
+@dc.dataclass
+class Station:
+    """A built diagram and the loggers of the LOGGED signals, by name."""
+    diagram: object
+    loggers: dict
+
+
+def desired_trajectory(polynomial, end_time):
+    """p_d(t) per axis from its polynomial coefficients, valid on [0, end_time]."""
+    rows = np.array([[Polynomial(np.asarray(c, float))] for c in polynomial])
+    return PiecewisePolynomial([rows], [0.0, float(end_time)])
+
+
+def build_point_mass_station(scenario):
+    """The closed loop of a point-mass scenario, with every LOGGED signal
+    logged every scenario.log_period and exported under the same name."""
+    builder = DiagramBuilder()
+    env, pm, sc = scenario.environment, scenario.plant, scenario.sensor
+    plant = builder.AddNamedSystem("plant", PointMassPlant(
+        stiffness=env.stiffness, damping=env.damping,
+        surface_position=env.surface_position, mass=pm.mass,
+        viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
+        initial_velocity=pm.initial_velocity, time_step=pm.time_step,
+        substeps=pm.substeps))
+    sensor = builder.AddNamedSystem("force_sensor", ThresholdedForceSensor(
+        threshold=sc.threshold, noise_std=sc.noise_std))
+    estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator))
+    cc = scenario.controller
+    controller = builder.AddNamedSystem("controller", HybridController(
+        mass=cc.mass, kp1=cc.kp1, kd=cc.kd, kp2=cc.kp2, bf=cc.bf,
+        lam=cc.virtual_damping_gain, bv_max=cc.max_virtual_damping, period=cc.period))
+    trajectory = builder.AddNamedSystem("desired_trajectory", TrajectorySource(
+        desired_trajectory(scenario.desired_trajectory.polynomial,
+                           scenario.simulation_duration + 1.0),
+        output_derivative_order=2))
+    desired_force = builder.AddNamedSystem(
+        "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
+
+    builder.Connect(plant.GetOutputPort("contact_force"), sensor.GetInputPort("force"))
+    if any(s > 0 for s in sc.noise_std):
+        noise = builder.AddNamedSystem("force_sensor.noise", RandomSource(
+            RandomDistribution.kGaussian, 3, sc.period))
+        builder.Connect(noise.get_output_port(), sensor.GetInputPort("noise"))
+    for name in ("measured_force", "contact"):
+        builder.Connect(sensor.GetOutputPort(name), estimator.GetInputPort(name))
+    builder.Connect(plant.GetOutputPort("state"), estimator.GetInputPort("measured_state"))
+    builder.Connect(desired_force.get_output_port(), estimator.GetInputPort("desired_force"))
+    builder.Connect(plant.GetOutputPort("state"), controller.GetInputPort("measured_state"))
+    builder.Connect(sensor.GetOutputPort("measured_force"),
+                    controller.GetInputPort("measured_force"))
+    builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
+    builder.Connect(desired_force.get_output_port(), controller.GetInputPort("desired_force"))
+    for name in ("virtual_desired_position", "has_estimate"):
+        builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
+    builder.Connect(controller.GetOutputPort("control_force"),
+                    plant.GetInputPort("control_force"))
+
+    loggers = {}
+    for name, (system, port) in LOGGED.items():
+        out = builder.GetSubsystemByName(system).GetOutputPort(port)
+        builder.ExportOutput(out, name)
+        loggers[name] = LogVectorOutput(out, builder, scenario.log_period)
+        loggers[name].set_name(f"log.{name}")
+    return Station(builder.Build(), loggers)

@@ -1,0 +1,61 @@
+"""One run of a scenario: build, simulate with progress, report."""
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from pydrake.common import RandomGenerator
+from pydrake.systems.analysis import Simulator
+
+from diagrams.point_mass_station import build_point_mass_station
+from diagrams.results import collect_logs, summarize, write_figures
+
+
+def _progress(fraction, started, stream):
+    width = 30
+    done = int(round(width * fraction))
+    elapsed = time.perf_counter() - started
+    stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {100 * fraction:5.1f}% "
+                 f"{elapsed:6.1f} s")
+    if fraction >= 1.0:
+        stream.write("\n")
+    stream.flush()
+
+
+def simulate(scenario, progress=None, chunks=50):
+    """Build and simulate; returns (station, logs, wall_time_s).
+    progress: a text stream for a progress bar, or None."""
+    station = build_point_mass_station(scenario)
+    simulator = Simulator(station.diagram)
+    context = simulator.get_mutable_context()
+    station.diagram.SetRandomContext(context, RandomGenerator(scenario.sensor.seed))
+    started = time.perf_counter()
+    simulator.Initialize()
+    end = scenario.simulation_duration
+    for n in range(1, chunks + 1):
+        simulator.AdvanceTo(end * n / chunks)
+        if progress is not None:
+            _progress(n / chunks, started, progress)
+    wall = time.perf_counter() - started
+    return station, collect_logs(station, simulator.get_context()), wall
+
+
+def run(scenario, name="scenario", out_dir=None, progress=sys.stderr):
+    """Simulate a scenario and return its summary; with out_dir, also write
+    summary.json, log.npz and the figures there."""
+    station, logs, wall = simulate(scenario, progress=progress)
+    summary = summarize(scenario, name, logs, wall)
+    for key, value in logs.items():
+        if not np.all(np.isfinite(value)):
+            raise FloatingPointError(f"non-finite values in the logged {key}")
+    if out_dir is not None:
+        out = Path(out_dir)
+        out.mkdir(parents=True, exist_ok=True)
+        mode = (np.linalg.norm(logs["measured_force"], axis=1) > 0).astype(float)
+        np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
+        summary["figures"] = [p.name for p in write_figures(logs, summary, out)]
+        with open(out / "summary.json", "w") as f:
+            json.dump(summary, f, indent=2)
+    return summary

@@ -1,0 +1,81 @@
+# Named scenarios. Each is a Scenario (diagrams/scenario.py); fields left out
+# keep the schema's defaults. Override any field from the command line with
+# --scenario_text, e.g. --scenario_text '{environment: {stiffness: [5e3, 5e3, 5e3]}}'.
+
+# Simulation 1 of Wang et al. (2021): a stiff environment. The force at the
+# instant of contact is only damping, |b_e v| = 1.095 N < beta = 5 N, so the
+# sensor detects contact only after some penetration.
+paper_sim1: &paper_sim1
+  simulation_duration: 3.0
+  log_period: 2.0e-4
+  environment:
+    stiffness: [10000.0, 20000.0, 50000.0]
+    damping: [10.0, 10.0, 20.0]
+    surface_position: [0.05, 0.01, 0.02]
+  plant:
+    mass: 1.0
+    viscous_friction: [0.0, 0.0, 0.0]
+    initial_position: [0.0, 0.0, 0.0]
+    initial_velocity: [0.0, 0.0, 0.02]
+    time_step: 2.0e-4
+    substeps: 4
+  sensor:
+    threshold: 5.0
+    noise_std: [0.0, 0.0, 0.0]
+    period: 2.0e-4
+    seed: 0
+  estimator:
+    type: bfgs
+    mode: windowed
+    period: 1.0e-3
+    z0: [1000.0, 0.0]
+    delta1: 0.1
+    delta2: 0.5
+    epsilon: 1.0e-3
+    window: 20
+  controller:
+    period: 0.0
+    mass: 1.0
+    kp1: [5000.0, 3000.0, 2000.0]
+    kd: [100.0, 50.0, 50.0]
+    kp2: [100.0, 50.0, 200.0]
+    bf: [1.0, 1.0, 1.0]
+    virtual_damping_gain: [20000.0, 10000.0, 50000.0]
+    max_virtual_damping: [2000.0, 2000.0, 2000.0]
+    desired_force: [10.0, 20.0, 50.0]
+  desired_trajectory:
+    # p_d = [0.05 t^2, 0.01 t^2, 0.02 t]: every axis reaches its surface at t = 1 s.
+    polynomial: [[0.0, 0.0, 0.05], [0.0, 0.0, 0.01], [0.0, 0.02]]
+
+# Simulation 2: a soft environment. The damping force at contact, 1.095 N,
+# exceeds beta = 1 N, so detection happens at the surface.
+paper_sim2:
+  <<: *paper_sim1
+  environment:
+    stiffness: [500.0, 200.0, 100.0]
+    damping: [10.0, 10.0, 20.0]
+    surface_position: [0.05, 0.01, 0.02]
+  sensor:
+    threshold: 1.0
+    noise_std: [0.0, 0.0, 0.0]
+    period: 2.0e-4
+    seed: 0
+  estimator:
+    type: bfgs
+    mode: windowed
+    period: 1.0e-3
+    z0: [100.0, 0.0]
+    delta1: 0.1
+    delta2: 0.5
+    epsilon: 1.0e-3
+    window: 20
+  controller:
+    period: 0.0
+    mass: 1.0
+    kp1: [5000.0, 3000.0, 2000.0]
+    kd: [100.0, 50.0, 50.0]
+    kp2: [1000.0, 500.0, 2000.0]
+    bf: [1.0, 1.0, 1.0]
+    virtual_damping_gain: [20000.0, 10000.0, 50000.0]
+    max_virtual_damping: [2000.0, 2000.0, 2000.0]
+    desired_force: [5.0, 1.0, 2.0]

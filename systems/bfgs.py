@@ -1,0 +1,97 @@
+"""BFGS pieces of Section 3.1 for the two-variable problem z = [k, b].
+
+Plain floats rather than numpy: at two variables a numpy call costs more than
+the arithmetic, and the estimator runs these every sample. A symmetric 2x2
+matrix is the tuple (h11, h12, h22); a vector is the tuple (z1, z2).
+scipy.optimize.line_search would serve for the line search, but it tests the
+strong Wolfe conditions and costs tens of microseconds a call.
+"""
+
+
+def wolfe_line_search(phi, phi0, slope0, delta1, delta2, gamma0=1.0, max_iterations=60):
+    """A step length gamma satisfying the Wolfe conditions, eqs. (21)-(22).
+
+    phi(gamma) returns (J(z + gamma d), d . grad J(z + gamma d)); phi0 and
+    slope0 are those at gamma = 0 (slope0 < 0: d is a descent direction).
+    Bisection between a step that decreases too little (21 fails) and one
+    that is too short (22 fails), doubling while no upper bound is known.
+    Returns (gamma, J, slope) at the accepted step, or None if no step was
+    accepted within max_iterations."""
+    lo, hi, gamma = 0.0, float("inf"), gamma0
+    for _ in range(max_iterations):
+        value, slope = phi(gamma)
+        if value > phi0 + delta1 * gamma * slope0:  # eq. (21) fails: too long
+            hi = gamma
+        elif slope < delta2 * slope0:  # eq. (22) fails: too short
+            lo = gamma
+        else:
+            return gamma, value, slope
+        gamma = 0.5 * (lo + hi) if hi < float("inf") else 2.0 * lo
+    return None
+
+
+def bfgs_inverse_update(h, s, y):
+    """(B^{k+1})^{-1} from (B^k)^{-1}, eq. (20), for a symmetric 2x2 h.
+
+    Requires the curvature condition y . s > 0, which keeps the result
+    symmetric positive definite; the caller skips the update otherwise."""
+    h11, h12, h22 = h
+    ys = y[0] * s[0] + y[1] * s[1]
+    hy1 = h11 * y[0] + h12 * y[1]
+    hy2 = h12 * y[0] + h22 * y[1]
+    yhy = y[0] * hy1 + y[1] * hy2
+    a = 1.0 / ys + yhy / (ys * ys)
+    return (h11 + a * s[0] * s[0] - 2.0 * hy1 * s[0] / ys,
+            h12 + a * s[0] * s[1] - (hy1 * s[1] + s[0] * hy2) / ys,
+            h22 + a * s[1] * s[1] - 2.0 * hy2 * s[1] / ys)
+
+
+def is_positive_definite(h):
+    """A symmetric 2x2 (h11, h12, h22) is positive definite (Sylvester)."""
+    return h[0] > 0.0 and h[0] * h[2] - h[1] * h[1] > 0.0
+
+
+def bfgs_minimize(cost, z, h, delta1, delta2, epsilon, max_iterations,
+                  scale=(1.0, 1.0), recost=None):
+    """Algorithm 1's inner loop (lines 2-10) on a cost of two variables.
+
+    cost(z) returns (J, grad J). Iterates z <- z + gamma d with
+    d = -(B^k)^{-1} grad J (eq. 19), gamma from the Wolfe line search, and
+    updates h = (B^k)^{-1} by eq. (20), until |grad J / scale| <= epsilon.
+    `scale` gives the variables' units (the stopping test and a restart of
+    h use the scaled gradient). `recost(z)`, if given, is called after each
+    accepted step and returns the cost to use from then on (Algorithm 1's
+    lines 6-7 move p_e, and with it the cost, after every step).
+    Returns (z, h, iterations)."""
+    s1, s2 = scale
+    value, g = cost(z)
+    it = 0
+    while it < max_iterations:
+        if (g[0] / s1) ** 2 + (g[1] / s2) ** 2 <= epsilon * epsilon:
+            break
+        d = (-(h[0] * g[0] + h[1] * g[1]), -(h[1] * g[0] + h[2] * g[1]))  # eq. (19)
+        slope0 = d[0] * g[0] + d[1] * g[1]
+        if not slope0 < 0.0:  # h lost its descent property: restart from I (scaled)
+            h = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))
+            d = (-h[0] * g[0], -h[2] * g[1])
+            slope0 = d[0] * g[0] + d[1] * g[1]
+
+        def phi(gamma, z=z, d=d):
+            v, gg = cost((z[0] + gamma * d[0], z[1] + gamma * d[1]))
+            return v, d[0] * gg[0] + d[1] * gg[1]
+
+        step = wolfe_line_search(phi, value, slope0, delta1, delta2)
+        if step is None:
+            break
+        gamma = step[0]
+        z_new = (z[0] + gamma * d[0], z[1] + gamma * d[1])
+        if recost is not None:
+            cost = recost(z_new)
+        value, g_new = cost(z_new)
+        s = (z_new[0] - z[0], z_new[1] - z[1])
+        y = (g_new[0] - g[0], g_new[1] - g[1])
+        if y[0] * s[0] + y[1] * s[1] > 0.0:
+            h = bfgs_inverse_update(h, s, y)  # eq. (20)
+        z, g = z_new, g_new
+        it += 1
+    return z, h, it

@@ -1,0 +1,212 @@
+"""The paper's estimator (Section 3, Algorithm 1): BFGS with a Wolfe line
+search on z = [k, b] per axis, and the surface position from eq. (9)."""
+
+import math
+
+import numpy as np
+from pydrake.systems.framework import BasicVector
+
+from systems.bfgs import bfgs_minimize, is_positive_definite
+from systems.impedance_estimator_base import ImpedanceEstimatorBase
+
+MODES = ("windowed", "paper_literal")
+
+
+def surface_from_force(p, v, force, k, b):
+    """Eq. (9): p_e = p - (F - b p') / k."""
+    return p - (force - b * v) / k
+
+
+class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
+    """Algorithm 1, started at the first contact sample, in one of two modes.
+
+    paper_literal: the cost of eq. (8) at the newest sample alone, with p_e
+      moved by eq. (9) after every BFGS step (Algorithm 1's lines 6-7) and
+      B^0 = I in physical units, as printed. One sample cannot separate k
+      from p_e: this mode settles on a pair that explains the current force.
+    windowed (default): eq. (8) averaged over the last `window` contact
+      samples with p_e eliminated by eq. (9) at the newest sample N:
+        r_i = (F_i - F_N) - k (p_i - p_N) - b (p'_i - p'_N),
+        J(z) = mean_i r_i^2,
+      a convex quadratic in z = [k, b]. BFGS runs in variables scaled so that
+      the Hessian has a unit diagonal (where B^0 = I is meaningful); B^-1 is
+      kept in physical units in the state and carried from sample to sample.
+      Then p_e follows from eq. (9) at sample N. While the window cannot
+      identify (k, b) (fewer than three samples, too little motion, or
+      position and velocity changes too nearly proportional) the estimate
+      is held.
+
+    Both modes stop after max_iterations or when the gradient norm is at
+    most epsilon: in the literal mode the gradient of eq. (11) in physical
+    units, as printed; in the windowed mode the scaled gradient relative to
+    its size at z = 0 (epsilon is then a relative tolerance, independent of
+    how much the window moves). Both reject samples that are not finite and
+    fits with k <= 0 (holding the previous estimate), and keep B^-1
+    symmetric positive definite (the BFGS update is applied only when
+    y's > 0).
+
+    Discrete state groups beyond the base's estimate:
+      1 inverse_hessian (9): per axis (h11, h12, h22) of B^-1.
+      2 window (9 * window): [F, p, p'] x axis x sample, newest last.
+      3 counters (6): [contact samples in the window per axis (3), fits,
+        BFGS iterations of the last update (sum over axes), rejected samples].
+    Parameters (one vector): delta1, delta2, epsilon, max_iterations,
+      min_position_excitation (m), min_velocity_excitation (m/s),
+      min_decorrelation (1 - rho^2 of the position and velocity changes).
+    """
+
+    def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
+                 mode="windowed", window=20, max_iterations=50,
+                 min_position_excitation=1e-7, min_velocity_excitation=1e-5,
+                 min_decorrelation=1e-6):
+        super().__init__(period, z0[0], z0[1])
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {MODES}")
+        if not 0 < delta1 <= delta2 < 1:
+            raise ValueError("need 0 < delta1 <= delta2 < 1")
+        self.mode = mode
+        self._w = int(window) if mode == "windowed" else 1
+        if self._w < 3 and mode == "windowed":
+            raise ValueError("window must be >= 3")
+        self.DeclareNumericParameter(BasicVector(np.array(
+            [delta1, delta2, epsilon, max_iterations, min_position_excitation,
+             min_velocity_excitation, min_decorrelation], float)))
+        self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
+        self.DeclareDiscreteState(np.zeros(9 * self._w))
+        self.DeclareDiscreteState(np.zeros(6))
+
+    # -- the periodic update -------------------------------------------------
+
+    def _update(self, context, discrete_state):
+        contact = self._contact.Eval(context)[0] > 0.5
+        counters = context.get_discrete_state(3).value()
+        if not contact:
+            if counters[:3].any():  # contact lost: the windows start afresh
+                cnt = counters.copy()
+                cnt[:3] = 0.0
+                discrete_state.get_mutable_vector(3).set_value(cnt)
+            return
+        force = self._measured_force.Eval(context)
+        x = self._measured_state.Eval(context)
+        if not (np.all(np.isfinite(force)) and np.all(np.isfinite(x))):
+            discrete_state.get_mutable_vector(3).SetAtIndex(5, counters[5] + 1.0)
+            return
+        prm = context.get_numeric_parameter(0).value().tolist()
+        est = context.get_discrete_state(0).value().tolist()
+        h = context.get_discrete_state(1).value().tolist()
+        cnt = counters.tolist()
+        f, p, v = force.tolist(), x[:3].tolist(), x[3:].tolist()
+        # An axis whose reading is zero while another axis is in contact is
+        # not touching its own surface: its sample is not contact data.
+        touching = [fi != 0.0 for fi in f]
+        for i in range(3):
+            if touching[i] and est[12 + i] == 0.0:  # first contact: eq. (9) from z0
+                est[6 + i] = surface_from_force(p[i], v[i], f[i], est[i], est[3 + i])
+                est[12 + i] = 1.0
+        if self.mode == "windowed":
+            iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
+                                               force, x, touching)
+        else:
+            iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
+        cnt[4] = iterations
+        self._store_estimate(context, discrete_state, est)
+        discrete_state.get_mutable_vector(1).set_value(np.array(h))
+        discrete_state.get_mutable_vector(3).set_value(np.array(cnt))
+
+    def _update_literal(self, prm, est, h, cnt, f, p, v, touching):
+        delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
+        total = 0
+        for i in range(3):
+            if not touching[i]:
+                continue
+            fi, pi, vi = f[i], p[i], v[i]
+            pe = [est[6 + i]]
+
+            def cost_at(p_e):
+                dp = pi - p_e
+
+                def cost(z):  # eq. (8) and its gradient, eq. (11)
+                    r = fi - z[0] * dp - z[1] * vi
+                    return r * r, (-2.0 * r * dp, -2.0 * r * vi)
+                return cost
+
+            def recost(z):  # Algorithm 1, lines 6-7
+                if z[0] > 0.0:
+                    pe[0] = surface_from_force(pi, vi, fi, z[0], z[1])
+                return cost_at(pe[0])
+
+            hi = (h[3 * i], h[3 * i + 1], h[3 * i + 2])
+            z, hi, it = bfgs_minimize(cost_at(pe[0]), (est[i], est[3 + i]), hi,
+                                      delta1, delta2, eps, max_it, recost=recost)
+            total += it
+            if not (z[0] > 0.0 and all(map(math.isfinite, z + hi))):
+                cnt[5] += 1.0
+                continue
+            est[i], est[3 + i], est[6 + i] = z[0], z[1], pe[0]
+            h[3 * i:3 * i + 3] = hi
+        return total
+
+    def _update_windowed(self, context, discrete_state, prm, est, h, cnt, force, x,
+                         touching):
+        w = self._w
+        window = context.get_discrete_state(2).value().reshape(3, 3, w)
+        new = np.empty_like(window)
+        new[:, :, :-1] = window[:, :, 1:]
+        new[0, :, -1] = force
+        new[1, :, -1] = x[:3]
+        new[2, :, -1] = x[3:]
+        discrete_state.get_mutable_vector(2).set_value(new.reshape(-1))
+        for i in range(3):  # per axis, how many of the newest samples are contact data
+            cnt[i] = float(min(int(cnt[i]) + 1, w)) if touching[i] else 0.0
+        if max(cnt[:3]) < 3:
+            return 0
+        d = new[:, :, :-1] - new[:, :, -1:]  # differences to the newest sample N
+        valid = np.arange(1 - w, 0)[None, :] >= -np.array(cnt[:3])[:, None] + 1
+        d *= valid[None, :, :]
+        # Per axis the Gram matrix of [dF, dp, dp'] over its valid samples.
+        gram = np.einsum("qan,ran->aqr", d, d).tolist()
+        delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
+        min_dp, min_dv, min_decorr = prm[4] ** 2, prm[5] ** 2, prm[6]
+        fN, pN, vN = force.tolist(), x[:3].tolist(), x[3:].tolist()
+        total = 0
+        for i in range(3):
+            n = cnt[i] - 1.0
+            if n < 2.0:
+                continue  # fewer than three contact samples: nothing to fit yet
+            (c, g1, g2), (_, a11, a12), (_, _, a22) = (
+                [value / n for value in row] for row in gram[i])
+            if a11 < min_dp or a22 < min_dv:
+                continue  # too little motion in the window to identify (k, b): hold
+            rho = a12 / math.sqrt(a11 * a22)
+            if 1.0 - rho * rho < min_decorr:
+                continue  # position and velocity changes nearly proportional: hold
+
+            def cost(z):  # mean r_i^2 up to a constant, and its gradient
+                k, b = z
+                ak = a11 * k + a12 * b
+                ab = a12 * k + a22 * b
+                return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
+                        (2.0 * (ak - g1), 2.0 * (ab - g2)))
+
+            s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
+            hi = (h[3 * i], h[3 * i + 1], h[3 * i + 2])
+            hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
+            tr = hu[0] + hu[2]
+            if cnt[3] == 0.0 or not (is_positive_definite(hu) and tr < 1e3
+                                     and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+                hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
+            # Stop when the scaled gradient is epsilon times its size at z = 0
+            # (about 2 RMS(F_i - F_N)), times the scaled Hessian's smallest
+            # eigenvalue 1 - |rho|: then epsilon bounds the relative error of z.
+            tol = 2.0 * eps * math.sqrt(c) * (1.0 - abs(rho))
+            z, hi, it = bfgs_minimize(cost, (est[i], est[3 + i]), hi, delta1, delta2,
+                                      tol, max_it, scale=(s1, s2))
+            total += it
+            if not (z[0] > 0.0 and all(map(math.isfinite, z + hi))):
+                cnt[5] += 1.0
+                continue
+            est[i], est[3 + i] = z
+            est[6 + i] = surface_from_force(pN[i], vN[i], fN[i], z[0], z[1])  # eq. (9)
+            h[3 * i:3 * i + 3] = hi
+            cnt[3] += 1.0
+        return total

@@ -1,0 +1,68 @@
+"""The port interface every environment-impedance estimator shares, so that a
+peer estimator drops in where the paper's estimator stands."""
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+
+class ImpedanceEstimatorBase(LeafSystem):
+    """Samples force and kinematics every `period` and estimates, per axis,
+    the Kelvin-Voigt stiffness k, damping b and surface position p_e.
+
+    Input ports:
+      measured_force (3): the thresholded sensor's reading.
+      contact (1): the sensor's contact flag (1.0 while ||F|| > beta).
+      measured_state (6): [p, p'] of the end effector.
+      desired_force (3): F_d, for the virtual desired position.
+    Output ports (from the discrete state, so they change once a period):
+      stiffness (3), damping (3), surface_position (3),
+      virtual_desired_position (3): p_fd = p_e + F_d / k (Section 2), with
+        F_d sampled with the estimate,
+      has_estimate (3): 1.0 on an axis once it has an estimate. Before that,
+        surface_position and virtual_desired_position are 0 and carry no
+        information; stiffness and damping hold the prior.
+
+    Discrete state group 0 is the estimate [k (3), b (3), p_e (3), p_fd (3),
+    has (3)]; subclasses declare further groups and implement
+    `_update(context, discrete_state)`, called every period, which ends with
+    `_store_estimate`. Subclasses keep k > 0.
+    """
+
+    K, B, PE, PFD, HAS = (slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12),
+                          slice(12, 15))
+
+    def __init__(self, period, initial_stiffness, initial_damping):
+        super().__init__()
+        if not period > 0:
+            raise ValueError("period must be > 0")
+        k0 = np.broadcast_to(np.asarray(initial_stiffness, float), (3,))
+        b0 = np.broadcast_to(np.asarray(initial_damping, float), (3,))
+        if not np.all(k0 > 0):
+            raise ValueError("initial stiffness must be > 0")
+        self.period = float(period)
+        self._measured_force = self.DeclareVectorInputPort("measured_force", 3)
+        self._contact = self.DeclareVectorInputPort("contact", 1)
+        self._measured_state = self.DeclareVectorInputPort("measured_state", 6)
+        self._desired_force = self.DeclareVectorInputPort("desired_force", 3)
+        self._estimate = self.DeclareDiscreteState(
+            np.concatenate([k0, b0, np.zeros(9)]))
+        xd = {self.xd_ticket()}
+        for name, sl in (("stiffness", self.K), ("damping", self.B),
+                         ("surface_position", self.PE),
+                         ("virtual_desired_position", self.PFD),
+                         ("has_estimate", self.HAS)):
+            self.DeclareVectorOutputPort(
+                name, 3, lambda c, o, sl=sl: o.set_value(
+                    c.get_discrete_state(0).value()[sl]),
+                prerequisites_of_calc=xd)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
+
+    def _store_estimate(self, context, discrete_state, est):
+        """Write est = [k, b, p_e, (ignored), has] as lists, with p_fd."""
+        fd = self._desired_force.Eval(context).tolist()
+        for i in range(3):
+            est[9 + i] = est[6 + i] + fd[i] / est[i]  # p_fd = p_e + F_d / k
+        discrete_state.get_mutable_vector(0).set_value(np.array(est))
+
+    def _update(self, context, discrete_state):
+        raise NotImplementedError
