@@ -8,7 +8,7 @@ from pydrake.common import RandomDistribution
 from pydrake.polynomial import Polynomial
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
-                                        RandomSource, TrajectorySource)
+                                        Multiplexer, RandomSource, TrajectorySource)
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
@@ -16,25 +16,27 @@ from systems.hybrid_controller import HybridController
 from systems.point_mass_plant import PointMassPlant
 from systems.thresholded_force_sensor import ThresholdedForceSensor
 
-# What every run logs: name -> (system name, output port name).
-LOGGED = {
+# What every run logs: name -> (system name, output port name). The loop's
+# signals are logged together (one multiplexed logger) every log_period, the
+# estimator's once per estimator period (they change no more often).
+LOOP_LOGGED = {
     "state": ("plant", "state"),
     "true_force": ("plant", "contact_force"),
     "measured_force": ("force_sensor", "measured_force"),
     "control_force": ("controller", "control_force"),
-    "stiffness": ("estimator", "stiffness"),
-    "damping": ("estimator", "damping"),
-    "surface_position": ("estimator", "surface_position"),
-    "virtual_desired_position": ("estimator", "virtual_desired_position"),
-    "has_estimate": ("estimator", "has_estimate"),
 }
+# The estimator's "estimate" port, [k, b, p_e, p_fd, has] per axis, split.
+ESTIMATE_LAYOUT = ("stiffness", "damping", "surface_position",
+                   "virtual_desired_position", "has_estimate")
 
 
 @dc.dataclass
 class Station:
-    """A built diagram and the loggers of the LOGGED signals, by name."""
+    """A built diagram, the logger of the LOOP_LOGGED signals (multiplexed in
+    that order) and the logger of the estimator's estimate port."""
     diagram: object
-    loggers: dict
+    loop_logger: object
+    estimate_logger: object
 
 
 def desired_trajectory(polynomial, end_time):
@@ -44,8 +46,8 @@ def desired_trajectory(polynomial, end_time):
 
 
 def build_point_mass_station(scenario):
-    """The closed loop of a point-mass scenario, with every LOGGED signal
-    logged every scenario.log_period and exported under the same name."""
+    """The closed loop of a point-mass scenario, its LOOP_LOGGED signals and
+    the estimator's outputs logged and exported under their names."""
     builder = DiagramBuilder()
     env, pm, sc = scenario.environment, scenario.plant, scenario.sensor
     plant = builder.AddNamedSystem("plant", PointMassPlant(
@@ -87,10 +89,20 @@ def build_point_mass_station(scenario):
     builder.Connect(controller.GetOutputPort("control_force"),
                     plant.GetInputPort("control_force"))
 
-    loggers = {}
-    for name, (system, port) in LOGGED.items():
+    def export(name, system, port):
         out = builder.GetSubsystemByName(system).GetOutputPort(port)
         builder.ExportOutput(out, name)
-        loggers[name] = LogVectorOutput(out, builder, scenario.log_period)
-        loggers[name].set_name(f"log.{name}")
-    return Station(builder.Build(), loggers)
+        return out
+
+    loop = [export(name, *where) for name, where in LOOP_LOGGED.items()]
+    mux = builder.AddNamedSystem("log.loop_signals", Multiplexer([o.size() for o in loop]))
+    for i, out in enumerate(loop):
+        builder.Connect(out, mux.get_input_port(i))
+    loop_logger = LogVectorOutput(mux.get_output_port(), builder, scenario.log_period)
+    loop_logger.set_name("log.loop")
+    for name in ESTIMATE_LAYOUT:
+        export(name, "estimator", name)
+    estimate_logger = LogVectorOutput(export("estimate", "estimator", "estimate"),
+                                      builder, estimator.period)
+    estimate_logger.set_name("log.estimate")
+    return Station(builder.Build(), loop_logger, estimate_logger)

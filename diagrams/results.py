@@ -13,12 +13,25 @@ FORCE_BAND = 0.02  # relative band of force_settling_time_s
 
 
 def collect_logs(station, context):
-    """{name: samples x dims} of every logger, plus "time"."""
-    logs = {}
-    for name, logger in station.loggers.items():
-        log = logger.FindLog(context)
-        logs["time"] = log.sample_times()
-        logs[name] = log.data().T.copy()
+    """{name: samples x dims} of every logged signal on the loop's sample
+    times, plus "time". The estimator's signals, piecewise constant between
+    its updates, are held onto those times (exactly)."""
+    from diagrams.point_mass_station import ESTIMATE_LAYOUT, LOOP_LOGGED
+    loop = station.loop_logger.FindLog(context)
+    time = loop.sample_times()
+    logs = {"time": time}
+    data, start = loop.data().T, 0
+    for name, (system, port) in LOOP_LOGGED.items():
+        size = station.diagram.GetSubsystemByName(system).GetOutputPort(port).size()
+        logs[name] = data[:, start:start + size].copy()
+        start += size
+    log = station.estimate_logger.FindLog(context)
+    # Logged at t_k before the update at t_k: held over (t_{k-1}, t_k].
+    idx = np.minimum(np.searchsorted(log.sample_times(), time, side="left"),
+                     log.num_samples() - 1)
+    estimate = log.data().T[idx]
+    for i, name in enumerate(ESTIMATE_LAYOUT):
+        logs[name] = estimate[:, 3 * i:3 * i + 3].copy()
     return logs
 
 

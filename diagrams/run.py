@@ -14,12 +14,16 @@ from diagrams.results import collect_logs, summarize, write_figures
 
 
 def _progress(fraction, started, stream):
+    """A bar redrawn in place on a terminal; a line per 10 % elsewhere (logs)."""
+    tty = stream.isatty()
+    if not tty and round(100 * fraction) % 10:
+        return
     width = 30
     done = int(round(width * fraction))
     elapsed = time.perf_counter() - started
-    stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {100 * fraction:5.1f}% "
-                 f"{elapsed:6.1f} s")
-    if fraction >= 1.0:
+    stream.write(f"{chr(13) if tty else ''}[{'#' * done}{'.' * (width - done)}] "
+                 f"{100 * fraction:5.1f}% {elapsed:6.1f} s")
+    if fraction >= 1.0 or not tty:
         stream.write("\n")
     stream.flush()
 

@@ -18,7 +18,7 @@ paper_sim1: &paper_sim1
     initial_position: [0.0, 0.0, 0.0]
     initial_velocity: [0.0, 0.0, 0.02]
     time_step: 2.0e-4
-    substeps: 4
+    substeps: 2
   sensor:
     threshold: 5.0
     noise_std: [0.0, 0.0, 0.0]
@@ -49,8 +49,19 @@ paper_sim1: &paper_sim1
 
 # Simulation 2: a soft environment. The damping force at contact, 1.095 N,
 # exceeds beta = 1 N, so detection happens at the surface.
+# Its gains make the force loop's velocity path fast: on z, (1 + k_p2) b_e =
+# 40020 N s/m against M = 1 kg. Sampled at 0.2 ms the loop bounces (measured),
+# so this scenario samples the loop at 20 us.
 paper_sim2:
   <<: *paper_sim1
+  log_period: 2.0e-5
+  plant:
+    mass: 1.0
+    viscous_friction: [0.0, 0.0, 0.0]
+    initial_position: [0.0, 0.0, 0.0]
+    initial_velocity: [0.0, 0.0, 0.02]
+    time_step: 2.0e-5
+    substeps: 1
   environment:
     stiffness: [500.0, 200.0, 100.0]
     damping: [10.0, 10.0, 20.0]
@@ -58,7 +69,7 @@ paper_sim2:
   sensor:
     threshold: 1.0
     noise_std: [0.0, 0.0, 0.0]
-    period: 2.0e-4
+    period: 2.0e-5
     seed: 0
   estimator:
     type: bfgs

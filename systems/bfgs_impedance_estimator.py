@@ -47,7 +47,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
 
     Discrete state groups beyond the base's estimate:
       1 inverse_hessian (9): per axis (h11, h12, h22) of B^-1.
-      2 window (9 * window): [F, p, p'] x axis x sample, newest last.
+      2 window (9 * window): rows [F_xyz, p_xyz, p'_xyz] x sample, newest last.
       3 counters (6): [contact samples in the window per axis (3), fits,
         BFGS iterations of the last update (sum over axes), rejected samples].
     Parameters (one vector): delta1, delta2, epsilon, max_iterations,
@@ -74,6 +74,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
         self.DeclareDiscreteState(np.zeros(9 * self._w))
         self.DeclareDiscreteState(np.zeros(6))
+        # _valid[c]: which differences to the newest sample belong to the last
+        # c samples (a constant table, not state).
+        self._valid = np.arange(1 - self._w, 0)[None, :] >= 1 - np.arange(self._w + 1)[:, None]
 
     # -- the periodic update -------------------------------------------------
 
@@ -84,18 +87,18 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             if counters[:3].any():  # contact lost: the windows start afresh
                 cnt = counters.copy()
                 cnt[:3] = 0.0
-                discrete_state.get_mutable_vector(3).set_value(cnt)
+                discrete_state.set_value(3, cnt)
             return
-        force = self._measured_force.Eval(context)
-        x = self._measured_state.Eval(context)
-        if not (np.all(np.isfinite(force)) and np.all(np.isfinite(x))):
+        f = self._measured_force.Eval(context).tolist()
+        x = self._measured_state.Eval(context).tolist()
+        if not all(map(math.isfinite, f + x)):
             discrete_state.get_mutable_vector(3).SetAtIndex(5, counters[5] + 1.0)
             return
         prm = context.get_numeric_parameter(0).value().tolist()
         est = context.get_discrete_state(0).value().tolist()
         h = context.get_discrete_state(1).value().tolist()
         cnt = counters.tolist()
-        f, p, v = force.tolist(), x[:3].tolist(), x[3:].tolist()
+        p, v = x[:3], x[3:]
         # An axis whose reading is zero while another axis is in contact is
         # not touching its own surface: its sample is not contact data.
         touching = [fi != 0.0 for fi in f]
@@ -105,13 +108,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 est[12 + i] = 1.0
         if self.mode == "windowed":
             iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
-                                               force, x, touching)
+                                               f, p, v, touching)
         else:
             iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
         cnt[4] = iterations
         self._store_estimate(context, discrete_state, est)
-        discrete_state.get_mutable_vector(1).set_value(np.array(h))
-        discrete_state.get_mutable_vector(3).set_value(np.array(cnt))
+        discrete_state.set_value(1, np.array(h))
+        discrete_state.set_value(3, np.array(cnt))
 
     def _update_literal(self, prm, est, h, cnt, f, p, v, touching):
         delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
@@ -146,35 +149,33 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             h[3 * i:3 * i + 3] = hi
         return total
 
-    def _update_windowed(self, context, discrete_state, prm, est, h, cnt, force, x,
+    def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
         w = self._w
-        window = context.get_discrete_state(2).value().reshape(3, 3, w)
-        new = np.empty_like(window)
-        new[:, :, :-1] = window[:, :, 1:]
-        new[0, :, -1] = force
-        new[1, :, -1] = x[:3]
-        new[2, :, -1] = x[3:]
-        discrete_state.get_mutable_vector(2).set_value(new.reshape(-1))
+        window = context.get_discrete_state(2).value().reshape(9, w)
+        new = np.empty((9, w))
+        new[:, :-1] = window[:, 1:]
+        new[:, -1] = fN + pN + vN
+        discrete_state.set_value(2, new.reshape(-1))
         for i in range(3):  # per axis, how many of the newest samples are contact data
             cnt[i] = float(min(int(cnt[i]) + 1, w)) if touching[i] else 0.0
         if max(cnt[:3]) < 3:
             return 0
-        d = new[:, :, :-1] - new[:, :, -1:]  # differences to the newest sample N
-        valid = np.arange(1 - w, 0)[None, :] >= -np.array(cnt[:3])[:, None] + 1
-        d *= valid[None, :, :]
-        # Per axis the Gram matrix of [dF, dp, dp'] over its valid samples.
-        gram = np.einsum("qan,ran->aqr", d, d).tolist()
+        d = new[:, :-1] - new[:, -1:]  # differences to the newest sample N
+        if min(cnt[:3]) < w:  # keep each axis's contact samples only
+            d *= self._valid[[int(c) for c in cnt[:3]] * 3]
+        # Gram matrix of the rows [dF_xyz, dp_xyz, dp'_xyz] (one BLAS call).
+        gram = (d @ d.T).tolist()
         delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
         min_dp, min_dv, min_decorr = prm[4] ** 2, prm[5] ** 2, prm[6]
-        fN, pN, vN = force.tolist(), x[:3].tolist(), x[3:].tolist()
         total = 0
         for i in range(3):
             n = cnt[i] - 1.0
             if n < 2.0:
                 continue  # fewer than three contact samples: nothing to fit yet
-            (c, g1, g2), (_, a11, a12), (_, _, a22) = (
-                [value / n for value in row] for row in gram[i])
+            fi, pi, vi = gram[i], gram[3 + i], gram[6 + i]
+            c, g1, g2 = fi[i] / n, fi[3 + i] / n, fi[6 + i] / n
+            a11, a12, a22 = pi[3 + i] / n, pi[6 + i] / n, vi[6 + i] / n
             if a11 < min_dp or a22 < min_dv:
                 continue  # too little motion in the window to identify (k, b): hold
             rho = a12 / math.sqrt(a11 * a22)

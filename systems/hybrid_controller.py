@@ -72,18 +72,18 @@ class HybridController(LeafSystem):
                 prerequisites_of_calc={self.discrete_state_ticket(held)})
         else:
             deps = {self.all_input_ports_ticket(), self.all_parameters_ticket()}
+            self.DeclareVectorOutputPort("control_force", 3, self._calc_control_force,
+                                         prerequisites_of_calc=deps)
             self.DeclareVectorOutputPort(
-                "control_force", 3,
-                lambda c, o: o.set_value(np.array(self._control(c)[0])),
+                "mode", 1, lambda c, o: o.SetAtIndex(0, self._control(c)[1]),
                 prerequisites_of_calc=deps)
-            self.DeclareVectorOutputPort(
-                "mode", 1,
-                lambda c, o: o.set_value(np.array([self._control(c)[1]])),
-                prerequisites_of_calc=deps)
+
+    def _calc_control_force(self, context, output):
+        output.set_value(self._control(context)[0])
 
     def _sample(self, context, discrete_state):
         fc, mode = self._control(context)
-        discrete_state.get_mutable_vector(0).set_value(np.array(fc + [mode]))
+        discrete_state.set_value(0, np.array(fc + [mode]))
 
     def _control(self, context):
         """(F_c, mode) from the current inputs: eq. (4)."""

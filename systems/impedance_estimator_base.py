@@ -21,6 +21,7 @@ class ImpedanceEstimatorBase(LeafSystem):
       has_estimate (3): 1.0 on an axis once it has an estimate. Before that,
         surface_position and virtual_desired_position are 0 and carry no
         information; stiffness and damping hold the prior.
+      estimate (15): all of the above, [k, b, p_e, p_fd, has] (for logging).
 
     Discrete state group 0 is the estimate [k (3), b (3), p_e (3), p_fd (3),
     has (3)]; subclasses declare further groups and implement
@@ -46,6 +47,7 @@ class ImpedanceEstimatorBase(LeafSystem):
         self._desired_force = self.DeclareVectorInputPort("desired_force", 3)
         self._estimate = self.DeclareDiscreteState(
             np.concatenate([k0, b0, np.zeros(9)]))
+        self.DeclareStateOutputPort("estimate", self._estimate)
         xd = {self.xd_ticket()}
         for name, sl in (("stiffness", self.K), ("damping", self.B),
                          ("surface_position", self.PE),
@@ -62,7 +64,7 @@ class ImpedanceEstimatorBase(LeafSystem):
         fd = self._desired_force.Eval(context).tolist()
         for i in range(3):
             est[9 + i] = est[6 + i] + fd[i] / est[i]  # p_fd = p_e + F_d / k
-        discrete_state.get_mutable_vector(0).set_value(np.array(est))
+        discrete_state.set_value(0, np.array(est))
 
     def _update(self, context, discrete_state):
         raise NotImplementedError

@@ -52,7 +52,7 @@ class PointMassPlant(LeafSystem):
         params = np.concatenate([stiffness, damping, surface_position, [mass],
                                  viscous_friction]).astype(float)
         self.DeclareNumericParameter(BasicVector(params))
-        self.DeclareVectorInputPort("control_force", 3)
+        self._control_force = self.DeclareVectorInputPort("control_force", 3)
         x0 = np.concatenate([initial_position, initial_velocity]).astype(float)
         self._state = self.DeclareDiscreteState(x0)
         f0 = [kelvin_voigt_force(*params[[i, 3 + i, 6 + i]], x0[i], x0[3 + i])
@@ -66,7 +66,7 @@ class PointMassPlant(LeafSystem):
     def _step(self, context, discrete_state):
         x = context.get_discrete_state(0).value().tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
-        fc = self.get_input_port(0).Eval(context).tolist()
+        fc = self._control_force.Eval(context).tolist()
         h, mass, n = self._h, prm[self.MASS], self._substeps
         p, v, f = x[:3], x[3:], [0.0, 0.0, 0.0]
         for i in range(3):
@@ -79,5 +79,5 @@ class PointMassPlant(LeafSystem):
                 pi += h * vi
             p[i], v[i] = pi, vi
             f[i] = kelvin_voigt_force(k, b, pe, pi, vi)
-        discrete_state.get_mutable_vector(0).set_value(np.array(p + v))
-        discrete_state.get_mutable_vector(1).set_value(np.array(f))
+        discrete_state.set_value(0, np.array(p + v))
+        discrete_state.set_value(1, np.array(f))

@@ -57,7 +57,7 @@ class ThresholdedForceSensor(LeafSystem):
         return thresholded_reading(f, prm[0])
 
     def _calc_force(self, context, output):
-        output.set_value(np.array(self._read(context)[0]))
+        output.set_value(self._read(context)[0])
 
     def _calc_contact(self, context, output):
-        output.set_value(np.array([1.0 if self._read(context)[1] else 0.0]))
+        output.SetAtIndex(0, 1.0 if self._read(context)[1] else 0.0)

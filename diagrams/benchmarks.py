@@ -1,0 +1,73 @@
+"""Speed measurements behind scripts/benchmark.py: figures, not timed tests."""
+
+import cProfile
+import pstats
+import statistics
+import time
+from collections import defaultdict
+
+import numpy as np
+
+from diagrams.estimators import make_estimator
+from diagrams.run import simulate
+
+
+def realtime_factor(scenario, repeats=5):
+    """Median over `repeats` runs of simulated time / wall time."""
+    walls = [simulate(scenario)[2] for _ in range(repeats)]
+    wall = statistics.median(walls)
+    return {"median_wall_time_s": wall,
+            "realtime_factor": scenario.simulation_duration / wall,
+            "wall_times_s": walls}
+
+
+def estimator_update_cost(scenario, repeats=3):
+    """Microseconds per estimator update on the contact samples of a run of
+    the scenario, the estimator alone with its inputs fixed sample by sample.
+    Returns the median and 90th percentile over updates (median of repeats)."""
+    _, logs, _ = simulate(scenario)
+    estimator = make_estimator(scenario.estimator)
+    period = scenario.estimator.period
+    step = max(1, int(round(period / scenario.log_period)))
+    t = logs["time"][::step]
+    force = logs["measured_force"][::step]
+    state = logs["state"][::step]
+    contact = (np.linalg.norm(force, axis=1) > 0).astype(float)
+    first = int(np.argmax(contact > 0))
+    fd = np.asarray(scenario.controller.desired_force, float)
+    per_update = []
+    for _ in range(repeats):
+        context = estimator.CreateDefaultContext()
+        estimator.GetInputPort("desired_force").FixValue(context, fd)
+        ports = [estimator.GetInputPort(n) for n in
+                 ("measured_force", "contact", "measured_state")]
+        times = []
+        for n in range(first, len(t)):
+            ports[0].FixValue(context, force[n])
+            ports[1].FixValue(context, contact[n:n + 1])
+            ports[2].FixValue(context, state[n])
+            started = time.perf_counter()
+            values = estimator.EvalUniquePeriodicDiscreteUpdate(context)
+            times.append(time.perf_counter() - started)
+            context.SetDiscreteState(values)
+        per_update.append(times)
+    runs = np.median(np.array(per_update), axis=0) * 1e6
+    return {"median_us": float(np.median(runs)), "p90_us": float(np.percentile(runs, 90)),
+            "updates": len(runs)}
+
+
+def time_by_file(scenario):
+    """Share of a profiled run's time spent in each project file's Python code
+    (own time), and in Drake's C++ plus everything else."""
+    profile = cProfile.Profile()
+    profile.enable()
+    simulate(scenario)
+    profile.disable()
+    stats = pstats.Stats(profile).stats
+    total = sum(v[2] for v in stats.values())
+    shares = defaultdict(float)
+    for (filename, _, _), v in stats.items():
+        key = filename.split("/")[-2] + "/" + filename.split("/")[-1] \
+            if "/systems/" in filename else "drake C++, pybind and the rest"
+        shares[key] += v[2] / total
+    return dict(sorted(shares.items(), key=lambda kv: -kv[1]))

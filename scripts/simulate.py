@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Run one scenario and report.
+
+  python scripts/simulate.py SCENARIO [--scenario_text YAML] [--out DIR]
+
+SCENARIO is a name from diagrams/scenarios.yaml or a path to a YAML file.
+With --out, writes DIR/summary.json, DIR/log.npz and PNG figures.
+"""
+
+import argparse
+import os
+import sys
+
+os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
+
+from diagrams.run import run  # noqa: E402
+from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
+
+
+def _fmt(values, scale=1.0, digits=4):
+    return "[" + ", ".join("-" if v is None else f"{scale * v:.{digits}g}" for v in values) + "]"
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        description="Simulate a contact scenario (named scenarios: "
+                    + ", ".join(scenario_names()) + ").")
+    parser.add_argument("scenario", help="a scenario name or a YAML file")
+    parser.add_argument("--scenario_text", default=None,
+                        help="YAML overriding fields, e.g. '{sensor: {threshold: 2.0}}'")
+    parser.add_argument("--out", default=None, help="directory for results and figures")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    args = parser.parse_args(argv)
+    try:
+        scenario = load_scenario(args.scenario, args.scenario_text)
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    name = os.path.splitext(os.path.basename(args.scenario))[0]
+    try:
+        summary = run(scenario, name=name, out_dir=args.out,
+                      progress=None if args.no_progress else sys.stderr)
+    except OSError as e:
+        print(f"error: cannot write results to {args.out}: {e.strerror}", file=sys.stderr)
+        return 1
+    except FloatingPointError as e:
+        print(f"error: the simulation diverged ({e})", file=sys.stderr)
+        return 1
+    est, truth = summary["estimate"], summary["truth"]
+    print(f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
+          f"({summary['realtime_factor']:.1f}x real time), estimator "
+          f"{summary['estimator']} ({summary['estimator_mode']})")
+    print(f"  detection at t = {_fmt(summary['detection_time_s'][:1])} s, "
+          f"p = {_fmt(summary['detection_position'], 1e3)} mm")
+    print(f"  k   = {_fmt(est['k'])} N/m      (true {_fmt(truth['k'])})")
+    print(f"  b   = {_fmt(est['b'])} N s/m    (true {_fmt(truth['b'])})")
+    print(f"  p_e = {_fmt(est['p_e'], 1e3)} mm   (true {_fmt(truth['p_e'], 1e3)})")
+    print(f"  p_fd= {_fmt(est['p_fd'], 1e3)} mm   (true {_fmt(truth['p_fd'], 1e3)})")
+    print(f"  converged at t = {_fmt(summary['convergence_time_s'])} s; final force "
+          f"{_fmt(summary['force_final'])} N (desired {_fmt(summary['force_desired'])}), "
+          f"overshoot {_fmt(summary['force_overshoot'], 100, 3)} %")
+    if args.out:
+        print(f"  results: {os.path.join(args.out, 'summary.json')}, log.npz, "
+              + ", ".join(summary["figures"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,63 @@
+"""A user's mistake: exit code 2 and one line naming the field, no traceback."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from diagrams.scenario import ScenarioError, load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+
+BAD = [
+    ("{foo: 1}", "foo"),
+    ("{environment: {stifness: [1, 2, 3]}}", "environment.stifness"),
+    ("{environment: {stiffness: abc}}", "environment.stiffness"),
+    ("{environment: {stiffness: [1, 2, x]}}", "environment.stiffness[2]"),
+    ("{environment: {stiffness: [1, 2]}}", "environment.stiffness"),
+    ("{environment: {stiffness: [.nan, 2, 3]}}", "environment.stiffness[0]"),
+    ("{environment: {stiffness: [-1, 2, 3]}}", "environment.stiffness[0]"),
+    ("{environment: {damping: [1, .inf, 3]}}", "environment.damping[1]"),
+    ("{sensor: {threshold: -1}}", "sensor.threshold"),
+    ("{plant: {mass: 0}}", "plant.mass"),
+    ("{controller: {mass: -2}}", "controller.mass"),
+    ("{plant: {time_step: 0}}", "plant.time_step"),
+    ("{estimator: {period: -0.001}}", "estimator.period"),
+    ("{sensor: {period: 0}}", "sensor.period"),
+    ("{estimator: {z0: [0, 0]}}", "estimator.z0[0]"),
+    ("{estimator: {z0: [1000]}}", "estimator.z0"),
+    ("{estimator: {mode: fast}}", "estimator.mode"),
+    ("{estimator: {type: magic}}", "estimator.type"),
+    ("{estimator: {delta1: 0.7}}", "estimator.delta2"),
+    ("{estimator: {window: 2}}", "estimator.window"),
+    ("{plant: {substeps: 1.5}}", "plant.substeps"),
+    ("{simulation_duration: 0}", "simulation_duration"),
+    ("{desired_trajectory: {polynomial: [[0, 1]]}}", "desired_trajectory.polynomial"),
+    ("[1, 2", "scenario"),
+]
+
+
+@pytest.mark.parametrize("text,field", BAD)
+def test_bad_override_names_the_field(text, field):
+    with pytest.raises(ScenarioError) as info:
+        load_scenario("paper_sim1", text)
+    message = str(info.value)
+    assert message.startswith(field), message
+    assert "\n" not in message
+
+
+@pytest.mark.parametrize("args", [
+    ["paper_sim1", "--scenario_text", "{environment: {stiffness: [-5, 1, 1]}}"],
+    ["paper_sim1", "--scenario_text", "{sensor: {threshold: -1}}"],
+    ["no_such_scenario"],
+])
+def test_cli_exits_2_with_one_line(args, tmp_path):
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"), *args,
+                           "--out", str(tmp_path / "out")],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "out").exists()

@@ -1,0 +1,143 @@
+"""The paper's estimator alone, fed Kelvin-Voigt samples through its ports."""
+
+import numpy as np
+import pytest
+
+from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
+
+K = np.array([1e4, 2e4, 5e4])
+B = np.array([10.0, 10.0, 20.0])
+PE = np.array([0.05, 0.01, 0.02])
+FD = np.array([10.0, 20.0, 50.0])
+
+
+def kv_samples(n, dt=1e-3, depth=0.0):
+    """n contact samples of a probe decelerating into the surfaces."""
+    t = np.arange(n) * dt
+    p = PE + depth + np.outer(0.1 * t - 4.0 * t ** 2, [1.0, 0.5, 0.3])
+    v = np.outer(0.1 - 8.0 * t, [1.0, 0.5, 0.3])
+    f = K * (p - PE) + B * v
+    return f, p, v
+
+
+class Harness:
+    def __init__(self, **kwargs):
+        kwargs.setdefault("z0", [1000.0, 0.0])
+        self.est = BfgsImpedanceEstimator(period=1e-3, **kwargs)
+        self.context = self.est.CreateDefaultContext()
+        self.est.GetInputPort("desired_force").FixValue(self.context, FD)
+
+    def step(self, f, p, v, contact=1.0):
+        c = self.context
+        self.est.GetInputPort("measured_force").FixValue(c, np.asarray(f, float))
+        self.est.GetInputPort("contact").FixValue(c, [contact])
+        self.est.GetInputPort("measured_state").FixValue(c, np.concatenate([p, v]))
+        c.SetDiscreteState(self.est.EvalUniquePeriodicDiscreteUpdate(c))
+
+    def out(self, name):
+        return self.est.GetOutputPort(name).Eval(self.context)
+
+    def inverse_hessians(self):
+        h = self.context.get_discrete_state(1).value().reshape(3, 3)
+        return [np.array([[a, b], [b, c]]) for a, b, c in h]
+
+
+def test_no_estimate_before_contact():
+    h = Harness()
+    h.step([0, 0, 0], [0, 0, 0], [0.1, 0.1, 0.1], contact=0.0)
+    np.testing.assert_array_equal(h.out("has_estimate"), [0, 0, 0])
+    np.testing.assert_array_equal(h.out("stiffness"), [1000.0] * 3)
+
+
+def test_windowed_recovers_truth_exactly_two_samples_after_detection():
+    h = Harness()
+    f, p, v = kv_samples(3, depth=1e-4)  # detected past the surface
+    for n in range(3):
+        h.step(f[n], p[n], v[n])
+        assert np.all(h.out("has_estimate") == 1.0)
+    np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+    np.testing.assert_allclose(h.out("damping"), B, rtol=1e-3)
+    np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+    np.testing.assert_allclose(h.out("virtual_desired_position"), PE + FD / K, atol=1e-6)
+    # Stays there while more exact samples come in.
+    f, p, v = kv_samples(30, depth=1e-4)
+    for n in range(3, 30):
+        h.step(f[n], p[n], v[n])
+    np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+    np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+
+
+@pytest.mark.parametrize("mode", ["windowed", "paper_literal"])
+def test_inverse_hessian_stays_symmetric_positive_definite(mode):
+    h = Harness(mode=mode)
+    rng = np.random.default_rng(1)
+    f, p, v = kv_samples(60, depth=2e-4)
+    f = f + rng.normal(scale=0.2, size=f.shape)  # noisy force
+    for n in range(60):
+        h.step(f[n], p[n], v[n])
+        for m in h.inverse_hessians():
+            assert np.all(np.linalg.eigvalsh(m) > 0)
+        assert np.all(h.out("stiffness") > 0)
+        assert np.all(np.isfinite(h.out("surface_position")))
+
+
+def test_holds_the_estimate_while_the_window_holds_no_motion():
+    h = Harness()
+    f, p, v = kv_samples(10, depth=1e-4)
+    for n in range(10):
+        h.step(f[n], p[n], v[n])
+    for _ in range(25):  # the window (20) fills with steady pressing
+        h.step(f[-1], p[-1], np.zeros(3))
+    k, pe = h.out("stiffness").copy(), h.out("surface_position").copy()
+    # The force drifts while nothing moves: nothing to identify, so nothing
+    # may drift with it.
+    for n in range(40):
+        h.step(f[-1] * (1 + 0.01 * n), p[-1], np.zeros(3))
+    np.testing.assert_array_equal(h.out("stiffness"), k)
+    np.testing.assert_array_equal(h.out("surface_position"), pe)
+
+
+def test_non_finite_sample_changes_nothing_but_a_counter():
+    h = Harness()
+    f, p, v = kv_samples(5, depth=1e-4)
+    for n in range(5):
+        h.step(f[n], p[n], v[n])
+    before = [h.context.get_discrete_state(i).value().copy() for i in range(4)]
+    h.step([np.nan, 1.0, 1.0], p[-1], v[-1])
+    after = [h.context.get_discrete_state(i).value() for i in range(4)]
+    for i in range(3):
+        np.testing.assert_array_equal(before[i], after[i])
+    assert after[3][5] == before[3][5] + 1  # rejected samples
+    np.testing.assert_array_equal(after[3][:5], before[3][:5])
+
+
+def test_axis_reading_zero_is_not_contact_data_for_that_axis():
+    h = Harness()
+    f, p, v = kv_samples(5, depth=1e-4)
+    f[:, 2] = 0.0  # z not touching while x and y press
+    for n in range(5):
+        h.step(f[n], p[n], v[n])
+    assert h.out("has_estimate")[2] == 0.0
+    assert h.out("stiffness")[2] == 1000.0
+    np.testing.assert_allclose(h.out("stiffness")[:2], K[:2], rtol=1e-3)
+
+
+def test_paper_literal_explains_the_current_sample_but_misses_the_truth():
+    h = Harness(mode="paper_literal")
+    f, p, v = kv_samples(20, depth=3e-4)
+    for n in range(20):
+        h.step(f[n], p[n], v[n])
+    k, b, pe = h.out("stiffness"), h.out("damping"), h.out("surface_position")
+    # Eq. (8) is zero at the newest sample ...
+    np.testing.assert_allclose(f[-1] - k * (p[-1] - pe) - b * v[-1], 0.0, atol=1e-6)
+    # ... with a pair that is not the true one.
+    assert np.all(np.abs(k - K) / K > 0.5)
+
+
+def test_parameters_out_of_range_are_refused():
+    with pytest.raises(ValueError, match="delta1"):
+        BfgsImpedanceEstimator(period=1e-3, z0=[1000, 0], delta1=0.6, delta2=0.5)
+    with pytest.raises(ValueError, match="stiffness"):
+        BfgsImpedanceEstimator(period=1e-3, z0=[0, 0])
+    with pytest.raises(ValueError, match="mode"):
+        BfgsImpedanceEstimator(period=1e-3, z0=[1000, 0], mode="nope")

@@ -1,0 +1,67 @@
+"""The switching controller alone: eqs. (4)-(6)."""
+
+import numpy as np
+import pytest
+
+from systems.hybrid_controller import HybridController
+
+GAINS = dict(mass=2.0, kp1=[100.0, 200.0, 300.0], kd=[10.0, 20.0, 30.0],
+             kp2=[5.0, 6.0, 7.0], bf=[1.0, 2.0, 3.0], lam=[1e4, 1e4, 1e4],
+             bv_max=[50.0, 50.0, 50.0])
+
+
+def control(state, force, desired=np.zeros(9), fd=(10.0, 10.0, 10.0),
+            pfd=(0.0, 0.0, 0.0), has=(1.0, 1.0, 1.0), period=0.0):
+    ctrl = HybridController(period=period, **GAINS)
+    c = ctrl.CreateDefaultContext()
+    for name, value in (("measured_state", state), ("measured_force", force),
+                        ("desired_state", desired), ("desired_force", fd),
+                        ("virtual_desired_position", pfd), ("has_estimate", has)):
+        ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
+    if period > 0:
+        c.SetDiscreteState(ctrl.EvalUniquePeriodicDiscreteUpdate(c))
+    return ctrl.GetOutputPort("control_force").Eval(c), ctrl.GetOutputPort("mode").Eval(c)[0]
+
+
+def test_motion_branch_is_negative_feedback_on_the_tracking_error():
+    p = np.array([0.1, 0.2, 0.3])
+    v = np.array([1.0, 2.0, 3.0])
+    desired = np.concatenate([[0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [4.0, 5.0, 6.0]])
+    fc, mode = control(np.concatenate([p, v]), np.zeros(3), desired)
+    expected = 2.0 * desired[6:] - np.array(GAINS["kp1"]) * p \
+        - np.array(GAINS["kd"]) * (v - 0.5)
+    np.testing.assert_allclose(fc, expected)
+    assert mode == 0.0
+    # Ahead of the desired position the command pulls back.
+    assert np.all(control(np.r_[p, 0, 0, 0], np.zeros(3))[0] < 0)
+
+
+def test_force_branch_with_virtual_semi_active_damping():
+    p = np.array([0.0101, 0.02, 0.03])
+    v = np.array([0.1, -0.1, 0.0])
+    f = np.array([4.0, 2.0, 1.0])
+    pfd = np.array([0.011, 0.02, 0.0])
+    fc, mode = control(np.concatenate([p, v]), f, pfd=pfd)
+    bv = np.minimum(1e4 * np.abs(p - pfd), 50.0)  # eq. (6), z saturates
+    expected = 10.0 + np.array(GAINS["kp2"]) * (10.0 - f) - (np.array(GAINS["bf"]) + bv) * v
+    np.testing.assert_allclose(fc, expected)
+    assert mode == 1.0
+
+
+def test_no_estimate_means_maximum_virtual_damping():
+    v = np.array([0.1, 0.1, 0.1])
+    fc, _ = control(np.r_[0.0, 0.0, 0.0, v], [6.0, 0.0, 0.0], pfd=[0.0, 0.0, 0.0],
+                    has=[0.0, 1.0, 1.0])
+    assert fc[0] == pytest.approx(10.0 + 5.0 * 4.0 - (1.0 + 50.0) * 0.1)
+    assert fc[1] == pytest.approx(10.0 + 6.0 * 10.0 - 2.0 * 0.1)  # p = p_fd: b_v = 0
+
+
+def test_sampled_controller_holds_its_command():
+    fc, mode = control(np.zeros(6), [6.0, 0.0, 0.0], period=0.01)
+    assert mode == 1.0
+    assert fc[0] == pytest.approx(10.0 + 5.0 * 4.0)
+
+
+def test_bad_gains_are_refused():
+    with pytest.raises(ValueError, match="mass"):
+        HybridController(**{**GAINS, "mass": 0.0})

@@ -1,0 +1,52 @@
+"""Every named scenario loads and runs for a short duration; overrides apply."""
+
+import pytest
+
+from diagrams.run import run
+from diagrams.scenario import load_scenario, scenario_names
+
+
+@pytest.mark.parametrize("name", scenario_names())
+def test_named_scenario_runs_briefly(name):
+    s = run(load_scenario(name, "{simulation_duration: 0.05}"), name, progress=None)
+    assert s["sim_time_s"] == 0.05
+
+
+def test_scenario_text_overrides_nested_fields_and_keeps_the_rest():
+    s = load_scenario("paper_sim1", "{environment: {stiffness: [1.0, 2.0, 3.0]}}")
+    assert s.environment.stiffness == [1.0, 2.0, 3.0]
+    assert s.environment.damping == [10.0, 10.0, 20.0]
+    assert s.controller.desired_force == [10.0, 20.0, 50.0]
+
+
+def test_sim2_inherits_sim1_and_overrides_what_the_paper_changes():
+    s1, s2 = load_scenario("paper_sim1"), load_scenario("paper_sim2")
+    assert s2.environment.stiffness == [500.0, 200.0, 100.0]
+    assert s2.controller.kp2 == [1000.0, 500.0, 2000.0]
+    assert s2.sensor.threshold == 1.0 and s2.estimator.z0 == [100.0, 0.0]
+    assert s2.controller.kp1 == s1.controller.kp1
+    assert s2.desired_trajectory == s1.desired_trajectory
+
+
+def test_scenario_file(tmp_path):
+    path = tmp_path / "mine.yaml"
+    path.write_text("simulation_duration: 0.02\nsensor: {threshold: 2.0}\n")
+    s = load_scenario(str(path))
+    assert s.sensor.threshold == 2.0 and s.simulation_duration == 0.02
+
+
+def test_cli_writes_results(tmp_path):
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.run(
+        [sys.executable, str(root / "scripts" / "simulate.py"), "paper_sim1",
+         "--scenario_text", "{simulation_duration: 1.05}", "--out", str(tmp_path)],
+        capture_output=True, text=True, cwd=root)
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["scenario"] == "paper_sim1" and summary["sim_time_s"] == 1.05
+    assert "k   =" in proc.stdout
+    assert (tmp_path / "log.npz").exists() and (tmp_path / "tracking.png").exists()
