@@ -68,10 +68,10 @@ def summarize(scenario, name, logs, wall_time_s):
         overshoot.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i] else 0.0)
         band = np.abs(f_true[:, i] - fd[i]) <= FORCE_BAND * abs(fd[i])
         settle.append(_first_time_after_which(t, band) if det is not None else None)
-    losses = 0
+    losses = [0, 0, 0]  # per axis: a nonzero reading followed by a zero one
     if det is not None:
-        c = in_contact[det:]
-        losses = int(np.count_nonzero(c[:-1] & ~c[1:]))
+        touching = logs["measured_force"][det:] != 0.0
+        losses = np.count_nonzero(touching[:-1] & ~touching[1:], axis=0).tolist()
     sim_time = float(scenario.simulation_duration)
     final = {key: logs[key][-1].tolist() for key in
              ("stiffness", "damping", "surface_position", "virtual_desired_position")}

@@ -82,7 +82,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
 
     def _update(self, context, discrete_state):
         contact = self._contact.Eval(context)[0] > 0.5
-        counters = context.get_discrete_state(3).value()
+        # discrete_state arrives holding the current state (Drake's contract).
+        counters = discrete_state.value(3)
         if not contact:
             if counters[:3].any():  # contact lost: the windows start afresh
                 cnt = counters.copy()
@@ -95,8 +96,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             discrete_state.get_mutable_vector(3).SetAtIndex(5, counters[5] + 1.0)
             return
         prm = context.get_numeric_parameter(0).value().tolist()
-        est = context.get_discrete_state(0).value().tolist()
-        h = context.get_discrete_state(1).value().tolist()
+        est = discrete_state.value(0).tolist()
+        h = discrete_state.value(1).tolist()
         cnt = counters.tolist()
         p, v = x[:3], x[3:]
         # An axis whose reading is zero while another axis is in contact is
@@ -152,7 +153,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
         w = self._w
-        window = context.get_discrete_state(2).value().reshape(9, w)
+        window = discrete_state.value(2).reshape(9, w)
         new = np.empty((9, w))
         new[:, :-1] = window[:, 1:]
         new[:, -1] = fN + pN + vN

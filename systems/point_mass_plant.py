@@ -64,7 +64,8 @@ class PointMassPlant(LeafSystem):
         self.time_step = float(time_step)
 
     def _step(self, context, discrete_state):
-        x = context.get_discrete_state(0).value().tolist()
+        # discrete_state arrives holding the current state (Drake's contract).
+        x = discrete_state.value(0).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         fc = self._control_force.Eval(context).tolist()
         h, mass, n = self._h, prm[self.MASS], self._substeps
