@@ -40,7 +40,7 @@ class PointMassConfig:
     initial_position: list[float] = _three(0.0)  # m
     initial_velocity: list[float] = _three(0.0)  # m/s
     time_step: float = 2e-4  # s: the plant samples the controller every step
-    substeps: int = 4  # semi-implicit Euler substeps per step
+    substeps: int = 64  # Euler substeps on a step that enters or leaves contact
 
 
 @dc.dataclass

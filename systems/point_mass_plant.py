@@ -1,8 +1,11 @@
 """The paper's simulation plant: eq. (1), a point mass on three axes, each axis
 pressing on its own Kelvin-Voigt surface (eq. (2))."""
 
+import functools
+
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
+from scipy.linalg import expm
 
 
 def kelvin_voigt_force(stiffness, damping, surface_position, p, v):
@@ -16,12 +19,31 @@ def kelvin_voigt_force(stiffness, damping, surface_position, p, v):
     return max(0.0, stiffness * (p - surface_position) + damping * v)
 
 
+@functools.lru_cache(maxsize=256)
+def zoh_matrices(stiffness, damping, mass, time_step):
+    """Exact zero-order-hold discretisation of one axis in one regime,
+    M x'' = F_c - k x - b x' with x = p - p_e (k = 0 out of contact; b
+    includes the viscous friction): [x, x'](T) = Phi [x, x'](0) + gamma F_c.
+    A pure function of its arguments, cached (the plant calls it every step).
+    Returns (Phi00, Phi01, Phi10, Phi11, gamma0, gamma1)."""
+    a = np.array([[0.0, 1.0, 0.0],
+                  [-stiffness / mass, -damping / mass, 1.0 / mass],
+                  [0.0, 0.0, 0.0]])
+    e = expm(a * time_step)
+    return e[0, 0], e[0, 1], e[1, 0], e[1, 1], e[0, 2], e[1, 2]
+
+
 class PointMassPlant(LeafSystem):
     """M p'' + b p' + F_e = F_c (eq. 1) on each of three uncoupled axes.
 
     Discrete-time: every `time_step` the state advances under the control
-    force held over the step (zero-order hold), integrated with `substeps`
-    semi-implicit Euler substeps, so one step costs one Python call.
+    force held over the step (zero-order hold), so one step costs one Python
+    call. Within a step each axis follows a linear ODE (free, or pressing
+    the surface), integrated exactly (`zoh_matrices`). On a step where an
+    axis enters or leaves contact (the regime at the end differs from the
+    start), that axis is integrated instead with `substeps` semi-implicit
+    Euler substeps. (A regime change that starts and ends within one step
+    is not seen.)
 
     Input port:
       control_force (3): F_c, held over the step.
@@ -41,7 +63,7 @@ class PointMassPlant(LeafSystem):
 
     def __init__(self, stiffness, damping, surface_position, mass=1.0,
                  viscous_friction=(0.0, 0.0, 0.0), initial_position=(0.0, 0.0, 0.0),
-                 initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4, substeps=4):
+                 initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4, substeps=64):
         super().__init__()
         if not time_step > 0:
             raise ValueError("time_step must be > 0")
@@ -68,17 +90,23 @@ class PointMassPlant(LeafSystem):
         x = discrete_state.value(0).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         fc = self._control_force.Eval(context).tolist()
-        h, mass, n = self._h, prm[self.MASS], self._substeps
+        h, mass, n, step = self._h, prm[self.MASS], self._substeps, self.time_step
         p, v, f = x[:3], x[3:], [0.0, 0.0, 0.0]
         for i in range(3):
             k, b, pe, c = prm[i], prm[3 + i], prm[6 + i], prm[10 + i]
-            pi, vi, fci = p[i], v[i], fc[i]
-            for _ in range(n):
-                # eq. (1) with eq. (2) inlined (this loop is the plant's cost).
-                fe = k * (pi - pe) + b * vi if pi > pe else 0.0
-                vi += h * (fci - (fe if fe > 0.0 else 0.0) - c * vi) / mass
-                pi += h * vi
-            p[i], v[i] = pi, vi
-            f[i] = kelvin_voigt_force(k, b, pe, pi, vi)
+            dp, vi, fci = p[i] - pe, v[i], fc[i]
+            pressing = dp > 0.0 and k * dp + b * vi > 0.0
+            m00, m01, m10, m11, g0, g1 = zoh_matrices(
+                k if pressing else 0.0, (b if pressing else 0.0) + c, mass, step)
+            dp1 = m00 * dp + m01 * vi + g0 * fci
+            v1 = m10 * dp + m11 * vi + g1 * fci
+            if (dp1 > 0.0 and k * dp1 + b * v1 > 0.0) != pressing:
+                dp1, v1 = dp, vi  # entering or leaving contact: substeps
+                for _ in range(n):
+                    fe = k * dp1 + b * v1 if dp1 > 0.0 else 0.0
+                    v1 += h * (fci - (fe if fe > 0.0 else 0.0) - c * v1) / mass  # eq. (1)
+                    dp1 += h * v1
+            p[i], v[i] = pe + dp1, v1
+            f[i] = kelvin_voigt_force(k, b, pe, pe + dp1, v1)
         discrete_state.set_value(0, np.array(p + v))
         discrete_state.set_value(1, np.array(f))

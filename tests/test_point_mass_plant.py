@@ -49,3 +49,28 @@ def test_settles_where_the_surface_balances_the_push():
 def test_bad_steps_are_refused():
     with pytest.raises(ValueError, match="time_step"):
         PointMassPlant([1.0] * 3, [0.0] * 3, [0.0] * 3, time_step=0.0)
+
+
+def test_exact_within_a_regime_and_accurate_across_contact():
+    # A constant push from free flight into the surfaces and to rest: the 0.2 ms
+    # plant matches a 2 us reference (the crossing step is substepped).
+    kw = dict(stiffness=[5e4, 1e4, 500.0], damping=[20.0, 10.0, 10.0],
+              surface_position=[0.001, 0.002, 0.0005], mass=1.0,
+              initial_velocity=[0.1, 0.05, 0.02])
+    coarse = simulate([50.0, 10.0, 2.0], 0.05, time_step=2e-4, **kw)
+    fine = simulate([50.0, 10.0, 2.0], 0.05, time_step=2e-6, substeps=4, **kw)
+    np.testing.assert_allclose(coarse[0][:3], fine[0][:3], atol=1e-6)  # 1 um
+    np.testing.assert_allclose(coarse[1], fine[1], rtol=1e-3, atol=0.05)
+
+
+def test_zoh_matrices_solve_the_spring_damper_exactly():
+    from scipy.integrate import solve_ivp
+
+    from systems.point_mass_plant import zoh_matrices
+    k, b, m, t, fc = 2e4, 15.0, 1.5, 2e-4, 30.0
+    m00, m01, m10, m11, g0, g1 = zoh_matrices(k, b, m, t)
+    x0 = np.array([1e-3, -0.05])
+    ref = solve_ivp(lambda _, x: [x[1], (fc - k * x[0] - b * x[1]) / m], (0, t), x0,
+                    rtol=1e-12, atol=1e-15).y[:, -1]
+    np.testing.assert_allclose([m00 * x0[0] + m01 * x0[1] + g0 * fc,
+                                m10 * x0[0] + m11 * x0[1] + g1 * fc], ref, rtol=1e-8)
