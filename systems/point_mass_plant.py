@@ -33,6 +33,16 @@ def zoh_matrices(stiffness, damping, mass, time_step):
     return e[0, 0], e[0, 1], e[1, 0], e[1, 1], e[0, 2], e[1, 2]
 
 
+@functools.lru_cache(maxsize=256)
+def axis_matrices(parameters, pressing, time_step):
+    """zoh_matrices of the three axes for a parameter vector (a tuple) and
+    each axis's regime (a tuple of bools): one cached call per plant step."""
+    mass = parameters[PointMassPlant.MASS]
+    return tuple(zoh_matrices(parameters[i] if pressing[i] else 0.0,
+                              (parameters[3 + i] if pressing[i] else 0.0) + parameters[10 + i],
+                              mass, time_step) for i in range(3))
+
+
 class PointMassPlant(LeafSystem):
     """M p'' + b p' + F_e = F_c (eq. 1) on each of three uncoupled axes.
 
@@ -90,23 +100,27 @@ class PointMassPlant(LeafSystem):
         x = discrete_state.value(0).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         fc = self._control_force.Eval(context).tolist()
-        h, mass, n, step = self._h, prm[self.MASS], self._substeps, self.time_step
+        h, mass, n = self._h, prm[self.MASS], self._substeps
         p, v, f = x[:3], x[3:], [0.0, 0.0, 0.0]
+        dps = [p[i] - prm[6 + i] for i in range(3)]
+        pressing = tuple(dps[i] > 0.0 and prm[i] * dps[i] + prm[3 + i] * v[i] > 0.0
+                         for i in range(3))
+        matrices = axis_matrices(tuple(prm), pressing, self.time_step)
         for i in range(3):
             k, b, pe, c = prm[i], prm[3 + i], prm[6 + i], prm[10 + i]
-            dp, vi, fci = p[i] - pe, v[i], fc[i]
-            pressing = dp > 0.0 and k * dp + b * vi > 0.0
-            m00, m01, m10, m11, g0, g1 = zoh_matrices(
-                k if pressing else 0.0, (b if pressing else 0.0) + c, mass, step)
+            dp, vi, fci = dps[i], v[i], fc[i]
+            m00, m01, m10, m11, g0, g1 = matrices[i]
             dp1 = m00 * dp + m01 * vi + g0 * fci
             v1 = m10 * dp + m11 * vi + g1 * fci
-            if (dp1 > 0.0 and k * dp1 + b * v1 > 0.0) != pressing:
+            fe = k * dp1 + b * v1
+            if (dp1 > 0.0 and fe > 0.0) != pressing[i]:
                 dp1, v1 = dp, vi  # entering or leaving contact: substeps
                 for _ in range(n):
                     fe = k * dp1 + b * v1 if dp1 > 0.0 else 0.0
                     v1 += h * (fci - (fe if fe > 0.0 else 0.0) - c * v1) / mass  # eq. (1)
                     dp1 += h * v1
+                fe = k * dp1 + b * v1
             p[i], v[i] = pe + dp1, v1
-            f[i] = kelvin_voigt_force(k, b, pe, pe + dp1, v1)
+            f[i] = fe if dp1 > 0.0 and fe > 0.0 else 0.0  # eq. (2), unilateral
         discrete_state.set_value(0, np.array(p + v))
         discrete_state.set_value(1, np.array(f))
