@@ -4,11 +4,10 @@ plant, thresholded force sensor, impedance estimator and hybrid controller."""
 import dataclasses as dc
 
 import numpy as np
-from pydrake.common import RandomDistribution
 from pydrake.polynomial import Polynomial
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
-                                        Multiplexer, RandomSource, TrajectorySource)
+                                        Multiplexer, TrajectorySource)
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
@@ -57,7 +56,10 @@ def build_point_mass_station(scenario):
         initial_velocity=pm.initial_velocity, time_step=pm.time_step,
         substeps=pm.substeps))
     sensor = builder.AddNamedSystem("force_sensor", ThresholdedForceSensor(
-        threshold=sc.threshold, noise_std=sc.noise_std))
+        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
+        lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
+        bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
+        seed=sc.seed))
     estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator))
     cc = scenario.controller
     controller = builder.AddNamedSystem("controller", HybridController(
@@ -71,10 +73,6 @@ def build_point_mass_station(scenario):
         "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
 
     builder.Connect(plant.GetOutputPort("contact_force"), sensor.GetInputPort("force"))
-    if any(s > 0 for s in sc.noise_std):
-        noise = builder.AddNamedSystem("force_sensor.noise", RandomSource(
-            RandomDistribution.kGaussian, 3, sc.period))
-        builder.Connect(noise.get_output_port(), sensor.GetInputPort("noise"))
     for name in ("measured_force", "contact"):
         builder.Connect(sensor.GetOutputPort(name), estimator.GetInputPort(name))
     builder.Connect(plant.GetOutputPort("state"), estimator.GetInputPort("measured_state"))

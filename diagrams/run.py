@@ -6,7 +6,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-from pydrake.common import RandomGenerator
 from pydrake.systems.analysis import Simulator
 
 from diagrams.point_mass_station import build_point_mass_station
@@ -33,8 +32,6 @@ def simulate(scenario, progress=None, chunks=50):
     progress: a text stream for a progress bar, or None."""
     station = build_point_mass_station(scenario)
     simulator = Simulator(station.diagram)
-    context = simulator.get_mutable_context()
-    station.diagram.SetRandomContext(context, RandomGenerator(scenario.sensor.seed))
     started = time.perf_counter()
     simulator.Initialize()
     end = scenario.simulation_duration

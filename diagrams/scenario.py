@@ -45,11 +45,16 @@ class PointMassConfig:
 
 @dc.dataclass
 class SensorConfig:
-    """The thresholded force sensor."""
+    """The thresholded force sensor and its imperfections (0 = off)."""
     threshold: float = 5.0  # beta, N
-    noise_std: list[float] = _three(0.0)  # N, one sigma per axis; 0 = no noise
-    period: float = 2e-4  # s, the noise's sampling interval
+    noise_std: list[float] = _three(0.0)  # N, one sigma of white noise per axis
+    period: float = 2e-4  # s, the sensor's sampling period
     seed: int = 0
+    lowpass_cutoff_hz: float = 0.0  # first-order low-pass, Hz
+    bias: list[float] = _three(0.0)  # N, constant offset
+    bias_walk_std: list[float] = _three(0.0)  # N/sqrt(s), bias random walk
+    quantum: float = 0.0  # N, quantisation step
+    range: float = 0.0  # N, saturation at +-range
 
 
 @dc.dataclass
@@ -225,6 +230,12 @@ def validate(s: Scenario):
     _check_vector("sensor.noise_std", r.noise_std, **NONNEGATIVE)
     _check_number("sensor.period", r.period, **PERIOD)
     _check_number("sensor.seed", r.seed, lo=0, hi=2**32 - 1, integer=True)
+    _check_number("sensor.lowpass_cutoff_hz", r.lowpass_cutoff_hz, lo=0.0,
+                  hi=0.5 / r.period)  # up to Nyquist
+    _check_vector("sensor.bias", r.bias, lo=-1e4, hi=1e4)
+    _check_vector("sensor.bias_walk_std", r.bias_walk_std, **NONNEGATIVE)
+    _check_number("sensor.quantum", r.quantum, lo=0.0, hi=1e3)
+    _check_number("sensor.range", r.range, **NONNEGATIVE)
     t = s.estimator
     from diagrams.estimators import ESTIMATORS  # the registry names the types
     if t.type not in ESTIMATORS:

@@ -6,12 +6,10 @@ import pytest
 from systems.thresholded_force_sensor import ThresholdedForceSensor
 
 
-def read(force, threshold=5.0, noise=None, noise_std=(0.0, 0.0, 0.0)):
-    sensor = ThresholdedForceSensor(threshold, noise_std)
+def read(force, threshold=5.0, **kwargs):
+    sensor = ThresholdedForceSensor(threshold, **kwargs)
     context = sensor.CreateDefaultContext()
     sensor.GetInputPort("force").FixValue(context, np.asarray(force, float))
-    if noise is not None:
-        sensor.GetInputPort("noise").FixValue(context, np.asarray(noise, float))
     return (sensor.GetOutputPort("measured_force").Eval(context),
             sensor.GetOutputPort("contact").Eval(context)[0])
 
@@ -40,15 +38,61 @@ def test_zero_threshold_reports_any_nonzero_force():
     assert read([0.0, 0.0, 0.0], threshold=0.0)[1] == 0.0
 
 
-def test_noise_is_scaled_per_axis_before_the_threshold():
-    f, contact = read([10.0, 0.0, 0.0], noise=[1.0, -2.0, 0.5], noise_std=(0.1, 0.2, 0.0))
-    np.testing.assert_allclose(f, [10.1, -0.4, 0.0])
-    # Noise alone below beta reads zero.
-    f, contact = read([0.0, 0.0, 0.0], noise=[1.0, 1.0, 1.0], noise_std=(1.0, 1.0, 1.0))
-    np.testing.assert_array_equal(f, [0.0, 0.0, 0.0])
-    assert contact == 0.0
-
-
 def test_negative_threshold_is_refused():
     with pytest.raises(ValueError, match="threshold"):
         ThresholdedForceSensor(-1.0)
+
+
+def simulate_sensor(force, t_end, period=0.01, seed=3, **kwargs):
+    """The sensor sampled at its period on a constant force."""
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+    builder = DiagramBuilder()
+    sensor = builder.AddSystem(ThresholdedForceSensor(period=period, seed=seed, **kwargs))
+    src = builder.AddSystem(ConstantVectorSource(np.asarray(force, float)))
+    builder.Connect(src.get_output_port(), sensor.GetInputPort("force"))
+    log = LogVectorOutput(sensor.GetOutputPort("measured_force"), builder, period)
+    sim = Simulator(builder.Build())
+    sim.AdvanceTo(t_end)
+    return log.FindLog(sim.get_context()).data().T
+
+
+def test_noise_is_reproducible_per_seed_and_below_beta_reads_zero():
+    a = simulate_sensor([20.0, 0.0, 0.0], 1.0, seed=5, threshold=0.0, noise_std=(0.1, 0, 0))
+    b = simulate_sensor([20.0, 0.0, 0.0], 1.0, seed=5, threshold=0.0, noise_std=(0.1, 0, 0))
+    c = simulate_sensor([20.0, 0.0, 0.0], 1.0, seed=6, threshold=0.0, noise_std=(0.1, 0, 0))
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, c)
+    quiet = simulate_sensor([0.0, 0.0, 0.0], 1.0, threshold=5.0, noise_std=(1.0, 1.0, 1.0))
+    assert np.count_nonzero(quiet) < 0.05 * quiet.size  # norm of 3 sigma-1 draws rarely > 5
+
+
+def test_white_noise_has_the_configured_sigma():
+    y = simulate_sensor([20.0, 0.0, 0.0], 20.0, threshold=0.0, noise_std=(0.1, 0.2, 0.0))
+    assert np.std(y[:, 0]) == pytest.approx(0.1, rel=0.05)
+    assert np.std(y[:, 1]) == pytest.approx(0.2, rel=0.05)
+    assert np.mean(y[:, 0]) == pytest.approx(20.0, abs=0.01)
+
+
+def test_lowpass_filter_reduces_the_noise_as_a_first_order_filter():
+    period, cutoff = 0.01, 1.5
+    y = simulate_sensor([20.0, 0.0, 0.0], 60.0, threshold=0.0, noise_std=(1.0, 0, 0),
+                        lowpass_cutoff_hz=cutoff)
+    a = np.exp(-2 * np.pi * cutoff * period)
+    # Variance of a first-order filter driven by white noise: (1-a)^2 / (1-a^2).
+    expected = np.sqrt((1 - a) ** 2 / (1 - a * a))
+    assert np.std(y[100:, 0]) == pytest.approx(expected, rel=0.1)
+    assert np.corrcoef(y[100:-1, 0], y[101:, 0])[0, 1] == pytest.approx(a, abs=0.03)
+
+
+def test_quantisation_saturation_and_bias():
+    y = simulate_sensor([1.234, -250.0, 0.0], 0.1, threshold=0.0, quantum=0.1,
+                        range=200.0, bias=(0.5, 0.0, 0.0))
+    np.testing.assert_allclose(y[-1], [1.7, -200.0, 0.0], atol=1e-12)
+
+
+def test_bias_random_walk_grows_like_the_square_root_of_time():
+    ends = [simulate_sensor([0.0, 0.0, 0.0], 10.0, seed=s, threshold=0.0,
+                            bias_walk_std=(0.5, 0.0, 0.0))[-1, 0] for s in range(40)]
+    assert np.std(ends) == pytest.approx(0.5 * np.sqrt(10.0), rel=0.3)
