@@ -31,11 +31,15 @@ ESTIMATE_LAYOUT = ("stiffness", "damping", "surface_position",
 
 @dc.dataclass
 class Station:
-    """A built diagram, the logger of the LOOP_LOGGED signals (multiplexed in
-    that order) and the logger of the estimator's estimate port."""
+    """A built diagram, the logger of its loop signals (`loop_logged`,
+    multiplexed in that order), the logger of the estimator's estimate port,
+    the axes the results report and the environment's truth on them."""
     diagram: object
     loop_logger: object
     estimate_logger: object
+    loop_logged: dict
+    axes: list
+    truth: dict  # k, b, p_e: lists over `axes`
 
 
 def desired_trajectory(polynomial, end_time):
@@ -103,4 +107,7 @@ def build_point_mass_station(scenario):
     estimate_logger = LogVectorOutput(export("estimate", "estimator", "estimate"),
                                       builder, estimator.period)
     estimate_logger.set_name("log.estimate")
-    return Station(builder.Build(), loop_logger, estimate_logger)
+    truth = {"k": list(env.stiffness), "b": list(env.damping),
+             "p_e": list(env.surface_position)}
+    return Station(builder.Build(), loop_logger, estimate_logger, LOOP_LOGGED, [0, 1, 2],
+                   truth)

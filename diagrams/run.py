@@ -9,6 +9,7 @@ import numpy as np
 from pydrake.systems.analysis import Simulator
 
 from diagrams.point_mass_station import build_point_mass_station
+from diagrams.ur10_station import build_ur10_station
 from diagrams.results import collect_logs, summarize, write_figures
 
 
@@ -27,11 +28,23 @@ def _progress(fraction, started, stream):
     stream.flush()
 
 
-def simulate(scenario, progress=None, chunks=50):
+def build_station(scenario, meshcat=None):
+    """The diagram the scenario's `station` names."""
+    if scenario.station == "ur10":
+        return build_ur10_station(scenario, meshcat=meshcat)
+    return build_point_mass_station(scenario)
+
+
+def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     """Build and simulate; returns (station, logs, wall_time_s).
-    progress: a text stream for a progress bar, or None."""
-    station = build_point_mass_station(scenario)
+    progress: a text stream for a progress bar, or None. With a Meshcat the
+    run is shown live, and with record also recorded for playback."""
+    station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
+    if getattr(station, "initialize", None) is not None:
+        station.initialize(simulator.get_mutable_context())
+    if meshcat is not None and record:
+        meshcat.StartRecording(set_visualizations_while_recording=True)
     started = time.perf_counter()
     simulator.Initialize()
     end = scenario.simulation_duration
@@ -40,6 +53,9 @@ def simulate(scenario, progress=None, chunks=50):
         if progress is not None:
             _progress(n / chunks, started, progress)
     wall = time.perf_counter() - started
+    if meshcat is not None and record:
+        meshcat.StopRecording()
+        meshcat.PublishRecording()
     return station, collect_logs(station, simulator.get_context()), wall
 
 
@@ -47,7 +63,7 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr):
     """Simulate a scenario and return its summary; with out_dir, also write
     summary.json, log.npz and the figures there."""
     station, logs, wall = simulate(scenario, progress=progress)
-    summary = summarize(scenario, name, logs, wall)
+    summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
     for key, value in logs.items():
         if not np.all(np.isfinite(value)):
             raise FloatingPointError(f"non-finite values in the logged {key}")
@@ -56,7 +72,8 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr):
         out.mkdir(parents=True, exist_ok=True)
         mode = (np.linalg.norm(logs["measured_force"], axis=1) > 0).astype(float)
         np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
-        summary["figures"] = [p.name for p in write_figures(logs, summary, out)]
+        summary["figures"] = [p.name for p in write_figures(
+            logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
         with open(out / "summary.json", "w") as f:
             json.dump(summary, f, indent=2)
     return summary

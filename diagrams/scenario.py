@@ -72,6 +72,8 @@ class EstimatorConfig:
     min_position_excitation: float = 1e-7  # m, RMS of position changes in the window
     min_velocity_excitation: float = 1e-5  # m/s, RMS of velocity changes in the window
     min_decorrelation: float = 1e-6  # 1 - rho^2 of position and velocity changes
+    force_noise_std: float = 0.0  # N, the least residual noise assumed in a fit
+    max_stiffness_error: float = 0.05  # hold fits whose k standard error is larger
 
 
 @dc.dataclass
@@ -86,6 +88,7 @@ class ControllerConfig:
     virtual_damping_gain: list[float] = _three(1e4)  # lambda, N s/m^2
     max_virtual_damping: list[float] = _three(2000.0)  # b_v_max, N s/m
     desired_force: list[float] = _three(10.0)  # F_d, N
+    implicit_damping: bool = False  # speed-control mode (period > 0) only
 
 
 @dc.dataclass
@@ -97,8 +100,29 @@ class TrajectoryConfig:
 
 
 @dc.dataclass
+class Ur10Config:
+    """The experiments' station: a UR10 with a wrist sensor and a probe
+    against an environment model, in a MultibodyPlant with hydroelastic
+    contact. The controller works along the task frame's z axis (world -z,
+    down); it is never told where the surface is."""
+    environment_model: str = "aluminium_plate"  # a models/ file: or "balloon"
+    surface_position: list[float] = dc.field(
+        default_factory=lambda: [-0.688, -0.164, 0.49])  # m, world, the truth
+    start_gap: float = 0.01  # m, the tip starts this far above the surface
+    approach_speed: float = 0.03  # m/s
+    time_step: float = 2e-3  # s, the plant's (and the joint servo's) step
+    contact_approximation: str = "sap"  # sap (Kelvin-Voigt), lagged or similar
+    joint_stiffness: list[float] = dc.field(
+        default_factory=lambda: [2e4, 2e4, 1e4, 2e3, 2e3, 2e3])  # N m/rad
+    joint_damping: list[float] = dc.field(
+        default_factory=lambda: [400.0, 400.0, 200.0, 40.0, 40.0, 40.0])  # N m s/rad
+    hold_gain: float = 10.0  # 1/s, the five held directions of the speed command
+
+
+@dc.dataclass
 class Scenario:
     """Everything one run needs; see diagrams/scenarios.yaml for examples."""
+    station: str = "point_mass"  # or "ur10"
     simulation_duration: float = 3.0  # s
     log_period: float = 2e-4  # s
     environment: EnvironmentConfig = dc.field(default_factory=EnvironmentConfig)
@@ -107,6 +131,7 @@ class Scenario:
     estimator: EstimatorConfig = dc.field(default_factory=EstimatorConfig)
     controller: ControllerConfig = dc.field(default_factory=ControllerConfig)
     desired_trajectory: TrajectoryConfig = dc.field(default_factory=TrajectoryConfig)
+    ur10: Ur10Config = dc.field(default_factory=Ur10Config)
 
 
 def scenario_names():
@@ -211,6 +236,9 @@ PERIOD = dict(lo=0.0, lo_open=True, hi=1.0)
 
 def validate(s: Scenario):
     """Raise ScenarioError naming the first field out of its range."""
+    if s.station not in ("point_mass", "ur10"):
+        raise ScenarioError(f"station: must be one of ['point_mass', 'ur10'] "
+                            f"(got {s.station!r})")
     _check_number("simulation_duration", s.simulation_duration, lo=0.0, lo_open=True,
                   hi=3600.0)
     _check_number("log_period", s.log_period, **PERIOD)
@@ -260,6 +288,8 @@ def validate(s: Scenario):
     _check_number("estimator.min_velocity_excitation", t.min_velocity_excitation,
                   **NONNEGATIVE)
     _check_number("estimator.min_decorrelation", t.min_decorrelation, lo=0.0, hi=1.0)
+    _check_number("estimator.force_noise_std", t.force_noise_std, **NONNEGATIVE)
+    _check_number("estimator.max_stiffness_error", t.max_stiffness_error, **POSITIVE)
     c = s.controller
     _check_number("controller.period", c.period, lo=0.0, hi=1.0)
     _check_number("controller.mass", c.mass, **POSITIVE)
@@ -275,3 +305,20 @@ def validate(s: Scenario):
         _check_vector(f"desired_trajectory.polynomial[{i}]", coeffs,
                       n=len(coeffs) if isinstance(coeffs, list) and coeffs else 1,
                       lo=-1e3, hi=1e3)
+    u = s.ur10
+    models = ("aluminium_plate", "balloon")
+    if u.environment_model not in models:
+        raise ScenarioError(f"ur10.environment_model: must be one of {list(models)} "
+                            f"(got {u.environment_model!r})")
+    _check_vector("ur10.surface_position", u.surface_position, lo=-3.0, hi=3.0)
+    _check_number("ur10.start_gap", u.start_gap, lo=0.0, hi=0.5)
+    _check_number("ur10.approach_speed", u.approach_speed, lo=0.0, lo_open=True, hi=0.5)
+    _check_number("ur10.time_step", u.time_step, lo=0.0, lo_open=True, hi=0.01)
+    approximations = ("sap", "lagged", "similar")
+    if u.contact_approximation not in approximations:
+        raise ScenarioError(f"ur10.contact_approximation: must be one of "
+                            f"{list(approximations)} (got {u.contact_approximation!r})")
+    _check_vector("ur10.joint_stiffness", u.joint_stiffness, n=6, **POSITIVE)
+    _check_vector("ur10.joint_damping", u.joint_damping, n=6, **NONNEGATIVE)
+    _check_number("ur10.hold_gain", u.hold_gain, lo=0.0, hi=1.0 / s.controller.period
+                  if s.controller.period > 0 else 1e3)

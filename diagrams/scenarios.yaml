@@ -90,3 +90,102 @@ paper_sim2:
     virtual_damping_gain: [20000.0, 10000.0, 50000.0]
     max_virtual_damping: [2000.0, 2000.0, 2000.0]
     desired_force: [5.0, 1.0, 2.0]
+
+# Experiment 1 of the paper, simulated: a UR10 presses an aluminium plate
+# (models/aluminium_plate.sdf; an effective plate, see models/README.md) with
+# F_d = 50 N. 1-D along the task z axis (world down) at a 0.01 s control
+# period in speed-control mode; the realistic sensor model of REFERENCE
+# section 5 is on. The environment section does not apply: the truth follows
+# from the hydroelastic model (k = E A / H, b = tau k).
+ur10_aluminium_plate: &ur10_aluminium_plate
+  station: ur10
+  simulation_duration: 4.0
+  log_period: 0.01
+  ur10:
+    environment_model: aluminium_plate
+    surface_position: [-0.688, -0.164, 0.42]
+    start_gap: 0.01
+    approach_speed: 0.03
+    time_step: 5.0e-3
+    contact_approximation: sap
+    joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
+    joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
+    hold_gain: 10.0
+  sensor:
+    threshold: 5.0
+    period: 0.01
+    seed: 1
+    noise_std: [0.035, 0.035, 0.15]
+    lowpass_cutoff_hz: 50.0
+    bias: [0.0, 0.0, 0.0]
+    bias_walk_std: [0.1, 0.1, 0.1]
+    quantum: 0.01
+    range: 200.0
+  estimator:
+    type: bfgs
+    mode: windowed
+    period: 0.01
+    z0: [1000.0, 0.0]
+    delta1: 0.1
+    delta2: 0.5
+    epsilon: 0.1
+    window: 20
+    force_noise_std: 0.15
+  controller:
+    period: 0.01
+    mass: 10.0
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [10.0, 10.0, 10.0]
+    kp2: [10.0, 10.0, 10.0]
+    bf: [400.0, 400.0, 400.0]
+    virtual_damping_gain: [500000.0, 500000.0, 500000.0]
+    max_virtual_damping: [1000.0, 1000.0, 1000.0]
+    desired_force: [0.0, 0.0, 50.0]
+    implicit_damping: true
+
+# Experiment 2: a balloon (soft, damping-dominated first contact), F_d = 10 N,
+# beta = 0.5 N, b_f = 50, lambda = 20000, epsilon = 0.01, z0 = [50, 0].
+ur10_balloon:
+  <<: *ur10_aluminium_plate
+  simulation_duration: 6.0
+  ur10:
+    environment_model: balloon
+    surface_position: [-0.688, -0.164, 0.42]
+    start_gap: 0.01
+    approach_speed: 0.03
+    time_step: 5.0e-3
+    contact_approximation: sap
+    joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
+    joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
+    hold_gain: 10.0
+  sensor:
+    threshold: 0.5
+    period: 0.01
+    seed: 1
+    noise_std: [0.035, 0.035, 0.15]
+    lowpass_cutoff_hz: 50.0
+    bias: [0.0, 0.0, 0.0]
+    bias_walk_std: [0.1, 0.1, 0.1]
+    quantum: 0.01
+    range: 200.0
+  estimator:
+    type: bfgs
+    mode: windowed
+    period: 0.01
+    z0: [50.0, 0.0]
+    delta1: 0.1
+    delta2: 0.5
+    epsilon: 0.01
+    window: 20
+    force_noise_std: 0.15
+  controller:
+    period: 0.01
+    mass: 10.0
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [10.0, 10.0, 10.0]
+    kp2: [10.0, 10.0, 10.0]
+    bf: [50.0, 50.0, 50.0]
+    virtual_damping_gain: [20000.0, 20000.0, 20000.0]
+    max_virtual_damping: [1000.0, 1000.0, 1000.0]
+    desired_force: [0.0, 0.0, 10.0]
+    implicit_damping: true

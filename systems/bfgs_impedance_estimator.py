@@ -32,9 +32,11 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       the Hessian has a unit diagonal (where B^0 = I is meaningful); B^-1 is
       kept in physical units in the state and carried from sample to sample.
       Then p_e follows from eq. (9) at sample N. While the window cannot
-      identify (k, b) (fewer than three samples, too little motion, or
-      position and velocity changes too nearly proportional) the estimate
-      is held.
+      identify (k, b) (fewer than three samples, too little motion, position
+      and velocity changes too nearly proportional, or a least-squares
+      standard error of k above max_stiffness_error times k, with the
+      residual noise taken as the fit's own and at least force_noise_std)
+      the estimate is held.
 
     Both modes stop after max_iterations or when the gradient norm is at
     most epsilon: in the literal mode the gradient of eq. (11) in physical
@@ -52,14 +54,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         BFGS iterations of the last update (sum over axes), rejected samples].
     Parameters (one vector): delta1, delta2, epsilon, max_iterations,
       min_position_excitation (m), min_velocity_excitation (m/s),
-      min_decorrelation (1 - rho^2 of the position and velocity changes).
+      min_decorrelation (1 - rho^2 of the position and velocity changes),
+      force_noise_std (N), max_stiffness_error (relative).
     """
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
                  mode="windowed", window=20, max_iterations=50,
                  min_position_excitation=1e-7, min_velocity_excitation=1e-5,
-                 min_decorrelation=1e-6):
-        super().__init__(period, z0[0], z0[1])
+                 min_decorrelation=1e-6, force_noise_std=0.0, max_stiffness_error=0.05,
+                 offset=0.0):
+        super().__init__(period, z0[0], z0[1], offset)
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}")
         if not 0 < delta1 <= delta2 < 1:
@@ -70,7 +74,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             raise ValueError("window must be >= 3")
         self.DeclareNumericParameter(BasicVector(np.array(
             [delta1, delta2, epsilon, max_iterations, min_position_excitation,
-             min_velocity_excitation, min_decorrelation], float)))
+             min_velocity_excitation, min_decorrelation, force_noise_std,
+             max_stiffness_error], float)))
         self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
         self.DeclareDiscreteState(np.zeros(9 * self._w))
         self.DeclareDiscreteState(np.zeros(6))
@@ -169,6 +174,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         gram = (d @ d.T).tolist()
         delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
         min_dp, min_dv, min_decorr = prm[4] ** 2, prm[5] ** 2, prm[6]
+        noise2, max_k_err = prm[7] ** 2, prm[8]
         total = 0
         for i in range(3):
             n = cnt[i] - 1.0
@@ -206,6 +212,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             total += it
             if not (z[0] > 0.0 and all(map(math.isfinite, z + hi))):
                 cnt[5] += 1.0
+                continue
+            # Least-squares standard error of k: hold unless the window pins k
+            # down to max_stiffness_error. The residual noise is the fit's own
+            # (with n - 2 degrees of freedom), at least force_noise_std.
+            j_min = max(c + cost(z)[0], 0.0)
+            sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
+            if sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
                 continue
             est[i], est[3 + i] = z
             est[6 + i] = surface_from_force(pN[i], vN[i], fN[i], z[0], z[1])  # eq. (9)

@@ -56,7 +56,7 @@ class HybridController(LeafSystem):
     """
 
     def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max, period=0.0,
-                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0)):
+                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0):
         super().__init__()
         if not mass > 0:
             raise ValueError("mass must be > 0")
@@ -76,7 +76,7 @@ class HybridController(LeafSystem):
         if self.period > 0:
             held = self.DeclareDiscreteState(
                 np.concatenate([np.zeros(4), np.asarray(initial_velocity, float)]))
-            self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._sample)
+            self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
             deps = {self.discrete_state_ticket(held)}
             for name, sl in (("control_force", slice(0, 3)), ("mode", slice(3, 4)),
                              ("velocity_command", slice(4, 7))):

@@ -32,7 +32,7 @@ class ImpedanceEstimatorBase(LeafSystem):
     K, B, PE, PFD, HAS = (slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12),
                           slice(12, 15))
 
-    def __init__(self, period, initial_stiffness, initial_damping):
+    def __init__(self, period, initial_stiffness, initial_damping, offset=0.0):
         super().__init__()
         if not period > 0:
             raise ValueError("period must be > 0")
@@ -57,7 +57,7 @@ class ImpedanceEstimatorBase(LeafSystem):
                 name, 3, lambda c, o, sl=sl: o.set_value(
                     c.get_discrete_state(0).value()[sl]),
                 prerequisites_of_calc=xd)
-        self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
 
     def _store_estimate(self, context, discrete_state, est):
         """Write est = [k, b, p_e, (ignored), has] as lists, with p_fd."""

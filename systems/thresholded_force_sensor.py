@@ -65,7 +65,8 @@ class ThresholdedForceSensor(LeafSystem):
 
     def __init__(self, threshold, noise_std=(0.0, 0.0, 0.0), period=1e-3,
                  lowpass_cutoff_hz=0.0, bias=(0.0, 0.0, 0.0),
-                 bias_walk_std=(0.0, 0.0, 0.0), quantum=0.0, range=0.0, seed=0):
+                 bias_walk_std=(0.0, 0.0, 0.0), quantum=0.0, range=0.0, seed=0,
+                 offset=0.0):
         super().__init__()
         if not threshold >= 0:
             raise ValueError("threshold must be >= 0")
@@ -83,7 +84,7 @@ class ThresholdedForceSensor(LeafSystem):
                           or any(s > 0 for s in bias_walk_std))
         if self._stateful:
             self.DeclareDiscreteState(np.zeros(13))
-            self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._sample)
+            self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
             self.DeclareInitializationDiscreteUpdateEvent(self._start)
         deps = {self.all_input_ports_ticket(), self.all_parameters_ticket(),
                 self.xd_ticket()}

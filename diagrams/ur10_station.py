@@ -1,0 +1,250 @@
+"""The paper's experiments (Section 5) as one Drake diagram: a UR10 with a
+wrist force sensor and a probe, in a MultibodyPlant with hydroelastic
+contact, against an aluminium plate or a balloon whose position the
+controller is not told."""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.geometry import Box, Role
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
+                                        Multiplexer, TrajectorySource)
+
+from diagrams.estimators import make_estimator
+from diagrams.point_mass_station import ESTIMATE_LAYOUT, desired_trajectory
+from models import model_file, offline_parser
+from systems.gravity_compensation import GravityCompensation
+from systems.hybrid_controller import HybridController
+from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
+from systems.tared_wrist_force import TaredWristForce
+from systems.thresholded_force_sensor import ThresholdedForceSensor
+from systems.tool_frame_state import ToolFrameState
+
+# The task frame A: x along world x, z along world -z (down, into the
+# surface), so positions and forces along A's z read like the paper's p and F.
+R_AW = np.diag([1.0, -1.0, -1.0])
+# The reference configuration: tool straight down (models/README.md).
+Q_DOWN = np.array([0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0])
+# What the loop logs, multiplexed, every controller period.
+LOOP_LOGGED = {
+    "state": ("tool_state", "state"),
+    "true_force": ("wrist_force", "force"),
+    "measured_force": ("force_sensor", "measured_force"),
+    "control_force": ("controller", "control_force"),
+    "velocity_command": ("controller", "velocity_command"),
+}
+
+
+class ReachError(ValueError):
+    """The scenario's surface lies out of the robot's reach."""
+
+
+@dc.dataclass
+class Ur10Station:
+    """A built diagram, its loggers (as diagrams.point_mass_station.Station),
+    the truth along the task z axis and the start configuration."""
+    diagram: object
+    loop_logger: object
+    estimate_logger: object
+    loop_logged: dict
+    axes: list
+    truth: dict  # k, b, p_e: lists over `axes`
+    q0: np.ndarray
+    initialize: object  # initialize(diagram_context): the arm's start velocity
+
+
+def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
+                              iterations=100):
+    """q with the tool frame at p_WT and oriented as at q_seed (damped
+    Newton steps on the tool's spatial Jacobian). Raises ReachError."""
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, instance, q_seed)
+    R_target = tool_frame.CalcPoseInWorld(context).rotation()
+    q = np.array(q_seed, float)
+    for _ in range(iterations):
+        plant.SetPositions(context, instance, q)
+        X = tool_frame.CalcPoseInWorld(context)
+        dp = np.asarray(p_WT) - X.translation()
+        R_err = R_target.multiply(X.rotation().inverse()).ToAngleAxis()
+        error = np.concatenate([R_err.angle() * R_err.axis(), dp])
+        if np.linalg.norm(error) < 1e-10:
+            return q
+        J = plant.CalcJacobianSpatialVelocity(
+            context, JacobianWrtVariable.kQDot, tool_frame, np.zeros(3),
+            plant.world_frame(), plant.world_frame())
+        q = q + damped_pseudoinverse_solve(J, error, 1e-3)
+    raise ReachError(
+        f"ur10.surface_position: the tool cannot reach {np.round(p_WT, 4).tolist()} "
+        f"(residual {np.linalg.norm(error):.3g}); keep the surface within about 1.2 m of "
+        "the base and below the shoulder")
+
+
+def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approximation,
+                       press_force):
+    """The environment's stiffness and damping along the probe's axis, from
+    the hydroelastic force law (REFERENCE.md section 3): a rigid flat face of
+    area A pressed into a compliant box of modulus E and smallest
+    half-dimension H gives k = E A / H; sap adds b = tau k (tau: the sum of
+    both relaxation times); lagged/similar give Hunt-Crossley damping
+    F = k x (1 + d x'), reported as its effective value d k x at the
+    steady press F = press_force."""
+    inspector = scene_graph.model_inspector()
+
+    def proximity(body):
+        (gid,) = [g for g in plant.GetCollisionGeometriesForBody(body)]
+        return gid, inspector.GetProximityProperties(gid)
+
+    env_id, env = proximity(environment_body)
+    tip_id, tip = proximity(tip_body)
+    box, rod = inspector.GetShape(env_id), inspector.GetShape(tip_id)
+    if not (isinstance(box, Box) and isinstance(rod, Box)):
+        raise ValueError("the truth needs a compliant box and a rigid box-ended probe")
+    E = env.GetProperty("hydroelastic", "hydroelastic_modulus")
+    H = min(box.width(), box.depth(), box.height()) / 2
+    A = rod.width() * rod.depth()
+    k = E * A / H
+    if approximation == "sap":
+        tau = sum(p.GetPropertyOrDefault("material", "relaxation_time", 0.1)
+                  for p in (env, tip))
+        b = tau * k
+    else:
+        d = env.GetPropertyOrDefault("material", "hunt_crossley_dissipation", 0.0)
+        b = d * press_force
+    return {"k": k, "b": b, "E": E, "H": H, "A": A}
+
+
+def build_ur10_station(scenario, meshcat=None):
+    """The closed loop of a UR10 scenario, logged every controller period."""
+    u, cc, sc = scenario.ur10, scenario.controller, scenario.sensor
+    if not cc.period > 0:
+        raise ValueError("controller.period: must be > 0 on the UR10 (its control period)")
+    # The plant's output ports read zero until its first step, so everything
+    # that samples them starts one plant step in; the speed command reaches
+    # the joint servo one more step later (the computation's latency).
+    sample = u.time_step
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+        time_step=u.time_step, contact_model="hydroelastic",
+        discrete_contact_approximation=u.contact_approximation), builder)
+    parser = offline_parser(plant)
+    arm = parser.AddModels(model_file("ur10"))[0]
+    tool = parser.AddModels(model_file("tool"))[0]
+    env = parser.AddModels(model_file(u.environment_model))[0]
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
+    plant.WeldFrames(plant.GetFrameByName("flange", arm),
+                     plant.GetFrameByName("sensor_frame", tool))
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env),
+                     RigidTransform(np.asarray(u.surface_position, float)))
+    # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
+    arm_actuators = [i for i in plant.GetJointActuatorIndices()
+                     if plant.get_joint_actuator(i).model_instance() == arm]
+    for i, index in enumerate(arm_actuators):
+        plant.get_mutable_joint_actuator(index).set_controller_gains(
+            PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
+    plant.Finalize()
+
+    tip = plant.GetFrameByName("tip", tool)
+    probe = plant.GetBodyByName("probe", tool)
+    surface = np.asarray(u.surface_position, float)
+    q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap])
+    plant.SetDefaultPositions(arm, q0)
+    # The arm starts moving at the approach speed (as speedl does once it runs).
+    context = plant.CreateDefaultContext()
+    J = plant.CalcJacobianSpatialVelocity(
+        context, JacobianWrtVariable.kV, tip, np.zeros(3), plant.world_frame(),
+        plant.world_frame())
+    qdot0 = damped_pseudoinverse_solve(
+        J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
+    env_body = plant.GetBodyByName(
+        "plate" if u.environment_model == "aluminium_plate" else "balloon", env)
+    truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
+                               u.contact_approximation, cc.desired_force[2])
+    truth = {"k": [truth["k"]], "b": [truth["b"]], "p_e": [float((R_AW @ surface)[2])],
+             "law": {key: truth[key] for key in ("E", "H", "A")}}
+
+    wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
+        plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))
+    for name in ("reaction_forces", "body_poses", "body_spatial_velocities",
+                 "body_spatial_accelerations"):
+        builder.Connect(getattr(plant, f"get_{name}_output_port")(),
+                        wrist.GetInputPort(name))
+    tool_state = builder.AddNamedSystem("tool_state", ToolFrameState(
+        plant, probe, tip.GetFixedPoseInBodyFrame().translation(), R_AW))
+    builder.Connect(plant.get_body_poses_output_port(), tool_state.GetInputPort("body_poses"))
+    builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                    tool_state.GetInputPort("body_spatial_velocities"))
+    sensor = builder.AddNamedSystem("force_sensor", ThresholdedForceSensor(
+        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
+        lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
+        bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
+        seed=sc.seed, offset=sample))
+    builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
+    estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator,
+                                                                   sample))
+    controller = builder.AddNamedSystem("controller", HybridController(
+        mass=cc.mass, kp1=cc.kp1, kd=cc.kd, kp2=cc.kp2, bf=cc.bf,
+        lam=cc.virtual_damping_gain, bv_max=cc.max_virtual_damping, period=cc.period,
+        implicit_damping=cc.implicit_damping, offset=sample,
+        initial_velocity=[0.0, 0.0, u.approach_speed]))
+    # Free motion: approach along z at the commanded speed from the start pose.
+    p0 = R_AW @ tip.CalcPoseInWorld(context).translation()
+    trajectory = builder.AddNamedSystem("desired_trajectory", TrajectorySource(
+        desired_trajectory([[p0[0]], [p0[1]], [p0[2], u.approach_speed]],
+                           scenario.simulation_duration + 1.0), output_derivative_order=2))
+    desired_force = builder.AddNamedSystem(
+        "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
+    speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
+        plant, arm, tip, R_AW, q0, period=cc.period, offset=2 * sample,
+        hold_gain=u.hold_gain, qdot0=qdot0))
+    gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
+        plant, arm, q0, cc.period, offset=sample))
+
+    for name in ("measured_force", "contact"):
+        builder.Connect(sensor.GetOutputPort(name), estimator.GetInputPort(name))
+    builder.Connect(tool_state.GetOutputPort("state"), estimator.GetInputPort("measured_state"))
+    builder.Connect(desired_force.get_output_port(), estimator.GetInputPort("desired_force"))
+    builder.Connect(tool_state.GetOutputPort("state"), controller.GetInputPort("measured_state"))
+    builder.Connect(sensor.GetOutputPort("measured_force"),
+                    controller.GetInputPort("measured_force"))
+    builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
+    builder.Connect(desired_force.get_output_port(), controller.GetInputPort("desired_force"))
+    for name in ("virtual_desired_position", "has_estimate"):
+        builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
+    builder.Connect(controller.GetOutputPort("velocity_command"),
+                    speedl.GetInputPort("velocity_command"))
+    builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
+    builder.Connect(plant.get_state_output_port(arm), gravity.GetInputPort("robot_state"))
+    builder.Connect(speedl.GetOutputPort("desired_state"),
+                    plant.get_desired_state_input_port(arm))
+    builder.Connect(gravity.GetOutputPort("actuation"), plant.get_actuation_input_port(arm))
+
+    if meshcat is not None:
+        from pydrake.visualization import AddDefaultVisualization
+        AddDefaultVisualization(builder, meshcat)  # with contact force arrows
+
+    loop = []
+    for name, (system, port) in LOOP_LOGGED.items():
+        out = builder.GetSubsystemByName(system).GetOutputPort(port)
+        builder.ExportOutput(out, name)
+        loop.append(out)
+    mux = builder.AddNamedSystem("log.loop_signals", Multiplexer([o.size() for o in loop]))
+    for i, out in enumerate(loop):
+        builder.Connect(out, mux.get_input_port(i))
+    loop_logger = LogVectorOutput(mux.get_output_port(), builder, cc.period)
+    loop_logger.set_name("log.loop")
+    for name in ESTIMATE_LAYOUT:
+        builder.ExportOutput(estimator.GetOutputPort(name), name)
+    estimate_logger = LogVectorOutput(estimator.GetOutputPort("estimate"), builder,
+                                      estimator.period)
+    estimate_logger.set_name("log.estimate")
+    diagram = builder.Build()
+
+    def initialize(root_context):
+        plant.SetVelocities(plant.GetMyMutableContextFromRoot(root_context), arm, qdot0)
+
+    return Ur10Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [2], truth, q0,
+                       initialize)

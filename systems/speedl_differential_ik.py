@@ -1,0 +1,93 @@
+"""Executes a Cartesian speed command on an arm, the way UR's speedl does:
+differential inverse kinematics into joint velocity and position commands
+that the arm's own joint servo tracks."""
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+
+def damped_pseudoinverse_solve(J, V, damping):
+    """qdot minimising |J qdot - V|^2 + damping^2 |qdot|^2."""
+    return J.T @ np.linalg.solve(J @ J.T + damping ** 2 * np.eye(J.shape[0]), V)
+
+
+class SpeedlDifferentialIK(LeafSystem):
+    """Every `period` (at `offset`, the computation's latency after the
+    controller), turns the task-frame velocity command into joint velocities
+    by damped least squares on the tool frame's spatial Jacobian, with the
+    approach axis (task z) following the command and the other five
+    directions held at the start pose by a proportional correction
+    (`hold_gain`, 1/s). Joint speeds are scaled down together to respect the
+    joints' velocity limits. The joint command is integrated between updates:
+    desired q(t) = q_n + (t - t_n) qdot_n, desired qdot = qdot_n.
+
+    Input ports:
+      velocity_command (3): task frame; only its z component is executed.
+      robot_state (2 nq): the arm's measured [q, qdot].
+    Output port: desired_state (2 nq), for the arm's PD-controlled actuators.
+    Parameters (one vector): hold_gain (1), damping (1).
+    Discrete state: [q_n (nq), qdot_n (nq), t_n (1)].
+    The tool frame's start pose and the task frame are fixed at construction.
+    A scratch plant Context evaluates the kinematics; it holds nothing
+    between calls.
+    """
+
+    def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
+                 hold_gain=10.0, damping=1e-3, qdot0=None):
+        super().__init__()
+        self._plant = plant
+        self._instance = model_instance
+        self._frame = tool_frame
+        self._scratch = plant.CreateDefaultContext()
+        nq = plant.num_positions(model_instance)
+        self._nq = nq
+        self._R_AW = np.asarray(R_AW, float)
+        q0 = np.asarray(q0, float)
+        plant.SetPositions(self._scratch, model_instance, q0)
+        self._X_WT0 = tool_frame.CalcPoseInWorld(self._scratch)
+        # The arm's columns of the plant's velocity vector (structure, fixed).
+        self._columns = [plant.get_joint(j).velocity_start()
+                         for j in plant.GetJointIndices(model_instance)
+                         if plant.get_joint(j).num_velocities() == 1]
+        self._vmax = plant.GetVelocityUpperLimits()[self._columns]
+        self.DeclareNumericParameter(BasicVector(np.array([hold_gain, damping])))
+        self._command = self.DeclareVectorInputPort("velocity_command", 3)
+        self._robot_state = self.DeclareVectorInputPort("robot_state", 2 * nq)
+        qdot0 = np.zeros(nq) if qdot0 is None else np.asarray(qdot0, float)
+        self.DeclareDiscreteState(np.concatenate([q0, qdot0, [0.0]]))
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self.DeclareVectorOutputPort("desired_state", 2 * nq, self._calc_desired,
+                                     prerequisites_of_calc={self.xd_ticket(),
+                                                            self.time_ticket()})
+
+    def _calc_desired(self, context, output):
+        x = context.get_discrete_state(0).value()
+        nq = self._nq
+        q, qdot, t_n = x[:nq], x[nq:2 * nq], x[2 * nq]
+        output.set_value(np.concatenate([q + (context.get_time() - t_n) * qdot, qdot]))
+
+    def _update(self, context, discrete_state):
+        gain, damping = context.get_numeric_parameter(0).value()
+        nq, plant = self._nq, self._plant
+        x = discrete_state.value(0)
+        t = context.get_time()
+        q_cmd = x[:nq] + (t - x[2 * nq]) * x[nq:2 * nq]
+        measured = self._robot_state.Eval(context)
+        plant.SetPositions(self._scratch, self._instance, measured[:nq])
+        X_WT = self._frame.CalcPoseInWorld(self._scratch)
+        # Approach along task z as commanded; hold the rest at the start pose.
+        v_A = np.array([0.0, 0.0, self._command.Eval(context)[2]])
+        error_A = self._R_AW @ (self._X_WT0.translation() - X_WT.translation())
+        error_A[2] = 0.0
+        v_W = self._R_AW.T @ (v_A + gain * error_A)
+        R_err = self._X_WT0.rotation().multiply(X_WT.rotation().inverse())
+        w_W = gain * R_err.ToAngleAxis().angle() * R_err.ToAngleAxis().axis()
+        J = plant.CalcJacobianSpatialVelocity(
+            self._scratch, JacobianWrtVariable.kV, self._frame, np.zeros(3),
+            plant.world_frame(), plant.world_frame())[:, self._columns]
+        qdot = damped_pseudoinverse_solve(J, np.concatenate([w_W, v_W]), damping)
+        scale = np.max(np.abs(qdot) / self._vmax)
+        if scale > 1.0:
+            qdot = qdot / scale
+        discrete_state.set_value(0, np.concatenate([q_cmd, qdot, [t]]))

@@ -1,0 +1,73 @@
+"""A wrist force/torque sensor read from a MultibodyPlant weld, tared."""
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+
+def cross(a, b):
+    """a x b for 3-vectors (np.cross costs tens of microseconds a call)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
+class TaredWristForce(LeafSystem):
+    """The force the environment applies to a tool, from the reaction force at
+    the weld between the sensing element and the tool, with the tool's
+    weight and inertia compensated (what taring a real sensor does).
+
+    Newton for the tool body B (mass m, centre of mass at r_B in B):
+      F_joint + F_environment + m g = m a_Bcm,
+    so F_environment = m (a_Bcm - g) - F_joint, with a_Bcm from the plant's
+    body acceleration and velocity outputs. The output is the force the tool
+    exerts on the environment (the paper's measured force F, positive when
+    pressing), -F_environment, expressed in the task frame A (R_AW).
+
+    Input ports (a MultibodyPlant's outputs of the same names):
+      reaction_forces, body_poses, body_spatial_velocities,
+      body_spatial_accelerations.
+    Output port: force (3), in frame A (zero until the plant's first step,
+      when its sampled outputs are still all zero).
+    Parameters (one vector): mass m (1), r_B (3), gravity g_W (3), R_AW (9,
+      row-major).
+    """
+
+    def __init__(self, plant, weld, tool_body, R_AW, gravity=(0.0, 0.0, -9.81)):
+        super().__init__()
+        self._joint = int(weld.index())
+        self._body = int(tool_body.index())
+        if weld.child_body().index() != tool_body.index():
+            raise ValueError("the weld's child body must be the tool body")
+        # Jc's orientation in B (the reaction is expressed in Jc).
+        self._R_BJc = weld.frame_on_child().GetFixedPoseInBodyFrame().rotation().matrix()
+        inertia = tool_body.default_spatial_inertia()
+        self.DeclareNumericParameter(BasicVector(np.concatenate([
+            [tool_body.default_mass()], inertia.get_com(), gravity,
+            np.asarray(R_AW, float).reshape(-1)])))
+        for name, port in (
+                ("reaction_forces", plant.get_reaction_forces_output_port()),
+                ("body_poses", plant.get_body_poses_output_port()),
+                ("body_spatial_velocities", plant.get_body_spatial_velocities_output_port()),
+                ("body_spatial_accelerations",
+                 plant.get_body_spatial_accelerations_output_port())):
+            self.DeclareAbstractInputPort(name, port.Allocate())
+        self.DeclareVectorOutputPort("force", 3, self._calc)
+
+    def _calc(self, context, output):
+        reactions = self.get_input_port(0).Eval(context)
+        if not any(np.any(f.translational()) for f in reactions):
+            # A discrete plant's sampled outputs read zero until its first
+            # step: no measurement yet, not a contact.
+            output.set_value(np.zeros(3))
+            return
+        prm = context.get_numeric_parameter(0).value()
+        m, r_B, g, R_AW = prm[0], prm[1:4], prm[4:7], prm[7:16].reshape(3, 3)
+        X_WB = self.get_input_port(1).Eval(context)[self._body]
+        V_WB = self.get_input_port(2).Eval(context)[self._body]
+        A_WB = self.get_input_port(3).Eval(context)[self._body]
+        R_WB = X_WB.rotation().matrix()
+        r_W = R_WB @ r_B
+        w = V_WB.rotational()
+        a_cm = A_WB.translational() + cross(A_WB.rotational(), r_W) + cross(w, cross(w, r_W))
+        f_joint = R_WB @ self._R_BJc @ reactions[self._joint].translational()
+        f_environment = m * (a_cm - g) - f_joint
+        output.set_value(-(R_AW @ f_environment))

@@ -1,0 +1,39 @@
+"""Position and velocity of a point on a MultibodyPlant body, in a task frame."""
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from systems.tared_wrist_force import cross
+
+
+class ToolFrameState(LeafSystem):
+    """[p, p'] of point T (fixed on body B at p_BT) expressed in the task
+    frame A: p = R_AW p_WT, p' = R_AW v_WT, from the plant's body poses and
+    velocities. What the robot's joint encoders and forward kinematics give.
+
+    Input ports: body_poses, body_spatial_velocities (a MultibodyPlant's).
+    Output port: state (6).
+    Parameters (one vector): p_BT (3), R_AW (9, row-major).
+    """
+
+    def __init__(self, plant, body, p_BT, R_AW):
+        super().__init__()
+        self._body = int(body.index())
+        self.DeclareNumericParameter(BasicVector(np.concatenate(
+            [np.asarray(p_BT, float), np.asarray(R_AW, float).reshape(-1)])))
+        self.DeclareAbstractInputPort("body_poses",
+                                      plant.get_body_poses_output_port().Allocate())
+        self.DeclareAbstractInputPort(
+            "body_spatial_velocities",
+            plant.get_body_spatial_velocities_output_port().Allocate())
+        self.DeclareVectorOutputPort("state", 6, self._calc)
+
+    def _calc(self, context, output):
+        prm = context.get_numeric_parameter(0).value()
+        p_BT, R_AW = prm[:3], prm[3:12].reshape(3, 3)
+        X_WB = self.get_input_port(0).Eval(context)[self._body]
+        V_WB = self.get_input_port(1).Eval(context)[self._body]
+        r_W = X_WB.rotation().matrix() @ p_BT
+        p_WT = X_WB.translation() + r_W
+        v_WT = V_WB.translational() + cross(V_WB.rotational(), r_W)
+        output.set_value(np.concatenate([R_AW @ p_WT, R_AW @ v_WT]))
