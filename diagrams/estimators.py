@@ -1,14 +1,19 @@
 """The estimators a scenario can name, each made from an EstimatorConfig.
 
 Every estimator is an ImpedanceEstimatorBase: the same ports, so any of them
-drops in where the paper's estimator stands."""
+drops in where the paper's estimator stands. `bfgs` takes the config's named
+fields; the peers take `period`, `z0` and the config's `parameters` mapping
+as keyword arguments (their constructors document them)."""
 
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
+from systems.ekf_impedance_estimator import EkfImpedanceEstimator
+from systems.hunt_crossley_estimator import HuntCrossleyEstimator
+from systems.naive_impedance_estimator import NaiveImpedanceEstimator
+from systems.rls_impedance_estimator import RlsImpedanceEstimator
 
 
-def _bfgs(config, offset=0.0):
-    return BfgsImpedanceEstimator(offset=offset,
-        
+def _bfgs(config, offset):
+    return BfgsImpedanceEstimator(
         period=config.period, z0=config.z0, delta1=config.delta1,
         delta2=config.delta2, epsilon=config.epsilon, mode=config.mode,
         window=config.window, max_iterations=config.max_iterations,
@@ -16,10 +21,23 @@ def _bfgs(config, offset=0.0):
         min_velocity_excitation=config.min_velocity_excitation,
         min_decorrelation=config.min_decorrelation,
         force_noise_std=config.force_noise_std,
-        max_stiffness_error=config.max_stiffness_error)
+        max_stiffness_error=config.max_stiffness_error, offset=offset)
 
 
-ESTIMATORS = {"bfgs": _bfgs}
+def _peer(cls):
+    def make(config, offset):
+        return cls(period=config.period, z0=config.z0, offset=offset,
+                   **dict(config.parameters))
+    return make
+
+
+ESTIMATORS = {
+    "bfgs": _bfgs,
+    "rls": _peer(RlsImpedanceEstimator),
+    "ekf": _peer(EkfImpedanceEstimator),
+    "hunt_crossley": _peer(HuntCrossleyEstimator),
+    "naive": _peer(NaiveImpedanceEstimator),
+}
 
 
 def make_estimator(config, offset=0.0):

@@ -43,8 +43,10 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     simulator = Simulator(station.diagram)
     if getattr(station, "initialize", None) is not None:
         station.initialize(simulator.get_mutable_context())
-    if meshcat is not None and record:
-        meshcat.StartRecording(set_visualizations_while_recording=True)
+    if meshcat is not None:
+        frame_tool_and_surface(meshcat, station)
+        if record:
+            meshcat.StartRecording(set_visualizations_while_recording=True)
     started = time.perf_counter()
     simulator.Initialize()
     end = scenario.simulation_duration
@@ -59,10 +61,31 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     return station, collect_logs(station, simulator.get_context()), wall
 
 
-def run(scenario, name="scenario", out_dir=None, progress=sys.stderr):
+def start_meshcat(host="localhost", port=None):
+    """A Meshcat server (on localhost unless asked otherwise)."""
+    from pydrake.geometry import Meshcat, MeshcatParams
+    params = MeshcatParams(host=host)
+    if port is not None:
+        params.port = port
+    return Meshcat(params)
+
+
+def frame_tool_and_surface(meshcat, station):
+    """Point the camera at the probe's tip and the surface beneath it."""
+    target = np.asarray(station.camera_target, float)
+    meshcat.SetCameraPose(target + [0.45, -0.55, 0.25], target)
+
+
+def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=None):
     """Simulate a scenario and return its summary; with out_dir, also write
-    summary.json, log.npz and the figures there."""
-    station, logs, wall = simulate(scenario, progress=progress)
+    summary.json, log.npz and the figures there, and for a 3-D station
+    replay.html, a self-contained Meshcat recording. With a Meshcat the run
+    is also shown live."""
+    record = out_dir is not None and scenario.station == "ur10"
+    if record and meshcat is None:
+        meshcat = start_meshcat()
+    station, logs, wall = simulate(scenario, progress=progress, meshcat=meshcat,
+                                   record=record)
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
     for key, value in logs.items():
         if not np.all(np.isfinite(value)):
@@ -74,6 +97,10 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr):
         np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
         summary["figures"] = [p.name for p in write_figures(
             logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
+        if record:
+            frame_tool_and_surface(meshcat, station)
+            (out / "replay.html").write_text(meshcat.StaticHtml())
+            summary["replay"] = "replay.html"
         with open(out / "summary.json", "w") as f:
             json.dump(summary, f, indent=2)
     return summary

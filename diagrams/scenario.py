@@ -74,6 +74,8 @@ class EstimatorConfig:
     min_decorrelation: float = 1e-6  # 1 - rho^2 of position and velocity changes
     force_noise_std: float = 0.0  # N, the least residual noise assumed in a fit
     max_stiffness_error: float = 0.05  # hold fits whose k standard error is larger
+    # The peer estimators' (type != bfgs) keyword arguments, by name.
+    parameters: dict[str, float] = dc.field(default_factory=dict)
 
 
 @dc.dataclass
@@ -110,12 +112,12 @@ class Ur10Config:
         default_factory=lambda: [-0.688, -0.164, 0.49])  # m, world, the truth
     start_gap: float = 0.01  # m, the tip starts this far above the surface
     approach_speed: float = 0.03  # m/s
-    time_step: float = 2e-3  # s, the plant's (and the joint servo's) step
+    time_step: float = 2.5e-3  # s, the plant's (and the joint servo's) step
     contact_approximation: str = "sap"  # sap (Kelvin-Voigt), lagged or similar
     joint_stiffness: list[float] = dc.field(
-        default_factory=lambda: [2e4, 2e4, 1e4, 2e3, 2e3, 2e3])  # N m/rad
+        default_factory=lambda: [1e6, 1e6, 5e5, 2e4, 2e4, 2e4])  # N m/rad
     joint_damping: list[float] = dc.field(
-        default_factory=lambda: [400.0, 400.0, 200.0, 40.0, 40.0, 40.0])  # N m s/rad
+        default_factory=lambda: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0])  # N m s/rad
     hold_gain: float = 10.0  # 1/s, the five held directions of the speed command
 
 
@@ -154,6 +156,11 @@ def _check_shape(data, schema, path):
                 raise ScenarioError(f"{path + '.' if path else ''}{key}: unknown field "
                                     f"(allowed: {', '.join(fields)})")
             _check_shape(value, fields[key], f"{path + '.' if path else ''}{key}")
+    elif getattr(schema, "__origin__", None) is dict:
+        if not isinstance(data, dict):
+            raise ScenarioError(f"{where}: must be a mapping (got {data!r})")
+        for key, item in data.items():
+            _check_shape(item, schema.__args__[1], f"{path}.{key}")
     elif getattr(schema, "__origin__", None) is list:
         if not isinstance(data, list):
             raise ScenarioError(f"{where}: must be a list (got {data!r})")
@@ -265,7 +272,7 @@ def validate(s: Scenario):
     _check_number("sensor.quantum", r.quantum, lo=0.0, hi=1e3)
     _check_number("sensor.range", r.range, **NONNEGATIVE)
     t = s.estimator
-    from diagrams.estimators import ESTIMATORS  # the registry names the types
+    from diagrams.estimators import ESTIMATORS, make_estimator
     if t.type not in ESTIMATORS:
         raise ScenarioError(f"estimator.type: must be one of {sorted(ESTIMATORS)} "
                             f"(got {t.type!r})")
@@ -290,6 +297,17 @@ def validate(s: Scenario):
     _check_number("estimator.min_decorrelation", t.min_decorrelation, lo=0.0, hi=1.0)
     _check_number("estimator.force_noise_std", t.force_noise_std, **NONNEGATIVE)
     _check_number("estimator.max_stiffness_error", t.max_stiffness_error, **POSITIVE)
+    if t.type == "bfgs" and t.parameters:
+        raise ScenarioError("estimator.parameters: only the peer estimators take "
+                            f"parameters; bfgs has named fields (got {sorted(t.parameters)})")
+    for key, value in t.parameters.items():
+        _check_number(f"estimator.parameters.{key}", value)
+    try:  # the constructors check their own ranges
+        make_estimator(t)
+    except TypeError as e:
+        raise ScenarioError(f"estimator.parameters: {e}") from None
+    except ValueError as e:
+        raise ScenarioError(f"estimator.parameters ({t.type}): {e}") from None
     c = s.controller
     _check_number("controller.period", c.period, lo=0.0, hi=1.0)
     _check_number("controller.mass", c.mass, **POSITIVE)

@@ -106,7 +106,7 @@ ur10_aluminium_plate: &ur10_aluminium_plate
     surface_position: [-0.688, -0.164, 0.42]
     start_gap: 0.01
     approach_speed: 0.03
-    time_step: 5.0e-3
+    time_step: 2.5e-3
     contact_approximation: sap
     joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
     joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
@@ -131,6 +131,7 @@ ur10_aluminium_plate: &ur10_aluminium_plate
     epsilon: 0.1
     window: 20
     force_noise_std: 0.15
+    max_stiffness_error: 0.02
   controller:
     period: 0.01
     mass: 10.0
@@ -153,7 +154,7 @@ ur10_balloon:
     surface_position: [-0.688, -0.164, 0.42]
     start_gap: 0.01
     approach_speed: 0.03
-    time_step: 5.0e-3
+    time_step: 2.5e-3
     contact_approximation: sap
     joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
     joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
@@ -178,6 +179,7 @@ ur10_balloon:
     epsilon: 0.01
     window: 20
     force_noise_std: 0.15
+    max_stiffness_error: 0.03
   controller:
     period: 0.01
     mass: 10.0

@@ -55,6 +55,7 @@ class Ur10Station:
     truth: dict  # k, b, p_e: lists over `axes`
     q0: np.ndarray
     initialize: object  # initialize(diagram_context): the arm's start velocity
+    camera_target: list  # world point to frame: the surface under the tip
 
 
 def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
@@ -223,8 +224,12 @@ def build_ur10_station(scenario, meshcat=None):
     builder.Connect(gravity.GetOutputPort("actuation"), plant.get_actuation_input_port(arm))
 
     if meshcat is not None:
-        from pydrake.visualization import AddDefaultVisualization
-        AddDefaultVisualization(builder, meshcat)  # with contact force arrows
+        from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+        from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
+        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
+                                       MeshcatVisualizerParams(publish_period=cc.period))
+        ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
+            publish_period=cc.period, newtons_per_meter=200.0))
 
     loop = []
     for name, (system, port) in LOOP_LOGGED.items():
@@ -247,4 +252,4 @@ def build_ur10_station(scenario, meshcat=None):
         plant.SetVelocities(plant.GetMyMutableContextFromRoot(root_context), arm, qdot0)
 
     return Ur10Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [2], truth, q0,
-                       initialize)
+                       initialize, surface.tolist())

@@ -1,0 +1,195 @@
+"""The classic peer (REFERENCE.md section 2): recursive least squares with a
+forgetting factor on the Kelvin-Voigt law written linearly,
+F = k p + b p' + c with c = -k p_e."""
+
+import math
+
+import numpy as np
+from pydrake.systems.framework import BasicVector
+
+from systems.impedance_estimator_base import ImpedanceEstimatorBase
+
+
+def sym3_is_positive_definite(a, eps=1e-13):
+    """A symmetric 3x3 given as (a11, a12, a13, a22, a23, a33) is positive
+    definite, with its correlation matrix's leading minors above eps (so a
+    matrix on the edge of rounding to singular counts as not definite)."""
+    a11, a12, a13, a22, a23, a33 = a
+    if not (a11 > 0.0 and a22 > 0.0 and a33 > 0.0):
+        return False
+    s1, s2, s3 = 1.0 / math.sqrt(a11), 1.0 / math.sqrt(a22), 1.0 / math.sqrt(a33)
+    r12, r13, r23 = a12 * s1 * s2, a13 * s1 * s3, a23 * s2 * s3
+    m2 = 1.0 - r12 * r12
+    det = m2 - r13 * r13 - r23 * r23 + 2.0 * r12 * r13 * r23
+    return m2 > eps and det > eps
+
+
+def sym3_matrices(values):
+    """The 3x3 matrices of a state vector of (a11, a12, a13, a22, a23, a33)
+    per axis (for tests and logging)."""
+    out = []
+    for a11, a12, a13, a22, a23, a33 in np.asarray(values, float).reshape(-1, 6):
+        out.append(np.array([[a11, a12, a13], [a12, a22, a23], [a13, a23, a33]]))
+    return out
+
+
+def check_positive_vector(name, value, size=3):
+    """value as a tuple of `size` floats, each finite and > 0."""
+    v = np.asarray(value, float).reshape(-1)
+    if v.shape != (size,) or not np.all(np.isfinite(v)) or not np.all(v > 0):
+        raise ValueError(f"{name} must be {size} finite values > 0, got {value!r}")
+    return tuple(v.tolist())
+
+
+def check_positive(name, value, allow_zero=False):
+    value = float(value)
+    ok = value >= 0.0 if allow_zero else value > 0.0
+    if not (ok and math.isfinite(value)):
+        raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
+    return value
+
+
+class RlsImpedanceEstimator(ImpedanceEstimatorBase):
+    """Recursive least squares with exponential forgetting, per axis.
+
+    Model: F = k (p - p0) + b p' + c, linear in theta = [k, b, c] with the
+      regressor phi = [p - p0, p', 1]. p0 is the axis's first contact
+      position: measuring p from p0 is an exact reparametrisation of
+      F = k p + b p' + c_abs (c_abs = c - k p0 = -k p_e) that keeps the
+      regressor well conditioned however far the surface is from the
+      origin. p_e = p0 - c / k (= -c_abs / k).
+    Start: at the axis's first contact sample, theta = [k0, b0, c0] with
+      c0 = F - k0 (p - p0) - b0 p' = F - b0 p' (the sample is explained
+      exactly), P = diag(initial_covariance), and that sample is not used
+      again as data.
+    Update (covariance form, noise variance R; the usual RLS with P / R):
+      P- = P / lambda                  (forgetting, trace bounded, below)
+      g = P- phi, s = phi' g, K = g / (R + s)
+      theta += K (F - phi' theta),  P = P- - g g' / (R + s).
+    Anti-windup: a sample is skipped (theta, P untouched, not forgotten)
+      when neither p nor p' moved by min_position_change / min_velocity_change
+      since the last sample used (steady pressing carries no information
+      about k, b and c separately), or when its information s / R is below
+      min_information. Forgetting is limited so that the normalised trace
+      sum_j P_jj / P0_jj never exceeds max_normalized_trace. P is stored as
+      its upper triangle (symmetric by construction); an update whose P is
+      not positive definite or not finite is discarded.
+    Output: k, b, p_e from theta while k > 0; a theta with k <= 0 is kept
+      as the least-squares state but not published (the estimate holds).
+
+    Discrete state groups beyond the base's estimate:
+      1 theta (9): per axis [k, b, c] (c relative to p0, as above).
+      2 covariance (18): per axis (P11, P12, P13, P22, P23, P33) of theta.
+      3 reference (9): [p0 (3), p and p' of the last sample used (3 + 3)].
+      4 counters (4): [updates, samples skipped (no motion or no
+        information), updates discarded or not published, rejected
+        non-finite samples].
+    Parameters (one vector): forgetting_factor, noise_variance (N^2),
+      initial_covariance (3: (N/m)^2, (N s/m)^2, N^2), min_position_change
+      (m), min_velocity_change (m/s), min_information, max_normalized_trace.
+    """
+
+    (LAMBDA, R, P0K, P0B, P0C, MIN_DP, MIN_DV, MIN_INFO, MAX_TRACE) = range(9)
+
+    def __init__(self, period, z0, forgetting_factor=0.995, noise_variance=0.01,
+                 initial_covariance=(1e12, 1e6, 1e4), min_position_change=1e-7,
+                 min_velocity_change=1e-5, min_information=1e-9,
+                 max_normalized_trace=3.0, offset=0.0):
+        super().__init__(period, z0[0], z0[1], offset)
+        if not 0.0 < float(forgetting_factor) <= 1.0:
+            raise ValueError(
+                f"forgetting_factor must be in (0, 1], got {forgetting_factor!r}")
+        p0 = check_positive_vector("initial_covariance", initial_covariance)
+        r = check_positive("noise_variance", noise_variance)
+        min_dp = check_positive("min_position_change", min_position_change, True)
+        min_dv = check_positive("min_velocity_change", min_velocity_change, True)
+        min_info = check_positive("min_information", min_information, True)
+        if not float(max_normalized_trace) >= 3.0:
+            raise ValueError("max_normalized_trace must be >= 3 (the trace of "
+                             f"P0 / P0), got {max_normalized_trace!r}")
+        self.DeclareNumericParameter(BasicVector(np.array(
+            [forgetting_factor, r, *p0, min_dp, min_dv, min_info,
+             max_normalized_trace], float)))
+        self.DeclareDiscreteState(np.zeros(9))
+        self.DeclareDiscreteState(np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3))
+        self.DeclareDiscreteState(np.zeros(9))
+        self.DeclareDiscreteState(np.zeros(4))
+
+    def covariances(self, context):
+        """The three 3x3 covariances of theta = [k, b, c] in the context."""
+        return sym3_matrices(context.get_discrete_state(2).value())
+
+    def _update(self, context, discrete_state):
+        if not self._contact.Eval(context)[0] > 0.5:
+            return
+        f = self._measured_force.Eval(context).tolist()
+        x = self._measured_state.Eval(context).tolist()
+        fd = self._desired_force.Eval(context).tolist()
+        cnt = discrete_state.value(4).tolist()
+        if not all(map(math.isfinite, f + x + fd)):
+            cnt[3] += 1.0
+            discrete_state.set_value(4, np.array(cnt))
+            return
+        prm = context.get_numeric_parameter(0).value().tolist()
+        inv_lambda, r = 1.0 / prm[self.LAMBDA], prm[self.R]
+        p0k, p0b, p0c = prm[self.P0K], prm[self.P0B], prm[self.P0C]
+        min_dp, min_dv = prm[self.MIN_DP], prm[self.MIN_DV]
+        min_s, max_tr = prm[self.MIN_INFO] * r, prm[self.MAX_TRACE]
+        est = discrete_state.value(0).tolist()
+        th = discrete_state.value(1).tolist()
+        cov = discrete_state.value(2).tolist()
+        ref = discrete_state.value(3).tolist()
+        for i in range(3):
+            fi = f[i]
+            if fi == 0.0:  # this axis is not touching its surface
+                continue
+            pi, vi = x[i], x[3 + i]
+            j, q = 3 * i, 6 * i
+            if est[12 + i] == 0.0:  # first contact: theta0, P0 (see docstring)
+                c0 = fi - est[3 + i] * vi
+                th[j:j + 3] = est[i], est[3 + i], c0
+                cov[q:q + 6] = p0k, 0.0, 0.0, p0b, 0.0, p0c
+                ref[i], ref[3 + i], ref[6 + i] = pi, pi, vi
+                est[6 + i] = pi - c0 / est[i]
+                est[12 + i] = 1.0
+                continue
+            if abs(pi - ref[3 + i]) < min_dp and abs(vi - ref[6 + i]) < min_dv:
+                cnt[1] += 1.0  # no motion since the last sample used: hold
+                continue
+            p11, p12, p13, p22, p23, p33 = cov[q:q + 6]
+            tr = p11 / p0k + p22 / p0b + p33 / p0c
+            a = inv_lambda if tr * inv_lambda <= max_tr else max(1.0, max_tr / tr)
+            p11, p12, p13, p22, p23, p33 = (p11 * a, p12 * a, p13 * a, p22 * a,
+                                            p23 * a, p33 * a)
+            u = pi - ref[i]
+            g1 = p11 * u + p12 * vi + p13
+            g2 = p12 * u + p22 * vi + p23
+            g3 = p13 * u + p23 * vi + p33
+            s = u * g1 + vi * g2 + g3
+            if not s > min_s:
+                cnt[1] += 1.0  # the sample adds no information: hold
+                continue
+            k, b, c = th[j:j + 3]
+            inv_d = 1.0 / (r + s)
+            e = (fi - (k * u + b * vi + c)) * inv_d
+            k, b, c = k + g1 * e, b + g2 * e, c + g3 * e  # theta += K e
+            new = (p11 - g1 * g1 * inv_d, p12 - g1 * g2 * inv_d,
+                   p13 - g1 * g3 * inv_d, p22 - g2 * g2 * inv_d,
+                   p23 - g2 * g3 * inv_d, p33 - g3 * g3 * inv_d)  # P- - g g'/(R + s)
+            if not (math.isfinite(k + b + c) and all(map(math.isfinite, new))
+                    and sym3_is_positive_definite(new)):
+                cnt[2] += 1.0
+                continue
+            th[j:j + 3] = k, b, c
+            cov[q:q + 6] = new
+            ref[3 + i], ref[6 + i] = pi, vi
+            cnt[0] += 1.0
+            if k > 0.0:
+                est[i], est[3 + i], est[6 + i] = k, b, ref[i] - c / k
+            else:
+                cnt[2] += 1.0  # k <= 0 is not published: the estimate holds
+        self._store_estimate(context, discrete_state, est)
+        discrete_state.set_value(1, np.array(th))
+        discrete_state.set_value(2, np.array(cov))
+        discrete_state.set_value(3, np.array(ref))
+        discrete_state.set_value(4, np.array(cnt))

@@ -1,0 +1,100 @@
+"""System tests of the experiments' station: a UR10 in a MultibodyPlant with
+hydroelastic contact, through Drake's Simulator."""
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from diagrams.run import run, start_meshcat
+from diagrams.scenario import load_scenario
+from diagrams.ur10_station import ReachError
+
+
+@pytest.fixture(scope="module")
+def plate(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ur10_plate")
+    summary = run(load_scenario("ur10_aluminium_plate"), "ur10_aluminium_plate", out,
+                  progress=None)
+    return summary, np.load(out / "log.npz"), out
+
+
+@pytest.fixture(scope="module")
+def balloon():
+    return run(load_scenario("ur10_balloon"), "ur10_balloon", progress=None)
+
+
+def test_plate_truth_is_the_hydroelastic_law(plate):
+    truth = plate[0]["truth"]
+    law = truth["law"]
+    assert truth["k"][0] == pytest.approx(law["E"] * law["A"] / law["H"])
+    assert truth["b"][0] == pytest.approx(0.002 * truth["k"][0])  # sap: tau k
+    assert truth["p_e"][0] == pytest.approx(-0.42)  # the surface, task z = -world z
+
+
+def test_plate_identifies_k_and_the_surface(plate):
+    s = plate[0]
+    assert s["axes"] == ["z"]
+    assert s["estimate"]["k"][0] == pytest.approx(s["truth"]["k"][0], rel=0.10)
+    assert s["estimate"]["p_e"][0] == pytest.approx(s["truth"]["p_e"][0], abs=1e-3)
+
+
+def test_plate_force_within_5_percent_2_s_after_detection_and_no_bounce(plate):
+    s, log, _ = plate
+    det = s["detection_time_s"][0]
+    after = log["time"] >= det + 2.0
+    assert after.any()
+    np.testing.assert_allclose(log["true_force"][after, 2], 50.0, rtol=0.05)
+    assert s["contact_losses_after_detection"] == [0]
+
+
+def test_balloon_settles_at_10_newtons(balloon):
+    assert balloon["force_final"][0] == pytest.approx(10.0, rel=0.10)
+    assert balloon["contact_losses_after_detection"] == [0]
+    # The damping force at first touch (20.7 N s/m x 0.03 m/s = 0.62 N) is
+    # above beta = 0.5 N: detection is within a millimetre of the surface.
+    assert balloon["detection_position"][0] == pytest.approx(balloon["truth"]["p_e"][0],
+                                                             abs=1e-3)
+
+
+def test_surface_out_of_reach_is_refused():
+    with pytest.raises(ReachError, match="ur10.surface_position"):
+        run(load_scenario("ur10_aluminium_plate",
+                          "{ur10: {surface_position: [3.0, 0.0, 0.4]}, "
+                          "simulation_duration: 0.01}"), progress=None)
+
+
+def chromium():
+    for name in ("chromium-headless-shell", "chromium"):
+        if shutil.which(name):
+            return shutil.which(name)
+    return None
+
+
+def screenshot(html, png, tmp_path):
+    subprocess.run([chromium(), "--no-sandbox", "--enable-unsafe-swiftshader",
+                    "--use-angle=swiftshader", "--disable-gpu", "--no-first-run",
+                    "--disable-background-networking", "--disable-component-update",
+                    "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
+                    "--window-size=640,480", "--virtual-time-budget=6000",
+                    f"--screenshot={png}", Path(html).as_uri()],
+                   check=True, capture_output=True, timeout=120)
+    from matplotlib.image import imread
+    return imread(png)[..., :3]
+
+
+@pytest.mark.skipif(chromium() is None, reason="needs Debian's chromium-headless-shell "
+                    "(.ci/run installs it)")
+def test_replay_shows_the_robot(plate, tmp_path):
+    _, _, out = plate
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["replay"] == "replay.html"
+    empty = tmp_path / "empty.html"
+    empty.write_text(start_meshcat().StaticHtml())
+    robot = screenshot(out / "replay.html", tmp_path / "robot.png", tmp_path)
+    blank = screenshot(empty, tmp_path / "empty.png", tmp_path)
+    changed = np.abs(robot - blank).max(axis=2) > 0.1
+    assert changed.mean() > 0.05, f"only {changed.mean():.1%} of the pixels differ"
