@@ -1,6 +1,8 @@
 # Two commands do all the set-up on a fresh machine (Python 3.10+ and pip):
-#   make demo   runs the main job (paper simulation 1, results in out/paper_sim1)
+#   make demo   runs the main job (the UR10 pressing the aluminium plate,
+#               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
+# Also: make paper (the paper's two simulations), make benchmark.
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -9,7 +11,7 @@ STAMP := $(VENV)/.installed
 export DRAKE_ALLOW_NETWORK := meshcat
 export MPLBACKEND := Agg
 
-.PHONY: demo test benchmark clean
+.PHONY: demo paper test benchmark clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,7 +20,11 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
+	$(PY) scripts/simulate.py ur10_aluminium_plate --out out/ur10_aluminium_plate
+
+paper: $(STAMP)
 	$(PY) scripts/simulate.py paper_sim1 --out out/paper_sim1
+	$(PY) scripts/simulate.py paper_sim2 --out out/paper_sim2
 
 test: $(STAMP)
 	$(PY) -m pytest -q

@@ -71,3 +71,36 @@ def time_by_file(scenario):
             if "/systems/" in filename else "drake C++, pybind and the rest"
         shares[key] += v[2] / total
     return dict(sorted(shares.items(), key=lambda kv: -kv[1]))
+
+
+def numpy_reference_loop(scenario):
+    """Wall time of the same point-mass loop (plant, thresholded sensor,
+    controller with the true p_fd, no estimator) written as a plain numpy
+    loop over 3-vectors: the reference the Drake diagram is measured against
+    in the same run (the machines are shared and their speed varies)."""
+    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+                       scenario.sensor)
+    k, b, pe = (np.asarray(x, float) for x in (env.stiffness, env.damping,
+                                               env.surface_position))
+    kp1, kd, kp2, bf, lam, bvmax, fd = (np.asarray(x, float) for x in (
+        cc.kp1, cc.kd, cc.kp2, cc.bf, cc.virtual_damping_gain, cc.max_virtual_damping,
+        cc.desired_force))
+    coeffs = [np.asarray(c, float) for c in scenario.desired_trajectory.polynomial]
+    dt, mass = pm.time_step, pm.mass
+    p = np.asarray(pm.initial_position, float)
+    v = np.asarray(pm.initial_velocity, float)
+    pfd = pe + fd / k
+    steps = int(round(scenario.simulation_duration / dt))
+    started = time.perf_counter()
+    for n in range(steps):
+        t = n * dt
+        f = np.where(p > pe, np.maximum(k * (p - pe) + b * v, 0.0), 0.0)
+        if np.linalg.norm(f) <= sc.threshold:
+            pd = np.array([np.polyval(c[::-1], t) for c in coeffs])
+            vd = np.array([np.polyval(np.polyder(c[::-1]), t) for c in coeffs])
+            fc = -kp1 * (p - pd) - kd * (v - vd)
+        else:
+            fc = fd + kp2 * (fd - f) - (bf + np.minimum(lam * np.abs(p - pfd), bvmax)) * v
+        v = v + dt * (fc - f) / mass
+        p = p + dt * v
+    return time.perf_counter() - started

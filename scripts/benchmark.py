@@ -8,11 +8,13 @@ estimator's microseconds per update, and where a run's time goes.
 import argparse
 import json
 import os
+import statistics
 import sys
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.benchmarks import estimator_update_cost, realtime_factor, time_by_file  # noqa: E402
+from diagrams.benchmarks import (estimator_update_cost, numpy_reference_loop,  # noqa: E402
+                                 realtime_factor, time_by_file)
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
 
@@ -39,12 +41,24 @@ def main():
         print(f"{name:<16} {scenario.simulation_duration:6.1f} "
               f"{rtf['median_wall_time_s']:16.3f} {rtf['realtime_factor']:12.2f} "
               f"{cost['median_us']:22.1f}, {cost['p90_us']:8.1f}", flush=True)
-    first = next(iter(scenarios))
-    shares = time_by_file(scenarios[first])
-    results["time_by_file"] = {first: shares}
-    print(f"\nwhere the time goes in {first} (profiled run, own time):")
-    for key, share in shares.items():
-        print(f"  {100 * share:5.1f} %  {key}")
+    points = [n for n, s in scenarios.items() if s.station == "point_mass"]
+    if points:
+        name = points[0]
+        walls = [numpy_reference_loop(scenarios[name]) for _ in range(args.repeats)]
+        reference = statistics.median(walls)
+        ratio = reference / results[name]["median_wall_time_s"]
+        results["numpy_reference"] = {"scenario": name, "median_wall_time_s": reference,
+                                      "diagram_speed_over_numpy": ratio}
+        print(f"\nplain numpy loop of {name} (no estimator), same run: median "
+              f"{reference:.3f} s, {scenarios[name].simulation_duration / reference:.2f}x "
+              f"real time; the Drake diagram runs {ratio:.2f} times as fast")
+    results["time_by_file"] = {}
+    for name in list(scenarios)[:1] + [n for n in scenarios if n.startswith("ur10")][:1]:
+        shares = time_by_file(scenarios[name])
+        results["time_by_file"][name] = shares
+        print(f"\nwhere the time goes in {name} (profiled run, own time):")
+        for key, share in shares.items():
+            print(f"  {100 * share:5.1f} %  {key}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)

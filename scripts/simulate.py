@@ -13,7 +13,7 @@ import sys
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.run import run  # noqa: E402
+from diagrams.run import run, start_meshcat  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
 
@@ -30,6 +30,10 @@ def main(argv=None):
                         help="YAML overriding fields, e.g. '{sensor: {threshold: 2.0}}'")
     parser.add_argument("--out", default=None, help="directory for results and figures")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--meshcat", action="store_true",
+                        help="show the run live in Meshcat (a 3-D station), then wait")
+    parser.add_argument("--meshcat_host", default="localhost",
+                        help="the interface Meshcat listens on (default localhost)")
     args = parser.parse_args(argv)
     try:
         scenario = load_scenario(args.scenario, args.scenario_text)
@@ -37,9 +41,17 @@ def main(argv=None):
         print(f"error: {e}", file=sys.stderr)
         return 2
     name = os.path.splitext(os.path.basename(args.scenario))[0]
+    meshcat = None
+    if args.meshcat:
+        if scenario.station != "ur10":
+            print("error: --meshcat: this scenario has no 3-D model (station "
+                  f"'{scenario.station}'); use a ur10 scenario", file=sys.stderr)
+            return 2
+        meshcat = start_meshcat(args.meshcat_host)
+        print(f"Meshcat: {meshcat.web_url()}", flush=True)
     try:
         summary = run(scenario, name=name, out_dir=args.out,
-                      progress=None if args.no_progress else sys.stderr)
+                      progress=None if args.no_progress else sys.stderr, meshcat=meshcat)
     except OSError as e:
         print(f"error: cannot write results to {args.out}: {e.strerror}", file=sys.stderr)
         return 1
@@ -61,7 +73,9 @@ def main(argv=None):
           f"overshoot {_fmt(summary['force_overshoot'], 100, 3)} %")
     if args.out:
         print(f"  results: {os.path.join(args.out, 'summary.json')}, log.npz, "
-              + ", ".join(summary["figures"]))
+              + ", ".join(summary["figures"] + [summary.get("replay")] * ("replay" in summary)))
+    if meshcat is not None and sys.stdin.isatty():
+        input(f"Meshcat is still serving {meshcat.web_url()}; press Enter to quit. ")
     return 0
 
 
