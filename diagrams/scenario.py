@@ -119,6 +119,7 @@ class Ur10Config:
     joint_damping: list[float] = dc.field(
         default_factory=lambda: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0])  # N m s/rad
     hold_gain: float = 10.0  # 1/s, the five held directions of the speed command
+    environment_modulus: float = 0.0  # Pa, replaces the model's hydroelastic modulus (0: keep)
 
 
 @dc.dataclass
@@ -338,5 +339,6 @@ def validate(s: Scenario):
                             f"{list(approximations)} (got {u.contact_approximation!r})")
     _check_vector("ur10.joint_stiffness", u.joint_stiffness, n=6, **POSITIVE)
     _check_vector("ur10.joint_damping", u.joint_damping, n=6, **NONNEGATIVE)
+    _check_number("ur10.environment_modulus", u.environment_modulus, lo=0.0, hi=1e12)
     _check_number("ur10.hold_gain", u.hold_gain, lo=0.0, hi=1.0 / s.controller.period
                   if s.controller.period > 0 else 1e3)

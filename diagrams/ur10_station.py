@@ -6,7 +6,7 @@ controller is not told."""
 import dataclasses as dc
 
 import numpy as np
-from pydrake.geometry import Box, Role
+from pydrake.geometry import Box, ProximityProperties, RoleAssign
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
@@ -118,6 +118,15 @@ def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approxima
     return {"k": k, "b": b, "E": E, "H": H, "A": A}
 
 
+def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
+    """Replace the modulus of a body's compliant-hydroelastic geometry."""
+    inspector = scene_graph.model_inspector()
+    for gid in plant.GetCollisionGeometriesForBody(body):
+        props = ProximityProperties(inspector.GetProximityProperties(gid))
+        props.UpdateProperty("hydroelastic", "hydroelastic_modulus", modulus)
+        scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
+
+
 def build_ur10_station(scenario, meshcat=None):
     """The closed loop of a UR10 scenario, logged every controller period."""
     u, cc, sc = scenario.ur10, scenario.controller, scenario.sensor
@@ -146,6 +155,10 @@ def build_ur10_station(scenario, meshcat=None):
     for i, index in enumerate(arm_actuators):
         plant.get_mutable_joint_actuator(index).set_controller_gains(
             PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
+    env_body = plant.GetBodyByName(
+        "plate" if u.environment_model == "aluminium_plate" else "balloon", env)
+    if u.environment_modulus > 0:
+        set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
     plant.Finalize()
 
     tip = plant.GetFrameByName("tip", tool)
@@ -160,8 +173,6 @@ def build_ur10_station(scenario, meshcat=None):
         plant.world_frame())
     qdot0 = damped_pseudoinverse_solve(
         J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
-    env_body = plant.GetBodyByName(
-        "plate" if u.environment_model == "aluminium_plate" else "balloon", env)
     truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
                                u.contact_approximation, cc.desired_force[2])
     truth = {"k": [truth["k"]], "b": [truth["b"]], "p_e": [float((R_AW @ surface)[2])],
