@@ -7,7 +7,7 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.geometry import Box, ProximityProperties, RoleAssign
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import DiagramBuilder

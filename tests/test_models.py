@@ -6,7 +6,6 @@ contact geometries carry the intended hydroelastic properties, and that a flat
 probe pressed into the plate or the balloon feels k = E A / H and b = tau k.
 """
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -14,10 +13,8 @@ import pytest
 
 from models import offline_parser
 from pydrake.geometry import Box, Cylinder, HydroelasticContactRepresentation, Role, Sphere
-from pydrake.math import RigidTransform, RotationMatrix
-from pydrake.multibody.parsing import Parser
+from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
-from pydrake.multibody.tree import FixedOffsetFrame, PrismaticJoint, SpatialInertia
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
@@ -388,51 +385,15 @@ def test_arm_with_tool_presses_plate_statically():
 def press_free_probe(name, added_mass, t_end=1.5):
     """The tool alone, tip down, on a frictionless vertical guide above the
     environment's surface, pressed by gravity (plus an added mass) and let
-    settle under SAP. Returns time histories of depth, depth rate and the
-    contact force on the tool, and the pressing weight."""
-    body_name = ENVIRONMENTS[name][0]
-    builder, plant, scene_graph, (tool, env) = make_plant("tool", name)
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(body_name, env))
-    # Surface height from the model's own frames (the body frame is welded at W).
-    surface_z = plant.GetFrameByName("surface", env).GetFixedPoseInBodyFrame().translation()[2]
-    # Guide frame G: z pointing down, placed so that joint position 0 puts the
-    # tip exactly on the surface; the joint position is then the depth.
-    guide = plant.AddFrame(FixedOffsetFrame(
-        "guide", plant.world_frame(),
-        RigidTransform(RotationMatrix.MakeXRotation(np.pi),
-                       [0, 0, surface_z + TIP_FROM_SENSOR_FRAME])))
-    plant.AddJoint(PrismaticJoint("guide_slider", guide,
-                                  plant.GetFrameByName("sensor_frame", tool), [0, 0, 1]))
-    if added_mass:
-        weight = plant.AddRigidBody("added_mass", tool, SpatialInertia.SolidCylinderWithMass(
-            added_mass, 0.03, 0.03, [0, 0, 1]))
-        plant.WeldFrames(plant.GetBodyByName("sensor", tool).body_frame(), weight.body_frame(),
-                         RigidTransform([0, 0, -0.015]))
-    plant.Finalize()
-    simulator = Simulator(builder.Build())
-    context = plant.GetMyMutableContextFromRoot(simulator.get_mutable_context())
-    pressing_weight = plant.CalcTotalMass(context, [tool]) * GRAVITY
-    tip = plant.GetFrameByName("tip", tool)
-    inspector = scene_graph.model_inspector()
-
-    def on_tool(geometry):
-        return plant.GetBodyFromFrameId(inspector.GetFrameId(geometry)).model_instance() == tool
-
-    depth, rate, force = [], [], []
-    steps = int(round(t_end / 1e-3))
-    for n in range(1, steps + 1):
-        simulator.AdvanceTo(n * 1e-3)
-        results = plant.get_contact_results_output_port().Eval(context)
-        fz = 0.0
-        for i in range(results.num_hydroelastic_contacts()):
-            info = results.hydroelastic_contact_info(i)
-            # F_Ac_W acts on the body of geometry M; we want the force on the tool.
-            f = info.F_Ac_W().translational()[2]
-            fz += f if on_tool(info.contact_surface().id_M()) else -f
-        depth.append(surface_z - tip.CalcPoseInWorld(context).translation()[2])
-        rate.append(plant.GetVelocities(context)[0])
-        force.append(fz)
-    return np.array(depth), np.array(rate), np.array(force), pressing_weight
+    settle under SAP (diagrams.calibration's rig). Returns time histories of
+    depth, depth rate and the contact force on the tool, and the pressing
+    weight."""
+    from diagrams.calibration import probe_rig, run_rig
+    rig = probe_rig(name, "sap", added_mass=added_mass)
+    context = rig.plant.CreateDefaultContext()
+    weight = rig.plant.CalcTotalMass(context, [rig.tool]) * GRAVITY
+    _, depth, rate, force = run_rig(rig, t_end, initial_depth=0.0)
+    return depth, rate, force, weight
 
 
 @pytest.mark.parametrize("name, added_mass", [("aluminium_plate", 2.0), ("balloon", 0.0)])

@@ -297,7 +297,7 @@ def test_hunt_crossley_recovers_hunt_crossley(depth, viscous):
     np.testing.assert_allclose(lam, LH, rtol=1e-2)
     np.testing.assert_allclose(b, 0.0, atol=1e-2)
     np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
-    x, xd = p[-1] - PE, v[-1]
+    x = p[-1] - PE
     # The outputs linearise the law at the newest sample ...
     np.testing.assert_allclose(h.out("stiffness"), NH * KH * x ** (NH - 1), rtol=1e-2)
     np.testing.assert_allclose(h.out("damping"), LH * x ** NH, rtol=1e-2)
