@@ -107,7 +107,7 @@ class Ur10Config:
     against an environment model, in a MultibodyPlant with hydroelastic
     contact. The controller works along the task frame's z axis (world -z,
     down); it is never told where the surface is."""
-    environment_model: str = "aluminium_plate"  # a models/ file: or "balloon"
+    environment_model: str = "aluminium_plate"  # "balloon", or a model file's path
     surface_position: list[float] = dc.field(
         default_factory=lambda: [-0.688, -0.164, 0.49])  # m, world, the truth
     start_gap: float = 0.01  # m, the tip starts this far above the surface
@@ -326,9 +326,13 @@ def validate(s: Scenario):
                       lo=-1e3, hi=1e3)
     u = s.ur10
     models = ("aluminium_plate", "balloon")
-    if u.environment_model not in models:
+    if u.environment_model.endswith((".sdf", ".urdf", ".xml")):
+        if not os.path.isfile(u.environment_model):
+            raise ScenarioError(f"ur10.environment_model: no such model file "
+                                f"{u.environment_model!r}")
+    elif u.environment_model not in models:
         raise ScenarioError(f"ur10.environment_model: must be one of {list(models)} "
-                            f"(got {u.environment_model!r})")
+                            f"or a path to a model file (got {u.environment_model!r})")
     _check_vector("ur10.surface_position", u.surface_position, lo=-3.0, hi=3.0)
     _check_number("ur10.start_gap", u.start_gap, lo=0.0, hi=0.5)
     _check_number("ur10.approach_speed", u.approach_speed, lo=0.0, lo_open=True, hi=0.5)

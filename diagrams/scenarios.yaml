@@ -191,3 +191,19 @@ ur10_balloon:
     max_virtual_damping: [1000.0, 1000.0, 1000.0]
     desired_force: [0.0, 0.0, 10.0]
     implicit_damping: true
+
+# The plate under Drake's lagged approximation: Hunt-Crossley contact,
+# F = k x (1 + d x'), which the Kelvin-Voigt estimators do not model (a
+# model-mismatch case; its truth b is the effective d F_d at the press).
+ur10_aluminium_plate_lagged:
+  <<: *ur10_aluminium_plate
+  ur10:
+    environment_model: aluminium_plate
+    surface_position: [-0.688, -0.164, 0.42]
+    start_gap: 0.01
+    approach_speed: 0.03
+    time_step: 2.5e-3
+    contact_approximation: lagged
+    joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
+    joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
+    hold_gain: 10.0

@@ -43,6 +43,25 @@ class ReachError(ValueError):
     """The scenario's surface lies out of the robot's reach."""
 
 
+class ModelFileError(ValueError):
+    """A model file does not parse, or lacks what the station needs."""
+
+
+def environment_file(name):
+    """models/NAME.sdf for a model name, or NAME itself for a file path."""
+    return name if name.endswith((".sdf", ".urdf", ".xml")) else model_file(name)
+
+
+def add_model(parser, path, field):
+    """The model instance of one file, or ModelFileError naming the field."""
+    try:
+        return parser.AddModels(path)[0]
+    except (RuntimeError, IndexError) as e:
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise ModelFileError(f"{field}: the model file {path} does not parse: {first}") \
+            from None
+
+
 @dc.dataclass
 class Ur10Station:
     """A built diagram, its loggers (as diagrams.point_mass_station.Station),
@@ -141,9 +160,12 @@ def build_ur10_station(scenario, meshcat=None):
         time_step=u.time_step, contact_model="hydroelastic",
         discrete_contact_approximation=u.contact_approximation), builder)
     parser = offline_parser(plant)
-    arm = parser.AddModels(model_file("ur10"))[0]
-    tool = parser.AddModels(model_file("tool"))[0]
-    env = parser.AddModels(model_file(u.environment_model))[0]
+    arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
+    tool = add_model(parser, model_file("tool"), "models/tool.sdf")
+    env = add_model(parser, environment_file(u.environment_model), "ur10.environment_model")
+    if not plant.HasFrameNamed("surface", env):
+        raise ModelFileError(f"ur10.environment_model: {u.environment_model} has no frame "
+                             "named 'surface' (the top of its compliant body)")
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
     plant.WeldFrames(plant.GetFrameByName("flange", arm),
                      plant.GetFrameByName("sensor_frame", tool))
@@ -155,8 +177,7 @@ def build_ur10_station(scenario, meshcat=None):
     for i, index in enumerate(arm_actuators):
         plant.get_mutable_joint_actuator(index).set_controller_gains(
             PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
-    env_body = plant.GetBodyByName(
-        "plate" if u.environment_model == "aluminium_plate" else "balloon", env)
+    env_body = plant.GetFrameByName("surface", env).body()
     if u.environment_modulus > 0:
         set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
     plant.Finalize()

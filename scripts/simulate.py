@@ -14,6 +14,7 @@ import sys
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.run import run, start_meshcat  # noqa: E402
+from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
 
@@ -58,6 +59,9 @@ def main(argv=None):
     except FloatingPointError as e:
         print(f"error: the simulation diverged ({e})", file=sys.stderr)
         return 1
+    except (ReachError, ModelFileError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     est, truth = summary["estimate"], summary["truth"]
     print(f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
           f"({summary['realtime_factor']:.1f}x real time), estimator "

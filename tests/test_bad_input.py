@@ -61,3 +61,19 @@ def test_cli_exits_2_with_one_line(args, tmp_path):
     assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
     assert "Traceback" not in proc.stderr
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("text, field", [
+    ("{ur10: {environment_model: BAD}}", "ur10.environment_model: the model file"),
+    ("{ur10: {surface_position: [3.0, 0.0, 0.4]}}", "ur10.surface_position: the tool cannot"),
+])
+def test_cli_model_errors_exit_2_with_one_line(text, field, tmp_path):
+    bad = tmp_path / "bad.sdf"
+    bad.write_text('<sdf version="1.7"><model name="x"><link name="a"><oops></model></sdf>')
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"),
+                           "ur10_aluminium_plate", "--no-progress", "--scenario_text",
+                           text.replace("BAD", str(bad))],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 2
+    lines = [l for l in proc.stderr.strip().splitlines() if not l.startswith("INFO")]
+    assert len(lines) == 1 and lines[0].startswith(f"error: {field}"), proc.stderr
