@@ -1,0 +1,96 @@
+"""Property tests of the estimators' update (Hypothesis): any finite sample
+sequence keeps the state finite and the inverse Hessian (or covariance)
+symmetric positive definite, and a non-finite sample changes nothing but the
+rejected-sample counter."""
+
+import math
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from diagrams.estimators import ESTIMATORS
+from diagrams.scenario import EstimatorConfig
+
+FINITE = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
+SMALL = st.floats(min_value=-0.1, max_value=0.1, allow_nan=False, allow_infinity=False)
+SAMPLE = st.tuples(st.lists(FINITE, min_size=3, max_size=3),   # force
+                   st.lists(SMALL, min_size=3, max_size=3),    # position
+                   st.lists(FINITE, min_size=3, max_size=3),   # velocity
+                   st.booleans())                               # contact flag
+SETTINGS = settings(max_examples=40, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+def make(kind, mode="windowed"):
+    config = EstimatorConfig(type=kind, mode=mode, period=1e-3)
+    est = ESTIMATORS[kind](config, 0.0)
+    context = est.CreateDefaultContext()
+    est.GetInputPort("desired_force").FixValue(context, np.array([10.0, 20.0, 50.0]))
+    return est, context
+
+
+def step(est, context, force, p, v, contact):
+    est.GetInputPort("measured_force").FixValue(context, np.asarray(force, float))
+    est.GetInputPort("contact").FixValue(context, [1.0 if contact else 0.0])
+    est.GetInputPort("measured_state").FixValue(context, np.concatenate([p, v]))
+    context.SetDiscreteState(est.EvalUniquePeriodicDiscreteUpdate(context))
+
+
+def state(context):
+    return [context.get_discrete_state(i).value().copy()
+            for i in range(context.num_discrete_state_groups())]
+
+
+def assert_healthy(est, context):
+    for group in state(context):
+        assert np.all(np.isfinite(group))
+    assert np.all(est.GetOutputPort("stiffness").Eval(context) > 0)
+    assert np.all(np.isfinite(est.GetOutputPort("virtual_desired_position").Eval(context)))
+
+
+@SETTINGS
+@given(st.lists(SAMPLE, min_size=1, max_size=40),
+       st.sampled_from(["windowed", "paper_literal"]))
+def test_bfgs_state_stays_finite_and_inverse_hessian_spd(samples, mode):
+    est, context = make("bfgs", mode)
+    for force, p, v, contact in samples:
+        step(est, context, force, p, v, contact)
+        assert_healthy(est, context)
+        for h11, h12, h22 in context.get_discrete_state(1).value().reshape(3, 3):
+            assert h11 > 0 and h11 * h22 - h12 * h12 > 0  # symmetric positive definite
+
+
+@SETTINGS
+@given(st.lists(SAMPLE, min_size=1, max_size=40), st.sampled_from(["rls", "ekf", "naive"]))
+def test_peer_state_stays_finite(samples, kind):
+    est, context = make(kind)
+    for force, p, v, contact in samples:
+        step(est, context, force, p, v, contact)
+        assert_healthy(est, context)
+        if hasattr(est, "covariances"):
+            for P in est.covariances(context):
+                assert np.allclose(P, P.T)
+                assert np.all(np.linalg.eigvalsh(P) > 0)
+
+
+@SETTINGS
+@given(st.lists(SAMPLE, min_size=0, max_size=20), st.integers(0, 8),
+       st.sampled_from([math.nan, math.inf, -math.inf]),
+       st.sampled_from(["bfgs", "rls", "ekf", "naive", "hunt_crossley"]))
+def test_a_non_finite_sample_changes_nothing_but_a_counter(samples, where, bad, kind):
+    est, context = make(kind)
+    for force, p, v, contact in samples:
+        step(est, context, force, p, v, contact)
+    before = state(context)
+    force, p, v = [5.0, 5.0, 5.0], [0.01, 0.01, 0.01], [0.0, 0.0, 0.0]
+    values = force + p + v
+    values[where] = bad
+    step(est, context, values[:3], values[3:6], values[6:], True)
+    after = state(context)
+    changed = [i for i, (a, b) in enumerate(zip(before, after))
+               if not np.array_equal(a, b)]
+    assert len(changed) <= 1
+    for i in changed:  # the counters group: exactly one entry, up by one
+        diff = np.flatnonzero(after[i] != before[i])
+        assert len(diff) == 1 and after[i][diff[0]] == before[i][diff[0]] + 1
