@@ -63,7 +63,9 @@ def build_point_mass_station(scenario):
         threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
         bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
-        seed=sc.seed))
+        seed=sc.seed, spike_probability=sc.spike_probability,
+        spike_magnitude=sc.spike_magnitude, dropout_probability=sc.dropout_probability,
+        dropout_mode=sc.dropout_mode, delay_samples=sc.delay_samples))
     estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator))
     cc = scenario.controller
     controller = builder.AddNamedSystem("controller", HybridController(
@@ -82,8 +84,8 @@ def build_point_mass_station(scenario):
     builder.Connect(plant.GetOutputPort("state"), estimator.GetInputPort("measured_state"))
     builder.Connect(desired_force.get_output_port(), estimator.GetInputPort("desired_force"))
     builder.Connect(plant.GetOutputPort("state"), controller.GetInputPort("measured_state"))
-    builder.Connect(sensor.GetOutputPort("measured_force"),
-                    controller.GetInputPort("measured_force"))
+    for name in ("measured_force", "contact"):
+        builder.Connect(sensor.GetOutputPort(name), controller.GetInputPort(name))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
     builder.Connect(desired_force.get_output_port(), controller.GetInputPort("desired_force"))
     for name in ("virtual_desired_position", "has_estimate"):

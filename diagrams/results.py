@@ -60,7 +60,8 @@ def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None):
     p = logs["state"][:, axes]
     f_true = logs["true_force"][:, axes]
     measured = logs["measured_force"]
-    in_contact = np.linalg.norm(measured, axis=1) > 0.0
+    # A NaN reading (a sensor dropout) is no information: not a detection.
+    in_contact = np.linalg.norm(np.nan_to_num(measured), axis=1) > 0.0
     detected = np.flatnonzero(in_contact)
     det = int(detected[0]) if len(detected) else None
     k, b, pe = (logs[key][:, axes] for key in ("stiffness", "damping", "surface_position"))

@@ -11,6 +11,7 @@ from pydrake.systems.analysis import Simulator
 from diagrams.point_mass_station import build_point_mass_station
 from diagrams.ur10_station import build_ur10_station
 from diagrams.results import collect_logs, summarize, write_figures
+from diagrams.scenario import validate
 
 
 def _progress(fraction, started, stream):
@@ -81,19 +82,24 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     summary.json, log.npz and the figures there, and for a 3-D station
     replay.html, a self-contained Meshcat recording. With a Meshcat the run
     is also shown live."""
+    validate(scenario)  # a Scenario built in Python gets the same checks as a file
     record = out_dir is not None and scenario.station == "ur10"
     if record and meshcat is None:
         meshcat = start_meshcat()
     station, logs, wall = simulate(scenario, progress=progress, meshcat=meshcat,
                                    record=record)
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
+    sc = scenario.sensor
+    nan_dropouts = sc.dropout_mode == "nan" and sc.dropout_probability > 0
     for key, value in logs.items():
+        if key == "measured_force" and nan_dropouts:
+            continue  # NaN readings were asked for
         if not np.all(np.isfinite(value)):
             raise FloatingPointError(f"non-finite values in the logged {key}")
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        mode = (np.linalg.norm(logs["measured_force"], axis=1) > 0).astype(float)
+        mode = (np.linalg.norm(np.nan_to_num(logs["measured_force"]), axis=1) > 0).astype(float)
         np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
         summary["figures"] = [p.name for p in write_figures(
             logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]

@@ -55,6 +55,11 @@ class SensorConfig:
     bias_walk_std: list[float] = _three(0.0)  # N/sqrt(s), bias random walk
     quantum: float = 0.0  # N, quantisation step
     range: float = 0.0  # N, saturation at +-range
+    spike_probability: float = 0.0  # per sample
+    spike_magnitude: float = 0.0  # N, added to every axis with a random sign
+    dropout_probability: float = 0.0  # per sample
+    dropout_mode: str = "stale"  # a dropped sample repeats the last one, or "nan"
+    delay_samples: int = 0  # pure delay, in sensor periods
 
 
 @dc.dataclass
@@ -272,6 +277,13 @@ def validate(s: Scenario):
     _check_vector("sensor.bias_walk_std", r.bias_walk_std, **NONNEGATIVE)
     _check_number("sensor.quantum", r.quantum, lo=0.0, hi=1e3)
     _check_number("sensor.range", r.range, **NONNEGATIVE)
+    _check_number("sensor.spike_probability", r.spike_probability, lo=0.0, hi=1.0)
+    _check_number("sensor.spike_magnitude", r.spike_magnitude, lo=0.0, hi=1e4)
+    _check_number("sensor.dropout_probability", r.dropout_probability, lo=0.0, hi=1.0)
+    if r.dropout_mode not in ("stale", "nan"):
+        raise ScenarioError(f"sensor.dropout_mode: must be one of ['stale', 'nan'] "
+                            f"(got {r.dropout_mode!r})")
+    _check_number("sensor.delay_samples", r.delay_samples, lo=0, hi=1000, integer=True)
     t = s.estimator
     from diagrams.estimators import ESTIMATORS, make_estimator
     if t.type not in ESTIMATORS:

@@ -214,7 +214,9 @@ def build_ur10_station(scenario, meshcat=None):
         threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
         bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
-        seed=sc.seed, offset=sample))
+        seed=sc.seed, spike_probability=sc.spike_probability,
+        spike_magnitude=sc.spike_magnitude, dropout_probability=sc.dropout_probability,
+        dropout_mode=sc.dropout_mode, delay_samples=sc.delay_samples, offset=sample))
     builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
     estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator,
                                                                    sample))
@@ -241,8 +243,8 @@ def build_ur10_station(scenario, meshcat=None):
     builder.Connect(tool_state.GetOutputPort("state"), estimator.GetInputPort("measured_state"))
     builder.Connect(desired_force.get_output_port(), estimator.GetInputPort("desired_force"))
     builder.Connect(tool_state.GetOutputPort("state"), controller.GetInputPort("measured_state"))
-    builder.Connect(sensor.GetOutputPort("measured_force"),
-                    controller.GetInputPort("measured_force"))
+    for name in ("measured_force", "contact"):
+        builder.Connect(sensor.GetOutputPort(name), controller.GetInputPort(name))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
     builder.Connect(desired_force.get_output_port(), controller.GetInputPort("desired_force"))
     for name in ("virtual_desired_position", "has_estimate"):

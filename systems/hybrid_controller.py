@@ -1,6 +1,8 @@
 """The position/force switching controller with virtual semi-active damping,
 eqs. (4)-(6)."""
 
+import math
+
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
@@ -24,12 +26,18 @@ def force_control(fd, force, kp2, b_sem, v):
 
 
 class HybridController(LeafSystem):
-    """Switches on the measured force: motion control while ||F|| = 0 (the
-    thresholded sensor reads zero, i.e. ||F|| <= beta), force control with
-    virtual semi-active damping otherwise, on all three axes together.
+    """Switches on the sensor's contact flag: motion control while it is 0
+    (the thresholded sensor reads ||F|| = 0, i.e. ||F|| <= beta), force
+    control with virtual semi-active damping otherwise, on all three axes
+    together.
 
-    While an axis has no estimate yet, its virtual damping is b_v_max (the
-    damping eq. (6) gives at the moment of contact is its largest).
+    Fallbacks, so that the command stays finite and bounded whatever the
+    sensor and the estimator report: while an axis has no estimate yet, or
+    its p_fd is not finite, its virtual damping is b_v_max (the damping eq.
+    (6) gives at the moment of contact is its largest); p_fd enters only
+    through b_v, so an implausible one changes b_v within [0, b_v_max] and
+    nothing else; a reading that is not finite (a sensor dropout) carries no
+    force error: that axis's k_p2 (F_d - F) term is dropped for the sample.
 
     With period == 0 the control force is a direct function of the inputs,
     computed when a consumer samples it (a discrete plant samples it once a
@@ -44,7 +52,7 @@ class HybridController(LeafSystem):
     section 2). The motion branch is always explicit.
 
     Input ports:
-      measured_state (6): [p, p'];  measured_force (3);
+      measured_state (6): [p, p'];  measured_force (3);  contact (1);
       desired_state (9): [p_d, p'_d, p''_d];  desired_force (3): F_d;
       virtual_desired_position (3): p_fd;  has_estimate (3).
     Output ports:
@@ -68,6 +76,7 @@ class HybridController(LeafSystem):
             [[mass], *vec, [1.0 if implicit_damping else 0.0]])))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
+        self._contact = self.DeclareVectorInputPort("contact", 1)
         self._desired = self.DeclareVectorInputPort("desired_state", 9)
         self._fd = self.DeclareVectorInputPort("desired_force", 3)
         self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
@@ -99,7 +108,9 @@ class HybridController(LeafSystem):
         fc, mode, b_sem = self._control(context)
         prm = context.get_numeric_parameter(0).value().tolist()
         mass, dt = prm[0], self.period
-        f = self._force.Eval(context).tolist()
+        fd = self._fd.Eval(context).tolist()
+        f = [fi if math.isfinite(fi) else fd[i]  # a dropout: no force error
+             for i, fi in enumerate(self._force.Eval(context).tolist())]
         v = discrete_state.value(0)[4:].tolist()
         if mode and prm[19] > 0.5:  # implicit damping: b_sem acts on v[n+1]
             v = [(v[i] + dt * (fc[i] + b_sem[i] * self._state.Eval(context)[3 + i] - f[i])
@@ -111,18 +122,19 @@ class HybridController(LeafSystem):
     def _control(self, context):
         """(F_c, mode, b_sem) from the current inputs: eq. (4)."""
         x = self._state.Eval(context).tolist()
-        f = self._force.Eval(context).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         mass = prm[0]
-        if f[0] == 0.0 and f[1] == 0.0 and f[2] == 0.0:  # ||F|| = 0
+        if not self._contact.Eval(context)[0] > 0.5:  # ||F|| = 0
             des = self._desired.Eval(context).tolist()
             return [motion_control(mass, prm[1 + i], prm[4 + i], x[i], x[3 + i],
                                    des[i], des[3 + i], des[6 + i])
                     for i in range(3)], 0.0, None
+        f = self._force.Eval(context).tolist()
         fd = self._fd.Eval(context).tolist()
         pfd = self._pfd.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
         b_sem = [semi_active_damping(prm[10 + i], prm[13 + i], prm[16 + i], x[i],
-                                     pfd[i] if has[i] > 0.5 else None) for i in range(3)]
-        return [force_control(fd[i], f[i], prm[7 + i], b_sem[i], x[3 + i])
-                for i in range(3)], 1.0, b_sem
+                                     pfd[i] if has[i] > 0.5 and math.isfinite(pfd[i])
+                                     else None) for i in range(3)]
+        return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], prm[7 + i],
+                              b_sem[i], x[3 + i]) for i in range(3)], 1.0, b_sem

@@ -24,33 +24,44 @@ def lowpass_coefficient(cutoff_hz, period):
     return math.exp(-2.0 * math.pi * cutoff_hz * period) if cutoff_hz > 0 else 0.0
 
 
-def unit_gaussians(seed, index):
-    """Six unit Gaussians for sample `index` of a sensor seeded with `seed`:
-    a pure function of both (counter-based), so the noise is reproducible and
-    its whole state is the sample index in the Context."""
-    return np.random.default_rng((int(seed), int(index))).standard_normal(6).tolist()
+def sample_draws(seed, index):
+    """The random numbers of sample `index` of a sensor seeded with `seed`:
+    six unit Gaussians (white noise w, bias walk w_b) and three uniforms on
+    [0, 1) (dropout, spike, spike sign). A pure function of both
+    (counter-based), so the noise is reproducible and its whole state is the
+    sample index in the Context."""
+    rng = np.random.default_rng((int(seed), int(index)))
+    return rng.standard_normal(6).tolist() + rng.random(3).tolist()
+
+
+DROPOUT_MODES = ("stale", "nan")
 
 
 class ThresholdedForceSensor(LeafSystem):
     """The measured force, as a real sensor reports it, every `period`:
 
-      y[n] = threshold_beta(saturate(quantise(lowpass(u[n] + sigma w[n]) + bias[n])))
+      r[n] = saturate(quantise(lowpass(u[n] + sigma w[n]) + bias[n])) + spike[n]
+      y[n] = threshold_beta(dropout(r[n - delay]))
 
     white noise sigma w, a first-order low-pass filter, a bias (constant
     plus a random walk, bias[n+1] = bias[n] + sigma_b sqrt(period) w_b[n]),
-    quantisation to `quantum`, saturation at +-`range`, then the threshold:
-    every axis reads zero while the norm is not above beta. Each stage is off
-    at its default (0). w and w_b are seeded unit Gaussians drawn per sample
-    (`unit_gaussians`). (Drake's RandomSource is not used: it updates before
-    discrete updates at the same instant, so a logger and an estimator
-    sampling at t_n would see different noise.)
+    quantisation to `quantum`, saturation at +-`range`, spikes of
+    +-`spike_magnitude` on every axis with probability `spike_probability`,
+    a pure delay of `delay_samples` samples, dropouts with probability
+    `dropout_probability` (the reading repeats the last one, "stale", or is
+    NaN, "nan", with the contact flag held), then the threshold: every axis
+    reads zero while the norm is not above beta. Each stage is off at its
+    default (0). The random numbers are seeded per sample (`sample_draws`).
+    (Drake's RandomSource is not used: it updates before discrete updates
+    at the same instant, so a logger and an estimator sampling at t_n would
+    see different noise.)
 
-    The output at t_n is a function of the input at t_n and of the state, so
-    a consumer sampling it at t_n reads the sample taken at t_n with no
-    latency; consumers must sample it at its period. With every stateful
-    stage off (noise, filter, bias walk) the sensor has no state and
-    declares no event (in the point-mass simulations the plant, which
-    samples it every step, sets the rate).
+    Without delay the output at t_n is a function of the input at t_n and of
+    the state, so a consumer sampling it at t_n reads the sample taken at t_n
+    with no latency; consumers must sample it at its period. With every
+    stateful stage off the sensor has no state and declares no event (in
+    the point-mass simulations the plant, which samples it every step, sets
+    the rate).
 
     Input ports:
       force (3): the true force.
@@ -58,32 +69,51 @@ class ThresholdedForceSensor(LeafSystem):
       measured_force (3), contact (1): 1.0 while the norm is above beta.
     Parameters (one vector): threshold beta (1), noise_std sigma (3),
       bias (3), bias_walk_std sigma_b (3, N/sqrt(s)), quantum (1), range (1),
-      seed (1).
+      seed (1), spike_probability (1), spike_magnitude (1),
+      dropout_probability (1).
     Discrete state (only with a stateful stage on): [filter output y[n-1]
-      (3), walking bias (3), sample index n (1), w[n] (3), w_b[n] (3)].
+      (3), walking bias (3), sample index n (1), this sample's draws (9),
+      last output (3), last contact flag (1), delay line (3 delay_samples,
+      oldest first)].
     """
+
+    FILTER, WALK, INDEX, DRAWS, LAST, LAST_CONTACT, DELAY = (
+        slice(0, 3), slice(3, 6), 6, slice(7, 16), slice(16, 19), 19, 20)
 
     def __init__(self, threshold, noise_std=(0.0, 0.0, 0.0), period=1e-3,
                  lowpass_cutoff_hz=0.0, bias=(0.0, 0.0, 0.0),
                  bias_walk_std=(0.0, 0.0, 0.0), quantum=0.0, range=0.0, seed=0,
-                 offset=0.0):
+                 offset=0.0, spike_probability=0.0, spike_magnitude=0.0,
+                 dropout_probability=0.0, dropout_mode="stale", delay_samples=0):
         super().__init__()
         if not threshold >= 0:
             raise ValueError("threshold must be >= 0")
         if not period > 0:
             raise ValueError("period must be > 0")
-        if not (lowpass_cutoff_hz >= 0 and quantum >= 0 and range >= 0):
-            raise ValueError("lowpass_cutoff_hz, quantum and range must be >= 0")
+        if not (lowpass_cutoff_hz >= 0 and quantum >= 0 and range >= 0
+                and spike_magnitude >= 0):
+            raise ValueError("lowpass_cutoff_hz, quantum, range and spike_magnitude "
+                             "must be >= 0")
+        if not (0 <= spike_probability <= 1 and 0 <= dropout_probability <= 1):
+            raise ValueError("spike_probability and dropout_probability must be in [0, 1]")
+        if dropout_mode not in DROPOUT_MODES:
+            raise ValueError(f"dropout_mode must be one of {DROPOUT_MODES}")
+        if int(delay_samples) != delay_samples or delay_samples < 0:
+            raise ValueError("delay_samples must be an integer >= 0")
         self.period = float(period)
         self._alpha = lowpass_coefficient(lowpass_cutoff_hz, period)
+        self._delay = int(delay_samples)
+        self._nan_dropouts = dropout_mode == "nan"
         self.DeclareNumericParameter(BasicVector(np.concatenate(
-            [[threshold], noise_std, bias, bias_walk_std, [quantum, range, seed]]
-        ).astype(float)))
+            [[threshold], noise_std, bias, bias_walk_std,
+             [quantum, range, seed, spike_probability, spike_magnitude,
+              dropout_probability]]).astype(float)))
         self._force = self.DeclareVectorInputPort("force", 3)
         self._stateful = (self._alpha > 0 or any(s > 0 for s in noise_std)
-                          or any(s > 0 for s in bias_walk_std))
+                          or any(s > 0 for s in bias_walk_std) or spike_probability > 0
+                          or dropout_probability > 0 or self._delay > 0)
         if self._stateful:
-            self.DeclareDiscreteState(np.zeros(13))
+            self.DeclareDiscreteState(np.zeros(self.DELAY + 3 * self._delay))
             self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
             self.DeclareInitializationDiscreteUpdateEvent(self._start)
         deps = {self.all_input_ports_ticket(), self.all_parameters_ticket(),
@@ -93,20 +123,17 @@ class ThresholdedForceSensor(LeafSystem):
         self.DeclareVectorOutputPort("contact", 1, self._calc_contact,
                                      prerequisites_of_calc=deps)
 
-    def _filtered(self, context, prm):
-        """(lowpass(u + sigma w), bias) at the current sample."""
+    def _raw(self, context, prm, x):
+        """(r[n], the new filter output) of the current sample, before delay,
+        dropout and threshold; x is the state as a list (None: stateless)."""
         f = self._force.Eval(context).tolist()
         bias = prm[4:7]
-        if self._stateful:
-            x = context.get_discrete_state(0).value().tolist()
-            a = self._alpha
-            f = [a * x[i] + (1.0 - a) * (f[i] + prm[1 + i] * x[7 + i]) for i in range(3)]
+        lowpassed = None
+        if x is not None:
+            a, draws = self._alpha, x[self.DRAWS]
+            f = [a * x[i] + (1.0 - a) * (f[i] + prm[1 + i] * draws[i]) for i in range(3)]
+            lowpassed = f
             bias = [bias[i] + x[3 + i] for i in range(3)]
-        return f, bias
-
-    def _read(self, context):
-        prm = context.get_numeric_parameter(0).value().tolist()
-        f, bias = self._filtered(context, prm)
         quantum, limit = prm[10], prm[11]
         if bias[0] or bias[1] or bias[2]:
             f = [f[i] + bias[i] for i in range(3)]
@@ -114,25 +141,49 @@ class ThresholdedForceSensor(LeafSystem):
             f = [quantum * round(fi / quantum) for fi in f]
         if limit > 0:
             f = [min(max(fi, -limit), limit) for fi in f]
+        if x is not None and x[self.DRAWS][7] < prm[13]:  # a spike on every axis
+            jump = prm[14] if x[self.DRAWS][8] < 0.5 else -prm[14]
+            f = [fi + jump for fi in f]
+        return f, lowpassed
+
+    def _read(self, context):
+        """(reading, in_contact) at the current sample."""
+        prm = context.get_numeric_parameter(0).value().tolist()
+        if not self._stateful:
+            return thresholded_reading(self._raw(context, prm, None)[0], prm[0])
+        x = context.get_discrete_state(0).value().tolist()
+        if self._delay:
+            f = x[self.DELAY:self.DELAY + 3]  # the oldest reading in the line
+        else:
+            f = self._raw(context, prm, x)[0]
+        if x[self.DRAWS][6] < prm[15]:  # a dropout
+            if self._nan_dropouts:
+                return [math.nan] * 3, x[self.LAST_CONTACT] > 0.5
+            return x[self.LAST], x[self.LAST_CONTACT] > 0.5
         return thresholded_reading(f, prm[0])
 
     def _start(self, context, discrete_state):
-        # Sample 0's noise; the filter starts settled on the first reading.
+        # Sample 0's draws; the filter starts settled on the first reading
+        # and the delay line full of it.
         prm = context.get_numeric_parameter(0).value().tolist()
-        w = unit_gaussians(prm[12], 0)
         f = self._force.Eval(context).tolist()
-        discrete_state.set_value(0, np.array(
-            [f[i] + prm[1 + i] * w[i] for i in range(3)] + [0.0] * 3 + [0.0] + w))
+        x = f + [0.0] * 3 + [0.0] + sample_draws(prm[12], 0) + [0.0] * 4 + f * self._delay
+        discrete_state.set_value(0, np.array(x))
 
     def _sample(self, context, discrete_state):
         prm = context.get_numeric_parameter(0).value().tolist()
-        f, _ = self._filtered(context, prm)
         x = discrete_state.value(0).tolist()
+        raw, lowpassed = self._raw(context, prm, x)
+        reading, contact = self._read(context)
         root = math.sqrt(self.period)
-        walk = [x[3 + i] + prm[7 + i] * root * x[10 + i] for i in range(3)]
-        index = x[6] + 1.0
+        walk = [x[3 + i] + prm[7 + i] * root * x[self.DRAWS][3 + i] for i in range(3)]
+        index = x[self.INDEX] + 1.0
+        if not all(map(math.isfinite, reading)):  # a NaN dropout: keep the last output
+            reading = x[self.LAST]
+        line = (x[self.DELAY + 3:] + raw) if self._delay else []
         discrete_state.set_value(0, np.array(
-            f + walk + [index] + unit_gaussians(prm[12], index)))
+            lowpassed + walk + [index] + sample_draws(prm[12], index) + list(reading)
+            + [1.0 if contact else 0.0] + line))
 
     def _calc_force(self, context, output):
         output.set_value(self._read(context)[0])

@@ -14,7 +14,9 @@ def control(state, force, desired=np.zeros(9), fd=(10.0, 10.0, 10.0),
             pfd=(0.0, 0.0, 0.0), has=(1.0, 1.0, 1.0), period=0.0):
     ctrl = HybridController(period=period, **GAINS)
     c = ctrl.CreateDefaultContext()
+    contact = [1.0 if np.any(np.asarray(force) != 0) else 0.0]
     for name, value in (("measured_state", state), ("measured_force", force),
+                        ("contact", contact),
                         ("desired_state", desired), ("desired_force", fd),
                         ("virtual_desired_position", pfd), ("has_estimate", has)):
         ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
@@ -65,3 +67,12 @@ def test_sampled_controller_holds_its_command():
 def test_bad_gains_are_refused():
     with pytest.raises(ValueError, match="mass"):
         HybridController(**{**GAINS, "mass": 0.0})
+
+
+def test_dropout_and_implausible_estimate_keep_the_command_finite_and_bounded():
+    v = np.array([0.1, 0.1, 0.1])
+    fc, mode = control(np.r_[0.0, 0.0, 0.0, v], [np.nan, 6.0, 6.0],
+                       pfd=[np.inf, 1e9, 0.0], has=[1.0, 1.0, 1.0])
+    assert np.all(np.isfinite(fc)) and mode == 1.0
+    assert fc[0] == pytest.approx(10.0 - (1.0 + 50.0) * 0.1)  # no force error, b_v_max
+    assert fc[1] == pytest.approx(10.0 + 6.0 * 4.0 - (2.0 + 50.0) * 0.1)  # b_v saturates

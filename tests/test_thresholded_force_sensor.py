@@ -96,3 +96,53 @@ def test_bias_random_walk_grows_like_the_square_root_of_time():
     ends = [simulate_sensor([0.0, 0.0, 0.0], 10.0, seed=s, threshold=0.0,
                             bias_walk_std=(0.5, 0.0, 0.0))[-1, 0] for s in range(40)]
     assert np.std(ends) == pytest.approx(0.5 * np.sqrt(10.0), rel=0.3)
+
+
+def test_pure_delay_reports_the_reading_of_d_samples_before():
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import LogVectorOutput, Sine
+    builder = DiagramBuilder()
+    sensor = builder.AddSystem(ThresholdedForceSensor(0.0, period=0.01, delay_samples=3))
+    ramp = builder.AddSystem(Sine(10.0, 1.0, 0.0, 3))
+    builder.Connect(ramp.get_output_port(0), sensor.GetInputPort("force"))
+    truth = LogVectorOutput(ramp.get_output_port(0), builder, 0.01)
+    seen = LogVectorOutput(sensor.GetOutputPort("measured_force"), builder, 0.01)
+    sim = Simulator(builder.Build())
+    sim.AdvanceTo(1.0)
+    u = truth.FindLog(sim.get_context()).data().T
+    y = seen.FindLog(sim.get_context()).data().T
+    np.testing.assert_allclose(y[10:], u[7:-3], atol=1e-12)
+
+
+def test_spikes_hit_at_the_configured_rate_and_size():
+    y = simulate_sensor([20.0, 0.0, 0.0], 50.0, threshold=0.0, spike_probability=0.02,
+                        spike_magnitude=30.0)
+    spikes = np.abs(y[:, 0] - 20.0) > 1.0
+    assert spikes.mean() == pytest.approx(0.02, abs=0.006)
+    np.testing.assert_allclose(np.abs(y[spikes, 0] - 20.0), 30.0)
+
+
+@pytest.mark.parametrize("mode", ["stale", "nan"])
+def test_dropouts_repeat_the_last_reading_or_read_nan_with_contact_held(mode):
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+    builder = DiagramBuilder()
+    sensor = builder.AddSystem(ThresholdedForceSensor(
+        1.0, period=0.01, noise_std=(0.1, 0.1, 0.1), dropout_probability=0.2,
+        dropout_mode=mode, seed=4))
+    force = builder.AddSystem(ConstantVectorSource([10.0, 10.0, 10.0]))
+    builder.Connect(force.get_output_port(), sensor.GetInputPort("force"))
+    y = LogVectorOutput(sensor.GetOutputPort("measured_force"), builder, 0.01)
+    c = LogVectorOutput(sensor.GetOutputPort("contact"), builder, 0.01)
+    sim = Simulator(builder.Build())
+    sim.AdvanceTo(5.0)
+    y = y.FindLog(sim.get_context()).data().T
+    contact = c.FindLog(sim.get_context()).data().T[:, 0]
+    assert np.all(contact[1:] == 1.0)  # held through dropouts
+    if mode == "nan":
+        dropped = np.isnan(y[:, 0])
+    else:
+        dropped = np.r_[False, np.all(y[1:] == y[:-1], axis=1)]
+    assert dropped.mean() == pytest.approx(0.2, abs=0.06)
