@@ -21,7 +21,9 @@ def _bfgs(config, offset):
         min_velocity_excitation=config.min_velocity_excitation,
         min_decorrelation=config.min_decorrelation,
         force_noise_std=config.force_noise_std,
-        max_stiffness_error=config.max_stiffness_error, offset=offset)
+        max_stiffness_error=config.max_stiffness_error, offset=offset,
+        outlier_threshold=config.outlier_threshold,
+        max_consecutive_outliers=config.max_consecutive_outliers)
 
 
 def _peer(cls):

@@ -79,6 +79,8 @@ class EstimatorConfig:
     min_decorrelation: float = 1e-6  # 1 - rho^2 of position and velocity changes
     force_noise_std: float = 0.0  # N, the least residual noise assumed in a fit
     max_stiffness_error: float = 0.05  # hold fits whose k standard error is larger
+    outlier_threshold: float = 0.0  # N: reject samples the estimate misses by more (0: off)
+    max_consecutive_outliers: int = 5  # then accept: the environment changed
     # The peer estimators' (type != bfgs) keyword arguments, by name.
     parameters: dict[str, float] = dc.field(default_factory=dict)
 
@@ -310,6 +312,9 @@ def validate(s: Scenario):
     _check_number("estimator.min_decorrelation", t.min_decorrelation, lo=0.0, hi=1.0)
     _check_number("estimator.force_noise_std", t.force_noise_std, **NONNEGATIVE)
     _check_number("estimator.max_stiffness_error", t.max_stiffness_error, **POSITIVE)
+    _check_number("estimator.outlier_threshold", t.outlier_threshold, **NONNEGATIVE)
+    _check_number("estimator.max_consecutive_outliers", t.max_consecutive_outliers, lo=0,
+                  hi=10000, integer=True)
     if t.type == "bfgs" and t.parameters:
         raise ScenarioError("estimator.parameters: only the peer estimators take "
                             f"parameters; bfgs has named fields (got {sorted(t.parameters)})")

@@ -38,6 +38,11 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       residual noise taken as the fit's own and at least force_noise_std)
       the estimate is held.
 
+    A sample whose force the current estimate misses by more than
+    outlier_threshold on a touching axis is rejected as a spike (counted);
+    after max_consecutive_outliers in a row the environment is taken to have
+    changed and samples are accepted until the estimate explains them again.
+
     Both modes stop after max_iterations or when the gradient norm is at
     most epsilon: in the literal mode the gradient of eq. (11) in physical
     units, as printed; in the windowed mode the scaled gradient relative to
@@ -50,19 +55,21 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
     Discrete state groups beyond the base's estimate:
       1 inverse_hessian (9): per axis (h11, h12, h22) of B^-1.
       2 window (9 * window): rows [F_xyz, p_xyz, p'_xyz] x sample, newest last.
-      3 counters (6): [contact samples in the window per axis (3), fits,
-        BFGS iterations of the last update (sum over axes), rejected samples].
+      3 counters (7): [contact samples in the window per axis (3), fits,
+        BFGS iterations of the last update (sum over axes), rejected samples
+        (non-finite, outliers, fits with k <= 0), outliers in a row].
     Parameters (one vector): delta1, delta2, epsilon, max_iterations,
       min_position_excitation (m), min_velocity_excitation (m/s),
       min_decorrelation (1 - rho^2 of the position and velocity changes),
-      force_noise_std (N), max_stiffness_error (relative).
+      force_noise_std (N), max_stiffness_error (relative),
+      outlier_threshold (N, 0 = off), max_consecutive_outliers.
     """
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
                  mode="windowed", window=20, max_iterations=50,
                  min_position_excitation=1e-7, min_velocity_excitation=1e-5,
                  min_decorrelation=1e-6, force_noise_std=0.0, max_stiffness_error=0.05,
-                 offset=0.0):
+                 offset=0.0, outlier_threshold=0.0, max_consecutive_outliers=5):
         super().__init__(period, z0[0], z0[1], offset)
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}")
@@ -75,10 +82,10 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         self.DeclareNumericParameter(BasicVector(np.array(
             [delta1, delta2, epsilon, max_iterations, min_position_excitation,
              min_velocity_excitation, min_decorrelation, force_noise_std,
-             max_stiffness_error], float)))
+             max_stiffness_error, outlier_threshold, max_consecutive_outliers], float)))
         self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
         self.DeclareDiscreteState(np.zeros(9 * self._w))
-        self.DeclareDiscreteState(np.zeros(6))
+        self.DeclareDiscreteState(np.zeros(7))
         # _valid[c]: which differences to the newest sample belong to the last
         # c samples (a constant table, not state).
         self._valid = np.arange(1 - self._w, 0)[None, :] >= 1 - np.arange(self._w + 1)[:, None]
@@ -108,6 +115,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         # An axis whose reading is zero while another axis is in contact is
         # not touching its own surface: its sample is not contact data.
         touching = [fi != 0.0 for fi in f]
+        if self._is_outlier(prm, est, cnt, f, p, v, touching):
+            if cnt[6] < prm[10]:
+                cnt[5] += 1.0
+                cnt[6] += 1.0
+                discrete_state.set_value(3, np.array(cnt))
+                return
+            # max_consecutive_outliers in a row: the environment changed;
+            # accept samples until the estimate explains them again.
+        else:
+            cnt[6] = 0.0
         for i in range(3):
             if touching[i] and est[12 + i] == 0.0:  # first contact: eq. (9) from z0
                 est[6 + i] = surface_from_force(p[i], v[i], f[i], est[i], est[3 + i])
@@ -121,6 +138,17 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(1, np.array(h))
         discrete_state.set_value(3, np.array(cnt))
+
+    @staticmethod
+    def _is_outlier(prm, est, cnt, f, p, v, touching):
+        """A sample the current estimate (once fitted) misses by more than
+        outlier_threshold on a touching axis."""
+        threshold = prm[9]
+        if not threshold > 0 or cnt[3] == 0.0:
+            return False
+        return any(touching[i] and est[12 + i] > 0.0
+                   and abs(f[i] - est[i] * (p[i] - est[6 + i]) - est[3 + i] * v[i]) > threshold
+                   for i in range(3))
 
     def _update_literal(self, prm, est, h, cnt, f, p, v, touching):
         delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])

@@ -141,3 +141,30 @@ def test_parameters_out_of_range_are_refused():
         BfgsImpedanceEstimator(period=1e-3, z0=[0, 0])
     with pytest.raises(ValueError, match="mode"):
         BfgsImpedanceEstimator(period=1e-3, z0=[1000, 0], mode="nope")
+
+
+def test_spikes_are_rejected_and_counted():
+    h = Harness(outlier_threshold=2.0)
+    f, p, v = kv_samples(40, depth=1e-4)
+    for n in range(10):
+        h.step(f[n], p[n], v[n])
+    k = h.out("stiffness").copy()
+    for n in range(10, 40):
+        spike = 30.0 if n % 7 == 0 else 0.0
+        h.step(f[n] + spike, p[n], v[n])
+    counters = h.context.get_discrete_state(3).value()
+    assert counters[5] == sum(1 for n in range(10, 40) if n % 7 == 0)
+    np.testing.assert_allclose(h.out("stiffness"), k, rtol=1e-3)
+    np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+
+
+def test_a_lasting_change_is_accepted_after_max_consecutive_outliers():
+    h = Harness(outlier_threshold=2.0, max_consecutive_outliers=3)
+    f, p, v = kv_samples(40, depth=1e-4)
+    for n in range(10):
+        h.step(f[n], p[n], v[n])
+    for n in range(10, 20):  # the surface moved 1 mm: a lasting offset
+        h.step(f[n] + K * 1e-3, p[n], v[n])
+    counters = h.context.get_discrete_state(3).value()
+    # Three rejected, then the other seven entered the windows (10 + 7).
+    np.testing.assert_array_equal(counters[:3], [17, 17, 17])
