@@ -16,7 +16,7 @@ def collect_logs(station, context):
     """{name: samples x dims} of every logged signal on the loop's sample
     times, plus "time". The estimator's signals, piecewise constant between
     its updates, are held onto those times (exactly)."""
-    from diagrams.point_mass_station import ESTIMATE_LAYOUT
+    from diagrams.contact_loop import ESTIMATE_LAYOUT
     loop = station.loop_logger.FindLog(context)
     time = loop.sample_times()
     logs = {"time": time}

@@ -11,17 +11,12 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
-                                        Multiplexer, TrajectorySource)
 
-from diagrams.estimators import make_estimator
-from diagrams.point_mass_station import ESTIMATE_LAYOUT, desired_trajectory
+from diagrams.contact_loop import add_contact_loop, add_loggers
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
-from systems.hybrid_controller import HybridController
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
 from systems.tared_wrist_force import TaredWristForce
-from systems.thresholded_force_sensor import ThresholdedForceSensor
 from systems.tool_frame_state import ToolFrameState
 
 # The task frame A: x along world x, z along world -z (down, into the
@@ -148,7 +143,7 @@ def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
 
 def build_ur10_station(scenario, meshcat=None):
     """The closed loop of a UR10 scenario, logged every controller period."""
-    u, cc, sc = scenario.ur10, scenario.controller, scenario.sensor
+    u, cc = scenario.ur10, scenario.controller
     if not cc.period > 0:
         raise ValueError("controller.period: must be > 0 on the UR10 (its control period)")
     # The plant's output ports read zero until its first step, so everything
@@ -210,46 +205,18 @@ def build_ur10_station(scenario, meshcat=None):
     builder.Connect(plant.get_body_poses_output_port(), tool_state.GetInputPort("body_poses"))
     builder.Connect(plant.get_body_spatial_velocities_output_port(),
                     tool_state.GetInputPort("body_spatial_velocities"))
-    sensor = builder.AddNamedSystem("force_sensor", ThresholdedForceSensor(
-        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
-        lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
-        bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
-        seed=sc.seed, spike_probability=sc.spike_probability,
-        spike_magnitude=sc.spike_magnitude, dropout_probability=sc.dropout_probability,
-        dropout_mode=sc.dropout_mode, delay_samples=sc.delay_samples, offset=sample))
-    builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
-    estimator = builder.AddNamedSystem("estimator", make_estimator(scenario.estimator,
-                                                                   sample))
-    controller = builder.AddNamedSystem("controller", HybridController(
-        mass=cc.mass, kp1=cc.kp1, kd=cc.kd, kp2=cc.kp2, bf=cc.bf,
-        lam=cc.virtual_damping_gain, bv_max=cc.max_virtual_damping, period=cc.period,
-        implicit_damping=cc.implicit_damping, offset=sample,
-        initial_velocity=[0.0, 0.0, u.approach_speed]))
     # Free motion: approach along z at the commanded speed from the start pose.
     p0 = R_AW @ tip.CalcPoseInWorld(context).translation()
-    trajectory = builder.AddNamedSystem("desired_trajectory", TrajectorySource(
-        desired_trajectory([[p0[0]], [p0[1]], [p0[2], u.approach_speed]],
-                           scenario.simulation_duration + 1.0), output_derivative_order=2))
-    desired_force = builder.AddNamedSystem(
-        "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
+    loop = add_contact_loop(
+        builder, scenario, tool_state.GetOutputPort("state"), wrist.GetOutputPort("force"),
+        polynomial=[[p0[0]], [p0[1]], [p0[2], u.approach_speed]], offset=sample,
+        controller_options={"initial_velocity": [0.0, 0.0, u.approach_speed]})
     speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
         plant, arm, tip, R_AW, q0, period=cc.period, offset=2 * sample,
         hold_gain=u.hold_gain, qdot0=qdot0))
     gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
         plant, arm, q0, cc.period, offset=sample))
-
-    for name in ("measured_force", "contact"):
-        builder.Connect(sensor.GetOutputPort(name), estimator.GetInputPort(name))
-    builder.Connect(tool_state.GetOutputPort("state"), estimator.GetInputPort("measured_state"))
-    builder.Connect(desired_force.get_output_port(), estimator.GetInputPort("desired_force"))
-    builder.Connect(tool_state.GetOutputPort("state"), controller.GetInputPort("measured_state"))
-    for name in ("measured_force", "contact"):
-        builder.Connect(sensor.GetOutputPort(name), controller.GetInputPort(name))
-    builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
-    builder.Connect(desired_force.get_output_port(), controller.GetInputPort("desired_force"))
-    for name in ("virtual_desired_position", "has_estimate"):
-        builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
-    builder.Connect(controller.GetOutputPort("velocity_command"),
+    builder.Connect(loop.controller.GetOutputPort("velocity_command"),
                     speedl.GetInputPort("velocity_command"))
     builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
     builder.Connect(plant.get_state_output_port(arm), gravity.GetInputPort("robot_state"))
@@ -265,21 +232,8 @@ def build_ur10_station(scenario, meshcat=None):
         ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
             publish_period=cc.period, newtons_per_meter=200.0))
 
-    loop = []
-    for name, (system, port) in LOOP_LOGGED.items():
-        out = builder.GetSubsystemByName(system).GetOutputPort(port)
-        builder.ExportOutput(out, name)
-        loop.append(out)
-    mux = builder.AddNamedSystem("log.loop_signals", Multiplexer([o.size() for o in loop]))
-    for i, out in enumerate(loop):
-        builder.Connect(out, mux.get_input_port(i))
-    loop_logger = LogVectorOutput(mux.get_output_port(), builder, cc.period)
-    loop_logger.set_name("log.loop")
-    for name in ESTIMATE_LAYOUT:
-        builder.ExportOutput(estimator.GetOutputPort(name), name)
-    estimate_logger = LogVectorOutput(estimator.GetOutputPort("estimate"), builder,
-                                      estimator.period)
-    estimate_logger.set_name("log.estimate")
+    loop_logger, estimate_logger = add_loggers(builder, LOOP_LOGGED, loop.estimator,
+                                               cc.period)
     diagram = builder.Build()
 
     def initialize(root_context):
