@@ -13,6 +13,7 @@ from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import DiagramBuilder
 
 from diagrams.contact_loop import add_contact_loop, add_loggers
+from diagrams.point_mass_station import Station
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
@@ -58,15 +59,8 @@ def add_model(parser, path, field):
 
 
 @dc.dataclass
-class Ur10Station:
-    """A built diagram, its loggers (as diagrams.point_mass_station.Station),
-    the truth along the task z axis and the start configuration."""
-    diagram: object
-    loop_logger: object
-    estimate_logger: object
-    loop_logged: dict
-    axes: list
-    truth: dict  # k, b, p_e: lists over `axes`
+class Ur10Station(Station):
+    """A Station (the truth along the task z axis) with the arm's start."""
     q0: np.ndarray
     initialize: object  # initialize(diagram_context): the arm's start velocity
     camera_target: list  # world point to frame: the surface under the tip

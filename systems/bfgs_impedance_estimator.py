@@ -102,11 +102,10 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[:3] = 0.0
                 discrete_state.set_value(3, cnt)
             return
-        f = self._measured_force.Eval(context).tolist()
-        x = self._measured_state.Eval(context).tolist()
-        if not all(map(math.isfinite, f + x)):
-            discrete_state.get_mutable_vector(3).SetAtIndex(5, counters[5] + 1.0)
+        sample = self._finite_sample(context, discrete_state, 3, 5)
+        if sample is None:
             return
+        f, x, _ = sample
         prm = context.get_numeric_parameter(0).value().tolist()
         est = discrete_state.value(0).tolist()
         h = discrete_state.value(1).tolist()

@@ -78,14 +78,11 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        f = self._measured_force.Eval(context).tolist()
-        x = self._measured_state.Eval(context).tolist()
-        fd = self._desired_force.Eval(context).tolist()
-        cnt = discrete_state.value(3).tolist()
-        if not all(map(math.isfinite, f + x + fd)):
-            cnt[3] += 1.0
-            discrete_state.set_value(3, np.array(cnt))
+        sample = self._finite_sample(context, discrete_state, 3, 3)
+        if sample is None:
             return
+        f, x, fd = sample
+        cnt = discrete_state.value(3).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         q1, q2, q3, r = prm[0], prm[1], prm[2], prm[self.R]
         p01, p02, p03 = prm[4], prm[5], prm[6]

@@ -136,14 +136,11 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                 a[6:9] = 0.0
                 discrete_state.set_value(3, a)
             return
-        f = self._measured_force.Eval(context).tolist()
-        x = self._measured_state.Eval(context).tolist()
-        fd = self._desired_force.Eval(context).tolist()
-        cnt = discrete_state.value(4).tolist()
-        if not all(map(math.isfinite, f + x + fd)):
-            cnt[3] += 1.0
-            discrete_state.set_value(4, np.array(cnt))
+        sample = self._finite_sample(context, discrete_state, 4, 3)
+        if sample is None:
             return
+        f, x, fd = sample
+        cnt = discrete_state.value(4).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         est = discrete_state.value(0).tolist()
         th = discrete_state.value(1).tolist()

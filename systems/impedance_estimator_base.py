@@ -1,6 +1,8 @@
 """The port interface every environment-impedance estimator shares, so that a
 peer estimator drops in where the paper's estimator stands."""
 
+import math
+
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
@@ -58,6 +60,20 @@ class ImpedanceEstimatorBase(LeafSystem):
                     c.get_discrete_state(0).value()[sl]),
                 prerequisites_of_calc=xd)
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
+
+    def _finite_sample(self, context, discrete_state, counters, rejected):
+        """The sample (F, [p, p'], F_d) as lists, or None if any of it is not
+        finite, in which case counters[rejected] (group `counters`) is
+        incremented: a bad sample changes nothing but that counter."""
+        f = self._measured_force.Eval(context).tolist()
+        x = self._measured_state.Eval(context).tolist()
+        fd = self._desired_force.Eval(context).tolist()
+        if all(map(math.isfinite, f + x + fd)):
+            return f, x, fd
+        cnt = discrete_state.value(counters).copy()
+        cnt[rejected] += 1.0
+        discrete_state.set_value(counters, cnt)
+        return None
 
     def _store_estimate(self, context, discrete_state, est):
         """Write est = [k, b, p_e, (ignored), has] as lists, with p_fd."""

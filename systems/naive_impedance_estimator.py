@@ -38,14 +38,11 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        f = self._measured_force.Eval(context).tolist()
-        x = self._measured_state.Eval(context).tolist()
-        fd = self._desired_force.Eval(context).tolist()
-        cnt = discrete_state.value(1).tolist()
-        if not all(map(math.isfinite, f + x + fd)):
-            cnt[2] += 1.0
-            discrete_state.set_value(1, np.array(cnt))
+        sample = self._finite_sample(context, discrete_state, 1, 2)
+        if sample is None:
             return
+        f, x, fd = sample
+        cnt = discrete_state.value(1).tolist()
         min_pen = context.get_numeric_parameter(0).GetAtIndex(0)
         est = discrete_state.value(0).tolist()
         for i in range(3):

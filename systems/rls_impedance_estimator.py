@@ -122,14 +122,11 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        f = self._measured_force.Eval(context).tolist()
-        x = self._measured_state.Eval(context).tolist()
-        fd = self._desired_force.Eval(context).tolist()
-        cnt = discrete_state.value(4).tolist()
-        if not all(map(math.isfinite, f + x + fd)):
-            cnt[3] += 1.0
-            discrete_state.set_value(4, np.array(cnt))
+        sample = self._finite_sample(context, discrete_state, 4, 3)
+        if sample is None:
             return
+        f, x, fd = sample
+        cnt = discrete_state.value(4).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         inv_lambda, r = 1.0 / prm[self.LAMBDA], prm[self.R]
         p0k, p0b, p0c = prm[self.P0K], prm[self.P0B], prm[self.P0C]
