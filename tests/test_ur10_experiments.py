@@ -79,7 +79,7 @@ def screenshot(html, png, tmp_path):
                     "--use-angle=swiftshader", "--disable-gpu", "--no-first-run",
                     "--disable-background-networking", "--disable-component-update",
                     "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
-                    "--window-size=640,480", "--virtual-time-budget=6000",
+                    "--window-size=640,480", "--virtual-time-budget=20000",
                     f"--screenshot={png}", Path(html).as_uri()],
                    check=True, capture_output=True, timeout=120)
     from matplotlib.image import imread
