@@ -99,7 +99,8 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        mode = (np.linalg.norm(np.nan_to_num(logs["measured_force"]), axis=1) > 0).astype(float)
+        reading = np.nan_to_num(logs["measured_force"])
+        mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
         np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
         summary["figures"] = [p.name for p in write_figures(
             logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
