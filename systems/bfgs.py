@@ -7,6 +7,8 @@ scipy.optimize.line_search would serve for the line search, but it tests the
 strong Wolfe conditions and costs tens of microseconds a call.
 """
 
+import math
+
 
 def wolfe_line_search(phi, phi0, slope0, delta1, delta2, gamma0=1.0, max_iterations=60):
     """A step length gamma satisfying the Wolfe conditions, eqs. (21)-(22).
@@ -40,7 +42,7 @@ def bfgs_inverse_update(h, s, y):
     hy1 = h11 * y[0] + h12 * y[1]
     hy2 = h12 * y[0] + h22 * y[1]
     yhy = y[0] * hy1 + y[1] * hy2
-    a = 1.0 / ys + yhy / (ys * ys)
+    a = (1.0 + yhy / ys) / ys  # 1/ys + yhy/ys^2, without squaring a tiny ys
     return (h11 + a * s[0] * s[0] - 2.0 * hy1 * s[0] / ys,
             h12 + a * s[0] * s[1] - (hy1 * s[1] + s[0] * hy2) / ys,
             h22 + a * s[1] * s[1] - 2.0 * hy2 * s[1] / ys)
@@ -90,7 +92,10 @@ def bfgs_minimize(cost, z, h, delta1, delta2, epsilon, max_iterations,
         value, g_new = cost(z_new)
         s = (z_new[0] - z[0], z_new[1] - z[1])
         y = (g_new[0] - g[0], g_new[1] - g[1])
-        if y[0] * s[0] + y[1] * s[1] > 0.0:
+        ys = y[0] * s[0] + y[1] * s[1]
+        # Curvature condition, relative to the vectors' sizes (a vanishing
+        # y's would overflow the update).
+        if ys > 1e-12 * math.hypot(*y) * math.hypot(*s):
             h = bfgs_inverse_update(h, s, y)  # eq. (20)
         z, g = z_new, g_new
         it += 1

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
+from estimator_harness import FD, EstimatorHarness
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
 
 K = np.array([1e4, 2e4, 5e4])
 B = np.array([10.0, 10.0, 20.0])
 PE = np.array([0.05, 0.01, 0.02])
-FD = np.array([10.0, 20.0, 50.0])
 
 
 def kv_samples(n, dt=1e-3, depth=0.0):
@@ -20,22 +20,9 @@ def kv_samples(n, dt=1e-3, depth=0.0):
     return f, p, v
 
 
-class Harness:
+class Harness(EstimatorHarness):
     def __init__(self, **kwargs):
-        kwargs.setdefault("z0", [1000.0, 0.0])
-        self.est = BfgsImpedanceEstimator(period=1e-3, **kwargs)
-        self.context = self.est.CreateDefaultContext()
-        self.est.GetInputPort("desired_force").FixValue(self.context, FD)
-
-    def step(self, f, p, v, contact=1.0):
-        c = self.context
-        self.est.GetInputPort("measured_force").FixValue(c, np.asarray(f, float))
-        self.est.GetInputPort("contact").FixValue(c, [contact])
-        self.est.GetInputPort("measured_state").FixValue(c, np.concatenate([p, v]))
-        c.SetDiscreteState(self.est.EvalUniquePeriodicDiscreteUpdate(c))
-
-    def out(self, name):
-        return self.est.GetOutputPort(name).Eval(self.context)
+        super().__init__(BfgsImpedanceEstimator, **kwargs)
 
     def inverse_hessians(self):
         h = self.context.get_discrete_state(1).value().reshape(3, 3)

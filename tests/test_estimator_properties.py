@@ -18,7 +18,9 @@ SAMPLE = st.tuples(st.lists(FINITE, min_size=3, max_size=3),   # force
                    st.lists(SMALL, min_size=3, max_size=3),    # position
                    st.lists(FINITE, min_size=3, max_size=3),   # velocity
                    st.booleans())                               # contact flag
-SETTINGS = settings(max_examples=40, deadline=None,
+# derandomize: the same examples every run, so CI never meets a new one by
+# chance (raise max_examples locally to search harder).
+SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 
 

@@ -8,11 +8,11 @@ from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
 from systems.naive_impedance_estimator import NaiveImpedanceEstimator
 from systems.rls_impedance_estimator import RlsImpedanceEstimator
+from estimator_harness import FD, EstimatorHarness  # noqa: E402
 
 K = np.array([1e4, 2e4, 5e4])
 B = np.array([10.0, 10.0, 20.0])
 PE = np.array([0.05, 0.01, 0.02])
-FD = np.array([10.0, 20.0, 50.0])
 DIR = np.array([1.0, 0.5, 0.3])  # per-axis scale of the motion
 # Hunt-Crossley ground truth: F = k x^1.5 + lam x^1.5 x' (about 5-6 N at
 # the settled depth, lam / k = 1 s/m, so damping is ~10% at 0.1 m/s).
@@ -57,27 +57,7 @@ def hc_run(n, depth=0.0):
     return KH * x ** NH + LH * x ** NH * v, p, v
 
 
-class Harness:
-    def __init__(self, cls, **kwargs):
-        kwargs.setdefault("z0", [1000.0, 0.0])
-        self.est = cls(period=1e-3, **kwargs)
-        self.context = self.est.CreateDefaultContext()
-        self.est.GetInputPort("desired_force").FixValue(self.context, FD)
-
-    def step(self, f, p, v, contact=1.0):
-        c = self.context
-        self.est.GetInputPort("measured_force").FixValue(c, np.asarray(f, float))
-        self.est.GetInputPort("contact").FixValue(c, [contact])
-        self.est.GetInputPort("measured_state").FixValue(c, np.concatenate([p, v]))
-        c.SetDiscreteState(self.est.EvalUniquePeriodicDiscreteUpdate(c))
-
-    def run(self, f, p, v):
-        for n in range(len(f)):
-            self.step(f[n], p[n], v[n])
-
-    def out(self, name):
-        return self.est.GetOutputPort(name).Eval(self.context).copy()
-
+class Harness(EstimatorHarness):
     def state(self):
         c = self.context
         return [c.get_discrete_state(i).value().copy()
