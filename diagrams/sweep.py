@@ -1,0 +1,723 @@
+"""A Monte Carlo robustness campaign of the point-mass loop.
+
+Every trial draws its own environment and sensor from its own seed and runs
+the whole diagram (plant, thresholded sensor, estimator, controller) through
+`diagrams.run.simulate`; its scenario is the base scenario (`BASE_SCENARIO`
+overridden by `BASE_TEXT`) overridden by the trial's draws, built with
+`load_scenario` so it is validated like any user's.
+
+Per trial, from `numpy.random.default_rng(trial_seed)`, on each of the three
+axes independently (`RANGES`):
+  stiffness k        log-uniform in [1e2, 1e5] N/m
+  damping b          uniform in [0, 50] N s/m
+  surface position   the base's (40 mm) plus a uniform offset in [-2, 2] cm
+  noise_std          uniform in [0, 0.2] N
+and once per trial the threshold beta, uniform in [max(1, 10 x the largest
+noise_std), 5] N (so free motion never reads contact: the norm of three
+axes' noise would have to reach 10 sigma), and the sensor seed = the trial
+seed. The estimator's force_noise_std is the trial's smallest noise_std
+(the fit's own residual takes over where it is larger). The desired
+trajectory is placed per trial so that every axis reaches its own surface
+in the same plant step (see `trial_overrides`).
+
+A trial succeeds when (TOLERANCES; per axis, on the final values):
+  |k - k_true| <= 5 % of k_true,
+  |p_e - p_e_true| <= 0.5 mm + 10 noise_std / k_true,
+  |F - F_d| <= 5 % of F_d + 3 noise_std (the true force at the end),
+no logged signal is NaN or infinite, and nothing raised (a trial that
+raises is a crash, recorded with its one-line error). The damping b is
+reported (error percentiles, relative and in N s/m) but not judged: near
+b = 0 a relative error means nothing, and the estimator's b is good to
+about 1 N s/m (p99) under this noise.
+
+Why the p_e noise term. The estimator takes p_e from eq. (9) at the newest
+sample alone (one noisy force: resolution noise_std / k), and on a soft
+surface pressed F_d / k deep it extrapolates its window's line over that
+depth, which scales the k error by the depth; both are noise_std / k
+multiples and vanish without noise. Measured on soft (k < 1000 N/m) axes:
+median 0.8, p99 3.9, worst 7 noise_std / k. The summary also counts the
+trials that pass with 3 noise_std / k and with 0.5 mm flat.
+
+The campaign (`run_sweep`) writes DIR/trials/NNNNN.json as each trial
+finishes (atomically: a temporary file, then os.replace), skips trials whose
+file exists (so rerunning an interrupted command resumes it), and writes
+DIR/summary.json at the end (and, with complete = false, when interrupted).
+Trials run in local processes (concurrent.futures.ProcessPoolExecutor,
+spawned) or, given a scheduler address, on a Dask distributed cluster
+(imported only then; its workers need this project importable).
+"""
+
+import json
+import math
+import os
+import sys
+import time
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+# -- the campaign's definition ----------------------------------------------
+
+BASE_SCENARIO = "paper_sim1"
+
+# Overrides of BASE_SCENARIO shared by every trial (the trial's draws are
+# applied on top). Why these numbers: see the module docstring of
+# scripts/sweep.py and the comments here.
+BASE_TEXT = """\
+# The sweep's base: paper_sim1 with gains and estimator settings that keep
+# the loop stable and the estimates honest on k in [1e2, 1e5] N/m, b in
+# [0, 50] N s/m, noise_std in [0, 0.2] N, at the 0.2 ms loop period (M = 1).
+# Each trial overrides environment, sensor threshold/noise/seed, the start
+# velocity and the desired trajectory (diagrams/sweep.py trial_overrides).
+# 2 s, contact at 0.4 s: the slowest surface (k = 100, b = 50) settles
+# with tau = (b + bf / (1 + kp2)) / k = 0.67 s; at 2 s its force is 3.5 %
+# short of F_d.
+simulation_duration: 2.0
+log_period: 2.0e-4
+environment:
+  surface_position: [0.04, 0.04, 0.04]  # trials add up to +-2 cm per axis
+plant:
+  mass: 1.0
+  viscous_friction: [0.0, 0.0, 0.0]
+  time_step: 2.0e-4
+  substeps: 64
+  initial_position: [0.0, 0.0, 0.0]
+sensor:
+  period: 2.0e-4
+estimator:
+  type: bfgs
+  mode: windowed
+  period: 1.0e-3
+  z0: [1000.0, 0.0]
+  epsilon: 1.0e-3
+  # 300 samples (0.3 s): long enough to span much of a soft surface's
+  # approach, short enough that a stiff surface's ringing is not drowned
+  # by samples at rest (every residual is anchored on the newest, noisy
+  # sample). Measured on 200 trials: 600 left 17 axes' k more than 5 %
+  # off, stiff ones among them; 20 to 100 left soft surfaces' k that far
+  # off on 5-30 % of their axes.
+  window: 300
+  max_iterations: 50
+  # Hold fits on windows that cannot identify (k, b): position changes
+  # below 0.1 mm or velocity changes below 2 cm/s RMS (the noise-driven
+  # jitter at rest is about 1 um and 1 mm/s; a window holding only the tail
+  # of a stiff surface's ringing let fits 6 % off through), or position
+  # and velocity changes correlated beyond |rho| = 0.95 (a soft surface's
+  # overdamped creep, where k and b trade off: with the default 1e-6 even
+  # a nearly noise-free (0.5 mN) soft fit ended 4 % off).
+  min_position_excitation: 1.0e-4
+  min_velocity_excitation: 2.0e-2
+  min_decorrelation: 0.1
+  max_stiffness_error: 0.02
+controller:
+  period: 0.0
+  mass: 1.0
+  kp1: [2000.0, 2000.0, 2000.0]
+  kd: [100.0, 100.0, 100.0]
+  # (1 + kp2) k T^2 / M = 0.12 at k = 1e5 (< 4);
+  # ((1 + kp2) b + bf + bv_max) T / M = 0.6 at b = 50 (< 2).
+  kp2: [29.0, 29.0, 29.0]
+  # The zero-order hold costs about kp2 k T / 2 = 290 N s/m of damping at
+  # k = 1e5; bf = 500 keeps a stiff, undamped surface from ringing up
+  # (bf = 50 lost contact at k = 6.7e4, b = 4).
+  bf: [500.0, 500.0, 500.0]
+  # lambda = 1e4 slowed soft surfaces (4 of 200 trials' final force off).
+  virtual_damping_gain: [2000.0, 2000.0, 2000.0]
+  max_virtual_damping: [1000.0, 1000.0, 1000.0]
+  # 40 N: the force range a fit sees is what identifies k against the
+  # noise (at 20 N, 4 of 60 trials ended with k more than 5 % off; at 40,
+  # none). beta <= 5 N stays far below it.
+  desired_force: [40.0, 40.0, 40.0]
+"""
+
+# Every axis reaches its surface at CONTACT_TIME - half a plant step.
+CONTACT_TIME = 0.4  # s
+
+NOISE_MAX = 0.2  # N
+BETA_NOISE_RATIO = 10.0  # beta >= this x the largest noise_std (per axis)
+RANGES = {
+    "stiffness": {"law": "log-uniform", "low": 1e2, "high": 1e5, "unit": "N/m"},
+    "damping": {"law": "uniform", "low": 0.0, "high": 50.0, "unit": "N s/m"},
+    "surface_offset": {"law": "uniform", "low": -0.02, "high": 0.02, "unit": "m"},
+    "noise_std": {"law": "uniform", "low": 0.0, "high": NOISE_MAX, "unit": "N"},
+    "threshold": {"law": "uniform", "low": 1.0, "high": 5.0, "unit": "N",
+                  "note": f"low raised to {BETA_NOISE_RATIO:g} x the largest noise_std"},
+}
+
+TOLERANCES = {
+    "k_relative": 0.05,
+    "p_e_m": 5e-4,
+    "p_e_noise_sigmas": 10.0,  # plus this many noise_std / k_true (see below)
+    "force_relative": 0.05,
+    "force_noise_sigmas": 3.0,  # plus this many noise_std
+    "b_in_success": False,
+}
+
+SWEEP_VERSION = 1
+
+
+# -- one trial ----------------------------------------------------------------
+
+def trial_seed(seed, index):
+    """The seed of trial `index` of a campaign seeded with `seed`: a 32-bit
+    integer (it is also the sensor's seed) from numpy's SeedSequence."""
+    return int(np.random.SeedSequence([int(seed), int(index)]).generate_state(1)[0])
+
+
+def draw_trial(seed):
+    """The random parameters of the trial with this seed (lists per axis)."""
+    rng = np.random.default_rng(int(seed))
+    r = RANGES
+    k = np.exp(rng.uniform(math.log(r["stiffness"]["low"]), math.log(r["stiffness"]["high"]), 3))
+    b = rng.uniform(r["damping"]["low"], r["damping"]["high"], 3)
+    offset = rng.uniform(r["surface_offset"]["low"], r["surface_offset"]["high"], 3)
+    noise = rng.uniform(r["noise_std"]["low"], r["noise_std"]["high"], 3)
+    beta_low = max(r["threshold"]["low"], BETA_NOISE_RATIO * float(noise.max()))
+    beta = beta_low + (r["threshold"]["high"] - beta_low) * rng.random()
+    return {"stiffness": k.tolist(), "damping": b.tolist(), "surface_offset": offset.tolist(),
+            "noise_std": noise.tolist(), "threshold": float(beta)}
+
+
+def _base_scenario(base, base_text):
+    from diagrams.scenario import load_scenario
+    return load_scenario(base, base_text)
+
+
+def trial_overrides(params, base_scenario, seed):
+    """The trial's fields over the base scenario, as a nested dict.
+
+    The desired trajectory p_d = p_0 + v t is a ramp from the start position
+    that reaches every axis's surface at the same instant, half a plant step
+    before CONTACT_TIME, with the start velocity on it (so the motion branch
+    tracks it exactly). Why: detection is on the norm of the force, and the
+    estimator takes every nonzero reading as contact data; with noise an
+    axis that has not touched its own surface yet reads nonzero (noise)
+    once another axis is detected, and those samples are not Kelvin-Voigt
+    data. Arriving together, every axis touches before the first detection.
+    """
+    p0 = np.asarray(base_scenario.plant.initial_position, float)
+    surface = np.asarray(base_scenario.environment.surface_position, float) \
+        + np.asarray(params["surface_offset"], float)
+    arrival = CONTACT_TIME - 0.5 * base_scenario.plant.time_step
+    v = (surface - p0) / arrival
+    return {
+        "environment": {"stiffness": params["stiffness"], "damping": params["damping"],
+                        "surface_position": surface.tolist()},
+        "plant": {"initial_velocity": v.tolist()},
+        "sensor": {"threshold": params["threshold"], "noise_std": params["noise_std"],
+                   "seed": int(seed)},
+        "estimator": {"force_noise_std": float(min(params["noise_std"]))},
+        "desired_trajectory": {"polynomial": [[float(a), float(b)] for a, b in zip(p0, v)]},
+    }
+
+
+def _merge(base, over):
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = _merge(out[key], value) if isinstance(value, dict) and isinstance(
+            out.get(key), dict) else value
+    return out
+
+
+def trial_scenario_text(seed, base=BASE_SCENARIO, base_text=BASE_TEXT):
+    """The YAML overriding `base` for the trial with this seed: BASE_TEXT
+    with the trial's draws merged in."""
+    import yaml  # pyyaml ships with drake
+    base_scenario = _base_scenario(base, base_text)
+    over = trial_overrides(draw_trial(seed), base_scenario, seed)
+    merged = _merge(yaml.safe_load(base_text) or {}, over)
+    return yaml.safe_dump(merged, default_flow_style=None, sort_keys=False)
+
+
+def trial_scenario(seed, base=BASE_SCENARIO, base_text=BASE_TEXT):
+    """The validated Scenario of the trial with this seed."""
+    from diagrams.scenario import load_scenario
+    return load_scenario(base, trial_scenario_text(seed, base, base_text))
+
+
+def _finite(x):
+    return None if x is None or not math.isfinite(x) else float(x)
+
+
+def evaluate(summary, logs, noise_std, tolerances=TOLERANCES):
+    """Per-axis errors of a run's summary, NaN checks and success."""
+    est, truth = summary["estimate"], summary["truth"]
+    k, kt = np.asarray(est["k"], float), np.asarray(truth["k"], float)
+    b, bt = np.asarray(est["b"], float), np.asarray(truth["b"], float)
+    pe, pet = np.asarray(est["p_e"], float), np.asarray(truth["p_e"], float)
+    f = np.asarray(summary["force_final"], float)
+    fd = np.asarray(summary["force_desired"], float)
+    sigma = np.asarray(noise_std, float)
+    with np.errstate(all="ignore"):
+        errors = {
+            "k_relative": np.abs(k - kt) / kt,
+            "b_relative": np.abs(b - bt) / np.maximum(bt, 1e-12),
+            "b_abs": np.abs(b - bt),
+            "p_e_m": np.abs(pe - pet),
+            "force_relative": np.abs(f - fd) / np.abs(fd),
+        }
+    nan_signals = sorted(key for key, value in logs.items() if not np.all(np.isfinite(value)))
+    limits = {
+        "k_relative": np.full(3, tolerances["k_relative"]),
+        "p_e_m": tolerances["p_e_m"] + tolerances["p_e_noise_sigmas"] * sigma / kt,
+        "force_relative": tolerances["force_relative"]
+        + tolerances["force_noise_sigmas"] * sigma / np.abs(fd),
+    }
+    reasons = []
+    for name, limit in limits.items():
+        bad = ~(errors[name] <= limit)  # NaN fails
+        for i in np.flatnonzero(bad):
+            reasons.append(f"{name}[{'xyz'[i]}] {errors[name][i]:.4g} > {limit[i]:.4g}")
+    if nan_signals:
+        reasons.insert(0, "non-finite values in " + ", ".join(nan_signals))
+    return ({key: [_finite(v) for v in value] for key, value in errors.items()},
+            {key: value.tolist() for key, value in limits.items()}, nan_signals, reasons)
+
+
+def run_trial(seed, base=BASE_SCENARIO, base_text=BASE_TEXT, index=None):
+    """Simulate the trial with this seed; returns its result record (a
+    JSON-able dict). Never raises: an exception is a crash record with its
+    one-line error."""
+    started = time.perf_counter()
+    record = {"index": index, "seed": int(seed), "base": base,
+              "params": None, "status": "crash"}
+    try:
+        from diagrams.run import simulate
+        from diagrams.results import summarize
+        record["params"] = draw_trial(seed)
+        scenario = trial_scenario(seed, base, base_text)
+        station, logs, wall = simulate(scenario, progress=None)
+        summary = summarize(scenario, f"sweep_{seed}", logs, wall, station.axes, station.truth)
+        errors, limits, nan_signals, reasons = evaluate(summary, logs,
+                                                        scenario.sensor.noise_std)
+        record.update({
+            "status": "ok" if not reasons else "failed",
+            "success": not reasons,
+            "nan": bool(nan_signals),
+            "reasons": reasons,
+            "errors": errors,
+            "limits": limits,
+            "truth": summary["truth"],
+            "estimate": summary["estimate"],
+            "force_final": summary["force_final"],
+            "force_desired": summary["force_desired"],
+            "detection_time_s": summary["detection_time_s"][0],
+            "contact_losses_after_detection": summary["contact_losses_after_detection"],
+            "force_overshoot": summary["force_overshoot"],
+            "sim_wall_time_s": wall,
+        })
+    except Exception as e:  # noqa: BLE001 - a crash is a result
+        record.update({"status": "crash", "success": False, "nan": False,
+                       "error": one_line_error(e),
+                       "traceback": traceback.format_exc(limit=8)})
+    record["wall_time_s"] = time.perf_counter() - started
+    return record
+
+
+COMPARED_FIELDS = ("status", "params", "errors", "estimate", "force_final", "reasons", "error")
+
+
+def _close(a, b, rtol):
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_close(a[k], b[k], rtol) for k in a)
+    if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        return len(a) == len(b) and all(_close(x, y, rtol) for x, y in zip(a, b))
+    if isinstance(a, float) or isinstance(b, float):
+        if a is None or b is None or isinstance(a, (bool, str)) or isinstance(b, (bool, str)):
+            return False
+        return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=rtol,
+                                                                  abs_tol=1e-15)
+    return a == b
+
+
+def records_match(a, b, rtol=1e-9):
+    """Whether two results of one trial agree (COMPARED_FIELDS, numbers to
+    rtol: reruns agree to about 1e-15, not bit for bit, because BLAS
+    reductions depend on memory alignment)."""
+    return all(_close(a.get(k), b.get(k), rtol) for k in COMPARED_FIELDS)
+
+
+def one_line_error(e):
+    text = " ".join(str(e).split())
+    return f"{type(e).__name__}: {text}" if text else type(e).__name__
+
+
+# -- results on disk ------------------------------------------------------------
+
+def trial_path(out_dir, index):
+    return Path(out_dir) / "trials" / f"{index:05d}.json"
+
+
+def write_json_atomic(path, data):
+    """Write JSON to path via a temporary file in the same directory and
+    os.replace, so a reader (or an interrupted run) never sees half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1, allow_nan=True)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_trial(out_dir, index):
+    """The recorded result of trial `index`, or None (missing or unreadable:
+    a file cut short is treated as not written)."""
+    try:
+        with open(trial_path(out_dir, index)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+class SweepError(ValueError):
+    """A campaign that cannot start as asked (one line, names the option)."""
+
+
+def _manifest(seed, base, base_text):
+    return {"version": SWEEP_VERSION, "seed": int(seed), "base": base, "base_text": base_text}
+
+
+def _same_campaign(have, want):
+    """Same version, seed, base and base settings (comments and layout of
+    the base text aside)."""
+    import yaml
+    try:
+        return (have["version"] == want["version"] and have["seed"] == want["seed"]
+                and have["base"] == want["base"]
+                and yaml.safe_load(have["base_text"]) == yaml.safe_load(want["base_text"]))
+    except (KeyError, TypeError, yaml.YAMLError):
+        return False
+
+
+def check_manifest(out_dir, seed, base, base_text):
+    """DIR/sweep.json records what a campaign directory holds; resuming it
+    with another seed or base would mix two campaigns."""
+    path = Path(out_dir) / "sweep.json"
+    want = _manifest(seed, base, base_text)
+    if path.exists():
+        try:
+            have = json.loads(path.read_text())
+        except ValueError:
+            have = None
+        if not _same_campaign(have, want):
+            what = ("seed" if isinstance(have, dict) and have.get("seed") != want["seed"]
+                    else "base scenario")
+            raise SweepError(f"--out: {out_dir} holds a campaign with another {what} "
+                             f"({path}); use another --out or remove it")
+    else:
+        write_json_atomic(path, want)
+
+
+def read_manifest(out_dir):
+    try:
+        return json.loads((Path(out_dir) / "sweep.json").read_text())
+    except (OSError, ValueError):
+        return None
+
+
+# -- the campaign ---------------------------------------------------------------
+
+def _progress_line(done, total, counts, record, stream):
+    if stream is None:
+        return
+    status = record["status"]
+    if status == "crash":
+        detail = record.get("error", "")
+    else:
+        e = record["errors"]
+
+        def worst(key):
+            return max((v for v in e[key] if v is not None), default=float("nan"))
+        detail = (f"k {100 * worst('k_relative'):.2f} %, p_e {1e3 * worst('p_e_m'):.3f} mm, "
+                  f"F {100 * worst('force_relative'):.2f} %")
+        if status == "failed":
+            detail += " | " + "; ".join(record["reasons"][:2])
+    stream.write(f"[{done}/{total}] trial {record['index']:05d} seed {record['seed']}: "
+                 f"{status} ({detail}) {record['wall_time_s']:.1f} s | done {counts['done']}, "
+                 f"succeeded {counts['succeeded']}, failed {counts['failed']}, "
+                 f"crashed {counts['crashes']}\n")
+    stream.flush()
+
+
+def _count(records):
+    c = {"done": 0, "succeeded": 0, "failed": 0, "crashes": 0}
+    for r in records:
+        c["done"] += 1
+        if r["status"] == "crash":
+            c["crashes"] += 1
+        elif r.get("success"):
+            c["succeeded"] += 1
+        else:
+            c["failed"] += 1
+    return c
+
+
+def _percentiles(values):
+    v = np.asarray([x for x in values if x is not None and math.isfinite(x)], float)
+    if v.size == 0:
+        return {"median": None, "p90": None, "p99": None, "max": None, "n": 0}
+    p = np.percentile(v, [50, 90, 99])
+    return {"median": float(p[0]), "p90": float(p[1]), "p99": float(p[2]),
+            "max": float(v.max()), "n": int(v.size)}
+
+
+def _passes_with(record, p_e_noise_sigmas=None, p_e_floor=None):
+    """Whether a non-crashed record passes with another p_e tolerance
+    (the other criteria unchanged)."""
+    if record["status"] == "crash" or record.get("nan"):
+        return False
+    t = dict(TOLERANCES)
+    if p_e_noise_sigmas is not None:
+        t["p_e_noise_sigmas"] = p_e_noise_sigmas
+    if p_e_floor is not None:
+        t["p_e_m"] = p_e_floor
+    e, sigma, k = record["errors"], record["params"]["noise_std"], record["truth"]["k"]
+    fd = record["force_desired"]
+    for i in range(3):
+        checks = (
+            (e["k_relative"][i], t["k_relative"]),
+            (e["p_e_m"][i], t["p_e_m"] + t["p_e_noise_sigmas"] * sigma[i] / k[i]),
+            (e["force_relative"][i],
+             t["force_relative"] + t["force_noise_sigmas"] * sigma[i] / abs(fd[i])),
+        )
+        if any(v is None or not v <= limit for v, limit in checks):
+            return False
+    return True
+
+
+TOLERANCES_NOTE = (
+    "per axis, on the final values: |k - k_true| <= 5 % k_true; |p_e - p_e_true| <= 0.5 mm "
+    "+ 10 noise_std / k_true; |F_final - F_d| <= 5 % F_d + 3 noise_std (the true force at the "
+    "end); no non-finite logged value; no exception. b is reported, not judged. The p_e noise "
+    "term: eq. (9) takes p_e from the newest single noisy sample (resolution noise_std / k) "
+    "and, on a soft surface pressed F_d / k deep, extrapolates the window's fit over that "
+    "depth; both scale with noise_std / k, and on soft (k < 200 N/m), noisy axes they reach "
+    "about 7 noise_std / k. success_with_stricter_p_e gives the counts at 3 noise_std / k "
+    "and at 0.5 mm flat.")
+
+
+def summarize_sweep(records, seed, trials, base, base_text, wall_time_s, ran, workers,
+                    scheduler, previous=None):
+    """The campaign's summary.json dictionary from its trial records.
+    previous: the summary an earlier invocation of the same campaign wrote
+    (its wall time is carried into campaign_wall_time_s)."""
+    counts = _count(records)
+    errors = {}
+    for key in ("k_relative", "b_relative", "b_abs", "p_e_m", "force_relative"):
+        errors[key] = _percentiles(v for r in records if r["status"] != "crash"
+                                   for v in r["errors"][key])
+    failed = [r for r in records if r["status"] != "ok"]
+    before = 0.0
+    if previous:
+        before = previous.get("campaign_wall_time_s", previous.get("wall_time_s")) or 0.0
+    return {
+        "trials": trials,
+        "recorded": counts["done"],
+        "complete": counts["done"] == trials,
+        "succeeded": counts["succeeded"],
+        "failed": counts["failed"],
+        "crashes": counts["crashes"],
+        "nan_count": sum(1 for r in records if r.get("nan")),
+        "success_rate": counts["succeeded"] / trials if trials else None,
+        "error_percentiles": errors,
+        "error_percentiles_note": "over every axis of every trial that did not crash; "
+                                  "k, b, force relative to the truth (b: to max(b, 1e-12), "
+                                  "so b_abs in N s/m is the useful one near b = 0); p_e in m",
+        "tolerances": TOLERANCES,
+        "tolerances_note": TOLERANCES_NOTE,
+        "success_with_stricter_p_e": {
+            "p_e 0.5 mm + 3 noise_std / k": sum(_passes_with(r, p_e_noise_sigmas=3.0)
+                                                for r in records),
+            "p_e 0.5 mm": sum(_passes_with(r, p_e_noise_sigmas=0.0) for r in records),
+        },
+        "ranges": RANGES,
+        "failure_seeds": [r["seed"] for r in failed],
+        "failures": [{"index": r["index"], "seed": r["seed"], "status": r["status"],
+                      "why": r.get("error") or "; ".join(r.get("reasons", []))}
+                     for r in failed],
+        "seed": int(seed),
+        "base": base,
+        "base_text": base_text,
+        "contact_time_s": CONTACT_TIME,
+        "wall_time_s": wall_time_s,
+        "campaign_wall_time_s": before + wall_time_s,
+        "invocations": (previous.get("invocations", 1) if previous else 0) + 1,
+        "ran_this_invocation": ran,
+        "resumed": counts["done"] - ran,
+        "trial_wall_time_s": _percentiles(r["wall_time_s"] for r in records),
+        "workers": workers,
+        "scheduler": scheduler,
+        "rerun": "scripts/sweep.py --rerun SEED --out DIR",
+    }
+
+
+def run_sweep(trials, seed, out_dir, workers=None, scheduler=None, base=BASE_SCENARIO,
+              base_text=BASE_TEXT, progress=sys.stderr, trial_fn=run_trial):
+    """Run (or resume) a campaign of `trials` trials into out_dir; returns
+    its summary (also written to out_dir/summary.json; an interrupted run
+    writes one with complete = false before it re-raises).
+
+    workers: local processes (default os.cpu_count()); scheduler: a Dask
+    scheduler address, which replaces the local processes. trial_fn(seed,
+    base, base_text, index) -> record is what runs (a module-level function,
+    so that it pickles)."""
+    started = time.perf_counter()
+    out = Path(out_dir)
+    _base_scenario(base, base_text)  # a bad base fails here, once
+    # An unreachable scheduler fails here, before anything is written.
+    client = _connect(scheduler) if scheduler else None
+    try:
+        return _sweep(trials, seed, out, workers, scheduler, client, base, base_text,
+                      progress, trial_fn, started)
+    finally:
+        if client is not None:
+            client.close()
+
+
+def _sweep(trials, seed, out, workers, scheduler, client, base, base_text, progress,
+           trial_fn, started):
+    out.mkdir(parents=True, exist_ok=True)
+    check_manifest(out, seed, base, base_text)
+    try:
+        previous = json.loads((out / "summary.json").read_text())
+    except (OSError, ValueError):
+        previous = None
+    records, pending = {}, []
+    for i in range(trials):
+        r = read_trial(out, i)
+        if r is not None and r.get("seed") == trial_seed(seed, i):
+            records[i] = r
+        else:
+            pending.append(i)
+    counts = _count(records.values())
+    if progress is not None and records:
+        progress.write(f"resuming: {len(records)} of {trials} trials already in "
+                       f"{out / 'trials'}\n")
+    workers = workers or os.cpu_count() or 1
+    ran = 0
+
+    def finished(i, record):
+        nonlocal ran, counts
+        record["index"] = i
+        write_json_atomic(trial_path(out, i), record)
+        records[i] = record
+        ran += 1
+        counts = _count(records.values())
+        _progress_line(len(records), trials, counts, record, progress)
+
+    def crashed(i, e):
+        rec = {"index": i, "seed": trial_seed(seed, i), "base": base, "params": None,
+               "status": "crash", "success": False, "nan": False,
+               "error": one_line_error(e), "wall_time_s": 0.0}
+        finished(i, rec)
+
+    def summary():
+        done = [records[i] for i in sorted(records)]
+        result = summarize_sweep(done, seed, trials, base, base_text,
+                                 time.perf_counter() - started, ran,
+                                 None if scheduler else workers, scheduler, previous)
+        write_json_atomic(out / "summary.json", result)
+        return result
+
+    try:
+        if pending and scheduler:
+            _run_dask(client, pending, seed, base, base_text, trial_fn, finished, crashed)
+        elif pending:
+            _run_local(min(workers, len(pending)), pending, seed, base, base_text, trial_fn,
+                       finished, crashed)
+    except BaseException:
+        summary()  # what finished, with complete = false
+        raise
+    return summary()
+
+
+def _run_local(workers, pending, seed, base, base_text, trial_fn, finished, crashed):
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+    # spawn: a fresh interpreter per worker (pydrake is not fork-safe).
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as ex:
+        futures = {ex.submit(trial_fn, trial_seed(seed, i), base, base_text, i): i
+                   for i in pending}
+        try:
+            for fut in as_completed(futures):
+                i = futures[fut]
+                try:
+                    record = fut.result()
+                except BrokenProcessPool:
+                    raise
+                except Exception as e:  # noqa: BLE001 - the trial function raised
+                    crashed(i, e)
+                    continue
+                finished(i, record)
+        except BaseException:
+            for fut in futures:
+                fut.cancel()
+            raise
+
+
+def _connect(address):
+    """A Dask client on the scheduler at address (dask imported only here)."""
+    from dask.distributed import Client
+    try:
+        return Client(address)
+    except (OSError, ValueError, TypeError) as e:  # refused, timed out, malformed
+        raise SweepError(f"--scheduler: cannot reach {address}: "
+                         + " ".join(str(e).split())) from None
+
+
+def _run_dask(client, pending, seed, base, base_text, trial_fn, finished, crashed):
+    from dask.distributed import as_completed
+    futures = {}
+    for i in pending:
+        fut = client.submit(trial_fn, trial_seed(seed, i), base, base_text, i, pure=False)
+        futures[fut] = i
+    try:
+        for fut in as_completed(list(futures)):
+            i = futures[fut]
+            if fut.status == "error":
+                crashed(i, fut.exception())
+                continue
+            try:
+                record = fut.result()
+            except Exception as e:  # noqa: BLE001 - the trial function raised
+                crashed(i, e)
+                continue
+            finished(i, record)
+    except BaseException:
+        client.cancel(list(futures))
+        raise
+
+
+def report(summary):
+    """A few lines for the terminal."""
+    e = summary["error_percentiles"]
+
+    def row(key, scale, unit):
+        p = e[key]
+        if p["n"] == 0:
+            return f"  {key:15s} -"
+        return (f"  {key:15s} median {scale * p['median']:.4g}, p90 {scale * p['p90']:.4g}, "
+                f"p99 {scale * p['p99']:.4g}, max {scale * p['max']:.4g} {unit}")
+    partial = "" if summary["complete"] else f" (only {summary['recorded']} recorded)"
+    lines = [
+        f"sweep: {summary['trials']} trials (seed {summary['seed']}, base {summary['base']}): "
+        f"{summary['succeeded']} succeeded, {summary['failed']} failed, "
+        f"{summary['crashes']} crashed, {summary['nan_count']} with NaN{partial}; "
+        f"{summary['campaign_wall_time_s']:.1f} s wall ({summary['ran_this_invocation']} run "
+        f"in this invocation, {summary['wall_time_s']:.1f} s; {summary['resumed']} resumed)",
+        "  errors over all axes:",
+        row("k_relative", 100, "%"), row("b_relative", 100, "%"), row("b_abs", 1, "N s/m"),
+        row("p_e_m", 1e3, "mm"), row("force_relative", 100, "%"),
+        "  passing with a stricter p_e tolerance: " + ", ".join(
+            f"{name}: {n}" for name, n in summary["success_with_stricter_p_e"].items()),
+    ]
+    if summary["failure_seeds"]:
+        shown = ", ".join(str(s) for s in summary["failure_seeds"][:10])
+        more = len(summary["failure_seeds"]) - 10
+        lines.append(f"  failure seeds: {shown}{f' (+{more} more)' if more > 0 else ''}"
+                     f"  (rerun one: scripts/sweep.py --rerun SEED)")
+    return "\n".join(lines)
