@@ -23,7 +23,8 @@ def _bfgs(config, offset):
         force_noise_std=config.force_noise_std,
         max_stiffness_error=config.max_stiffness_error, offset=offset,
         outlier_threshold=config.outlier_threshold,
-        max_consecutive_outliers=config.max_consecutive_outliers)
+        max_consecutive_outliers=config.max_consecutive_outliers,
+        anchor=config.anchor)
 
 
 def _peer(cls):

@@ -73,6 +73,9 @@ class EstimatorConfig:
     delta2: float = 0.5  # eq. (22)
     epsilon: float = 1e-3  # gradient tolerance (N in the windowed mode)
     window: int = 20  # contact samples in the windowed cost
+    # What the windowed cost's differences and eq. (9) are taken to: "newest"
+    # (the newest sample, REFERENCE.md section 2) or "mean" (the window's means).
+    anchor: str = "newest"
     max_iterations: int = 50  # BFGS iterations per sample and axis
     min_position_excitation: float = 1e-7  # m, RMS of position changes in the window
     min_velocity_excitation: float = 1e-5  # m/s, RMS of velocity changes in the window
@@ -294,6 +297,9 @@ def validate(s: Scenario):
     if t.mode not in ("windowed", "paper_literal"):
         raise ScenarioError("estimator.mode: must be one of ['windowed', "
                             f"'paper_literal'] (got {t.mode!r})")
+    if t.anchor not in ("newest", "mean"):
+        raise ScenarioError("estimator.anchor: must be one of ['newest', 'mean'] "
+                            f"(got {t.anchor!r})")
     _check_number("estimator.period", t.period, **PERIOD)
     _check_vector("estimator.z0", t.z0, n=2, lo=0.0)
     if not t.z0[0] > 0:

@@ -14,7 +14,7 @@ import sys
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.benchmarks import (estimator_update_cost, numpy_reference_loop,  # noqa: E402
-                                 realtime_factor, time_by_file)
+                                 python_loop_floor, realtime_factor, time_by_file)
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
 
@@ -52,6 +52,15 @@ def main():
         print(f"\nplain numpy loop of {name} (no estimator), same run: median "
               f"{reference:.3f} s, {scenarios[name].simulation_duration / reference:.2f}x "
               f"real time; the Drake diagram runs {ratio:.2f} times as fast")
+        pm = scenarios[name].plant
+        floor = python_loop_floor(pm.time_step, scenarios[name].simulation_duration,
+                                  args.repeats)
+        results["python_loop_floor"] = {"scenario": name, **floor}
+        print(f"the same loop's shape with do-nothing Python systems (plant update, sensor "
+              f"with 2 outputs, controller, logger), same run: {floor['realtime_factor']:.2f}x "
+              f"real time, {floor['us_per_step']:.1f} us per {pm.time_step * 1e3:g} ms step; "
+              f"{name} runs at {results[name]['realtime_factor'] / floor['realtime_factor']:.2f}"
+              " of that ceiling")
     results["time_by_file"] = {}
     for name in list(scenarios)[:1] + [n for n in scenarios if n.startswith("ur10")][:1]:
         shares = time_by_file(scenarios[name])

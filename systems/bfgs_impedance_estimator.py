@@ -10,6 +10,7 @@ from systems.bfgs import bfgs_minimize, is_positive_definite
 from systems.impedance_estimator_base import ImpedanceEstimatorBase
 
 MODES = ("windowed", "paper_literal")
+ANCHORS = ("newest", "mean")
 
 
 def surface_from_force(p, v, force, k, b):
@@ -28,10 +29,15 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       samples with p_e eliminated by eq. (9) at the newest sample N:
         r_i = (F_i - F_N) - k (p_i - p_N) - b (p'_i - p'_N),
         J(z) = mean_i r_i^2,
-      a convex quadratic in z = [k, b]. BFGS runs in variables scaled so that
+      a convex quadratic in z = [k, b] (REFERENCE.md section 2). With
+      anchor = "mean" the differences are taken to the window's mean
+      instead of its newest sample, and eq. (9) is applied to the window's
+      means: the least-squares fit of F = k p + b p' + c with an intercept,
+      which does not carry the newest sample's noise into every residual
+      and into p_e (its noise falls as 1 / sqrt(window)). BFGS runs in variables scaled so that
       the Hessian has a unit diagonal (where B^0 = I is meaningful); B^-1 is
       kept in physical units in the state and carried from sample to sample.
-      Then p_e follows from eq. (9) at sample N. While the window cannot
+      Then p_e follows from eq. (9) at sample N (or at the means). While the window cannot
       identify (k, b) (fewer than three samples, too little motion, position
       and velocity changes too nearly proportional, or a least-squares
       standard error of k above max_stiffness_error times k, with the
@@ -62,14 +68,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       min_position_excitation (m), min_velocity_excitation (m/s),
       min_decorrelation (1 - rho^2 of the position and velocity changes),
       force_noise_std (N), max_stiffness_error (relative),
-      outlier_threshold (N, 0 = off), max_consecutive_outliers.
+      outlier_threshold (N, 0 = off), max_consecutive_outliers,
+      anchor (0 = newest, 1 = mean).
     """
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
                  mode="windowed", window=20, max_iterations=50,
                  min_position_excitation=1e-7, min_velocity_excitation=1e-5,
                  min_decorrelation=1e-6, force_noise_std=0.0, max_stiffness_error=0.05,
-                 offset=0.0, outlier_threshold=0.0, max_consecutive_outliers=5):
+                 offset=0.0, outlier_threshold=0.0, max_consecutive_outliers=5,
+                 anchor="newest"):
         super().__init__(period, z0[0], z0[1], offset)
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}")
@@ -79,16 +87,22 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         self._w = int(window) if mode == "windowed" else 1
         if self._w < 3 and mode == "windowed":
             raise ValueError("window must be >= 3")
+        if anchor not in ANCHORS:
+            raise ValueError(f"anchor must be one of {ANCHORS}")
         self.DeclareNumericParameter(BasicVector(np.array(
             [delta1, delta2, epsilon, max_iterations, min_position_excitation,
              min_velocity_excitation, min_decorrelation, force_noise_std,
-             max_stiffness_error, outlier_threshold, max_consecutive_outliers], float)))
+             max_stiffness_error, outlier_threshold, max_consecutive_outliers,
+             float(anchor == "mean")], float)))
         self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
         self.DeclareDiscreteState(np.zeros(9 * self._w))
         self.DeclareDiscreteState(np.zeros(7))
         # _valid[c]: which differences to the newest sample belong to the last
         # c samples (a constant table, not state).
         self._valid = np.arange(1 - self._w, 0)[None, :] >= 1 - np.arange(self._w + 1)[:, None]
+        # _valid_all[c]: which samples of the window are the last c.
+        self._valid_all = (np.arange(1 - self._w, 1)[None, :]
+                           >= 1 - np.arange(self._w + 1)[:, None])
 
     # -- the periodic update -------------------------------------------------
 
@@ -194,9 +208,22 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             cnt[i] = float(min(int(cnt[i]) + 1, w)) if touching[i] else 0.0
         if max(cnt[:3]) < 3:
             return 0
-        d = new[:, :-1] - new[:, -1:]  # differences to the newest sample N
-        if min(cnt[:3]) < w:  # keep each axis's contact samples only
-            d *= self._valid[[int(c) for c in cnt[:3]] * 3]
+        full = min(cnt[:3]) >= w
+        rows = [int(c) for c in cnt[:3]] * 3  # each row's count of contact samples
+        if prm[11] > 0.5:  # anchor = mean: differences to the window's means
+            if full:
+                anchor = new.mean(axis=1)
+                d = new - anchor[:, None]
+            else:  # each axis's contact samples only
+                valid = self._valid_all[rows]
+                anchor = (new * valid).sum(axis=1) / np.maximum(rows, 1)
+                d = (new - anchor[:, None]) * valid
+        else:
+            anchor = new[:, -1]
+            d = new[:, :-1] - new[:, -1:]  # differences to the newest sample N
+            if not full:  # keep each axis's contact samples only
+                d *= self._valid[rows]
+        fa, pa, va = anchor[:3], anchor[3:6], anchor[6:]
         # Gram matrix of the rows [dF_xyz, dp_xyz, dp'_xyz] (one BLAS call).
         gram = (d @ d.T).tolist()
         delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
@@ -248,7 +275,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             if sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
                 continue
             est[i], est[3 + i] = z
-            est[6 + i] = surface_from_force(pN[i], vN[i], fN[i], z[0], z[1])  # eq. (9)
+            est[6 + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
             h[3 * i:3 * i + 3] = hi
             cnt[3] += 1.0
         return total

@@ -118,8 +118,8 @@ class ThresholdedForceSensor(LeafSystem):
             self.DeclareInitializationDiscreteUpdateEvent(self._start)
         deps = {self.all_input_ports_ticket(), self.all_parameters_ticket(),
                 self.xd_ticket()}
-        self.DeclareVectorOutputPort("measured_force", 3, self._calc_force,
-                                     prerequisites_of_calc=deps)
+        self._reading = self.DeclareVectorOutputPort("measured_force", 3, self._calc_force,
+                                                     prerequisites_of_calc=deps)
         self.DeclareVectorOutputPort("contact", 1, self._calc_contact,
                                      prerequisites_of_calc=deps)
 
@@ -189,4 +189,12 @@ class ThresholdedForceSensor(LeafSystem):
         output.set_value(self._read(context)[0])
 
     def _calc_contact(self, context, output):
-        output.SetAtIndex(0, 1.0 if self._read(context)[1] else 0.0)
+        # From the (cached) reading rather than a second _read: a thresholded
+        # reading is nonzero exactly while in contact; a NaN dropout holds
+        # the last contact flag (a stale one repeats the last reading).
+        f = self._reading.Eval(context)
+        if math.isnan(f[0]):
+            contact = context.get_discrete_state(0).value()[self.LAST_CONTACT] > 0.5
+        else:
+            contact = f[0] != 0.0 or f[1] != 0.0 or f[2] != 0.0
+        output.SetAtIndex(0, 1.0 if contact else 0.0)

@@ -54,6 +54,38 @@ def test_windowed_recovers_truth_exactly_two_samples_after_detection():
     np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
 
 
+def test_mean_anchor_recovers_truth_exactly_and_with_a_partial_window():
+    h = Harness(anchor="mean")
+    f, p, v = kv_samples(30, depth=1e-4)
+    f[:4, 1] = 0.0  # y touches 4 samples later: its window is partial
+    for n in range(30):
+        h.step(f[n], p[n], v[n])
+    np.testing.assert_array_equal(h.context.get_discrete_state(3).value()[:3], [20, 20, 20])
+    np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+    np.testing.assert_allclose(h.out("damping"), B, rtol=1e-3)
+    np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+
+
+def test_mean_anchor_takes_p_e_from_the_window_not_the_newest_noisy_sample():
+    """Noise on the newest sample moves the newest-anchored p_e by about
+    noise / k; the mean-anchored p_e averages it over the window."""
+    t = np.arange(60) * 1e-3  # pressing 0.3 mm deep, oscillating +-0.2 mm
+    p = PE + 3e-4 + np.outer(2e-4 * np.sin(300.0 * t), [1.0, 1.0, 1.0])
+    v = np.outer(6e-2 * np.cos(300.0 * t), [1.0, 1.0, 1.0])
+    f = K * (p - PE) + B * v
+    squared = {"newest": 0.0, "mean": 0.0}
+    for seed in range(5):
+        noisy = f + np.random.default_rng(seed).normal(scale=0.2, size=f.shape)
+        for anchor in squared:
+            h = Harness(anchor=anchor, window=40)
+            for n in range(60):
+                h.step(noisy[n], p[n], v[n])
+                if n >= 45:
+                    squared[anchor] += np.square(h.out("surface_position") - PE)
+    # Measured: RMS ratios 0.49, 0.32, 0.33 (x, y, z).
+    assert np.all(squared["mean"] < 0.6 ** 2 * squared["newest"]), squared
+
+
 @pytest.mark.parametrize("mode", ["windowed", "paper_literal"])
 def test_inverse_hessian_stays_symmetric_positive_definite(mode):
     h = Harness(mode=mode)
@@ -128,6 +160,8 @@ def test_parameters_out_of_range_are_refused():
         BfgsImpedanceEstimator(period=1e-3, z0=[0, 0])
     with pytest.raises(ValueError, match="mode"):
         BfgsImpedanceEstimator(period=1e-3, z0=[1000, 0], mode="nope")
+    with pytest.raises(ValueError, match="anchor"):
+        BfgsImpedanceEstimator(period=1e-3, z0=[1000, 0], anchor="oldest")
 
 
 def test_spikes_are_rejected_and_counted():
