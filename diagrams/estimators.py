@@ -24,7 +24,7 @@ def _bfgs(config, offset):
         max_stiffness_error=config.max_stiffness_error, offset=offset,
         outlier_threshold=config.outlier_threshold,
         max_consecutive_outliers=config.max_consecutive_outliers,
-        anchor=config.anchor)
+        anchor=config.anchor, reject_repeated_readings=config.reject_repeated_readings)
 
 
 def _peer(cls):

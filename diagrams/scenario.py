@@ -76,6 +76,7 @@ class EstimatorConfig:
     # What the windowed cost's differences and eq. (9) are taken to: "newest"
     # (the newest sample, REFERENCE.md section 2) or "mean" (the window's means).
     anchor: str = "newest"
+    reject_repeated_readings: bool = False  # a reading repeated exactly is stale: reject it
     max_iterations: int = 50  # BFGS iterations per sample and axis
     min_position_excitation: float = 1e-7  # m, RMS of position changes in the window
     min_velocity_excitation: float = 1e-5  # m/s, RMS of velocity changes in the window

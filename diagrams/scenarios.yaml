@@ -132,6 +132,9 @@ ur10_aluminium_plate: &ur10_aluminium_plate
     window: 20
     force_noise_std: 0.15
     max_stiffness_error: 0.02
+    # A real sensor's stale sample repeats the last reading exactly (the
+    # noisy, quantised readings never do otherwise): reject it.
+    reject_repeated_readings: true
   controller:
     period: 0.01
     mass: 10.0
@@ -180,6 +183,7 @@ ur10_balloon:
     window: 20
     force_noise_std: 0.15
     max_stiffness_error: 0.03
+    reject_repeated_readings: true
   controller:
     period: 0.01
     mass: 10.0

@@ -44,6 +44,12 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       residual noise taken as the fit's own and at least force_noise_std)
       the estimate is held.
 
+    With reject_repeated_readings (windowed mode), a reading equal on every
+    axis to the last one the window took is rejected (counted) as stale: a
+    sensor that repeats its last sample pairs an old force with new
+    kinematics; a noisy sensor never repeats itself exactly, and at rest a
+    repeat carries nothing new.
+
     A sample whose force the current estimate misses by more than
     outlier_threshold on a touching axis is rejected as a spike (counted);
     after max_consecutive_outliers in a row the environment is taken to have
@@ -69,7 +75,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       min_decorrelation (1 - rho^2 of the position and velocity changes),
       force_noise_std (N), max_stiffness_error (relative),
       outlier_threshold (N, 0 = off), max_consecutive_outliers,
-      anchor (0 = newest, 1 = mean).
+      anchor (0 = newest, 1 = mean), reject_repeated_readings (0 or 1).
     """
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
@@ -77,7 +83,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                  min_position_excitation=1e-7, min_velocity_excitation=1e-5,
                  min_decorrelation=1e-6, force_noise_std=0.0, max_stiffness_error=0.05,
                  offset=0.0, outlier_threshold=0.0, max_consecutive_outliers=5,
-                 anchor="newest"):
+                 anchor="newest", reject_repeated_readings=False):
         super().__init__(period, z0[0], z0[1], offset)
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}")
@@ -93,7 +99,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             [delta1, delta2, epsilon, max_iterations, min_position_excitation,
              min_velocity_excitation, min_decorrelation, force_noise_std,
              max_stiffness_error, outlier_threshold, max_consecutive_outliers,
-             float(anchor == "mean")], float)))
+             float(anchor == "mean"), float(bool(reject_repeated_readings))], float)))
         self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
         self.DeclareDiscreteState(np.zeros(9 * self._w))
         self.DeclareDiscreteState(np.zeros(7))
@@ -128,6 +134,12 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         # An axis whose reading is zero while another axis is in contact is
         # not touching its own surface: its sample is not contact data.
         touching = [fi != 0.0 for fi in f]
+        if prm[12] > 0.5 and self.mode == "windowed" and any(cnt[:3]):
+            last = discrete_state.value(2)[self._w - 1::self._w][:3].tolist()
+            if f == last:  # a stale sample: the last reading again
+                cnt[5] += 1.0
+                discrete_state.set_value(3, np.array(cnt))
+                return
         if self._is_outlier(prm, est, cnt, f, p, v, touching):
             if cnt[6] < prm[10]:
                 cnt[5] += 1.0

@@ -109,7 +109,9 @@ class HybridController(LeafSystem):
         prm = context.get_numeric_parameter(0).value().tolist()
         mass, dt = prm[0], self.period
         fd = self._fd.Eval(context).tolist()
-        f = [fi if math.isfinite(fi) else fd[i]  # a dropout: no force error
+        # A dropout (NaN reading) carries no information: in contact no force
+        # error (F = F_d), in free motion no force (what the sensor read).
+        f = [fi if math.isfinite(fi) else (fd[i] if mode else 0.0)
              for i, fi in enumerate(self._force.Eval(context).tolist())]
         v = discrete_state.value(0)[4:].tolist()
         if mode and prm[19] > 0.5:  # implicit damping: b_sem acts on v[n+1]

@@ -189,3 +189,25 @@ def test_a_lasting_change_is_accepted_after_max_consecutive_outliers():
     counters = h.context.get_discrete_state(3).value()
     # Three rejected, then the other seven entered the windows (10 + 7).
     np.testing.assert_array_equal(counters[:3], [17, 17, 17])
+
+
+@pytest.mark.parametrize("reject", [True, False])
+def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
+    h = Harness(reject_repeated_readings=reject)
+    f, p, v = kv_samples(12, depth=1e-4)
+    for n in range(6):
+        h.step(f[n], p[n], v[n])
+    window = h.context.get_discrete_state(2).value().copy()
+    h.step(f[5], p[6], v[6])  # the sensor repeats its last sample; the motion is new
+    counters = h.context.get_discrete_state(3).value()
+    if reject:
+        assert counters[5] == 1.0
+        np.testing.assert_array_equal(h.context.get_discrete_state(2).value(), window)
+    else:
+        assert counters[5] == 0.0
+        assert not np.array_equal(h.context.get_discrete_state(2).value(), window)
+    for n in range(7, 12):
+        h.step(f[n], p[n], v[n])
+    if reject:  # the stale pair never entered the fit
+        np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+        np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)

@@ -76,3 +76,25 @@ def test_dropout_and_implausible_estimate_keep_the_command_finite_and_bounded():
     assert np.all(np.isfinite(fc)) and mode == 1.0
     assert fc[0] == pytest.approx(10.0 - (1.0 + 50.0) * 0.1)  # no force error, b_v_max
     assert fc[1] == pytest.approx(10.0 + 6.0 * 4.0 - (2.0 + 50.0) * 0.1)  # b_v saturates
+
+
+def test_a_dropout_in_free_motion_reads_no_force_in_the_speed_command():
+    """Speed-control mode: a NaN reading while the contact flag is held at 0
+    (free motion) integrates as F = 0, not as F = F_d (which would push the
+    velocity command back by T F_d / M and make the robot back off)."""
+    period = 0.01
+    ctrl = HybridController(period=period, initial_velocity=[0.0, 0.0, 0.03], **GAINS)
+    c = ctrl.CreateDefaultContext()
+    desired = np.concatenate([[0.0, 0.0, 0.0], [0.0, 0.0, 0.03], [0.0, 0.0, 0.0]])
+    for name, value in (("measured_state", np.r_[0.0, 0.0, 0.0, 0.0, 0.0, 0.03]),
+                        ("measured_force", [np.nan] * 3), ("contact", [0.0]),
+                        ("desired_state", desired), ("desired_force", [10.0, 10.0, 50.0]),
+                        ("virtual_desired_position", np.zeros(3)),
+                        ("has_estimate", np.zeros(3))):
+        ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
+    c.SetDiscreteState(ctrl.EvalUniquePeriodicDiscreteUpdate(c))
+    fc = ctrl.GetOutputPort("control_force").Eval(c)
+    assert ctrl.GetOutputPort("mode").Eval(c)[0] == 0.0
+    np.testing.assert_allclose(fc, 0.0, atol=1e-12)  # on the desired trajectory
+    np.testing.assert_allclose(ctrl.GetOutputPort("velocity_command").Eval(c),
+                               [0.0, 0.0, 0.03], atol=1e-12)

@@ -1,7 +1,8 @@
-"""The Monte Carlo campaign (diagrams/sweep.py, scripts/sweep.py): per-trial
+"""The Monte Carlo campaigns (diagrams/sweep.py, scripts/sweep.py): per-trial
 files and summary counts, resume, crash isolation, the Dask path, rerunning
-one trial by its seed, bad input. Short trials (the sweep's base with a
-shorter simulated time) keep it fast."""
+one trial by its seed, bad input; the ur10_faults campaign's draws,
+evaluation and a tiny campaign through the script. Short trials (the
+sweep's base with a shorter simulated time) keep it fast."""
 
 import json
 import os
@@ -9,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from diagrams import sweep
@@ -200,6 +202,9 @@ def _cli(*args, timeout=120):
     (["--trials", "2", "--seed", "1", "--out", "x", "--base", "nonexistent"], "--base"),
     (["--rerun", "-5"], "--rerun"),
     (["--trials", "many", "--seed", "1", "--out", "x"], "argument --trials"),
+    (["--trials", "2", "--seed", "1", "--out", "x", "--campaign", "bogus"], "--campaign"),
+    (["--trials", "2", "--seed", "1", "--out", "x", "--campaign", "ur10_faults",
+      "--duration", "0"], "--duration"),
 ])
 def test_bad_input_exits_2_with_one_line(tmp_path, args, flag):
     args = [str(tmp_path / a) if a == "x" else a for a in args]
@@ -236,3 +241,182 @@ def test_cli_rerun_against_a_recorded_campaign(tmp_path):
     assert "trial 00000; reproduced" in r.stderr, r.stderr
     printed = json.loads(r.stdout)
     assert printed["seed"] == recorded["seed"] and sweep.records_match(printed, recorded)
+
+
+# -- the ur10_faults campaign -------------------------------------------------
+
+def test_ur10_draws_are_reproducible_in_range_and_reach_the_scenario():
+    r = sweep.UR10_RANGES
+    faults = set()
+    for i in range(200):
+        seed = sweep.trial_seed(13, i)
+        p = sweep.draw_ur10_trial(seed)
+        assert p == sweep.draw_ur10_trial(seed)  # a pure function of the seed
+        faults.add(p["fault"])
+        e = r["environment_modulus"]
+        assert e["low"] <= p["environment_modulus"] <= e["high"]
+        assert r["noise_scale"]["low"] <= p["noise_scale"] <= r["noise_scale"]["high"]
+        assert all(abs(b) <= r["bias"]["high"] for b in p["bias"])
+        assert 0 <= p["bias_walk_std"] <= r["bias_walk_std"]["high"]
+        own = {"dropouts_stale": {"dropout_probability"}, "dropouts_nan": {"dropout_probability"},
+               "spikes": {"spike_probability", "spike_magnitude"},
+               "saturation": {"range"}}.get(p["fault"], set())
+        assert set(p) == {"environment_modulus", "noise_scale", "bias", "bias_walk_std",
+                          "fault"} | own
+        for key in own:
+            assert r[key]["low"] <= p[key] <= r[key]["high"]
+    assert faults == set(sweep.UR10_FAULTS)
+    assert sweep.draw_ur10_trial(1) != sweep.draw_ur10_trial(2)
+    # The derived stiffness is where the loop settles (README: 6.3e3-1.4e4 N/m).
+    a_over_h = 3.14159265e-4 / 0.01
+    assert 6.2e3 <= e["low"] * a_over_h and e["high"] * a_over_h <= 1.4e4
+    # The draws reach the validated scenario.
+    seen = set()
+    for i in range(20):
+        seed = sweep.trial_seed(5, i)
+        p = sweep.draw_ur10_trial(seed)
+        sc = sweep.trial_scenario(seed, campaign="ur10_faults")
+        assert sc.station == "ur10" and sc.ur10.environment_model == "aluminium_plate"
+        assert sc.ur10.environment_modulus == pytest.approx(p["environment_modulus"])
+        assert sc.sensor.seed == seed and sc.sensor.bias == pytest.approx(p["bias"])
+        assert sc.sensor.noise_std == pytest.approx([p["noise_scale"] * n
+                                                     for n in (0.035, 0.035, 0.15)])
+        assert sc.estimator.force_noise_std == pytest.approx(0.15 * p["noise_scale"])
+        assert sc.sensor.delay_samples == 0
+        nan = p["fault"] == "dropouts_nan"
+        dropouts = p["fault"] in ("dropouts_stale", "dropouts_nan")
+        assert (sc.sensor.dropout_probability > 0) == dropouts
+        assert dropouts <= (sc.sensor.dropout_mode == ("nan" if nan else "stale"))
+        assert (sc.sensor.spike_probability > 0) == (p["fault"] == "spikes")
+        assert (sc.estimator.outlier_threshold > 0) == (p["fault"] == "spikes")
+        assert sc.sensor.range == (p["range"] if p["fault"] == "saturation" else 200.0)
+        assert sc.simulation_duration == 4.0
+        seen.add(p["fault"])
+    assert seen == set(sweep.UR10_FAULTS)
+
+
+def _ur10_summary(k=9425.0, p_e=-0.42, force=50.0, losses=0, detection=0.36):
+    return {"axes": ["z"], "estimate": {"k": [k], "b": [18.0], "p_e": [p_e]},
+            "truth": {"k": [9425.0], "b": [18.85], "p_e": [-0.42]},
+            "force_final": [force], "force_desired": [50.0],
+            "contact_losses_after_detection": [losses], "detection_time_s": [detection]}
+
+
+def _ur10_logs(nan_reading=False):
+    measured = np.ones((5, 3))
+    if nan_reading:
+        measured[2] = np.nan
+    return {"time": np.arange(5.0), "measured_force": measured, "stiffness": np.ones((5, 3))}
+
+
+def test_ur10_evaluation_judges_each_criterion():
+    none = {"fault": "none"}
+    ok = sweep.evaluate_ur10(_ur10_summary(k=9425 * 1.09, p_e=-0.4209, force=52.4),
+                             _ur10_logs(), none)
+    assert ok[3] == [] and ok[2] == []
+    assert ok[1]["k_relative"] == [0.10] and ok[1]["p_e_m"] == [1e-3]
+    cases = [
+        (_ur10_summary(k=9425 * 1.15), none, "k_relative[z] 0.15 > 0.1"),
+        (_ur10_summary(k=9425 * 0.85), none, "k_relative[z] 0.15 > 0.1"),
+        (_ur10_summary(k=float("nan")), none, "k_relative[z] nan > 0.1"),
+        (_ur10_summary(p_e=-0.4215), none, "p_e_m[z]"),
+        (_ur10_summary(force=47.0), none, "force_relative[z] 0.06 > 0.05"),
+        (_ur10_summary(losses=1), none, "contact_losses[z] 1 > 0"),
+        (_ur10_summary(detection=None), none, "no contact detected"),
+    ]
+    for summary, params, why in cases:
+        errors, limits, nan, reasons = sweep.evaluate_ur10(summary, _ur10_logs(), params)
+        assert any(r.startswith(why) for r in reasons), (why, reasons)
+    # NaN readings pass only where they were asked for.
+    asked = sweep.evaluate_ur10(_ur10_summary(), _ur10_logs(True), {"fault": "dropouts_nan"})
+    assert asked[2] == [] and asked[3] == []
+    unasked = sweep.evaluate_ur10(_ur10_summary(), _ur10_logs(True),
+                                  {"fault": "dropouts_stale"})
+    assert unasked[2] == ["measured_force"]
+    assert unasked[3][0] == "non-finite values in measured_force"
+    logs = _ur10_logs(True)
+    logs["stiffness"][1, 2] = np.inf
+    assert sweep.evaluate_ur10(_ur10_summary(), logs, {"fault": "dropouts_nan"})[2] == \
+        ["stiffness"]
+
+
+def test_ur10_summary_counts_a_trial_whose_k_is_off_as_failed():
+    def record(i, k, fault):
+        errors, limits, nan, reasons = sweep.evaluate_ur10(_ur10_summary(k=k), _ur10_logs(),
+                                                           {"fault": fault})
+        return {"index": i, "seed": 100 + i, "campaign": "ur10_faults",
+                "params": {"fault": fault}, "status": "ok" if not reasons else "failed",
+                "success": not reasons, "nan": bool(nan), "reasons": reasons,
+                "errors": errors, "limits": limits, "wall_time_s": 1.0}
+    records = [record(0, 9425.0, "none"), record(1, 9425.0 * 1.2, "dropouts_stale"),
+               record(2, 9425.0 * 1.01, "spikes")]
+    summary = sweep.summarize_sweep(records, 1, 3, sweep.UR10_BASE_SCENARIO,
+                                    sweep.UR10_BASE_TEXT, 1.0, 3, 2, None,
+                                    campaign="ur10_faults")
+    assert summary["campaign"] == "ur10_faults"
+    assert (summary["succeeded"], summary["failed"], summary["crashes"]) == (2, 1, 0)
+    assert summary["failure_seeds"] == [101]
+    assert summary["failures"][0]["why"].startswith("k_relative[z] 0.2 > 0.1")
+    assert summary["by_fault"]["dropouts_stale"] == {"trials": 1, "succeeded": 0,
+                                                     "failed": 1, "crashes": 0}
+    assert summary["failures_by_criterion"]["k_relative"] == 1
+    assert summary["tolerances"] == sweep.UR10_TOLERANCES
+    assert summary["ranges"] == sweep.UR10_RANGES
+    assert "--campaign ur10_faults" in summary["rerun"]
+    assert "success_with_stricter_p_e" not in summary and "contact_time_s" not in summary
+    assert "ur10_faults" in sweep.report(summary)
+
+
+def test_campaign_names_and_defaults():
+    assert sweep.resolve_base("point_mass") == (sweep.BASE_SCENARIO, sweep.BASE_TEXT)
+    assert sweep.resolve_base("ur10_faults") == (sweep.UR10_BASE_SCENARIO,
+                                                 sweep.UR10_BASE_TEXT)
+    # The point-mass defaults of the old signatures mean "the campaign's".
+    assert sweep.resolve_base("ur10_faults", sweep.BASE_SCENARIO, sweep.BASE_TEXT) == \
+        (sweep.UR10_BASE_SCENARIO, sweep.UR10_BASE_TEXT)
+    with pytest.raises(sweep.SweepError, match="^--campaign: must be one of point_mass, "):
+        sweep.get_campaign("bogus")
+    record = sweep.run_trial(7, campaign="bogus")
+    assert record["status"] == "crash" and record["error"].startswith("SweepError: --campaign")
+    text = sweep.with_duration(sweep.UR10_BASE_TEXT, 1.5)
+    assert "simulation_duration: 1.5" in text and "4.0" not in text
+
+
+def test_tiny_ur10_campaign_through_the_script(tmp_path):
+    out = tmp_path / "ur10"
+    # Seed 5: trial 0 has spikes, trial 1 NaN dropouts; 1.5 s simulated
+    # (detection at about 0.36 s).
+    r = _cli("--campaign", "ur10_faults", "--trials", "2", "--seed", "5", "--out", str(out),
+             "--workers", "2", "--duration", "1.5", timeout=180)
+    assert r.returncode == 0, r.stderr
+    assert "campaign ur10_faults" in r.stdout
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["campaign"] == "ur10_faults" and summary["base"] == "ur10_aluminium_plate"
+    assert summary["recorded"] == 2 and summary["crashes"] == 0
+    assert summary["nan_count"] == 0  # the NaN readings were asked for
+    assert "simulation_duration: 1.5" in summary["base_text"]
+    assert summary["by_fault"]["spikes"]["trials"] == 1
+    assert summary["by_fault"]["dropouts_nan"]["trials"] == 1
+    records = [json.loads((out / "trials" / f"{i:05d}.json").read_text()) for i in range(2)]
+    assert [rec["campaign"] for rec in records] == ["ur10_faults"] * 2
+    assert [rec["params"]["fault"] for rec in records] == ["spikes", "dropouts_nan"]
+    for rec in records:
+        assert rec["status"] in ("ok", "failed") and len(rec["errors"]["k_relative"]) == 1
+        assert rec["params"] == sweep.draw_ur10_trial(rec["seed"])
+        assert rec["truth"]["k"][0] == pytest.approx(
+            rec["params"]["environment_modulus"] * 3.14159265e-4 / 0.01, rel=1e-4)
+    assert json.loads((out / "sweep.json").read_text())["campaign"] == "ur10_faults"
+    # Resuming it as another campaign is refused with one line.
+    r = _cli("--trials", "2", "--seed", "5", "--out", str(out), timeout=60)
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines() == [
+        f"error: --campaign: {out} holds a ur10_faults campaign, not point_mass "
+        f"({out / 'sweep.json'}); use another --out or remove it"]
+    # --rerun takes the directory's campaign and base, and reproduces.
+    r = _cli("--rerun", str(records[1]["seed"]), "--out", str(out), timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "trial 00001; reproduced" in r.stderr
+    r = _cli("--rerun", str(records[1]["seed"]), "--out", str(out), "--campaign",
+             "point_mass", timeout=60)
+    assert r.returncode == 2 and r.stderr.strip() == (
+        f"error: --campaign: {out} holds a ur10_faults campaign, not point_mass")
