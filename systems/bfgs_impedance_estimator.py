@@ -193,7 +193,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 return cost
 
             def recost(z):  # Algorithm 1, lines 6-7
-                if z[0] > 0.0:
+                if z[0] >= self.MIN_STIFFNESS:
                     pe[0] = surface_from_force(pi, vi, fi, z[0], z[1])
                 return cost_at(pe[0])
 
@@ -201,7 +201,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             z, hi, it = bfgs_minimize(cost_at(pe[0]), (est[i], est[3 + i]), hi,
                                       delta1, delta2, eps, max_it, recost=recost)
             total += it
-            if not (z[0] > 0.0 and all(map(math.isfinite, z + hi))):
+            if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
                 cnt[5] += 1.0
                 continue
             est[i], est[3 + i], est[6 + i] = z[0], z[1], pe[0]
@@ -276,7 +276,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             z, hi, it = bfgs_minimize(cost, (est[i], est[3 + i]), hi, delta1, delta2,
                                       tol, max_it, scale=(s1, s2))
             total += it
-            if not (z[0] > 0.0 and all(map(math.isfinite, z + hi))):
+            if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
                 cnt[5] += 1.0
                 continue
             # Least-squares standard error of k: hold unless the window pins k

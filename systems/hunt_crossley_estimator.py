@@ -188,7 +188,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             xi = max(ax[i] * (p[i] - pe), _TINY_X)
             xn = xi ** n
             k_eff, b_eff = n * k * xn / xi, lam * xn + b  # dF/dp, dF/dp'
-            if k_eff > 0.0 and math.isfinite(k_eff + b_eff):
+            if k_eff >= self.MIN_STIFFNESS and math.isfinite(k_eff + b_eff):
                 est[i], est[3 + i], est[6 + i] = k_eff, b_eff, pe
         self._store_estimate(context, discrete_state, est)
         # p_fd where the static force k x^n equals F_d (see docstring).

@@ -28,9 +28,11 @@ class ImpedanceEstimatorBase(LeafSystem):
     Discrete state group 0 is the estimate [k (3), b (3), p_e (3), p_fd (3),
     has (3)]; subclasses declare further groups and implement
     `_update(context, discrete_state)`, called every period, which ends with
-    `_store_estimate`. Subclasses keep k > 0.
+    `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a smaller k
+    is no stiffness: F_d / k overflows p_fd).
     """
 
+    MIN_STIFFNESS = 1e-6  # N/m
     K, B, PE, PFD, HAS = (slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12),
                           slice(12, 15))
 

@@ -53,7 +53,7 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
                 continue
             d = x[i] - est[6 + i]
             k = f[i] / d if abs(d) >= min_pen else 0.0  # k = F / (p - p_e)
-            if k > 0.0 and math.isfinite(k):
+            if self.MIN_STIFFNESS <= k < math.inf:
                 est[i] = k
                 cnt[0] += 1.0
             else:

@@ -181,7 +181,7 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
             cov[q:q + 6] = new
             ref[3 + i], ref[6 + i] = pi, vi
             cnt[0] += 1.0
-            if k > 0.0:
+            if k >= self.MIN_STIFFNESS and math.isfinite(ref[i] - c / k):
                 est[i], est[3 + i], est[6 + i] = k, b, ref[i] - c / k
             else:
                 cnt[2] += 1.0  # k <= 0 is not published: the estimate holds

@@ -24,8 +24,8 @@ SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 
 
-def make(kind, mode="windowed"):
-    config = EstimatorConfig(type=kind, mode=mode, period=1e-3)
+def make(kind, mode="windowed", **options):
+    config = EstimatorConfig(type=kind, mode=mode, period=1e-3, **options)
     est = ESTIMATORS[kind](config, 0.0)
     context = est.CreateDefaultContext()
     est.GetInputPort("desired_force").FixValue(context, np.array([10.0, 20.0, 50.0]))
@@ -51,11 +51,14 @@ def assert_healthy(est, context):
     assert np.all(np.isfinite(est.GetOutputPort("virtual_desired_position").Eval(context)))
 
 
+BFGS_VARIANTS = [("windowed", {}), ("paper_literal", {}),
+                 ("windowed", {"anchor": "mean", "reject_repeated_readings": True})]
+
+
 @SETTINGS
-@given(st.lists(SAMPLE, min_size=1, max_size=40),
-       st.sampled_from(["windowed", "paper_literal"]))
-def test_bfgs_state_stays_finite_and_inverse_hessian_spd(samples, mode):
-    est, context = make("bfgs", mode)
+@given(st.lists(SAMPLE, min_size=1, max_size=40), st.sampled_from(BFGS_VARIANTS))
+def test_bfgs_state_stays_finite_and_inverse_hessian_spd(samples, variant):
+    est, context = make("bfgs", variant[0], **variant[1])
     for force, p, v, contact in samples:
         step(est, context, force, p, v, contact)
         assert_healthy(est, context)
