@@ -2,7 +2,8 @@
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
-# Also: make paper (the paper's two simulations), make benchmark.
+# Also: make paper (the paper's two simulations), make benchmark, make compare
+# (the estimator comparison, docs/estimator_comparison.md; about 35 min).
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -11,7 +12,7 @@ STAMP := $(VENV)/.installed
 export DRAKE_ALLOW_NETWORK := meshcat
 export MPLBACKEND := Agg
 
-.PHONY: demo paper test benchmark clean
+.PHONY: demo paper test benchmark compare clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -31,6 +32,9 @@ test: $(STAMP)
 
 benchmark: $(STAMP)
 	$(PY) scripts/benchmark.py
+
+compare: $(STAMP)
+	$(PY) scripts/compare_estimators.py --seeds 20 --seeds-for paper_sim2=5 --workers 2
 
 clean:
 	rm -rf $(VENV) out

@@ -10,7 +10,8 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.point_mass_station import build_point_mass_station
 from diagrams.ur10_station import build_ur10_station
-from diagrams.results import collect_logs, summarize, write_figures
+from diagrams.results import collect_logs, summarize
+from diagrams.results import write_figures as _figures
 from diagrams.scenario import validate
 
 
@@ -36,10 +37,21 @@ def build_station(scenario, meshcat=None):
     return build_point_mass_station(scenario)
 
 
+class SimulationError(RuntimeError):
+    """Drake's Simulator stopped (e.g. the contact solver did not converge).
+    Holds what was simulated up to then: station, logs, wall_time_s, time_s."""
+
+    def __init__(self, message, station, logs, wall_time_s, time_s):
+        super().__init__(message)
+        self.station, self.logs = station, logs
+        self.wall_time_s, self.time_s = wall_time_s, time_s
+
+
 def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     """Build and simulate; returns (station, logs, wall_time_s).
     progress: a text stream for a progress bar, or None. With a Meshcat the
-    run is shown live, and with record also recorded for playback."""
+    run is shown live, and with record also recorded for playback. If the
+    Simulator stops, raises SimulationError (one line) with the logs so far."""
     station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     if getattr(station, "initialize", None) is not None:
@@ -52,7 +64,18 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     simulator.Initialize()
     end = scenario.simulation_duration
     for n in range(1, chunks + 1):
-        simulator.AdvanceTo(end * n / chunks)
+        try:
+            simulator.AdvanceTo(end * n / chunks)
+        except RuntimeError as e:
+            t = simulator.get_context().get_time()
+            first = next((line.strip() for line in str(e).splitlines() if line.strip()), "")
+            first = first.split(". ")[0].rstrip(".") + "."  # its first sentence
+            if progress is not None:
+                progress.write("\n")
+            raise SimulationError(
+                f"the simulation stopped at t = {t:.6g} s of {end:g} s: {first}", station,
+                collect_logs(station, simulator.get_context()),
+                time.perf_counter() - started, t) from None
         if progress is not None:
             _progress(n / chunks, started, progress)
     wall = time.perf_counter() - started
@@ -86,8 +109,17 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     record = out_dir is not None and scenario.station == "ur10"
     if record and meshcat is None:
         meshcat = start_meshcat()
-    station, logs, wall = simulate(scenario, progress=progress, meshcat=meshcat,
-                                   record=record)
+    try:
+        station, logs, wall = simulate(scenario, progress=progress, meshcat=meshcat,
+                                       record=record)
+    except SimulationError as e:
+        if out_dir is not None:  # keep what was simulated
+            summary = summarize(scenario, name, e.logs, e.wall_time_s, e.station.axes,
+                                e.station.truth)
+            summary["sim_time_s"] = e.time_s
+            summary["failure"] = str(e)
+            _write(out_dir, scenario, e.logs, summary, e.station, None, write_figures=True)
+        raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
     sc = scenario.sensor
     nan_dropouts = sc.dropout_mode == "nan" and sc.dropout_probability > 0
@@ -97,17 +129,26 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
         if not np.all(np.isfinite(value)):
             raise FloatingPointError(f"non-finite values in the logged {key}")
     if out_dir is not None:
-        out = Path(out_dir)
-        out.mkdir(parents=True, exist_ok=True)
-        reading = np.nan_to_num(logs["measured_force"])
-        mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
-        np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
-        summary["figures"] = [p.name for p in write_figures(
-            logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
-        if record:
-            frame_tool_and_surface(meshcat, station)
-            (out / "replay.html").write_text(meshcat.StaticHtml())
-            summary["replay"] = "replay.html"
-        with open(out / "summary.json", "w") as f:
-            json.dump(summary, f, indent=2)
+        _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
     return summary
+
+
+def _write(out_dir, scenario, logs, summary, station, meshcat, write_figures=True):
+    """log.npz, the figures, replay.html (with a recording Meshcat) and
+    summary.json in out_dir."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    reading = np.nan_to_num(logs["measured_force"])
+    mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
+    np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
+    if write_figures and len(logs["time"]) > 1:
+        summary["figures"] = [p.name for p in _figures(
+            logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
+    else:
+        summary["figures"] = []
+    if meshcat is not None:
+        frame_tool_and_surface(meshcat, station)
+        (out / "replay.html").write_text(meshcat.StaticHtml())
+        summary["replay"] = "replay.html"
+    with open(out / "summary.json", "w") as f:
+        json.dump(summary, f, indent=2)

@@ -13,7 +13,7 @@ import sys
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.run import run, start_meshcat  # noqa: E402
+from diagrams.run import SimulationError, run, start_meshcat  # noqa: E402
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
@@ -58,6 +58,10 @@ def main(argv=None):
         return 1
     except FloatingPointError as e:
         print(f"error: the simulation diverged ({e})", file=sys.stderr)
+        return 1
+    except SimulationError as e:
+        kept = f"; what ran is in {args.out}" if args.out else ""
+        print(f"error: {e}{kept}", file=sys.stderr)
         return 1
     except (ReachError, ModelFileError) as e:
         print(f"error: {e}", file=sys.stderr)

@@ -1,9 +1,11 @@
 """A user's mistake: exit code 2 and one line naming the field, no traceback."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from diagrams.scenario import ScenarioError, load_scenario
@@ -78,3 +80,26 @@ def test_cli_model_errors_exit_2_with_one_line(text, field, tmp_path):
     assert proc.returncode == 2
     lines = [l for l in proc.stderr.strip().splitlines() if not l.startswith("INFO")]
     assert len(lines) == 1 and lines[0].startswith(f"error: {field}"), proc.stderr
+
+
+def test_a_solver_failure_exits_1_with_one_line_and_keeps_what_ran(tmp_path):
+    """Drake's SAP solver fails to converge in this run (found by the
+    estimator comparison: the naive estimator on the balloon, sensor seed 3,
+    at t = 3.715 s): one line, exit 1, and what was simulated is written."""
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"),
+                           "ur10_balloon", "--no-progress", "--out", str(out),
+                           "--scenario_text", "{simulation_duration: 3.8, "
+                           "estimator: {type: naive}, sensor: {seed: 3}}"],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 1
+    lines = [l for l in proc.stderr.strip().splitlines() if not l.startswith("INFO")]
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("error: the simulation stopped at t = 3.715 s of 3.8 s: "
+                               "The SAP solver failed to converge"), lines[0]
+    assert "Traceback" not in proc.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["sim_time_s"] == pytest.approx(3.715)
+    assert summary["failure"] == lines[0][len("error: "):].split("; what ran")[0]
+    with np.load(out / "log.npz") as log:
+        assert 3.6 < log["time"][-1] <= 3.715
