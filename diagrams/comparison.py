@@ -1,0 +1,744 @@
+"""The estimators side by side (issue 4): the paper's BFGS in both modes,
+its peers and an offline L-BFGS-B reference, on the same scenarios, noise
+levels and seeds.
+
+What runs. For every scenario, estimator and noise level, the scenario with
+its `estimator:` and `sensor:` sections overridden (`run_overrides`) runs
+through `diagrams.run.simulate` and `diagrams.results.summarize`; each run's
+record (`run_task`) keeps, per task axis: the convergence time after
+detection (summary's convergence_time_s minus the detection time; None =
+never within k 1 %, b 5 %, p_e 0.1 mm to the end of the run), the final
+relative errors of k and b, the absolute error of p_e, and the closed
+loop's force overshoot and settling time after detection (2 % band) with
+that estimator feeding p_fd. The estimator's microseconds per update are
+measured once per estimator and scenario (`cost` tasks, through
+`diagrams.benchmarks.estimator_update_cost`), not per seed.
+
+Noise levels (NOISE_LEVELS): "0" is the sensor without any random element
+(white noise and bias random walk off): deterministic, run once. "sigma"
+is the scenario's sensor as configured, with white noise noise_std = sigma
+(the UR10 scenarios' own [0.035, 0.035, 0.15] N; the paper's simulations,
+noise-free in the paper, get PAPER_SIM_SIGMA = 0.15 N on every axis, the
+experiments' force-axis value) and, on the UR10, its bias random walk.
+"5sigma" is five times that white noise (the bias walk as configured). The
+seeds are the sensor's seed (scenario.sensor.seed = 0 .. seeds - 1).
+
+Estimator settings (ESTIMATORS, `estimator_section`): the scenario's own
+estimator section (its z0 and period, and for bfgs its named fields, e.g.
+the UR10's force_noise_std), the peers at their defaults, and nothing
+retuned per noise level (measured: telling sim 1's windowed BFGS the noise,
+force_noise_std = 0.15 N, held its z axis at the prior). Hunt-Crossley on the point-mass scenarios
+gets smaller excitation thresholds (its defaults held sim 1's z axis, which
+settles within a few samples at 50000 N/m, at the prior). The EKF keeps the
+scenario's prior z0 (the paper's): from it the filter is known not to
+converge; that is reported, not tuned away.
+
+The offline reference (`offline_fit`) has no closed loop: it fits k, b,
+p_e of F = k (p - p_e) + b p' with scipy.optimize.minimize(method=
+"L-BFGS-B") over the whole contact log (every sample on which the sensor
+reads nonzero on that axis) of the bfgs-windowed run of the same scenario,
+noise level and seed; its record rides in that run's record.
+
+The campaign (`run_comparison`) writes OUT/runs/.../*.json as each task
+finishes, atomically, skips tasks whose record exists for the same task
+and the same named scenario as loaded (so an interrupted campaign resumes;
+the code's version is recorded, in OUT/campaign.json and the table, but a
+code change does not invalidate records: use a fresh OUT), runs tasks in spawned local processes
+(diagrams.sweep's pool), and aggregates (`aggregate`): median and 90th
+percentile over seeds and task axes, into a Markdown table (`markdown`) and
+figures (`write_figures`).
+"""
+
+import hashlib
+import json
+import math
+import os
+import sys
+import time
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from diagrams.sweep import _run_local, one_line_error, write_json_atomic
+
+SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
+             "ur10_aluminium_plate_lagged")
+
+# name: (label, estimator section overrides common to every scenario)
+ESTIMATORS = {
+    "bfgs_windowed": ("BFGS windowed (paper, default)", {"type": "bfgs", "mode": "windowed"}),
+    "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
+                           {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
+    "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
+                           {"type": "bfgs", "mode": "paper_literal"}),
+    "rls": ("RLS with forgetting", {"type": "rls"}),
+    "ekf": ("EKF on [k, b, p_e]", {"type": "ekf"}),
+    "hunt_crossley": ("Hunt-Crossley (windowed, p_e unknown)", {"type": "hunt_crossley"}),
+    "naive": ("naive (p_e = detection position)", {"type": "naive"}),
+    "offline_lbfgsb": ("offline L-BFGS-B over the whole log (no loop)", None),
+}
+OFFLINE = "offline_lbfgsb"
+OFFLINE_SOURCE = "bfgs_windowed"  # whose run's log the offline reference fits
+
+# Peer parameters per (estimator, station) where the defaults do not suit.
+PEER_PARAMETERS = {
+    # Sim 1's z axis (50000 N/m) moves about 1 mm in all and settles within
+    # a few samples: with the defaults (1e-5 m span, 1e-6 m steps, 10
+    # samples) the fit never started on that axis (k held at the prior).
+    ("hunt_crossley", "point_mass"): {"min_position_excitation": 1e-6,
+                                      "min_position_step": 1e-7, "min_samples": 5},
+}
+
+NOISE_LEVELS = {"0": 0.0, "sigma": 1.0, "5sigma": 5.0}
+PAPER_SIM_SIGMA = 0.15  # N, every axis of the point-mass scenarios at level "sigma"
+
+SMALL = {  # the CI-size configuration (--small)
+    "scenarios": ["paper_sim1"], "seeds": 2, "noise": ["0", "sigma"],
+    "scenario_text": {"simulation_duration": 1.1},
+}
+
+COMPARISON_VERSION = 1
+
+
+# -- tasks ------------------------------------------------------------------
+
+@lru_cache(maxsize=None)
+def _base(scenario_name):
+    from diagrams.scenario import load_scenario
+    return load_scenario(scenario_name)
+
+
+def sensor_sigma(scenario_name):
+    """The white-noise sigma (N, per axis) of level "sigma"."""
+    s = _base(scenario_name)
+    if s.station == "ur10":
+        return [float(x) for x in s.sensor.noise_std]
+    return [PAPER_SIM_SIGMA] * 3
+
+
+def estimator_section(estimator, scenario_name, noise):
+    """The `estimator:` overrides of one entry on one scenario and level."""
+    del noise  # no estimator is retuned per noise level (see the module docstring)
+    section = dict(ESTIMATORS[estimator][1])
+    if section["type"] != "bfgs":
+        section["parameters"] = dict(PEER_PARAMETERS.get(
+            (estimator, _base(scenario_name).station), {}))
+    return section
+
+
+def sensor_section(scenario_name, noise, seed):
+    level = NOISE_LEVELS[noise]
+    section = {"noise_std": [level * s for s in sensor_sigma(scenario_name)],
+               "seed": int(seed)}
+    if level == 0:
+        section["bias_walk_std"] = [0.0, 0.0, 0.0]  # no random element at all
+    return section
+
+
+def run_overrides(scenario_name, estimator, noise, seed, extra=None):
+    """The scenario_text (one-line YAML) of one run."""
+    import yaml
+    over = dict(extra or {})
+    over["estimator"] = estimator_section(estimator, scenario_name, noise)
+    over["sensor"] = sensor_section(scenario_name, noise, seed)
+    return yaml.safe_dump(over, default_flow_style=True, width=100000).strip()
+
+
+def seeds_of(noise, seeds):
+    return [0] if NOISE_LEVELS[noise] == 0 else list(range(seeds))
+
+
+def cost_noise(noises):
+    """The level the us/update is measured at: the lowest nonzero one asked
+    for (the update cost depends on the noise), else 0."""
+    nonzero = [n for n in noises if NOISE_LEVELS[n] > 0]
+    return min(nonzero, key=NOISE_LEVELS.get) if nonzero else "0"
+
+
+def seeds_for(seeds, scenario):
+    """seeds: an int, or {scenario: int} (with "default")."""
+    return seeds if isinstance(seeds, int) else seeds.get(scenario, seeds["default"])
+
+
+def make_tasks(scenarios, estimators, noises, seeds, extra=None):
+    """Every task of a campaign, as JSON-able dicts with their record path.
+    seeds: per noisy level, an int or {scenario: int, "default": int}."""
+    online = [e for e in estimators if e != OFFLINE]
+    if OFFLINE in estimators and OFFLINE_SOURCE not in online:
+        online.append(OFFLINE_SOURCE)  # its runs carry the offline fits
+    tasks = []
+    for sc in scenarios:
+        # The named scenario as loaded (scenarios.yaml and the schema's
+        # defaults): a record of an older version of it is not reused.
+        base = hashlib.sha256(repr(_base(sc)).encode()).hexdigest()[:16]
+        for est in online:
+            for noise in noises:
+                for seed in seeds_of(noise, seeds_for(seeds, sc)):
+                    tasks.append({
+                        "kind": "run", "scenario": sc, "base": base, "estimator": est,
+                        "noise": noise,
+                        "seed": seed, "offline": est == OFFLINE_SOURCE and OFFLINE in estimators,
+                        "text": run_overrides(sc, est, noise, seed, extra),
+                        "path": f"runs/{sc}/{est}/{noise}/seed_{seed:03d}.json"})
+            noise = cost_noise(noises)
+            tasks.append({"kind": "cost", "scenario": sc, "base": base, "estimator": est,
+                          "noise": noise,
+                          "seed": 0, "offline": False,
+                          "text": run_overrides(sc, est, noise, 0, extra),
+                          "path": f"runs/{sc}/{est}/cost.json"})
+    # The slow ones first, so that the pool's tail is short.
+    slow = {"paper_sim2": 0, "ur10_balloon": 1}
+    tasks.sort(key=lambda t: (slow.get(t["scenario"], 2), t["kind"] != "cost"))
+    return tasks
+
+
+# -- one task ------------------------------------------------------------------
+
+def _f(x):
+    return None if x is None or not math.isfinite(x) else float(x)
+
+
+def _after(t, t0):
+    return None if t is None or t0 is None else float(t - t0)
+
+
+def run_errors(estimate, truth):
+    """Per axis: |k - k_true| / k_true, |b - b_true| / b_true, |p_e - p_e_true| (m)."""
+    k, b, pe = (np.asarray(estimate[key], float) for key in ("k", "b", "p_e"))
+    kt, bt, pet = (np.asarray(truth[key], float) for key in ("k", "b", "p_e"))
+    with np.errstate(all="ignore"):
+        return {"k_relative": [_f(v) for v in np.abs(k - kt) / kt],
+                "b_relative": [_f(v) for v in np.abs(b - bt) / np.maximum(np.abs(bt), 1e-12)],
+                "p_e_m": [_f(v) for v in np.abs(pe - pet)]}
+
+
+def offline_fit(force, position, velocity, k0, b0):
+    """Fit F = k (p - p_e) + b p' by L-BFGS-B over every sample where the
+    force reads nonzero (and finite). Returns {k, b, p_e, samples, success,
+    message, iterations, rms_residual, wall_time_s}, or None with fewer
+    than three samples.
+
+    Start: the online estimators' prior (k0, b0) and p_e at the first
+    contact sample (what they know at detection). Variables: k, b and
+    d = p_e - p_first (p_first: the first contact sample's position), each
+    scaled by the square root of its diagonal of the cost's Hessian at the
+    start (k by the RMS of p - p_first, b by the RMS of p', d by k0): they
+    differ by orders of magnitude. Bounds: k >= 1e-6 k0, b >= 0. The cost
+    is half the sum of squared residuals over the sum of squared forces;
+    it and its gradient are evaluated from the log's moments (sums of
+    products of F, p - p_first, p' and 1), which is the same sum of squares
+    at a cost independent of the log's length (sim 2 logs 150000 samples)."""
+    from scipy.optimize import minimize
+    f, p, v = (np.asarray(a, float) for a in (force, position, velocity))
+    use = (f != 0.0) & np.isfinite(f) & np.isfinite(p) & np.isfinite(v)
+    f, p, v = f[use], p[use], v[use]
+    if len(f) < 3:
+        return None
+    started = time.perf_counter()
+    p_first = p[0]
+    u = np.column_stack([p - p_first, v, np.ones(len(f))])
+    # F ~ u . theta with theta = (k, b, -k d).
+    norm = float(np.dot(f, f)) or 1.0
+    suu, suf = u.T @ u / norm, u.T @ f / norm
+    s = np.array([1.0 / max(math.sqrt(suu[0, 0]), 1e-300),
+                  1.0 / max(math.sqrt(suu[1, 1]), 1e-300),
+                  1.0 / max(float(k0) * math.sqrt(suu[2, 2]), 1e-300)])  # (k, b, d) = s x
+
+    def cost(x):
+        k, b, d = s * x
+        theta = np.array([k, b, -k * d])
+        g = suu @ theta - suf  # d cost / d theta
+        j = 0.5 - theta @ suf + 0.5 * theta @ suu @ theta
+        return j, s * np.array([g[0] - d * g[2], g[1], -k * g[2]])
+
+    x0 = np.array([k0, b0, 0.0]) / s
+    res = minimize(cost, x0, jac=True, method="L-BFGS-B",
+                   bounds=[(1e-6 * k0 / s[0], None), (0.0, None), (None, None)],
+                   options={"maxiter": 20000, "maxfun": 40000, "ftol": 1e-15,
+                            "gtol": 1e-10, "maxcor": 20})
+    k, b, d = s * res.x
+    r = f - k * (p - p_first - d) - b * v
+    return {"k": float(k), "b": float(b), "p_e": float(p_first + d), "samples": int(len(f)),
+            "success": bool(res.success), "message": str(res.message),
+            "iterations": int(res.nit), "rms_residual": float(math.sqrt(np.mean(r ** 2))),
+            "scaled_gradient_norm": float(np.linalg.norm(res.jac)),
+            "wall_time_s": time.perf_counter() - started}
+
+
+def offline_reference(logs, axes, scenario):
+    """offline_fit on each task axis of a run's log."""
+    fits = []
+    n = logs["state"].shape[1] // 2
+    for i in axes:
+        fits.append(offline_fit(logs["measured_force"][:, i], logs["state"][:, i],
+                                logs["state"][:, n + i], scenario.estimator.z0[0],
+                                scenario.estimator.z0[1]))
+    if any(fit is None for fit in fits):
+        return {"status": "no contact data", "fits": fits}
+    return {"status": "ok", "fits": fits,
+            "estimate": {key: [fit[key] for fit in fits] for key in ("k", "b", "p_e")},
+            "wall_time_s": sum(fit["wall_time_s"] for fit in fits)}
+
+
+def run_task(task):
+    """Run one task; returns its record (JSON-able; never raises: an
+    exception is a crash record with its one-line error)."""
+    started = time.perf_counter()
+    record = {"task": task, "status": "crash"}
+    try:
+        from diagrams.scenario import load_scenario
+        scenario = load_scenario(task["scenario"], task["text"])
+        if task["kind"] == "cost":
+            from diagrams.benchmarks import estimator_update_cost
+            record.update(estimator_update_cost(scenario))
+            record["status"] = "ok"
+        else:
+            record.update(_run(scenario, task))
+    except Exception as e:  # noqa: BLE001 - a crash is a result
+        record.update({"status": "crash", "error": one_line_error(e)})
+    record["wall_time_s"] = time.perf_counter() - started
+    return record
+
+
+def _run(scenario, task):
+    from diagrams.results import summarize
+    from diagrams.run import simulate
+    station, logs, wall = simulate(scenario)
+    s = summarize(scenario, task["scenario"], logs, wall, station.axes, station.truth)
+    det = s["detection_time_s"][0]
+    finite = all(np.all(np.isfinite(v)) for key, v in logs.items() if key != "measured_force")
+    out = {
+        "status": "ok" if finite else "non-finite",
+        "axes": s["axes"],
+        "detection_time_s": det,
+        "truth": {key: s["truth"][key] for key in ("k", "b", "p_e")},
+        "estimate": s["estimate"],
+        "errors": run_errors(s["estimate"], s["truth"]),
+        "convergence_after_detection_s": [_after(c, det) for c in s["convergence_time_s"]],
+        "force_overshoot": s["force_overshoot"],
+        "settling_after_detection_s": [_after(c, det) for c in s["force_settling_time_s"]],
+        "force_final": s["force_final"],
+        "force_desired": s["force_desired"],
+        "contact_losses_after_detection": s["contact_losses_after_detection"],
+        "sim_wall_time_s": wall,
+    }
+    if task.get("offline"):
+        ref = offline_reference(logs, station.axes, scenario)
+        if ref["status"] == "ok":
+            ref["errors"] = run_errors(ref["estimate"], s["truth"])
+        out["offline"] = ref
+    return out
+
+
+@lru_cache(maxsize=4)
+def _tasks_file(path):
+    return json.loads(Path(path).read_text())["tasks"]
+
+
+def _pool_task(_seed, tasks_path, _text, index):
+    """diagrams.sweep's pool calls trial_fn(seed, base, base_text, index);
+    here base is the campaign's tasks.json, read once per worker."""
+    return run_task(_tasks_file(tasks_path)[index])
+
+
+# -- the campaign ------------------------------------------------------------------
+
+def read_record(out, task):
+    """The recorded result of this very task, or None (missing, unreadable
+    or of another task: another configuration in the same directory)."""
+    try:
+        record = json.loads((Path(out) / task["path"]).read_text())
+    except (OSError, ValueError):
+        return None
+    return record if record.get("task") == task else None
+
+
+def _describe(record):
+    t = record["task"]
+    head = f"{t['scenario']} {t['estimator']} noise {t['noise']} seed {t['seed']}"
+    if t["kind"] == "cost":
+        head = f"{t['scenario']} {t['estimator']} us/update"
+        if record["status"] == "ok":
+            return f"{head}: {record['median_us']:.1f} us median"
+    if record["status"] == "crash":
+        return f"{head}: crash ({record.get('error')})"
+    if t["kind"] == "run":
+        e = record["errors"]
+
+        def worst(key):
+            return max((x for x in e[key] if x is not None), default=float("nan"))
+        return (f"{head}: {record['status']} (k {100 * worst('k_relative'):.2f} %, "
+                f"b {100 * worst('b_relative'):.1f} %, p_e {1e3 * worst('p_e_m'):.3f} mm)")
+    return f"{head}: {record['status']}"
+
+
+def code_version():
+    """The git commit the campaign runs (with "+ uncommitted changes" when
+    the working tree differs from it), or None outside a checkout."""
+    import subprocess
+    root = Path(__file__).resolve().parents[1]
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root,
+                              capture_output=True, text=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=root, capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return head + (" + uncommitted changes" if dirty.strip() else "")
+
+
+def run_comparison(out_dir, scenarios=SCENARIOS, estimators=tuple(ESTIMATORS), noises=tuple(
+        NOISE_LEVELS), seeds=20, workers=2, extra=None, progress=sys.stderr):
+    """Run (or resume) the campaign into out_dir; returns (records, info)."""
+    started = time.perf_counter()
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    tasks = make_tasks(scenarios, estimators, noises, seeds, extra)
+    tasks_path = out / "tasks.json"
+    write_json_atomic(tasks_path, {"version": COMPARISON_VERSION, "tasks": tasks})
+    records, pending = {}, []
+    for i, task in enumerate(tasks):
+        r = read_record(out, task)
+        if r is not None:
+            records[i] = r
+        else:
+            pending.append(i)
+    if progress is not None and records:
+        progress.write(f"resuming: {len(records)} of {len(tasks)} tasks already in {out}\n")
+    resumed = len(records)
+
+    def finished(i, record):
+        write_json_atomic(out / tasks[i]["path"], record)
+        records[i] = record
+        if progress is not None:
+            done, ran = len(records), len(records) - resumed
+            elapsed = time.perf_counter() - started
+            eta = elapsed / ran * (len(tasks) - done) if ran else 0.0
+            progress.write(f"[{done}/{len(tasks)}] {_describe(record)} "
+                           f"{record['wall_time_s']:.1f} s | elapsed {elapsed:.0f} s, "
+                           f"eta {eta:.0f} s\n")
+            progress.flush()
+
+    def crashed(i, e):
+        finished(i, {"task": tasks[i], "status": "crash", "error": one_line_error(e),
+                     "wall_time_s": 0.0})
+
+    digest = hashlib.sha256(json.dumps(tasks, sort_keys=True).encode()).hexdigest()
+    try:
+        previous = json.loads((out / "campaign.json").read_text())
+    except (OSError, ValueError):
+        previous = None
+    # Earlier invocations whose records this one reuses (an interrupted
+    # campaign, or one extended with more seeds): their wall times count.
+    code = code_version()
+    history = []
+    if previous and resumed:
+        history = previous.get("invocations") or [
+            {key: previous.get(key) for key in ("date", "tasks", "ran", "resumed",
+                                                 "wall_time_s", "complete")}]
+
+    def info(complete):
+        wall = time.perf_counter() - started
+        now = {"date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "code": code,
+               "tasks": len(tasks),
+               "ran": len(records) - resumed, "resumed": resumed, "wall_time_s": wall,
+               "complete": complete, "workers": workers}
+        result = dict(now, recorded=len(records), digest=digest,
+                      invocations=history + [now],
+                      campaign_wall_time_s=sum(h["wall_time_s"] for h in history) + wall)
+        write_json_atomic(out / "campaign.json", result)
+        return result
+
+    try:
+        if pending:
+            _run_local(min(workers, len(pending)), pending, 0, str(tasks_path), None,
+                       _pool_task, finished, crashed)
+    except BaseException:
+        info(False)  # the wall time so far, carried into the resumed run
+        raise
+    return [records[i] for i in range(len(tasks))], info(True)
+
+
+# -- aggregation -----------------------------------------------------------------
+
+def _stats(values):
+    """median and p90 of values where None is "never" (+inf): a percentile
+    that falls on a never is None; n counts the finite ones."""
+    v = np.array([math.inf if x is None else x for x in values], float)
+    if v.size == 0:
+        return {"median": None, "p90": None, "n": 0, "of": 0}
+    big = np.where(np.isinf(v), 1e300, v)
+    med, p90 = np.percentile(big, [50, 90])
+    return {"median": None if med >= 1e299 else float(med),
+            "p90": None if p90 >= 1e299 else float(p90),
+            "n": int(np.isfinite(v).sum()), "of": int(v.size)}
+
+
+def aggregate(records):
+    """{(scenario, estimator, noise): row}, rows with the pooled statistics
+    over seeds and task axes, the us/update per (scenario, estimator)."""
+    runs, costs = {}, {}
+    for r in records:
+        t = r["task"]
+        if t["kind"] == "cost":
+            costs[(t["scenario"], t["estimator"])] = r
+            continue
+        runs.setdefault((t["scenario"], t["estimator"], t["noise"]), []).append(r)
+        if t.get("offline"):
+            runs.setdefault((t["scenario"], OFFLINE, t["noise"]), []).append(r)
+    rows = {}
+    for (sc, est, noise), group in runs.items():
+        ok = [r for r in group if r["status"] != "crash"]
+        row = {"runs": len(group), "crashes": len(group) - len(ok),
+               "non_finite": sum(r["status"] == "non-finite" for r in ok)}
+        if est == OFFLINE:
+            fits = [r["offline"] for r in ok if r.get("offline", {}).get("status") == "ok"]
+            row["fit_failures"] = len(ok) - len(fits)
+            for key in ("k_relative", "b_relative", "p_e_m"):
+                row[key] = _stats([x for f in fits for x in f["errors"][key]])
+            row["fit_wall_time_s"] = _stats([f["wall_time_s"] for f in fits])
+            row["lbfgsb_fits"] = sum(len(f["fits"]) for f in fits)
+            row["lbfgsb_not_converged"] = sum(not fit["success"] for f in fits
+                                              for fit in f["fits"])
+        else:
+            for key in ("k_relative", "b_relative", "p_e_m"):
+                row[key] = _stats([x for r in ok for x in r["errors"][key]])
+            for key in ("convergence_after_detection_s", "force_overshoot",
+                        "settling_after_detection_s"):
+                row[key] = _stats([x for r in ok for x in r[key]])
+            row["contact_losses"] = sum(sum(r["contact_losses_after_detection"]) for r in ok)
+            cost = costs.get((sc, est))
+            row["us_per_update"] = ({"median": cost["median_us"], "p90": cost["p90_us"],
+                                     "noise": cost["task"]["noise"]}
+                                    if cost and cost["status"] == "ok" else None)
+        rows[(sc, est, noise)] = row
+    return rows
+
+
+# -- the table -------------------------------------------------------------------
+
+NOISE_LABELS = {"0": "0", "sigma": "σ", "5sigma": "5σ"}
+
+
+def _pair(st, scale, digits=3, never="never"):
+    if st is None or st["of"] == 0:
+        return "-"
+
+    def one(x):
+        return never if x is None else f"{scale * x:.{digits}g}"
+    return f"{one(st['median'])} / {one(st['p90'])}"
+
+
+def _flow(data):
+    import yaml
+    return yaml.safe_dump(data, default_flow_style=True, width=100000).strip()
+
+
+def _sigma_text(sc):
+    s = sensor_sigma(sc)
+    return (f"{s[0]:g} N per axis" if len(set(s)) == 1
+            else "[" + ", ".join(f"{x:g}" for x in s) + "] N (x, y, z)")
+
+
+def markdown(rows, config, info, command):
+    """The Markdown document of a campaign's aggregate (every number from
+    the records)."""
+    lines = ["# Estimators side by side", "",
+             f"Generated by `{command}`; every number below is measured by that command "
+             "(diagrams/comparison.py describes the runs).", ""]
+    seeds = config["seeds"]
+    per = sorted({seeds_for(seeds, sc) for sc in config["scenarios"]}, reverse=True)
+    if len(per) == 1:
+        n = per[0]
+        seed_text = f"{n} seed{'s' if n != 1 else ''} (sensor seeds 0..{n - 1})"
+    else:
+        seed_text = "; ".join(f"`{sc}` {seeds_for(seeds, sc)} seeds"
+                              for sc in config["scenarios"]) + " (sensor seeds 0..N-1)"
+    lines += [
+        "**What was run.** Scenarios: " + ", ".join(f"`{s}`" for s in config["scenarios"])
+        + (f" (overridden by `{_flow(config['scenario_text'])}`)"
+           if config.get("scenario_text") else "")
+        + ". Noise levels: " + ", ".join(NOISE_LABELS[n] for n in config["noise"])
+        + f"; level 0 once (deterministic: white noise and bias walk off), the others over "
+        f"{seed_text} each. "
+        "σ is the sensor's white noise: " + "; ".join(
+            f"`{sc}` {_sigma_text(sc)}" for sc in config["scenarios"])
+        + " (the paper's simulations are noise-free; they get the experiments' force-axis "
+        f"{PAPER_SIM_SIGMA:g} N on every axis)."
+        + (" At σ the UR10 sensor is the scenario's own (with its bias random walk); at 5σ "
+           "its white noise is five times as large. Its deterministic imperfections "
+           "(low-pass, quantum, range) are on at every level."
+           if any(_base(sc).station == "ur10" for sc in config["scenarios"]) else "")
+        + " The bfgs estimator runs with its defaults for options the scenarios do not set.",
+        "",
+        f"Wall time: {info['campaign_wall_time_s']:.0f} s for {info['tasks']} tasks "
+        f"({info['runs']} closed-loop runs and {info['cost_tasks']} us/update measurements) "
+        f"on {info['workers']} worker processes"
+        + ("" if len(info["invocations"]) < 2 else ", over {} invocations of the command "
+           "({})".format(len(info["invocations"]), "; ".join(
+               f"{h['date']}: {h['ran']} tasks run, {h['resumed']} reused, "
+               f"code {h.get('code')}, "
+               f"{h['wall_time_s']:.0f} s" for h in info["invocations"])))
+        + "; code: commit " + ", ".join(dict.fromkeys(
+            h.get("code") or "unknown" for h in info["invocations"] if h.get("ran")
+        ) or [info.get("code") or "unknown"]) + f"; generated {info['date']}.",
+        "",
+        "**Columns.** Statistics are *median / 90th percentile* over seeds and task axes "
+        "(x, y, z on the simulations; the task z axis on the UR10), on the final values "
+        "of the run. *converged*: axes whose estimate ends within k 1 %, b 5 % and p_e "
+        "0.1 mm of the truth and stays there; *t_conv*: the time after detection from "
+        "which it stays there (`never` where the percentile falls on an axis that did not "
+        "converge). *overshoot* (% of F_d) and *settling* (into the 2 % band, after "
+        "detection) are the closed loop's when that estimator feeds p_fd. *us/update*: one "
+        "3-axis update of the estimator alone on a run's contact samples (median, p90; "
+        "measured once per estimator and scenario, on the seed-0 run at the noise level "
+        "named in parentheses; the machine is shared, so these vary by up to 50 %). "
+        "The offline L-BFGS-B reference has no closed loop: it fits k, b, p_e on the log "
+        "of the bfgs-windowed run of the same scenario, noise and seed, so its t_conv, "
+        "overshoot and settling are n/a; its last column is its fit's wall time per run.",
+        "",
+        "**Estimator settings.** Each scenario's own estimator section (z0, period; for "
+        "bfgs its named fields, e.g. the UR10's force_noise_std 0.15 N), the same at every "
+        "noise level; the peers at their defaults except Hunt-Crossley on the simulations "
+        + ", ".join(f"{k} = {v:g}" for k, v in PEER_PARAMETERS[
+            ("hunt_crossley", "point_mass")].items())
+        + "; everything else at its default. The EKF starts from the scenario's prior "
+        "z0 (" + ", ".join(f"`{sc}` {_base(sc).estimator.z0}" for sc in config["scenarios"])
+        + "), from which it is known not to converge on the stiff surfaces (far from the "
+        "truth its first linearisations lock onto a wrong (k, p_e) pair); it is reported "
+        "so, not tuned with the truth.", ""]
+    for sc in config["scenarios"]:
+        lines += [f"## {sc}", "",
+                  "| noise | estimator | runs | converged | t_conv [ms] | k error [%] | "
+                  "b error [%] | p_e error [mm] | overshoot [%] | settling [ms] | "
+                  "us/update |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for noise in config["noise"]:
+            for est in config["estimators"]:
+                row = rows.get((sc, est, noise))
+                if row is None:
+                    continue
+                runs = f"{row['runs']}" + (f" ({row['crashes']} crashed)" if row["crashes"]
+                                           else "")
+                errs = [_pair(row[k], s) for k, s in (("k_relative", 100),
+                                                       ("b_relative", 100), ("p_e_m", 1e3))]
+                if est == OFFLINE:
+                    fit = row["fit_wall_time_s"]
+                    note = "" if not row["lbfgsb_not_converged"] else (
+                        f" ({row['lbfgsb_not_converged']} of {row['lbfgsb_fits']} axis fits "
+                        "ended on the line search's stop, not the convergence test)")
+                    cells = ["n/a", "n/a", *errs, "n/a", "n/a",
+                             f"n/a; fit {_pair(fit, 1e3)} ms{note}"]
+                else:
+                    c = row["convergence_after_detection_s"]
+                    us = row["us_per_update"]
+                    cells = [f"{c['n']}/{c['of']}", _pair(c, 1e3), *errs,
+                             _pair(row["force_overshoot"], 100),
+                             _pair(row["settling_after_detection_s"], 1e3),
+                             f"{us['median']:.0f} / {us['p90']:.0f} "
+                             f"({NOISE_LABELS[us['noise']]})" if us else "-"]
+                lines.append(f"| {NOISE_LABELS[noise]} | {ESTIMATORS[est][0]} | {runs} | "
+                             + " | ".join(cells) + " |")
+        lines.append("")
+    if info.get("figures"):
+        lines += ["## Figures", ""] + [f"![{Path(p).stem}]({p})" for p in info["figures"]]
+        lines.append("")
+    return "\n".join(lines)
+
+
+# -- figures ----------------------------------------------------------------------
+
+def write_figures(rows, config, fig_dir):
+    """comparison_errors.png (k, b, p_e errors) and comparison_convergence.png
+    (t_conv, overshoot, settling): per scenario, per estimator, per noise
+    level, the median as a marker and the 90th percentile as the bar's end.
+    Returns the paths."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig_dir = Path(fig_dir)
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    scen, ests, noises = config["scenarios"], config["estimators"], config["noise"]
+    colors = {"0": "tab:blue", "sigma": "tab:orange", "5sigma": "tab:red"}
+    paths = []
+
+    def panel(ax, key, scale, entries, floor):
+        for j, noise in enumerate(noises):
+            xs, med, p90, never = [], [], [], []
+            for i, est in enumerate(entries):
+                row = rows.get((sc, est, noise))
+                st = row.get(key) if row else None
+                if not st or st["of"] == 0:
+                    continue
+                x = i + (j - (len(noises) - 1) / 2) * 0.25
+                if st["median"] is None:
+                    never.append(x)
+                    continue
+                xs.append(x)
+                med.append(max(scale * st["median"], floor))
+                p90.append(max(scale * st["p90"], floor) if st["p90"] is not None else np.nan)
+            ax.vlines(xs, med, [p if np.isfinite(p) else m for p, m in zip(p90, med)],
+                      color=colors[noise], lw=2)
+            ax.plot(xs, med, "o", color=colors[noise], ms=4,
+                    label=f"noise {NOISE_LABELS[noise]}")
+            ax.plot(xs, [p for p in p90], "_", color=colors[noise], ms=8)
+            if never:
+                ax.plot(never, [floor] * len(never), "x", color=colors[noise], ms=7)
+        ax.set_yscale("log")
+        ax.set_xticks(range(len(entries)))
+        ax.set_xticklabels(entries, rotation=60, ha="right", fontsize=7)
+        ax.grid(True, which="major", axis="y", alpha=0.3)
+
+    for name, metrics, entries in (
+            ("comparison_errors.png", (("k_relative", 100, "k error [%]", 1e-4),
+                                       ("b_relative", 100, "b error [%]", 1e-3),
+                                       ("p_e_m", 1e3, "p_e error [mm]", 1e-6)), ests),
+            ("comparison_convergence.png",
+             (("convergence_after_detection_s", 1e3, "t_conv after detection [ms]", 1e-1),
+              ("force_overshoot", 100, "force overshoot [%]", 1e-2),
+              ("settling_after_detection_s", 1e3, "settling after detection [ms]", 1e-1)),
+             [e for e in ests if e != OFFLINE])):
+        if not entries:
+            continue
+        fig, axes = plt.subplots(len(metrics), len(scen), squeeze=False,
+                                 figsize=(3.2 * len(scen) + 1.0, 3.1 * len(metrics) + 0.8))
+        for c, sc in enumerate(scen):
+            for r, (key, scale, label, floor) in enumerate(metrics):
+                ax = axes[r, c]
+                panel(ax, key, scale, entries, floor)
+                if r == 0:
+                    ax.set_title(sc, fontsize=9)
+                if c == 0:
+                    ax.set_ylabel(label)
+                if r < len(metrics) - 1:
+                    ax.set_xticklabels([])
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="upper right", fontsize=8)
+        fig.suptitle("median (dot) to 90th percentile (bar) over seeds and axes\n"
+                     "x: median never reached; values below the axis floor drawn at it",
+                     fontsize=8)
+        fig.tight_layout(rect=(0, 0, 0.9 if len(scen) > 1 else 0.75, 0.94))
+        paths.append(fig_dir / name)
+        fig.savefig(paths[-1], dpi=100)
+        plt.close(fig)
+    return paths
+
+
+def report(records, config, info, doc_path, command):
+    """Aggregate, write the figures beside doc_path (figures/) and the
+    Markdown table at doc_path, and the aggregate as JSON in the campaign
+    directory. Returns the Markdown text."""
+    doc_path = Path(doc_path)
+    rows = aggregate(records)
+    figures = write_figures(rows, config, doc_path.parent / "figures")
+    info = dict(info)
+    info["figures"] = [os.path.relpath(p, doc_path.parent) for p in figures]
+    info["runs"] = sum(r["task"]["kind"] == "run" for r in records)
+    info["cost_tasks"] = sum(r["task"]["kind"] == "cost" for r in records)
+    text = markdown(rows, config, info, command)
+    doc_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = doc_path.with_name(f".{doc_path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, doc_path)
+    return text, rows
