@@ -65,7 +65,8 @@ def test_small_configuration_end_to_end(small):
     for name in ("comparison_errors.png", "comparison_convergence.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
         assert f"figures/{name}" in table
-    assert "24 tasks (24 run now, 0 resumed)" in proc.stdout
+    tasks = n_est * (1 + 2 + 1)
+    assert f"{tasks} tasks ({tasks} run now, 0 resumed)" in proc.stdout
 
 
 def test_rerun_resumes_and_drops_records_of_another_task(small):
