@@ -3,7 +3,7 @@
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make benchmark, make compare
-# (the estimator comparison, docs/estimator_comparison.md; about 35 min).
+# (the estimator comparison, docs/estimator_comparison.md; about 65 min).
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -34,7 +34,7 @@ benchmark: $(STAMP)
 	$(PY) scripts/benchmark.py
 
 compare: $(STAMP)
-	$(PY) scripts/compare_estimators.py --seeds 20 --seeds-for paper_sim2=5 --workers 2
+	$(PY) scripts/compare_estimators.py --seeds 20 --workers 2
 
 clean:
 	rm -rf $(VENV) out
