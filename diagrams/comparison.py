@@ -541,6 +541,27 @@ def _sigma_text(sc):
             else "[" + ", ".join(f"{x:g}" for x in s) + "] N (x, y, z)")
 
 
+def summary_markdown(rows, config, noise="sigma"):
+    """The summary: per estimator (rows) and scenario (columns), the final k
+    error in % and p_e error in mm at one noise level, median / p90."""
+    if noise not in config["noise"]:
+        return []
+    scenarios = [sc for sc in config["scenarios"]
+                 if any((sc, e, noise) in rows for e in config["estimators"])]
+    lines = [f"## Summary at noise {NOISE_LABELS[noise]}: k error [%] ; p_e error [mm] "
+             "(median / p90 over seeds and axes)", "",
+             "| estimator | " + " | ".join(f"`{sc}`" for sc in scenarios) + " |",
+             "|---|" + "---|" * len(scenarios)]
+    for est in config["estimators"]:
+        cells = []
+        for sc in scenarios:
+            row = rows.get((sc, est, noise))
+            cells.append("-" if row is None else
+                         f"{_pair(row['k_relative'], 100, 2)} ; {_pair(row['p_e_m'], 1e3, 2)}")
+        lines.append(f"| {ESTIMATORS[est][0]} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def markdown(rows, config, info, command):
     """The Markdown document of a campaign's aggregate (every number from
     the records)."""
@@ -608,6 +629,7 @@ def markdown(rows, config, info, command):
         + "), from which it is known not to converge on the stiff surfaces (far from the "
         "truth its first linearisations lock onto a wrong (k, p_e) pair); it is reported "
         "so, not tuned with the truth.", ""]
+    lines += summary_markdown(rows, config)
     for sc in config["scenarios"]:
         lines += [f"## {sc}", "",
                   "| noise | estimator | runs | converged | t_conv [ms] | k error [%] | "

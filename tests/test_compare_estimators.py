@@ -61,7 +61,8 @@ def test_small_configuration_end_to_end(small):
     assert "## paper_sim1" in table and "What was run" in table
     assert "over 2 seeds" in table and "Wall time:" in table
     for label, _ in comparison.ESTIMATORS.values():
-        assert table.count(f"| {label} |") == 2, label  # noise 0 and sigma
+        assert table.count(f"| {label} |") == 3, label  # noise 0, sigma and the summary
+    assert "## Summary at noise σ" in table
     for name in ("comparison_errors.png", "comparison_convergence.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
         assert f"figures/{name}" in table
