@@ -10,8 +10,7 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.point_mass_station import build_point_mass_station
 from diagrams.ur10_station import build_ur10_station
-from diagrams.results import collect_logs, summarize
-from diagrams.results import write_figures as _figures
+from diagrams.results import collect_logs, summarize, write_figures
 from diagrams.scenario import validate
 
 
@@ -118,7 +117,7 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
                                 e.station.truth)
             summary["sim_time_s"] = e.time_s
             summary["failure"] = str(e)
-            _write(out_dir, scenario, e.logs, summary, e.station, None, write_figures=True)
+            _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
     sc = scenario.sensor
@@ -133,7 +132,7 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     return summary
 
 
-def _write(out_dir, scenario, logs, summary, station, meshcat, write_figures=True):
+def _write(out_dir, scenario, logs, summary, station, meshcat):
     """log.npz, the figures, replay.html (with a recording Meshcat) and
     summary.json in out_dir."""
     out = Path(out_dir)
@@ -141,8 +140,8 @@ def _write(out_dir, scenario, logs, summary, station, meshcat, write_figures=Tru
     reading = np.nan_to_num(logs["measured_force"])
     mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
     np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
-    if write_figures and len(logs["time"]) > 1:
-        summary["figures"] = [p.name for p in _figures(
+    if len(logs["time"]) > 1:
+        summary["figures"] = [p.name for p in write_figures(
             logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
     else:
         summary["figures"] = []

@@ -190,6 +190,8 @@ def _check_shape(data, schema, path):
     elif schema is int:
         if isinstance(data, bool) or not isinstance(data, int):
             raise ScenarioError(f"{where}: must be an integer (got {data!r})")
+    elif schema is bool and not isinstance(data, bool):
+        raise ScenarioError(f"{where}: must be true or false (got {data!r})")
     elif schema is str and not isinstance(data, str):
         raise ScenarioError(f"{where}: must be a string (got {data!r})")
 

@@ -135,8 +135,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         # not touching its own surface: its sample is not contact data.
         touching = [fi != 0.0 for fi in f]
         if prm[12] > 0.5 and self.mode == "windowed" and any(cnt[:3]):
-            last = discrete_state.value(2)[self._w - 1::self._w][:3].tolist()
-            if f == last:  # a stale sample: the last reading again
+            window = discrete_state.get_vector(2)  # rows of w samples, newest last
+            if all(f[r] == window.GetAtIndex((r + 1) * self._w - 1) for r in range(3)):
+                # a stale sample: the last reading again
                 cnt[5] += 1.0
                 discrete_state.set_value(3, np.array(cnt))
                 return

@@ -31,6 +31,7 @@ BAD = [
     ("{estimator: {z0: [1000]}}", "estimator.z0"),
     ("{estimator: {mode: fast}}", "estimator.mode"),
     ("{estimator: {anchor: oldest}}", "estimator.anchor"),
+    ("{estimator: {reject_repeated_readings: 3}}", "estimator.reject_repeated_readings"),
     ("{estimator: {type: magic}}", "estimator.type"),
     ("{estimator: {delta1: 0.7}}", "estimator.delta2"),
     ("{estimator: {window: 2}}", "estimator.window"),
