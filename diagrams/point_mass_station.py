@@ -23,13 +23,16 @@ LOOP_LOGGED = {
 class Station:
     """A built diagram, the logger of its loop signals (`loop_logged`,
     multiplexed in that order), the logger of the estimator's estimate port,
-    the axes the results report and the environment's truth on them."""
+    the axes the results report, the environment's truth on them, and
+    initialize(root_context), which sets the initial conditions in a
+    Context of the diagram before it is simulated."""
     diagram: object
     loop_logger: object
     estimate_logger: object
     loop_logged: dict
     axes: list
     truth: dict  # k, b, p_e: lists over `axes`
+    initialize: object
 
 
 def build_point_mass_station(scenario):
@@ -41,8 +44,7 @@ def build_point_mass_station(scenario):
         stiffness=env.stiffness, damping=env.damping,
         surface_position=env.surface_position, mass=pm.mass,
         viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
-        initial_velocity=pm.initial_velocity, time_step=pm.time_step,
-        substeps=pm.substeps))
+        initial_velocity=pm.initial_velocity, time_step=pm.time_step))
     loop = add_contact_loop(builder, scenario, plant.GetOutputPort("state"),
                             plant.GetOutputPort("contact_force"))
     builder.Connect(loop.controller.GetOutputPort("control_force"),
@@ -51,5 +53,10 @@ def build_point_mass_station(scenario):
                                                scenario.log_period)
     truth = {"k": list(env.stiffness), "b": list(env.damping),
              "p_e": list(env.surface_position)}
-    return Station(builder.Build(), loop_logger, estimate_logger, LOOP_LOGGED, [0, 1, 2],
-                   truth)
+    diagram = builder.Build()
+
+    def initialize(root_context):
+        plant.initialize_context(plant.GetMyMutableContextFromRoot(root_context))
+
+    return Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [0, 1, 2], truth,
+                   initialize)

@@ -53,8 +53,7 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     Simulator stops, raises SimulationError (one line) with the logs so far."""
     station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
-    if getattr(station, "initialize", None) is not None:
-        station.initialize(simulator.get_mutable_context())
+    station.initialize(simulator.get_mutable_context())
     if meshcat is not None:
         frame_tool_and_surface(meshcat, station)
         if record:

@@ -40,7 +40,6 @@ class PointMassConfig:
     initial_position: list[float] = _three(0.0)  # m
     initial_velocity: list[float] = _three(0.0)  # m/s
     time_step: float = 2e-4  # s: the plant samples the controller every step
-    substeps: int = 64  # Euler substeps on a step that enters or leaves contact
 
 
 @dc.dataclass
@@ -273,7 +272,6 @@ def validate(s: Scenario):
     _check_vector("plant.initial_position", p.initial_position, lo=-10.0, hi=10.0)
     _check_vector("plant.initial_velocity", p.initial_velocity, lo=-10.0, hi=10.0)
     _check_number("plant.time_step", p.time_step, lo=0.0, lo_open=True, hi=0.1)
-    _check_number("plant.substeps", p.substeps, lo=1, hi=1000, integer=True)
     r = s.sensor
     _check_number("sensor.threshold", r.threshold, **NONNEGATIVE)
     _check_vector("sensor.noise_std", r.noise_std, **NONNEGATIVE)

@@ -18,7 +18,6 @@ paper_sim1: &paper_sim1
     initial_position: [0.0, 0.0, 0.0]
     initial_velocity: [0.0, 0.0, 0.02]
     time_step: 2.0e-4
-    substeps: 64
   sensor:
     threshold: 5.0
     noise_std: [0.0, 0.0, 0.0]
@@ -61,7 +60,6 @@ paper_sim2:
     initial_position: [0.0, 0.0, 0.0]
     initial_velocity: [0.0, 0.0, 0.02]
     time_step: 2.0e-5
-    substeps: 16
   environment:
     stiffness: [500.0, 200.0, 100.0]
     damping: [10.0, 10.0, 20.0]

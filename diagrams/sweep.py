@@ -117,7 +117,6 @@ plant:
   mass: 1.0
   viscous_friction: [0.0, 0.0, 0.0]
   time_step: 2.0e-4
-  substeps: 64
   initial_position: [0.0, 0.0, 0.0]
 sensor:
   period: 2.0e-4

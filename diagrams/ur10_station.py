@@ -60,9 +60,9 @@ def add_model(parser, path, field):
 
 @dc.dataclass
 class Ur10Station(Station):
-    """A Station (the truth along the task z axis) with the arm's start."""
+    """A Station (the truth along the task z axis; initialize sets the arm's
+    start velocity) with the arm's start configuration."""
     q0: np.ndarray
-    initialize: object  # initialize(diagram_context): the arm's start velocity
     camera_target: list  # world point to frame: the surface under the tip
 
 
@@ -233,5 +233,5 @@ def build_ur10_station(scenario, meshcat=None):
     def initialize(root_context):
         plant.SetVelocities(plant.GetMyMutableContextFromRoot(root_context), arm, qdot0)
 
-    return Ur10Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [2], truth, q0,
-                       initialize, surface.tolist())
+    return Ur10Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [2], truth,
+                       initialize, q0, surface.tolist())

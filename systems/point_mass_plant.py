@@ -1,11 +1,18 @@
 """The paper's simulation plant: eq. (1), a point mass on three axes, each axis
-pressing on its own Kelvin-Voigt surface (eq. (2))."""
+pressing on its own Kelvin-Voigt surface (eq. (2)).
 
-import functools
+The equations are written once, in Drake's symbolic algebra, and become a
+SymbolicVectorSystem: Drake evaluates them in C++ every step, so the plant
+costs the 0.2 ms loop no Python call (as a Python LeafSystem it was a
+quarter of the loop's time)."""
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
 from scipy.linalg import expm
+from pydrake.symbolic import Variable, if_then_else, logical_and
+from pydrake.symbolic import max as sym_max
+from pydrake.symbolic import min as sym_min
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Demultiplexer, SymbolicVectorSystem
 
 
 def kelvin_voigt_force(stiffness, damping, surface_position, p, v):
@@ -13,18 +20,22 @@ def kelvin_voigt_force(stiffness, damping, surface_position, p, v):
 
     The surface pushes, never pulls: the force is clipped at zero when the
     damping term would make it negative (a retracting probe leaves the
-    surface), and it is zero outside the surface (p <= p_e)."""
-    if p <= surface_position:
-        return 0.0
-    return max(0.0, stiffness * (p - surface_position) + damping * v)
+    surface), and it is zero outside the surface (p <= p_e). Symbolic: p or
+    v is an Expression or Variable."""
+    d = p - surface_position
+    return if_then_else(d > 0, sym_max(stiffness * d + damping * v, 0.0), 0.0)
 
 
-@functools.lru_cache(maxsize=256)
+def pressing(stiffness, damping, d, v):
+    """Whether an axis at penetration d = p - p_e and speed v is in eq. (2)'s
+    contact regime (inside the surface and pushed by it)."""
+    return logical_and(d > 0, stiffness * d + damping * v > 0)
+
+
 def zoh_matrices(stiffness, damping, mass, time_step):
     """Exact zero-order-hold discretisation of one axis in one regime,
     M x'' = F_c - k x - b x' with x = p - p_e (k = 0 out of contact; b
     includes the viscous friction): [x, x'](T) = Phi [x, x'](0) + gamma F_c.
-    A pure function of its arguments, cached (the plant calls it every step).
     Returns (Phi00, Phi01, Phi10, Phi11, gamma0, gamma1)."""
     a = np.array([[0.0, 1.0, 0.0],
                   [-stiffness / mass, -damping / mass, 1.0 / mass],
@@ -33,94 +44,121 @@ def zoh_matrices(stiffness, damping, mass, time_step):
     return e[0, 0], e[0, 1], e[1, 0], e[1, 1], e[0, 2], e[1, 2]
 
 
-@functools.lru_cache(maxsize=256)
-def axis_matrices(parameters, pressing, time_step):
-    """zoh_matrices of the three axes for a parameter vector (a tuple) and
-    each axis's regime (a tuple of bools): one cached call per plant step."""
-    mass = parameters[PointMassPlant.MASS]
-    return tuple(zoh_matrices(parameters[i] if pressing[i] else 0.0,
-                              (parameters[3 + i] if pressing[i] else 0.0) + parameters[10 + i],
-                              mass, time_step) for i in range(3))
+def exact_step(d, v, force, stiffness, damping, mass, h):
+    """[d, v] after h under M d'' = F - k d - b d' (eq. 1 in one regime, F
+    held), exactly: zoh_matrices, computed once (the parameters are numbers)."""
+    m00, m01, m10, m11, g0, g1 = zoh_matrices(stiffness, damping, mass, h)
+    return m00 * d + m01 * v + g0 * force, m10 * d + m11 * v + g1 * force
 
 
-class PointMassPlant(LeafSystem):
+def trapezoid_step(d, v, force, stiffness, damping, mass, h):
+    """[d, v] after h under M d'' = F - k d - b d' (eq. 1 in one regime, F
+    held): the trapezoidal rule, solved in closed form, for a step h that is
+    an expression. A-stable for any k and b >= 0, second order, exact at
+    rest (d = F / k, v = 0)."""
+    a = 0.5 * h / mass
+    r0 = d + 0.5 * h * v
+    r1 = v + a * (2.0 * force - stiffness * d - damping * v)
+    det = 1.0 + a * damping + 0.5 * h * a * stiffness
+    return ((1.0 + a * damping) * r0 + 0.5 * h * r1) / det, (r1 - a * stiffness * r0) / det
+
+
+def _crossing(g0, g1):
+    """Where, as a fraction of the step, a boundary function going from g0 to
+    g1 crosses zero (linear interpolation), within [0, 1]."""
+    return sym_min(sym_max(g0 / (g0 - g1), 0.0), 1.0)
+
+
+def axis_step(d, v, force, stiffness, damping, friction, mass, h):
+    """One plant step of one axis: [d, v] -> [d, v] after h.
+
+    Within a regime (free, or pressing) the exact step. When that step
+    ends in the other regime, the axis enters or leaves contact within the
+    step: the step is split where the regime's boundary function (outside
+    the surface the penetration d, inside it the force k d + b v) crosses
+    zero, linearly interpolated between the step's ends, and each part is
+    integrated in its own regime by the trapezoidal rule. (A regime change
+    that starts and ends within one step is not seen.) Drake evaluates an
+    if_then_else's taken branch only: a step in one regime costs the exact
+    step and two sign tests."""
+    k, b, c = stiffness, damping + friction, friction
+    dp, vp = exact_step(d, v, force, k, b, mass, h)  # pressing throughout
+    df, vf = exact_step(d, v, force, 0.0, c, mass, h)  # free throughout
+    f0 = stiffness * d + damping * v
+    # Leaving: pressing for s h, free for the rest.
+    s = _crossing(f0, stiffness * dp + damping * vp)
+    dm, vm = trapezoid_step(d, v, force, k, b, mass, s * h)
+    leaving = trapezoid_step(dm, vm, force, 0.0, c, mass, (1.0 - s) * h)
+    # Entering: free for s h, pressing for the rest.
+    s = if_then_else(d > 0, _crossing(f0, stiffness * df + damping * vf), _crossing(d, df))
+    dm, vm = trapezoid_step(d, v, force, 0.0, c, mass, s * h)
+    entering = trapezoid_step(dm, vm, force, k, b, mass, (1.0 - s) * h)
+    press0 = pressing(stiffness, damping, d, v)
+    stays_pressing = pressing(stiffness, damping, dp, vp)
+    enters = pressing(stiffness, damping, df, vf)
+    return tuple(if_then_else(press0, if_then_else(stays_pressing, within, left),
+                              if_then_else(enters, entered, free))
+                 for within, left, entered, free in zip((dp, vp), leaving, entering, (df, vf)))
+
+
+class PointMassPlant(Diagram):
     """M p'' + b p' + F_e = F_c (eq. 1) on each of three uncoupled axes.
 
     Discrete-time: every `time_step` the state advances under the control
-    force held over the step (zero-order hold), so one step costs one Python
-    call. Within a step each axis follows a linear ODE (free, or pressing
-    the surface), integrated exactly (`zoh_matrices`). On a step where an
-    axis enters or leaves contact (the regime at the end differs from the
-    start), that axis is integrated instead with `substeps` semi-implicit
-    Euler substeps. (A regime change that starts and ends within one step
-    is not seen.)
+    force held over the step (zero-order hold), by `axis_step` on each axis.
+    Built from Drake's SymbolicVectorSystem ("point_mass", state [p, p']) and
+    a Demultiplexer ("split").
 
     Input port:
       control_force (3): F_c, held over the step.
     Output ports:
       state (6): [p, p'] after the most recent step.
       contact_force (3): F_e at that state (what a perfect sensor would read).
-    Parameters (in the Context, one vector): stiffness (3), damping (3),
-      surface_position (3), mass (1), viscous_friction (3).
+    Parameters: stiffness, damping, surface_position, viscous_friction (3
+      each) and mass are numbers in the plant's equations, not Context
+      parameters: as symbolic parameters every coefficient is re-evaluated
+      each step, and the step cost 4.6 times as much (measured on the plant
+      alone); rebuild the plant to change them. They are readable as
+      attributes.
+    Initial state: SymbolicVectorSystem's default state is zero;
+      `initialize_context` sets [initial_position, initial_velocity].
     """
-
-    # Slices of the parameter vector.
-    STIFFNESS = slice(0, 3)
-    DAMPING = slice(3, 6)
-    SURFACE = slice(6, 9)
-    MASS = 9
-    FRICTION = slice(10, 13)
 
     def __init__(self, stiffness, damping, surface_position, mass=1.0,
                  viscous_friction=(0.0, 0.0, 0.0), initial_position=(0.0, 0.0, 0.0),
-                 initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4, substeps=64):
-        super().__init__()
+                 initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4):
+        Diagram.__init__(self)
         if not time_step > 0:
             raise ValueError("time_step must be > 0")
-        if int(substeps) < 1:
-            raise ValueError("substeps must be >= 1")
-        self._h = float(time_step) / int(substeps)
-        self._substeps = int(substeps)
-        params = np.concatenate([stiffness, damping, surface_position, [mass],
-                                 viscous_friction]).astype(float)
-        self.DeclareNumericParameter(BasicVector(params))
-        self._control_force = self.DeclareVectorInputPort("control_force", 3)
-        x0 = np.concatenate([initial_position, initial_velocity]).astype(float)
-        self._state = self.DeclareDiscreteState(x0)
-        f0 = [kelvin_voigt_force(*params[[i, 3 + i, 6 + i]], x0[i], x0[3 + i])
-              for i in range(3)]
-        self._force = self.DeclareDiscreteState(np.array(f0))
-        self.DeclareStateOutputPort("state", self._state)
-        self.DeclareStateOutputPort("contact_force", self._force)
-        self.DeclarePeriodicDiscreteUpdateEvent(time_step, 0.0, self._step)
-        self.time_step = float(time_step)
-
-    def _step(self, context, discrete_state):
-        # discrete_state arrives holding the current state (Drake's contract).
-        x = discrete_state.value(0).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
-        fc = self._control_force.Eval(context).tolist()
-        h, mass, n = self._h, prm[self.MASS], self._substeps
-        p, v, f = x[:3], x[3:], [0.0, 0.0, 0.0]
-        dps = [p[i] - prm[6 + i] for i in range(3)]
-        pressing = tuple(dps[i] > 0.0 and prm[i] * dps[i] + prm[3 + i] * v[i] > 0.0
-                         for i in range(3))
-        matrices = axis_matrices(tuple(prm), pressing, self.time_step)
+        if not mass > 0:
+            raise ValueError("mass must be > 0")
+        self.time_step, self.mass = float(time_step), float(mass)
+        self.stiffness, self.damping, self.surface_position, self.viscous_friction = (
+            [float(a) for a in vector] for vector in
+            (stiffness, damping, surface_position, viscous_friction))
+        self.initial_state = np.concatenate([initial_position, initial_velocity]).astype(float)
+        x = [Variable(f"{q}_{i}") for q in ("p", "v") for i in "xyz"]
+        u = [Variable(f"F_c_{i}") for i in "xyz"]
+        update, force = [None] * 6, []
         for i in range(3):
-            k, b, pe, c = prm[i], prm[3 + i], prm[6 + i], prm[10 + i]
-            dp, vi, fci = dps[i], v[i], fc[i]
-            m00, m01, m10, m11, g0, g1 = matrices[i]
-            dp1 = m00 * dp + m01 * vi + g0 * fci
-            v1 = m10 * dp + m11 * vi + g1 * fci
-            fe = k * dp1 + b * v1
-            if (dp1 > 0.0 and fe > 0.0) != pressing[i]:
-                dp1, v1 = dp, vi  # entering or leaving contact: substeps
-                for _ in range(n):
-                    fe = k * dp1 + b * v1 if dp1 > 0.0 else 0.0
-                    v1 += h * (fci - (fe if fe > 0.0 else 0.0) - c * v1) / mass  # eq. (1)
-                    dp1 += h * v1
-                fe = k * dp1 + b * v1
-            p[i], v[i] = pe + dp1, v1
-            f[i] = fe if dp1 > 0.0 and fe > 0.0 else 0.0  # eq. (2), unilateral
-        discrete_state.set_value(0, np.array(p + v))
-        discrete_state.set_value(1, np.array(f))
+            k, b, pe = self.stiffness[i], self.damping[i], self.surface_position[i]
+            d1, v1 = axis_step(x[i] - pe, x[3 + i], u[i], k, b, self.viscous_friction[i],
+                               self.mass, self.time_step)
+            update[i], update[3 + i] = pe + d1, v1
+            force.append(kelvin_voigt_force(k, b, pe, x[i], x[3 + i]))
+        builder = DiagramBuilder()
+        point_mass = builder.AddNamedSystem("point_mass", SymbolicVectorSystem(
+            state=x, input=u, dynamics=update, output=x + force,
+            time_period=self.time_step))
+        split = builder.AddNamedSystem("split", Demultiplexer([6, 3]))
+        builder.Connect(point_mass.get_output_port(), split.get_input_port())
+        builder.ExportInput(point_mass.get_input_port(), "control_force")
+        builder.ExportOutput(split.get_output_port(0), "state")
+        builder.ExportOutput(split.get_output_port(1), "contact_force")
+        builder.BuildInto(self)
+        self._point_mass = point_mass
+
+    def initialize_context(self, context):
+        """Set the initial [p, p'] in this plant's Context."""
+        self.GetMutableSubsystemContext(self._point_mass, context).SetDiscreteState(
+            self.initial_state)

@@ -35,7 +35,7 @@ BAD = [
     ("{estimator: {type: magic}}", "estimator.type"),
     ("{estimator: {delta1: 0.7}}", "estimator.delta2"),
     ("{estimator: {window: 2}}", "estimator.window"),
-    ("{plant: {substeps: 1.5}}", "plant.substeps"),
+    ("{sensor: {delay_samples: 1.5}}", "sensor.delay_samples"),
     ("{simulation_duration: 0}", "simulation_duration"),
     ("{desired_trajectory: {polynomial: [[0, 1]]}}", "desired_trajectory.polynomial"),
     ("[1, 2", "scenario"),
