@@ -140,9 +140,16 @@ def build_ur10_station(scenario, meshcat=None):
     u, cc = scenario.ur10, scenario.controller
     if not cc.period > 0:
         raise ValueError("controller.period: must be > 0 on the UR10 (its control period)")
-    # The plant's output ports read zero until its first step, so everything
-    # that samples them starts one plant step in; the speed command reaches
-    # the joint servo one more step later (the computation's latency).
+    # The samplers run at the control period from t = 0, on plant steps: the
+    # plant's step (an unrestricted update: its output ports are sampled)
+    # comes first, so a sample at t reads the force and the kinematics of the
+    # step ending at t + time_step, together. (The loggers, which publish
+    # before the updates, read the step ending at t: the tool's state and
+    # force are computed twice per period. Unsampled output ports would
+    # share them, but pair the state at t with the force of the step after
+    # it: measured, the plate's estimated b doubled.) The speed command
+    # reaches the joint servo one plant step later (the computation's
+    # latency).
     sample = u.time_step
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
@@ -203,13 +210,13 @@ def build_ur10_station(scenario, meshcat=None):
     p0 = R_AW @ tip.CalcPoseInWorld(context).translation()
     loop = add_contact_loop(
         builder, scenario, tool_state.GetOutputPort("state"), wrist.GetOutputPort("force"),
-        polynomial=[[p0[0]], [p0[1]], [p0[2], u.approach_speed]], offset=sample,
+        polynomial=[[p0[0]], [p0[1]], [p0[2], u.approach_speed]], offset=0.0,
         controller_options={"initial_velocity": [0.0, 0.0, u.approach_speed]})
     speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
-        plant, arm, tip, R_AW, q0, period=cc.period, offset=2 * sample,
+        plant, arm, tip, R_AW, q0, period=cc.period, offset=sample,
         hold_gain=u.hold_gain, qdot0=qdot0))
     gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
-        plant, arm, q0, cc.period, offset=sample))
+        plant, arm, q0, cc.period))
     builder.Connect(loop.controller.GetOutputPort("velocity_command"),
                     speedl.GetInputPort("velocity_command"))
     builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))

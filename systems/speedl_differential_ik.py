@@ -4,7 +4,9 @@ that the arm's own joint servo tracks."""
 
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.symbolic import Variable
+from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import SymbolicVectorSystem
 
 
 def damped_pseudoinverse_solve(J, V, damping):
@@ -12,20 +14,55 @@ def damped_pseudoinverse_solve(J, V, damping):
     return J.T @ np.linalg.solve(J @ J.T + damping ** 2 * np.eye(J.shape[0]), V)
 
 
-class SpeedlDifferentialIK(LeafSystem):
+def joint_command_ramp(nq):
+    """desired_state = [q_n + (t - t_n) qdot_n, qdot_n] from a held command
+    [q_n, qdot_n, t_n]: the joint command integrated between speedl's
+    updates. A SymbolicVectorSystem (evaluated in C++ at the plant's rate)."""
+    t = Variable("t")
+    q, qdot = ([Variable(f"{name}_{i}") for i in range(nq)] for name in ("q_n", "qdot_n"))
+    t_n = Variable("t_n")
+    return SymbolicVectorSystem(
+        time=t, input=q + qdot + [t_n],
+        output=[q[i] + (t - t_n) * qdot[i] for i in range(nq)] + qdot)
+
+
+class SpeedlDifferentialIK(Diagram):
+    """UR's speedl: `SpeedlSampler` (the differential IK, every `period`)
+    and `joint_command_ramp` (the joint command between its updates, at the
+    plant's rate, in C++). Ports as SpeedlSampler's, with desired_state from
+    the ramp. Arguments: SpeedlSampler's."""
+
+    def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
+                 hold_gain=10.0, damping=1e-3, qdot0=None):
+        Diagram.__init__(self)
+        builder = DiagramBuilder()
+        sampler = builder.AddNamedSystem("sampler", SpeedlSampler(
+            plant, model_instance, tool_frame, R_AW, q0, period, offset, hold_gain, damping,
+            qdot0))
+        ramp = builder.AddNamedSystem("ramp", joint_command_ramp(
+            plant.num_positions(model_instance)))
+        builder.Connect(sampler.GetOutputPort("command"), ramp.get_input_port())
+        for name in ("velocity_command", "robot_state"):
+            builder.ExportInput(sampler.GetInputPort(name), name)
+        builder.ExportOutput(ramp.get_output_port(), "desired_state")
+        builder.BuildInto(self)
+
+
+class SpeedlSampler(LeafSystem):
     """Every `period` (at `offset`, the computation's latency after the
     controller), turns the task-frame velocity command into joint velocities
     by damped least squares on the tool frame's spatial Jacobian, with the
     approach axis (task z) following the command and the other five
     directions held at the start pose by a proportional correction
     (`hold_gain`, 1/s). Joint speeds are scaled down together to respect the
-    joints' velocity limits. The joint command is integrated between updates:
-    desired q(t) = q_n + (t - t_n) qdot_n, desired qdot = qdot_n.
+    joints' velocity limits. The joint command is integrated between updates
+    (by joint_command_ramp): desired q(t) = q_n + (t - t_n) qdot_n, desired
+    qdot = qdot_n.
 
     Input ports:
       velocity_command (3): task frame; only its z component is executed.
       robot_state (2 nq): the arm's measured [q, qdot].
-    Output port: desired_state (2 nq), for the arm's PD-controlled actuators.
+    Output port: command (2 nq + 1): [q_n, qdot_n, t_n], the state.
     Parameters (one vector): hold_gain (1), damping (1).
     Discrete state: [q_n (nq), qdot_n (nq), t_n (1)].
     The tool frame's start pose and the task frame are fixed at construction.
@@ -55,17 +92,9 @@ class SpeedlDifferentialIK(LeafSystem):
         self._command = self.DeclareVectorInputPort("velocity_command", 3)
         self._robot_state = self.DeclareVectorInputPort("robot_state", 2 * nq)
         qdot0 = np.zeros(nq) if qdot0 is None else np.asarray(qdot0, float)
-        self.DeclareDiscreteState(np.concatenate([q0, qdot0, [0.0]]))
+        command = self.DeclareDiscreteState(np.concatenate([q0, qdot0, [0.0]]))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
-        self.DeclareVectorOutputPort("desired_state", 2 * nq, self._calc_desired,
-                                     prerequisites_of_calc={self.xd_ticket(),
-                                                            self.time_ticket()})
-
-    def _calc_desired(self, context, output):
-        x = context.get_discrete_state(0).value()
-        nq = self._nq
-        q, qdot, t_n = x[:nq], x[nq:2 * nq], x[2 * nq]
-        output.set_value(np.concatenate([q + (context.get_time() - t_n) * qdot, qdot]))
+        self.DeclareStateOutputPort("command", command)
 
     def _update(self, context, discrete_state):
         gain, damping = context.get_numeric_parameter(0).value()
@@ -82,7 +111,8 @@ class SpeedlDifferentialIK(LeafSystem):
         error_A[2] = 0.0
         v_W = self._R_AW.T @ (v_A + gain * error_A)
         R_err = self._X_WT0.rotation().multiply(X_WT.rotation().inverse())
-        w_W = gain * R_err.ToAngleAxis().angle() * R_err.ToAngleAxis().axis()
+        angle_axis = R_err.ToAngleAxis()
+        w_W = gain * angle_axis.angle() * angle_axis.axis()
         J = plant.CalcJacobianSpatialVelocity(
             self._scratch, JacobianWrtVariable.kV, self._frame, np.zeros(3),
             plant.world_frame(), plant.world_frame())[:, self._columns]

@@ -50,24 +50,28 @@ class TaredWristForce(LeafSystem):
                 ("body_spatial_accelerations",
                  plant.get_body_spatial_accelerations_output_port())):
             self.DeclareAbstractInputPort(name, port.Allocate())
+        self._ports = [self.get_input_port(i) for i in range(4)]
         self.DeclareVectorOutputPort("force", 3, self._calc)
 
     def _calc(self, context, output):
-        reactions = self.get_input_port(0).Eval(context)
-        if not any(np.any(f.translational()) for f in reactions):
+        reactions_port, poses, velocities, accelerations = self._ports
+        reactions = reactions_port.Eval(context)
+        f_Jc = reactions[self._joint].translational()
+        # (The weld's reaction is nonzero once the plant has stepped: check it first.)
+        if not (f_Jc.any() or any(np.any(f.translational()) for f in reactions)):
             # A discrete plant's sampled outputs read zero until its first
             # step: no measurement yet, not a contact.
             output.set_value(np.zeros(3))
             return
         prm = context.get_numeric_parameter(0).value()
         m, r_B, g, R_AW = prm[0], prm[1:4], prm[4:7], prm[7:16].reshape(3, 3)
-        X_WB = self.get_input_port(1).Eval(context)[self._body]
-        V_WB = self.get_input_port(2).Eval(context)[self._body]
-        A_WB = self.get_input_port(3).Eval(context)[self._body]
+        X_WB = poses.Eval(context)[self._body]
+        V_WB = velocities.Eval(context)[self._body]
+        A_WB = accelerations.Eval(context)[self._body]
         R_WB = X_WB.rotation().matrix()
         r_W = R_WB @ r_B
         w = V_WB.rotational()
         a_cm = A_WB.translational() + cross(A_WB.rotational(), r_W) + cross(w, cross(w, r_W))
-        f_joint = R_WB @ self._R_BJc @ reactions[self._joint].translational()
+        f_joint = R_WB @ self._R_BJc @ f_Jc
         f_environment = m * (a_cm - g) - f_joint
         output.set_value(-(R_AW @ f_environment))

@@ -146,16 +146,19 @@ class ThresholdedForceSensor(LeafSystem):
             f = [fi + jump for fi in f]
         return f, lowpassed
 
-    def _read(self, context):
-        """(reading, in_contact) at the current sample."""
-        prm = context.get_numeric_parameter(0).value().tolist()
+    def _read(self, context, prm=None, x=None, raw=None):
+        """(reading, in_contact) at the current sample; prm, x (as lists) and
+        raw (this sample's _raw reading) may be passed in when already known."""
+        if prm is None:
+            prm = context.get_numeric_parameter(0).value().tolist()
         if not self._stateful:
             return thresholded_reading(self._raw(context, prm, None)[0], prm[0])
-        x = context.get_discrete_state(0).value().tolist()
+        if x is None:
+            x = context.get_discrete_state(0).value().tolist()
         if self._delay:
             f = x[self.DELAY:self.DELAY + 3]  # the oldest reading in the line
         else:
-            f = self._raw(context, prm, x)[0]
+            f = raw if raw is not None else self._raw(context, prm, x)[0]
         if x[self.DRAWS][6] < prm[15]:  # a dropout
             if self._nan_dropouts:
                 return [math.nan] * 3, x[self.LAST_CONTACT] > 0.5
@@ -174,7 +177,8 @@ class ThresholdedForceSensor(LeafSystem):
         prm = context.get_numeric_parameter(0).value().tolist()
         x = discrete_state.value(0).tolist()
         raw, lowpassed = self._raw(context, prm, x)
-        reading, contact = self._read(context)
+        # (discrete_state arrives holding the current state: x is the context's.)
+        reading, contact = self._read(context, prm, x, raw)
         root = math.sqrt(self.period)
         walk = [x[3 + i] + prm[7 + i] * root * x[self.DRAWS][3 + i] for i in range(3)]
         index = x[self.INDEX] + 1.0

@@ -26,13 +26,14 @@ class ToolFrameState(LeafSystem):
         self.DeclareAbstractInputPort(
             "body_spatial_velocities",
             plant.get_body_spatial_velocities_output_port().Allocate())
+        self._poses, self._velocities = self.get_input_port(0), self.get_input_port(1)
         self.DeclareVectorOutputPort("state", 6, self._calc)
 
     def _calc(self, context, output):
         prm = context.get_numeric_parameter(0).value()
         p_BT, R_AW = prm[:3], prm[3:12].reshape(3, 3)
-        X_WB = self.get_input_port(0).Eval(context)[self._body]
-        V_WB = self.get_input_port(1).Eval(context)[self._body]
+        X_WB = self._poses.Eval(context)[self._body]
+        V_WB = self._velocities.Eval(context)[self._body]
         r_W = X_WB.rotation().matrix() @ p_BT
         p_WT = X_WB.translation() + r_W
         v_WT = V_WB.translational() + cross(V_WB.rotational(), r_W)

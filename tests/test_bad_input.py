@@ -83,24 +83,34 @@ def test_cli_model_errors_exit_2_with_one_line(text, field, tmp_path):
     assert len(lines) == 1 and lines[0].startswith(f"error: {field}"), proc.stderr
 
 
-def test_a_solver_failure_exits_1_with_one_line_and_keeps_what_ran(tmp_path):
-    """Drake's SAP solver fails to converge in this run (found by the
-    estimator comparison: the naive estimator on the balloon, sensor seed 3,
-    at t = 3.715 s): one line, exit 1, and what was simulated is written."""
+def test_a_solver_failure_exits_1_with_one_line_and_keeps_what_ran(tmp_path, monkeypatch,
+                                                                  capsys):
+    """Drake's Simulator stops (as SAP did once in the estimator comparison:
+    the naive estimator on the balloon, sensor seed 3, "The SAP solver failed
+    to converge"; later code no longer hits that case, so the failure is
+    injected at t = 1.5 s, with Drake's message): one line, exit 1, and what
+    was simulated is written."""
+    import runpy
+
+    import diagrams.run
+
+    class FailingSimulator(diagrams.run.Simulator):
+        def AdvanceTo(self, t):
+            if t > 1.5 + 1e-9:
+                raise RuntimeError("The SAP solver failed to converge. Consider a smaller "
+                                   "time step.\nDetails...")
+            return super().AdvanceTo(t)
+
+    monkeypatch.setattr(diagrams.run, "Simulator", FailingSimulator)
+    main = runpy.run_path(str(ROOT / "scripts" / "simulate.py"))["main"]
     out = tmp_path / "out"
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"),
-                           "ur10_balloon", "--no-progress", "--out", str(out),
-                           "--scenario_text", "{simulation_duration: 3.8, "
-                           "estimator: {type: naive}, sensor: {seed: 3}}"],
-                          capture_output=True, text=True, cwd=ROOT)
-    assert proc.returncode == 1
-    lines = [l for l in proc.stderr.strip().splitlines() if not l.startswith("INFO")]
-    assert len(lines) == 1, proc.stderr
-    assert lines[0].startswith("error: the simulation stopped at t = 3.715 s of 3.8 s: "
-                               "The SAP solver failed to converge"), lines[0]
-    assert "Traceback" not in proc.stderr
+    assert main(["paper_sim1", "--no-progress", "--out", str(out)]) == 1
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert lines[0] == ("error: the simulation stopped at t = 1.5 s of 3 s: The SAP solver "
+                        f"failed to converge.; what ran is in {out}"), lines[0]
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["sim_time_s"] == pytest.approx(3.715)
+    assert summary["sim_time_s"] == pytest.approx(1.5)
     assert summary["failure"] == lines[0][len("error: "):].split("; what ran")[0]
     with np.load(out / "log.npz") as log:
-        assert 3.6 < log["time"][-1] <= 3.715
+        assert 1.49 < log["time"][-1] <= 1.5
