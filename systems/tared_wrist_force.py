@@ -51,7 +51,10 @@ class TaredWristForce(LeafSystem):
                  plant.get_body_spatial_accelerations_output_port())):
             self.DeclareAbstractInputPort(name, port.Allocate())
         self._ports = [self.get_input_port(i) for i in range(4)]
-        self.DeclareVectorOutputPort("force", 3, self._calc)
+        # A function of the inputs and parameters only (not of time): kept
+        # while they are unchanged.
+        self.DeclareVectorOutputPort("force", 3, self._calc, prerequisites_of_calc={
+            self.all_input_ports_ticket(), self.all_parameters_ticket()})
 
     def _calc(self, context, output):
         reactions_port, poses, velocities, accelerations = self._ports

@@ -27,7 +27,10 @@ class ToolFrameState(LeafSystem):
             "body_spatial_velocities",
             plant.get_body_spatial_velocities_output_port().Allocate())
         self._poses, self._velocities = self.get_input_port(0), self.get_input_port(1)
-        self.DeclareVectorOutputPort("state", 6, self._calc)
+        # A function of the inputs and parameters only (not of time): kept
+        # while they are unchanged.
+        self.DeclareVectorOutputPort("state", 6, self._calc, prerequisites_of_calc={
+            self.all_input_ports_ticket(), self.all_parameters_ticket()})
 
     def _calc(self, context, output):
         prm = context.get_numeric_parameter(0).value()

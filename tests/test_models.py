@@ -48,6 +48,10 @@ ENVIRONMENTS = {
     "aluminium_plate": ("plate", "plate_collision", 3.0e5, 0.002, 9.42e3, 18.8),
     "balloon": ("balloon", "balloon_collision", 1.0e5, 0.066, 314.0, 20.7),
 }
+# Where "surface" sits on the top face: (x, y) off its centre [m], and how deep
+# the tip may go with the law intact, kept clear of every edge [m] (the plate:
+# H; the balloon: 50 mm, its 10 N press being 32 mm).
+SURFACE_OFFSET = {"aluminium_plate": ((-0.07, -0.12), 0.01), "balloon": ((-0.06, 0.0), 0.05)}
 
 
 def dh_forward_kinematics(q, upto=6):
@@ -304,12 +308,17 @@ def test_environment_is_compliant_with_the_chosen_modulus(name):
     assert k == pytest.approx(k_doc, rel=2e-3)
     assert tau * k == pytest.approx(b_doc, rel=3e-3)
 
-    # "surface" is the centre of the box's top face, z up.
+    # "surface" is the documented point of the box's top face (off its centre,
+    # where Drake's box mesh has a vertex shared by many tetrahedra), z up,
+    # with the tip's half-width plus its deepest press clear of every edge.
     X_BG = inspector.GetPoseInFrame(geometry)
     X_BS = plant.GetFrameByName("surface", instance).GetFixedPoseInBodyFrame()
-    np.testing.assert_allclose(X_BS.translation(),
-                               X_BG @ np.array([0, 0, box.size()[2] / 2]), atol=1e-12)
+    (x, y), depth = SURFACE_OFFSET[name]
+    offset = np.array([x, y, box.size()[2] / 2])
+    np.testing.assert_allclose(X_BS.translation(), X_BG @ offset, atol=1e-12)
     np.testing.assert_allclose(X_BS.rotation().matrix(), np.eye(3), atol=1e-12)
+    half_width = np.sqrt(TIP_AREA) / 2
+    assert np.all(np.abs(offset[:2]) + half_width + depth < box.size()[:2] / 2)
 
 
 def test_documented_truth_is_in_the_intended_ranges():
