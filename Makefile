@@ -3,7 +3,7 @@
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make benchmark, make compare
-# (the estimator comparison, docs/estimator_comparison.md; about 65 min).
+# (the estimator comparison, docs/estimator_comparison.md; about 45 min).
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python

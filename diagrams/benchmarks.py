@@ -13,6 +13,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from diagrams.estimators import make_estimator
 from diagrams.run import simulate
+from systems.point_mass_plant import PointMassPlant
 
 
 def realtime_factor(scenario, repeats=5):
@@ -109,26 +110,6 @@ def numpy_reference_loop(scenario):
     return time.perf_counter() - started
 
 
-class _IdlePlant(LeafSystem):
-    """The plant's shape with nothing computed: a discrete update every step
-    that reads its input, parameters-free state, and writes two groups."""
-
-    def __init__(self, time_step):
-        super().__init__()
-        self._u = self.DeclareVectorInputPort("u", 3)
-        state = self.DeclareDiscreteState(6)
-        force = self.DeclareDiscreteState(3)
-        self.DeclareStateOutputPort("state", state)
-        self.DeclareStateOutputPort("force", force)
-        self.DeclarePeriodicDiscreteUpdateEvent(time_step, 0.0, self._step)
-
-    def _step(self, context, discrete_state):
-        u = self._u.Eval(context).tolist()
-        x = discrete_state.value(0).tolist()
-        discrete_state.set_value(0, np.array(x))
-        discrete_state.set_value(1, np.array(u))
-
-
 class _IdleFeedthrough(LeafSystem):
     """A sensor's or controller's shape with nothing computed: `outputs`
     3-vector outputs, each a Python calc that reads every input."""
@@ -147,22 +128,23 @@ class _IdleFeedthrough(LeafSystem):
 
 def python_loop_floor(time_step=2e-4, duration=3.0, repeats=5):
     """Real-time factor (median of `repeats`) of a diagram with the point-mass
-    loop's shape and do-nothing Python systems: a plant update every
-    time_step, a sensor with two outputs and a controller with one (each a
-    Python calc reading its inputs), a multiplexed logger every step. The
-    most any loop of Python LeafSystems of that shape can reach on this
-    machine at this moment."""
+    loop's shape and do-nothing Python systems: the point-mass plant (C++)
+    stepping every time_step, a sensor with two outputs and a controller
+    with one (each a Python calc reading its inputs), a multiplexed logger
+    every step. The most a loop with those Python LeafSystems can reach on
+    this machine at this moment."""
     builder = DiagramBuilder()
-    plant = builder.AddSystem(_IdlePlant(time_step))
+    plant = builder.AddSystem(PointMassPlant([1e4] * 3, [10.0] * 3, [0.05] * 3,
+                                             time_step=time_step))
     sensor = builder.AddSystem(_IdleFeedthrough([3], 2))
     controller = builder.AddSystem(_IdleFeedthrough([6, 3, 3], 1))
-    builder.Connect(plant.GetOutputPort("force"), sensor.get_input_port(0))
+    builder.Connect(plant.GetOutputPort("contact_force"), sensor.get_input_port(0))
     builder.Connect(plant.GetOutputPort("state"), controller.get_input_port(0))
     for j in range(2):
         builder.Connect(sensor.get_output_port(j), controller.get_input_port(1 + j))
     builder.Connect(controller.get_output_port(0), plant.get_input_port(0))
     mux = builder.AddSystem(Multiplexer([6, 3, 3, 3]))
-    for j, port in enumerate((plant.GetOutputPort("state"), plant.GetOutputPort("force"),
+    for j, port in enumerate((plant.GetOutputPort("state"), plant.GetOutputPort("contact_force"),
                               sensor.get_output_port(0), controller.get_output_port(0))):
         builder.Connect(port, mux.get_input_port(j))
     LogVectorOutput(mux.get_output_port(), builder, time_step)
