@@ -14,6 +14,7 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 from diagrams.estimators import make_estimator
 from diagrams.run import simulate
 from systems.point_mass_plant import PointMassPlant
+from systems.thresholded_force_sensor import IdealThresholdedForceSensor
 
 
 def realtime_factor(scenario, repeats=5):
@@ -128,16 +129,16 @@ class _IdleFeedthrough(LeafSystem):
 
 def python_loop_floor(time_step=2e-4, duration=3.0, repeats=5):
     """Real-time factor (median of `repeats`) of a diagram with the point-mass
-    loop's shape and do-nothing Python systems: the point-mass plant (C++)
-    stepping every time_step, a sensor with two outputs and a controller
-    with one (each a Python calc reading its inputs), a multiplexed logger
-    every step. The most a loop with those Python LeafSystems can reach on
-    this machine at this moment."""
+    loop's shape and a do-nothing Python controller: the point-mass plant and
+    the noise-free sensor (both C++) every time_step, a controller that is a
+    Python calc reading its inputs, a multiplexed logger every step. The
+    most a loop with a Python controller can reach on this machine at this
+    moment."""
     builder = DiagramBuilder()
     plant = builder.AddSystem(PointMassPlant([1e4] * 3, [10.0] * 3, [0.05] * 3,
                                              time_step=time_step))
-    sensor = builder.AddSystem(_IdleFeedthrough([3], 2))
-    controller = builder.AddSystem(_IdleFeedthrough([6, 3, 3], 1))
+    sensor = builder.AddSystem(IdealThresholdedForceSensor(5.0))
+    controller = builder.AddSystem(_IdleFeedthrough([6, 3, 1], 1))
     builder.Connect(plant.GetOutputPort("contact_force"), sensor.get_input_port(0))
     builder.Connect(plant.GetOutputPort("state"), controller.get_input_port(0))
     for j in range(2):

@@ -12,7 +12,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
 from systems.hybrid_controller import HybridController
-from systems.thresholded_force_sensor import ThresholdedForceSensor
+from systems.thresholded_force_sensor import make_force_sensor
 
 # The estimator's "estimate" port, [k, b, p_e, p_fd, has] per axis, split.
 ESTIMATE_LAYOUT = ("stiffness", "damping", "surface_position",
@@ -43,7 +43,7 @@ def add_contact_loop(builder, scenario, kinematics, force, polynomial=None, offs
     force, and connect them. Samplers start at `offset`. Returns a
     ContactLoop; the controller's command output is left for the caller."""
     sc, cc = scenario.sensor, scenario.controller
-    sensor = builder.AddNamedSystem("force_sensor", ThresholdedForceSensor(
+    sensor = builder.AddNamedSystem("force_sensor", make_force_sensor(
         threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
         bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,

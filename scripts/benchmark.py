@@ -56,8 +56,8 @@ def main():
         floor = python_loop_floor(pm.time_step, scenarios[name].simulation_duration,
                                   args.repeats)
         results["python_loop_floor"] = {"scenario": name, **floor}
-        print(f"the same loop with do-nothing Python systems (the C++ plant; a sensor "
-              f"with 2 outputs, controller, logger), same run: {floor['realtime_factor']:.2f}x "
+        print(f"the same loop with a do-nothing Python controller (the C++ plant and sensor, "
+              f"the logger), same run: {floor['realtime_factor']:.2f}x "
               f"real time, {floor['us_per_step']:.1f} us per {pm.time_step * 1e3:g} ms step; "
               f"{name} runs at {results[name]['realtime_factor'] / floor['realtime_factor']:.2f}"
               " of that ceiling")

@@ -11,8 +11,10 @@ from scipy.linalg import expm
 from pydrake.symbolic import Variable, if_then_else, logical_and
 from pydrake.symbolic import max as sym_max
 from pydrake.symbolic import min as sym_min
-from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import Demultiplexer, SymbolicVectorSystem
+from pydrake.systems.framework import Diagram
+from pydrake.systems.primitives import SymbolicVectorSystem
+
+from systems.split_outputs import build_with_split_outputs
 
 
 def kelvin_voigt_force(stiffness, damping, surface_position, p, v):
@@ -146,17 +148,11 @@ class PointMassPlant(Diagram):
                                self.mass, self.time_step)
             update[i], update[3 + i] = pe + d1, v1
             force.append(kelvin_voigt_force(k, b, pe, x[i], x[3 + i]))
-        builder = DiagramBuilder()
-        point_mass = builder.AddNamedSystem("point_mass", SymbolicVectorSystem(
-            state=x, input=u, dynamics=update, output=x + force,
-            time_period=self.time_step))
-        split = builder.AddNamedSystem("split", Demultiplexer([6, 3]))
-        builder.Connect(point_mass.get_output_port(), split.get_input_port())
-        builder.ExportInput(point_mass.get_input_port(), "control_force")
-        builder.ExportOutput(split.get_output_port(0), "state")
-        builder.ExportOutput(split.get_output_port(1), "contact_force")
-        builder.BuildInto(self)
-        self._point_mass = point_mass
+        self._point_mass = build_with_split_outputs(
+            self, "point_mass", SymbolicVectorSystem(
+                state=x, input=u, dynamics=update, output=x + force,
+                time_period=self.time_step),
+            "control_force", [("state", 6), ("contact_force", 3)])
 
     def initialize_context(self, context):
         """Set the initial [p, p'] in this plant's Context."""

@@ -4,7 +4,11 @@ paper), with the imperfections of a real one (REFERENCE.md section 5)."""
 import math
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.symbolic import Variable, if_then_else
+from pydrake.systems.framework import BasicVector, Diagram, LeafSystem
+from pydrake.systems.primitives import SymbolicVectorSystem
+
+from systems.split_outputs import build_with_split_outputs
 
 
 def thresholded_reading(force, threshold):
@@ -109,10 +113,10 @@ class ThresholdedForceSensor(LeafSystem):
              [quantum, range, seed, spike_probability, spike_magnitude,
               dropout_probability]]).astype(float)))
         self._force = self.DeclareVectorInputPort("force", 3)
-        self._stateful = (self._alpha > 0 or any(s > 0 for s in noise_std)
+        self.stateful = (self._alpha > 0 or any(s > 0 for s in noise_std)
                           or any(s > 0 for s in bias_walk_std) or spike_probability > 0
                           or dropout_probability > 0 or self._delay > 0)
-        if self._stateful:
+        if self.stateful:
             self.DeclareDiscreteState(np.zeros(self.DELAY + 3 * self._delay))
             self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
             self.DeclareInitializationDiscreteUpdateEvent(self._start)
@@ -151,7 +155,7 @@ class ThresholdedForceSensor(LeafSystem):
         raw (this sample's _raw reading) may be passed in when already known."""
         if prm is None:
             prm = context.get_numeric_parameter(0).value().tolist()
-        if not self._stateful:
+        if not self.stateful:
             return thresholded_reading(self._raw(context, prm, None)[0], prm[0])
         if x is None:
             x = context.get_discrete_state(0).value().tolist()
@@ -202,3 +206,47 @@ class ThresholdedForceSensor(LeafSystem):
         else:
             contact = f[0] != 0.0 or f[1] != 0.0 or f[2] != 0.0
         output.SetAtIndex(0, 1.0 if contact else 0.0)
+
+
+class IdealThresholdedForceSensor(Diagram):
+    """The sensor with every imperfection but a constant bias off: reading =
+    F + bias while ||F + bias|| > beta, else zero on every axis (the rule of
+    `thresholded_reading`, a reading exactly at beta reads zero), and the
+    contact flag. What `ThresholdedForceSensor` computes in that case, as a
+    Drake SymbolicVectorSystem evaluated in C++: no Python call per sample
+    (in sim 1 the sensor's two Python calcs per 0.2 ms step were a fifth of
+    the loop's time). Stateless: a consumer samples it at its own rate.
+
+    Ports as ThresholdedForceSensor's: force (3) in; measured_force (3),
+    contact (1) out. threshold and bias are constants of the equations, not
+    Context parameters (as for PointMassPlant)."""
+
+    def __init__(self, threshold, bias=(0.0, 0.0, 0.0)):
+        Diagram.__init__(self)
+        if not threshold >= 0:
+            raise ValueError("threshold must be >= 0")
+        self.threshold, self.bias = float(threshold), [float(b) for b in bias]
+        f = [Variable(f"F_{i}") for i in "xyz"]
+        biased = [f[i] + self.bias[i] for i in range(3)]
+        above = (biased[0] * biased[0] + biased[1] * biased[1] + biased[2] * biased[2]
+                 > self.threshold * self.threshold)
+        build_with_split_outputs(self, "threshold", SymbolicVectorSystem(
+            input=f, output=[if_then_else(above, b, 0.0) for b in biased]
+            + [if_then_else(above, 1.0, 0.0)]), "force", [("measured_force", 3), ("contact", 1)])
+
+
+def make_force_sensor(threshold, noise_std=(0.0, 0.0, 0.0), period=1e-3, lowpass_cutoff_hz=0.0,
+                      bias=(0.0, 0.0, 0.0), bias_walk_std=(0.0, 0.0, 0.0), quantum=0.0,
+                      range=0.0, seed=0, offset=0.0, spike_probability=0.0,
+                      spike_magnitude=0.0, dropout_probability=0.0, dropout_mode="stale",
+                      delay_samples=0):
+    """The sensor these settings describe (ThresholdedForceSensor's
+    arguments, validated by its constructor): IdealThresholdedForceSensor
+    when every stage but a constant bias is off, else ThresholdedForceSensor."""
+    sensor = ThresholdedForceSensor(
+        threshold, noise_std, period, lowpass_cutoff_hz, bias, bias_walk_std, quantum, range,
+        seed, offset, spike_probability, spike_magnitude, dropout_probability, dropout_mode,
+        delay_samples)
+    if sensor.stateful or quantum > 0 or range > 0:
+        return sensor
+    return IdealThresholdedForceSensor(threshold, bias)

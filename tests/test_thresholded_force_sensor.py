@@ -3,44 +3,79 @@
 import numpy as np
 import pytest
 
-from systems.thresholded_force_sensor import ThresholdedForceSensor
+from systems.thresholded_force_sensor import (IdealThresholdedForceSensor,
+                                              ThresholdedForceSensor, make_force_sensor)
+
+# Both implementations of the noise-free sensor: the Python LeafSystem and
+# its C++-evaluated twin, which make_force_sensor picks when nothing but a
+# constant bias is on.
+SENSORS = [ThresholdedForceSensor, IdealThresholdedForceSensor]
 
 
-def read(force, threshold=5.0, **kwargs):
-    sensor = ThresholdedForceSensor(threshold, **kwargs)
+def read(force, threshold=5.0, sensor_class=ThresholdedForceSensor, **kwargs):
+    sensor = sensor_class(threshold, **kwargs)
     context = sensor.CreateDefaultContext()
     sensor.GetInputPort("force").FixValue(context, np.asarray(force, float))
     return (sensor.GetOutputPort("measured_force").Eval(context),
             sensor.GetOutputPort("contact").Eval(context)[0])
 
 
-def test_reading_exactly_at_beta_is_zero_on_every_axis():
-    f, contact = read([3.0, 4.0, 0.0])  # norm exactly 5 = beta
+@pytest.mark.parametrize("sensor_class", SENSORS)
+def test_reading_exactly_at_beta_is_zero_on_every_axis(sensor_class):
+    f, contact = read([3.0, 4.0, 0.0], sensor_class=sensor_class)  # norm exactly 5 = beta
     np.testing.assert_array_equal(f, [0.0, 0.0, 0.0])
     assert contact == 0.0
 
 
-def test_reading_just_above_beta_passes_unchanged():
-    f, contact = read([3.0, 4.0 + 1e-9, 0.0])
+@pytest.mark.parametrize("sensor_class", SENSORS)
+def test_reading_just_above_beta_passes_unchanged(sensor_class):
+    f, contact = read([3.0, 4.0 + 1e-9, 0.0], sensor_class=sensor_class)
     np.testing.assert_array_equal(f, [3.0, 4.0 + 1e-9, 0.0])
     assert contact == 1.0
 
 
-def test_criterion_is_the_norm_over_all_axes():
+@pytest.mark.parametrize("sensor_class", SENSORS)
+def test_criterion_is_the_norm_over_all_axes(sensor_class):
     # No axis alone exceeds beta = 5, the norm (about 5.2) does.
-    f, contact = read([3.0, 3.0, 3.0])
+    f, contact = read([3.0, 3.0, 3.0], sensor_class=sensor_class)
     np.testing.assert_array_equal(f, [3.0, 3.0, 3.0])
     assert contact == 1.0
 
 
-def test_zero_threshold_reports_any_nonzero_force():
-    assert read([0.0, 0.0, 1e-12], threshold=0.0)[1] == 1.0
-    assert read([0.0, 0.0, 0.0], threshold=0.0)[1] == 0.0
+@pytest.mark.parametrize("sensor_class", SENSORS)
+def test_zero_threshold_reports_any_nonzero_force(sensor_class):
+    assert read([0.0, 0.0, 1e-12], threshold=0.0, sensor_class=sensor_class)[1] == 1.0
+    assert read([0.0, 0.0, 0.0], threshold=0.0, sensor_class=sensor_class)[1] == 0.0
 
 
-def test_negative_threshold_is_refused():
+@pytest.mark.parametrize("sensor_class", SENSORS)
+def test_negative_threshold_is_refused(sensor_class):
     with pytest.raises(ValueError, match="threshold"):
-        ThresholdedForceSensor(-1.0)
+        sensor_class(-1.0)
+
+
+def test_the_ideal_sensor_reads_what_the_python_one_reads():
+    # Random forces around beta (and at it), with a constant bias.
+    rng = np.random.default_rng(7)
+    bias = [0.3, -0.2, 0.1]
+    forces = np.concatenate([rng.normal(0.0, 3.0, (300, 3)), [[3.0, 4.0, 0.0]],
+                             [[3.0 - bias[0], 4.0 - bias[1], -bias[2]]]])
+    for f in forces:
+        python = read(f, sensor_class=ThresholdedForceSensor, bias=bias)
+        ideal = read(f, sensor_class=IdealThresholdedForceSensor, bias=bias)
+        np.testing.assert_array_equal(ideal[0], python[0])
+        assert ideal[1] == python[1]
+
+
+def test_make_force_sensor_picks_the_ideal_one_only_when_nothing_but_bias_is_on():
+    assert isinstance(make_force_sensor(5.0, bias=[0.1, 0.0, 0.0]), IdealThresholdedForceSensor)
+    for stage in ({"noise_std": [0.0, 0.0, 0.1]}, {"quantum": 0.01}, {"range": 100.0},
+                  {"lowpass_cutoff_hz": 15.0}, {"dropout_probability": 0.01},
+                  {"delay_samples": 1}, {"bias_walk_std": [0.1, 0.0, 0.0]},
+                  {"spike_probability": 0.01, "spike_magnitude": 2.0}):
+        assert isinstance(make_force_sensor(5.0, **stage), ThresholdedForceSensor), stage
+    with pytest.raises(ValueError, match="period"):  # validated whichever is built
+        make_force_sensor(5.0, period=0.0)
 
 
 def simulate_sensor(force, t_end, period=0.01, seed=3, **kwargs):
