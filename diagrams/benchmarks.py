@@ -111,16 +111,15 @@ def numpy_reference_loop(scenario):
     return time.perf_counter() - started
 
 
-class _IdleFeedthrough(LeafSystem):
-    """A sensor's or controller's shape with nothing computed: `outputs`
-    3-vector outputs, each a Python calc that reads every input."""
+class _IdleController(LeafSystem):
+    """The controller's shape with nothing computed: one 3-vector output, a
+    Python calc that reads every input (sizes `inputs`)."""
 
-    def __init__(self, inputs, outputs):
+    def __init__(self, inputs):
         super().__init__()
         self._in = [self.DeclareVectorInputPort(f"u{i}", n) for i, n in enumerate(inputs)]
-        deps = {self.all_input_ports_ticket()}
-        for j in range(outputs):
-            self.DeclareVectorOutputPort(f"y{j}", 3, self._calc, prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort("y", 3, self._calc,
+                                     prerequisites_of_calc={self.all_input_ports_ticket()})
 
     def _calc(self, context, output):
         values = [port.Eval(context).tolist() for port in self._in]
@@ -138,7 +137,7 @@ def python_loop_floor(time_step=2e-4, duration=3.0, repeats=5):
     plant = builder.AddSystem(PointMassPlant([1e4] * 3, [10.0] * 3, [0.05] * 3,
                                              time_step=time_step))
     sensor = builder.AddSystem(IdealThresholdedForceSensor(5.0))
-    controller = builder.AddSystem(_IdleFeedthrough([6, 3, 1], 1))
+    controller = builder.AddSystem(_IdleController([6, 3, 1]))
     builder.Connect(plant.GetOutputPort("contact_force"), sensor.get_input_port(0))
     builder.Connect(plant.GetOutputPort("state"), controller.get_input_port(0))
     for j in range(2):

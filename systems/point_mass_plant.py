@@ -87,8 +87,10 @@ def axis_step(d, v, force, stiffness, damping, friction, mass, h):
     dp, vp = exact_step(d, v, force, k, b, mass, h)  # pressing throughout
     df, vf = exact_step(d, v, force, 0.0, c, mass, h)  # free throughout
     f0 = stiffness * d + damping * v
-    # Leaving: pressing for s h, free for the rest.
-    s = _crossing(f0, stiffness * dp + damping * vp)
+    # Leaving: pressing for s h, free for the rest. (Left through d <= 0 with
+    # the force still positive, which takes an oscillation within one step,
+    # the force's crossing is taken at the step's end: never 0 / 0.)
+    s = _crossing(f0, sym_min(stiffness * dp + damping * vp, 0.0))
     dm, vm = trapezoid_step(d, v, force, k, b, mass, s * h)
     leaving = trapezoid_step(dm, vm, force, 0.0, c, mass, (1.0 - s) * h)
     # Entering: free for s h, pressing for the rest.

@@ -235,18 +235,11 @@ class IdealThresholdedForceSensor(Diagram):
             + [if_then_else(above, 1.0, 0.0)]), "force", [("measured_force", 3), ("contact", 1)])
 
 
-def make_force_sensor(threshold, noise_std=(0.0, 0.0, 0.0), period=1e-3, lowpass_cutoff_hz=0.0,
-                      bias=(0.0, 0.0, 0.0), bias_walk_std=(0.0, 0.0, 0.0), quantum=0.0,
-                      range=0.0, seed=0, offset=0.0, spike_probability=0.0,
-                      spike_magnitude=0.0, dropout_probability=0.0, dropout_mode="stale",
-                      delay_samples=0):
-    """The sensor these settings describe (ThresholdedForceSensor's
+def make_force_sensor(threshold, **settings):
+    """The sensor these settings describe (ThresholdedForceSensor's keyword
     arguments, validated by its constructor): IdealThresholdedForceSensor
     when every stage but a constant bias is off, else ThresholdedForceSensor."""
-    sensor = ThresholdedForceSensor(
-        threshold, noise_std, period, lowpass_cutoff_hz, bias, bias_walk_std, quantum, range,
-        seed, offset, spike_probability, spike_magnitude, dropout_probability, dropout_mode,
-        delay_samples)
-    if sensor.stateful or quantum > 0 or range > 0:
+    sensor = ThresholdedForceSensor(threshold, **settings)
+    if sensor.stateful or settings.get("quantum", 0.0) > 0 or settings.get("range", 0.0) > 0:
         return sensor
-    return IdealThresholdedForceSensor(threshold, bias)
+    return IdealThresholdedForceSensor(threshold, settings.get("bias", (0.0, 0.0, 0.0)))
