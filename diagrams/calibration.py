@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from diagrams.ur10_station import hydroelastic_truth
+from diagrams.ur10_station import hydroelastic_truth, set_environment_stiffness
 from models import model_file, offline_parser
 
 ENVIRONMENT_BODY = {"aluminium_plate": "plate", "balloon": "balloon"}
@@ -33,10 +33,12 @@ class ProbeRig:
 
 
 def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass=0.0,
-              drive=None):
+              drive=None, stiffness=None):
     """A ProbeRig. `drive`: None (the guide is free: gravity presses), a force
     (N, along the depth, applied by the guide's actuator), or (depth0, speed,
-    stiffness, damping): a PD servo driving the depth along depth0 + speed t."""
+    stiffness, damping): a PD servo driving the depth along depth0 + speed t.
+    `stiffness` (N/m): set the environment's k as ur10.environment_stiffness
+    does."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
         time_step=time_step, contact_model="hydroelastic",
@@ -46,12 +48,13 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
     env = parser.AddModels(model_file(environment_model))[0]
     plant.WeldFrames(plant.world_frame(),
                      plant.GetFrameByName(ENVIRONMENT_BODY[environment_model], env))
-    surface_z = plant.GetFrameByName("surface", env).GetFixedPoseInBodyFrame().translation()[2]
+    p_S = plant.GetFrameByName("surface", env).GetFixedPoseInBodyFrame().translation()
     X_ST = _tip_in_sensor_frame()
-    # Guide frame G: z down, origin where the sensor frame sits when the tip touches.
+    # Guide frame G: z down, origin where the sensor frame sits when the tip
+    # touches the surface frame's point.
     guide = plant.AddFrame(FixedOffsetFrame(
         "guide", plant.world_frame(),
-        RigidTransform(RotationMatrix.MakeXRotation(np.pi), [0, 0, surface_z + X_ST])))
+        RigidTransform(RotationMatrix.MakeXRotation(np.pi), [p_S[0], p_S[1], p_S[2] + X_ST])))
     slider = plant.AddJoint(PrismaticJoint(
         "guide_slider", guide, plant.GetFrameByName("sensor_frame", tool), [0, 0, 1]))
     actuator = plant.AddJointActuator("guide_actuator", slider)
@@ -63,6 +66,10 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
                          weight.body_frame(), RigidTransform([0, 0, -0.015]))
     if isinstance(drive, tuple):
         actuator.set_controller_gains(PdControllerGains(p=drive[2], d=drive[3]))
+    if stiffness:
+        set_environment_stiffness(
+            plant, scene_graph, plant.GetBodyByName(ENVIRONMENT_BODY[environment_model], env),
+            plant.GetBodyByName("probe", tool), stiffness)
     plant.Finalize()
     force = drive if isinstance(drive, (int, float)) else 0.0
     source = builder.AddSystem(ConstantVectorSource([float(force)]))
@@ -119,13 +126,15 @@ def run_rig(rig, t_end, initial_depth=-1e-3, initial_rate=0.0):
     return np.array(rows).T
 
 
-def calibrate(environment_model, forces, speeds, approximation="sap"):
+def calibrate(environment_model, forces, speeds, approximation="sap", stiffness=None):
     """Fit k from the settled depths under known forces, and b from the force
-    at known pressing speeds (F - k x = b v). Returns a dict with the fits,
-    the raw points and the truth of the force law."""
+    at known pressing speeds (F - k x = b v), the environment's k set to
+    `stiffness` if given. Returns a dict with the fits, the raw points and
+    the truth of the force law."""
     depths = []
     for force in forces:
-        rig = probe_rig(environment_model, approximation, drive=float(force))
+        rig = probe_rig(environment_model, approximation, drive=float(force),
+                        stiffness=stiffness)
         _, x, v, f = run_rig(rig, 1.5)
         depths.append((x[-1], f[-1]))
     x_static, f_static = np.array(depths).T
@@ -133,14 +142,14 @@ def calibrate(environment_model, forces, speeds, approximation="sap"):
     residual = []
     for speed in speeds:
         rig = probe_rig(environment_model, approximation,
-                        drive=(-1e-3, speed, 1e6, 2e3))
+                        drive=(-1e-3, speed, 1e6, 2e3), stiffness=stiffness)
         t, x, v, f = run_rig(rig, 1e-3 / speed + 0.004 / speed, initial_depth=-1e-3,
                              initial_rate=speed)
         pressing = (x > 5e-4) & (np.abs(v - speed) < 0.05 * speed)
         residual.append(np.column_stack([v[pressing], f[pressing] - k * x[pressing]]))
     vr = np.concatenate(residual)
     b = float(np.linalg.lstsq(vr[:, :1], vr[:, 1], rcond=None)[0][0])
-    rig = probe_rig(environment_model, approximation)
+    rig = probe_rig(environment_model, approximation, stiffness=stiffness)
     truth = hydroelastic_truth(
         rig.plant, rig.scene_graph,
         rig.plant.GetBodyByName(ENVIRONMENT_BODY[environment_model], rig.environment),

@@ -60,7 +60,7 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams.sweep import _run_local, one_line_error, write_json_atomic
+from diagrams.sweep import _run_local, count_verdicts, one_line_error, write_json_atomic
 
 SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
              "ur10_aluminium_plate_lagged")
@@ -99,6 +99,9 @@ SMALL = {  # the CI-size configuration (--small)
 }
 
 COMPARISON_VERSION = 1
+
+# The protective stop's limits in every run (see run_overrides).
+WIDE_SAFETY = {"max_force": 1.0e6, "max_tip_speed": 100.0, "max_penetration": 10.0}
 
 
 # -- tasks ------------------------------------------------------------------
@@ -140,6 +143,10 @@ def run_overrides(scenario_name, estimator, noise, seed, extra=None):
     """The scenario_text (one-line YAML) of one run."""
     import yaml
     over = dict(extra or {})
+    # The comparison measures the estimators over whole runs: at 5 sigma the
+    # paper's force gains (k_p2 up to 2000) throw the point mass about faster
+    # than the protective stop's defaults allow, so the stop is set wide.
+    over.setdefault("safety", WIDE_SAFETY)
     over["estimator"] = estimator_section(estimator, scenario_name, noise)
     over["sensor"] = sensor_section(scenario_name, noise, seed)
     return yaml.safe_dump(over, default_flow_style=True, width=100000).strip()
@@ -297,19 +304,33 @@ def run_task(task):
             record.update(_run(scenario, task))
     except Exception as e:  # noqa: BLE001 - a crash is a result
         record.update({"status": "crash", "error": one_line_error(e)})
+        if isinstance(e, VerdictError):
+            record["verdict"] = e.verdict
     record["wall_time_s"] = time.perf_counter() - started
     return record
 
 
+class VerdictError(RuntimeError):
+    """A run that could not go on (diverged, solver failure), with its verdict."""
+
+    def __init__(self, verdict, message):
+        super().__init__(message)
+        self.verdict = verdict
+
+
 def _run(scenario, task):
     from diagrams.results import summarize
-    from diagrams.run import simulate
-    station, logs, wall = simulate(scenario)
+    from diagrams.run import SimulationError, simulate
+    try:
+        station, logs, wall = simulate(scenario)
+    except SimulationError as e:  # a crash record that keeps the run's verdict
+        raise VerdictError(e.verdict, str(e)) from None
     s = summarize(scenario, task["scenario"], logs, wall, station.axes, station.truth)
     det = s["detection_time_s"][0]
     finite = all(np.all(np.isfinite(v)) for key, v in logs.items() if key != "measured_force")
     out = {
         "status": "ok" if finite else "non-finite",
+        "verdict": s["verdict"],
         "axes": s["axes"],
         "detection_time_s": det,
         "truth": {key: s["truth"][key] for key in ("k", "b", "p_e")},
@@ -502,6 +523,7 @@ def aggregate(records):
             row["lbfgsb_not_converged"] = sum(not fit["success"] for f in fits
                                               for fit in f["fits"])
         else:
+            row["verdicts"] = count_verdicts(group)
             for key in ("k_relative", "b_relative", "p_e_m"):
                 row[key] = _stats([x for r in ok for x in r["errors"][key]])
             for key in ("convergence_after_detection_s", "force_overshoot",
@@ -641,8 +663,9 @@ def markdown(rows, config, info, command):
                 row = rows.get((sc, est, noise))
                 if row is None:
                     continue
-                runs = f"{row['runs']}" + (f" ({row['crashes']} crashed)" if row["crashes"]
-                                           else "")
+                unsettled = [f"{n} {v.replace('_', ' ')}" for v, n in
+                             row.get("verdicts", {}).items() if v != "settled"]
+                runs = f"{row['runs']}" + (f" ({', '.join(unsettled)})" if unsettled else "")
                 errs = [_pair(row[k], s) for k, s in (("k_relative", 100),
                                                        ("b_relative", 100), ("p_e_m", 1e3))]
                 if est == OFFLINE:

@@ -47,8 +47,7 @@ def build_point_mass_station(scenario):
         initial_velocity=pm.initial_velocity, time_step=pm.time_step))
     loop = add_contact_loop(builder, scenario, plant.GetOutputPort("state"),
                             plant.GetOutputPort("contact_force"))
-    builder.Connect(loop.controller.GetOutputPort("control_force"),
-                    plant.GetInputPort("control_force"))
+    builder.Connect(loop.command, plant.GetInputPort("control_force"))
     loop_logger, estimate_logger = add_loggers(builder, LOOP_LOGGED, loop.estimator,
                                                scenario.log_period)
     truth = {"k": list(env.stiffness), "b": list(env.damping),

@@ -1,15 +1,40 @@
 """Logs of a run turned into the results contract (summary.json) and figures."""
 
+import warnings
+
 import numpy as np
 
 from diagrams.scenario import AXES
+from systems.protective_stop import LIMITS
 
 # Tolerances of convergence_time_s (also the core tests' tolerances).
 K_TOLERANCE = 0.01  # relative
 B_TOLERANCE = 0.05  # relative, with an absolute floor of B_FLOOR
 B_FLOOR = 1e-3  # N s/m
 PE_TOLERANCE = 1e-4  # m
-FORCE_BAND = 0.02  # relative band of force_settling_time_s
+FORCE_BAND = 0.02  # relative band of force_settling_time_s and of the verdict
+FORCE_FLOOR = 0.01  # N, the band's floor (an axis whose F_d is 0)
+SETTLE_WINDOW = 1.0  # s: a settled run holds the band over the run's last second
+# Every measured sample of that second lies within the band plus this many
+# standard deviations of the sensor's noise (and half its quantum).
+NOISE_SIGMAS = 5.0
+
+# How a run can end (summary.json's "verdict") and the exit code
+# scripts/simulate.py gives each.
+VERDICTS = {
+    "settled": 0,  # every force axis within FORCE_BAND of F_d over the last second
+    "not_settled": 4,  # the run completed, the force did not settle
+    "bounced": 4,  # contact lost after detection
+    "no_contact": 4,  # the sensor never read a force above beta
+    "protective_stop": 3,  # a safety limit tripped and ended the run
+    "diverged": 1,  # the loop's signals left every physical range
+    "solver_failure": 1,  # Drake's Simulator stopped (the contact solver)
+}
+# The protective stop's limits (systems/protective_stop.py LIMITS), as a
+# reason names them.
+LIMIT_WORDS = {"max_force": ("the measured force's norm", "N"),
+               "max_tip_speed": ("the tool's speed", "m/s"),
+               "max_penetration": ("the penetration past the surface", "m")}
 
 
 def collect_logs(station, context):
@@ -32,7 +57,81 @@ def collect_logs(station, context):
     estimate = log.data().T[idx]
     for i, name in enumerate(ESTIMATE_LAYOUT):
         logs[name] = estimate[:, 3 * i:3 * i + 3].copy()
+    stop = station.diagram.GetSubsystemByName("protective_stop")
+    # [tripped, time, limit (1-based), value] at the end: not a time series.
+    logs["protective_stop"] = stop.GetOutputPort("status").Eval(
+        stop.GetMyContextFromRoot(context)).copy()
     return logs
+
+
+def judge(scenario, logs, axes, detection, losses, failure=None):
+    """(verdict, verdict_reason): how the run ended, one of VERDICTS, and a
+    sentence with the numbers. `detection` is the index of the first contact
+    sample (None: none), `losses` the contact losses per axis after it,
+    `failure` (verdict, message) when the run could not go on."""
+    if failure is not None:
+        return failure
+    tripped, when, limit, value = logs["protective_stop"]
+    if tripped > 0.5:
+        name = LIMITS[int(limit) - 1]
+        what, unit = LIMIT_WORDS[name]
+        return "protective_stop", (
+            f"{what} reached {value:.4g} {unit} at t = {when:.4g} s, past "
+            f"safety.{name} = {getattr(scenario.safety, name):g} {unit}; the command was "
+            "taken away and the run ended")
+    t = logs["time"]
+    if detection is None:
+        return "no_contact", (
+            f"the sensor never read a force above beta = {scenario.sensor.threshold:g} N "
+            f"in {t[-1]:.4g} s")
+    names = [AXES[i] for i in axes]
+    if any(losses):
+        return "bounced", "contact was lost after detection (" + ", ".join(
+            f"{n} times on {a}" for n, a in zip(losses, names) if n) + ")"
+    if t[-1] - t[detection] < SETTLE_WINDOW:
+        return "not_settled", (
+            f"contact began at t = {t[detection]:.4g} s, less than {SETTLE_WINDOW:g} s "
+            f"before the end at {t[-1]:.4g} s: too late to judge the force")
+    # Judged on the measured force, as a robot would judge it: the loop
+    # regulates what its sensor reads, and no controller can remove the
+    # sensor's own bias (the true force's offset is reported beside it).
+    last = t >= t[-1] - SETTLE_WINDOW
+    fd = np.asarray(scenario.controller.desired_force, float)[axes]
+    band = np.maximum(FORCE_BAND * np.abs(fd), FORCE_FLOOR)
+    sc = scenario.sensor
+    allowance = band + NOISE_SIGMAS * np.asarray(sc.noise_std, float)[axes] + sc.quantum / 2
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # an axis of NaN readings only
+        measured = logs["measured_force"][last][:, axes]
+        mean_error = np.abs(np.nanmean(measured, axis=0) - fd)
+        sample_error = np.nanmax(np.abs(measured - fd), axis=0)
+    true_error = np.abs(logs["true_force"][last][:, axes].mean(axis=0) - fd)
+
+    def pct(error, i):
+        return f"{100 * error[i] / max(abs(fd[i]), FORCE_FLOOR):.3g} %"
+    worst_true = int(np.argmax(true_error / band))
+    true_note = (f"the true force averaged {true_error[worst_true]:.3g} N "
+                 f"({pct(true_error, worst_true)}) off F_d on {names[worst_true]}")
+    bad_mean = [i for i in range(len(axes)) if not mean_error[i] <= band[i]]
+    bad_sample = [i for i in range(len(axes)) if not sample_error[i] <= allowance[i]]
+    if bad_mean:
+        i = bad_mean[0]
+        return "not_settled", (
+            f"over the last {SETTLE_WINDOW:g} s the measured F_{names[i]} averaged "
+            f"{mean_error[i]:.3g} N ({pct(mean_error, i)}) off F_d = {fd[i]:g} N, outside "
+            f"the {100 * FORCE_BAND:g} % band; {true_note}")
+    if bad_sample:
+        i = bad_sample[0]
+        return "not_settled", (
+            f"over the last {SETTLE_WINDOW:g} s a measured F_{names[i]} sample was "
+            f"{sample_error[i]:.3g} N off F_d = {fd[i]:g} N, beyond the "
+            f"{100 * FORCE_BAND:g} % band plus the sensor's noise ({allowance[i]:.3g} N)")
+    worst = int(np.argmax(mean_error / band))
+    return "settled", (
+        f"over the last {SETTLE_WINDOW:g} s the measured force averaged within "
+        f"{100 * FORCE_BAND:g} % of F_d on every axis (worst {names[worst]}: "
+        f"{mean_error[worst]:.3g} N, {pct(mean_error, worst)}) and stayed within the band "
+        f"plus the sensor's noise, no contact loss after detection; {true_note}")
 
 
 def _first_time_after_which(time, ok):
@@ -43,11 +142,12 @@ def _first_time_after_which(time, ok):
     return float(time[0] if len(bad) == 0 else time[min(bad[-1] + 1, len(time) - 1)])
 
 
-def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None):
+def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None, failure=None):
     """The summary.json dictionary of a run (schema in the README), on the
     task axes `axes` (indices into x, y, z) with the environment's `truth`
     {k, b, p_e} given per reported axis (default: the scenario's
-    environment section)."""
+    environment section). `failure`: (verdict, message) of a run that could
+    not go on (see `judge`)."""
     axes = list(axes)
     if truth is None:
         env = scenario.environment
@@ -80,11 +180,21 @@ def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None):
     if det is not None:
         touching = measured[det:][:, axes] != 0.0
         losses = np.count_nonzero(touching[:-1] & ~touching[1:], axis=0).tolist()
-    sim_time = float(scenario.simulation_duration)
+    verdict, reason = judge(scenario, logs, axes, det, losses, failure)
+    tripped, when, limit, value = logs["protective_stop"]
+    stop = None
+    if tripped > 0.5:
+        stop = {"limit": LIMITS[int(limit) - 1], "value": float(value),
+                "time_s": float(when)}
+    sim_time = max(float(t[-1]), stop["time_s"]) if stop else float(
+        scenario.simulation_duration)
     final = {key: logs[key][-1, axes].tolist() for key in
              ("stiffness", "damping", "surface_position", "virtual_desired_position")}
     return {
         "scenario": name,
+        "verdict": verdict,
+        "verdict_reason": reason,
+        "protective_stop": stop,
         "axes": [AXES[i] for i in axes],
         "estimator": scenario.estimator.type,
         "estimator_mode": scenario.estimator.mode,

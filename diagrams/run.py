@@ -1,6 +1,7 @@
 """One run of a scenario: build, simulate with progress, report."""
 
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -37,20 +38,42 @@ def build_station(scenario, meshcat=None):
 
 
 class SimulationError(RuntimeError):
-    """Drake's Simulator stopped (e.g. the contact solver did not converge).
-    Holds what was simulated up to then: station, logs, wall_time_s, time_s."""
+    """The run could not go on: Drake's Simulator stopped (the contact solver
+    did not converge: verdict "solver_failure") or the loop diverged (a
+    non-finite or absurd state, or an arithmetic error on the way: verdict
+    "diverged"). Holds what was simulated up to then: station, logs,
+    wall_time_s, time_s, verdict."""
 
-    def __init__(self, message, station, logs, wall_time_s, time_s):
+    def __init__(self, message, station, logs, wall_time_s, time_s, verdict):
         super().__init__(message)
         self.station, self.logs = station, logs
-        self.wall_time_s, self.time_s = wall_time_s, time_s
+        self.wall_time_s, self.time_s, self.verdict = wall_time_s, time_s, verdict
+
+
+# A loop signal this large (m, m/s, N) has left every physical meaning.
+DIVERGED = 1e6
+
+
+def _divergence(station, context, nan_readings):
+    """A sentence naming the first loop signal that is not finite or beyond
+    DIVERGED, or None. (NaN readings are no divergence when the scenario asks
+    for NaN dropouts.)"""
+    for name in station.loop_logged:
+        value = station.diagram.GetOutputPort(name).Eval(context)
+        if name == "measured_force" and nan_readings:
+            value = np.nan_to_num(value)
+        if not np.all(np.abs(value) < DIVERGED):  # also false for NaN
+            return f"{name} reached {np.array2string(np.asarray(value), precision=3)}"
+    return None
 
 
 def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     """Build and simulate; returns (station, logs, wall_time_s).
     progress: a text stream for a progress bar, or None. With a Meshcat the
-    run is shown live, and with record also recorded for playback. If the
-    Simulator stops, raises SimulationError (one line) with the logs so far."""
+    run is shown live, and with record also recorded for playback. The run
+    ends early when the protective stop trips (logs["protective_stop"] says
+    so). If the Simulator stops or the loop diverges (checked after every
+    chunk), raises SimulationError (one line) with the logs so far."""
     station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     station.initialize(simulator.get_mutable_context())
@@ -59,28 +82,50 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
         if record:
             meshcat.StartRecording(set_visualizations_while_recording=True)
     started = time.perf_counter()
-    simulator.Initialize()
     end = scenario.simulation_duration
-    for n in range(1, chunks + 1):
+    sc = scenario.sensor
+    nan_readings = sc.dropout_mode == "nan" and sc.dropout_probability > 0
+    context = simulator.get_context()
+
+    def stopped(verdict, reason):
+        if progress is not None:
+            progress.write("\n")
+        t = context.get_time()
+        return SimulationError(
+            f"the simulation stopped at t = {t:.6g} s of {end:g} s: {reason}", station,
+            collect_logs(station, context), time.perf_counter() - started, t, verdict)
+
+    with np.errstate(over="ignore", invalid="ignore"):  # a divergence is reported below
         try:
-            simulator.AdvanceTo(end * n / chunks)
+            simulator.Initialize()
+            for n in range(1, chunks + 1):
+                status = simulator.AdvanceTo(end * n / chunks)
+                diverged = _divergence(station, context, nan_readings)
+                if diverged is not None:
+                    raise stopped("diverged", f"the loop diverged ({diverged}).")
+                if progress is not None:
+                    _progress(n / chunks, started, progress)
+                if status.reason() == status.ReturnReason.kReachedTerminationCondition:
+                    if progress is not None:
+                        progress.write("\n")
+                    break
         except RuntimeError as e:
-            t = simulator.get_context().get_time()
+            if isinstance(e, SimulationError):
+                raise
+            diverged = _divergence(station, context, nan_readings)
+            if diverged is not None:  # the solver failed on a diverged state
+                raise stopped("diverged", f"the loop diverged ({diverged}).") from None
             first = next((line.strip() for line in str(e).splitlines() if line.strip()), "")
             first = first.split(". ")[0].rstrip(".") + "."  # its first sentence
-            if progress is not None:
-                progress.write("\n")
-            raise SimulationError(
-                f"the simulation stopped at t = {t:.6g} s of {end:g} s: {first}", station,
-                collect_logs(station, simulator.get_context()),
-                time.perf_counter() - started, t) from None
-        if progress is not None:
-            _progress(n / chunks, started, progress)
+            raise stopped("solver_failure", first) from None
+        except ArithmeticError as e:  # OverflowError, ZeroDivisionError, FloatingPointError
+            raise stopped("diverged", f"the loop diverged ({type(e).__name__}: {e}).") \
+                from None
     wall = time.perf_counter() - started
     if meshcat is not None and record:
         meshcat.StopRecording()
         meshcat.PublishRecording()
-    return station, collect_logs(station, simulator.get_context()), wall
+    return station, collect_logs(station, context), wall
 
 
 def start_meshcat(host="localhost", port=None):
@@ -99,10 +144,12 @@ def frame_tool_and_surface(meshcat, station):
 
 
 def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=None):
-    """Simulate a scenario and return its summary; with out_dir, also write
-    summary.json, log.npz and the figures there, and for a 3-D station
-    replay.html, a self-contained Meshcat recording. With a Meshcat the run
-    is also shown live."""
+    """Simulate a scenario and return its summary, whose `verdict` says how
+    the run ended; with out_dir, also write summary.json, log.npz and the
+    figures there, and for a 3-D station replay.html, a self-contained
+    Meshcat recording. With a Meshcat the run is also shown live. A run that
+    the Simulator stops or that diverges raises SimulationError after writing
+    what ran (its summary has the verdict and the failure)."""
     validate(scenario)  # a Scenario built in Python gets the same checks as a file
     record = out_dir is not None and scenario.station == "ur10"
     if record and meshcat is None:
@@ -113,19 +160,12 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     except SimulationError as e:
         if out_dir is not None:  # keep what was simulated
             summary = summarize(scenario, name, e.logs, e.wall_time_s, e.station.axes,
-                                e.station.truth)
+                                e.station.truth, failure=(e.verdict, str(e)))
             summary["sim_time_s"] = e.time_s
             summary["failure"] = str(e)
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
-    sc = scenario.sensor
-    nan_dropouts = sc.dropout_mode == "nan" and sc.dropout_probability > 0
-    for key, value in logs.items():
-        if key == "measured_force" and nan_dropouts:
-            continue  # NaN readings were asked for
-        if not np.all(np.isfinite(value)):
-            raise FloatingPointError(f"non-finite values in the logged {key}")
     if out_dir is not None:
         _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
     return summary
@@ -140,8 +180,9 @@ def _write(out_dir, scenario, logs, summary, station, meshcat):
     mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
     np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
     if len(logs["time"]) > 1:
-        summary["figures"] = [p.name for p in write_figures(
-            logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
+        with np.errstate(all="ignore"):  # a diverged run's logs are plotted as they are
+            summary["figures"] = [p.name for p in write_figures(
+                logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
     else:
         summary["figures"] = []
     if meshcat is not None:
@@ -149,4 +190,16 @@ def _write(out_dir, scenario, logs, summary, station, meshcat):
         (out / "replay.html").write_text(meshcat.StaticHtml())
         summary["replay"] = "replay.html"
     with open(out / "summary.json", "w") as f:
-        json.dump(summary, f, indent=2)
+        json.dump(_finite_or_null(summary), f, indent=2, allow_nan=False)
+
+
+def _finite_or_null(value):
+    """The summary with every non-finite number (a diverged run's) as null,
+    so that summary.json stays standard JSON."""
+    if isinstance(value, dict):
+        return {key: _finite_or_null(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite_or_null(item) for item in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value

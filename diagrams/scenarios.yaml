@@ -144,6 +144,14 @@ ur10_aluminium_plate: &ur10_aluminium_plate
     max_virtual_damping: [1000.0, 1000.0, 1000.0]
     desired_force: [0.0, 0.0, 50.0]
     implicit_damping: true
+  # The protective stop: below the sensor's 200 N range, a tool speed far
+  # above the approach's (the plate run peaks at 0.23 m/s, the balloon at
+  # 0.09 m/s), penetration past the estimated surface (plate 8 mm, balloon
+  # 33 mm at their peaks).
+  safety:
+    max_force: 180.0
+    max_tip_speed: 0.5
+    max_penetration: 0.1
 
 # Experiment 2: a balloon (soft, damping-dominated first contact), F_d = 10 N,
 # beta = 0.5 N, b_f = 50, lambda = 20000, epsilon = 0.01, z0 = [50, 0].

@@ -47,7 +47,7 @@ this tolerance.) The summary also counts the trials that pass with
 
 The ur10_faults campaign (`UR10_BASE_TEXT`, `UR10_RANGES`, measured with
 the plate at both ends of its stiffness range, one fault at a time): per
-trial, seeded, the plate's modulus log-uniform in [2.0e5, 4.42e5] Pa (k =
+trial, seeded, the plate's modulus log-uniform in [1.0e6, 2.21e6] Pa (k =
 E A / H = 6.3e3 to 1.4e4 N/m, the range scripts/stiffness_range.py measured
 to settle); the sensor's noise 0.5 to 3 x the scenario's (3 x still settles
 at both ends: final force within 4.9 %, k within 1.2 %), with the
@@ -80,6 +80,7 @@ spawned) or, given a scheduler address, on a Dask distributed cluster
 (imported only then; its workers need this project importable).
 """
 
+import collections
 import dataclasses as dc
 import functools
 import json
@@ -355,14 +356,14 @@ UR10_BASE_TEXT = """\
 simulation_duration: 4.0
 """
 
-# k = E A / H on the plate (A = pi 0.01^2 m^2, H = 10 mm: k / E = 0.0314 m).
+# k = E A / H on the plate (A = pi 0.01^2 m^2, H = 50 mm: k / E = 6.28e-3 m).
 UR10_FAULTS = ("none", "dropouts_stale", "dropouts_nan", "spikes", "saturation")
 UR10_RANGES = {
     "environment_modulus": {
-        "law": "log-uniform", "low": 2.0e5, "high": 4.42e5, "unit": "Pa",
+        "law": "log-uniform", "low": 1.0e6, "high": 2.21e6, "unit": "Pa",
         "note": "k = E A / H = 6283 to 13886 N/m: the lowest and highest stiffness at which "
                 "scripts/stiffness_range.py measured the loop to settle (README: 6.3e3-1.4e4 "
-                "N/m); its next point, 2.06e4 N/m, still rings by 25 %"},
+                "N/m); its next point, 2.06e4 N/m, rings by 8 %"},
     "noise_scale": {
         "law": "uniform", "low": 0.5, "high": 3.0, "unit": "x",
         "note": "times the scenario's noise_std (0.035, 0.035, 0.15 N) and the estimator's "
@@ -570,20 +571,25 @@ def run_trial(seed, base=BASE_SCENARIO, base_text=BASE_TEXT, index=None,
     if campaign != DEFAULT_CAMPAIGN:
         record["campaign"] = campaign if isinstance(campaign, str) else campaign.name
     try:
-        from diagrams.run import simulate
+        from diagrams.run import SimulationError, simulate
         from diagrams.results import summarize
         c = get_campaign(campaign)
         base, base_text = resolve_base(c, base, base_text)
         record["base"] = base
         record["params"] = c.draw(seed)
         scenario = trial_scenario(seed, base, base_text, c)
-        station, logs, wall = simulate(scenario, progress=None)
+        try:
+            station, logs, wall = simulate(scenario, progress=None)
+        except SimulationError as e:  # the run's verdict, kept with the crash
+            record["verdict"] = e.verdict
+            raise
         summary = summarize(scenario, f"sweep_{seed}", logs, wall, station.axes, station.truth)
         errors, limits, nan_signals, reasons = c.evaluate(summary, logs, scenario,
                                                           record["params"])
         record.update({
             "status": "ok" if not reasons else "failed",
             "success": not reasons,
+            "verdict": summary["verdict"],
             "nan": bool(nan_signals),
             "reasons": reasons,
             "errors": errors,
@@ -818,6 +824,14 @@ def _point_mass_extras(records):
 ERROR_KEYS = ("k_relative", "b_relative", "b_abs", "p_e_m", "force_relative")
 
 
+def count_verdicts(records):
+    """{verdict: trials} over the records, most frequent first; a record
+    with no verdict (a crash before or outside the simulation) counts as
+    "crash"."""
+    counts = collections.Counter(r.get("verdict") or "crash" for r in records)
+    return dict(counts.most_common())
+
+
 def summarize_sweep(records, seed, trials, base, base_text, wall_time_s, ran, workers,
                     scheduler, previous=None, campaign=DEFAULT_CAMPAIGN):
     """The campaign's summary.json dictionary from its trial records.
@@ -843,6 +857,7 @@ def summarize_sweep(records, seed, trials, base, base_text, wall_time_s, ran, wo
         "failed": counts["failed"],
         "crashes": counts["crashes"],
         "nan_count": sum(1 for r in records if r.get("nan")),
+        "verdicts": count_verdicts(records),
         "success_rate": counts["succeeded"] / trials if trials else None,
         "error_percentiles": errors,
         "error_percentiles_note": "over every axis of every trial that did not crash; "
@@ -1045,6 +1060,9 @@ def report(summary):
         row("k_relative", 100, "%"), row("b_relative", 100, "%"), row("b_abs", 1, "N s/m"),
         row("p_e_m", 1e3, "mm"), row("force_relative", 100, "%"),
     ]
+    if summary.get("verdicts"):
+        lines.insert(1, "  verdicts: " + ", ".join(
+            f"{verdict} {n}" for verdict, n in summary["verdicts"].items()))
     if "success_with_stricter_p_e" in summary:
         lines.append("  passing with a stricter p_e tolerance: " + ", ".join(
             f"{what}: {n}" for what, n in summary["success_with_stricter_p_e"].items()))

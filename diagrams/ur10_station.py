@@ -6,7 +6,8 @@ controller is not told."""
 import dataclasses as dc
 
 import numpy as np
-from pydrake.geometry import Box, ProximityProperties, RoleAssign
+from pydrake.geometry import (Box, Mesh, ProximityProperties, ReadObjToTriangleSurfaceMesh,
+                              RoleAssign)
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
@@ -41,6 +42,18 @@ class ReachError(ValueError):
 
 class ModelFileError(ValueError):
     """A model file does not parse, or lacks what the station needs."""
+
+
+class ForceCapacityError(ReachError):
+    """The desired force lies beyond what the environment model can hold
+    (handled as ReachError: one line naming the field, exit code 2)."""
+
+
+# The most of its capacity (the force at which the probe punches through)
+# the desired force may ask: the press overshoots the desired force on
+# contact (the plate's by 19 %, README) and the controller's damping acts
+# only once the force is read, so half leaves room for the force to double.
+CAPACITY_MARGIN = 0.5
 
 
 def environment_file(name):
@@ -92,15 +105,14 @@ def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
         "the base and below the shoulder")
 
 
-def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approximation,
-                       press_force):
-    """The environment's stiffness and damping along the probe's axis, from
-    the hydroelastic force law (REFERENCE.md section 3): a rigid flat face of
-    area A pressed into a compliant box of modulus E and smallest
-    half-dimension H gives k = E A / H; sap adds b = tau k (tau: the sum of
-    both relaxation times); lagged/similar give Hunt-Crossley damping
-    F = k x (1 + d x'), reported as its effective value d k x at the
-    steady press F = press_force."""
+def flat_punch_law(plant, scene_graph, environment_body, tip_body):
+    """The geometry of the hydroelastic force law between the probe's flat
+    pressing face (its only collision geometry: an open mesh of that face)
+    and the environment's compliant box, pressed along the box's z at its
+    "surface" frame: the modulus E, the box's smallest half-dimension H, the
+    face's area A, and the depth to which the pressure under the face rises
+    linearly (H, or less where the face is nearer a side of the box than H:
+    the pressure field is based on the distance to the nearest face)."""
     inspector = scene_graph.model_inspector()
 
     def proximity(body):
@@ -109,13 +121,37 @@ def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approxima
 
     env_id, env = proximity(environment_body)
     tip_id, tip = proximity(tip_body)
-    box, rod = inspector.GetShape(env_id), inspector.GetShape(tip_id)
-    if not (isinstance(box, Box) and isinstance(rod, Box)):
-        raise ValueError("the truth needs a compliant box and a rigid box-ended probe")
+    box, face = inspector.GetShape(env_id), inspector.GetShape(tip_id)
+    if not (isinstance(box, Box) and isinstance(face, Mesh)):
+        raise ValueError("the truth needs a compliant box and a probe whose collision "
+                         "geometry is its flat pressing face, a mesh")
+    mesh = ReadObjToTriangleSurfaceMesh(face.source().path(), face.scale3())
+    A = mesh.total_area()
+    centre = np.mean([mesh.vertex(i) for i in range(mesh.num_vertices())], axis=0)
+    radius = max(np.linalg.norm(mesh.vertex(i) - centre) for i in range(mesh.num_vertices()))
+    H = min(box.size()) / 2
+    surface = plant.GetFrameByName("surface", environment_body.model_instance())
+    X_BG = inspector.GetPoseInFrame(env_id)
+    p_GS = X_BG.inverse() @ surface.GetFixedPoseInBodyFrame().translation()
+    side = min(box.width() / 2 - abs(p_GS[0]), box.depth() / 2 - abs(p_GS[1])) - radius
     E = env.GetProperty("hydroelastic", "hydroelastic_modulus")
-    H = min(box.width(), box.depth(), box.height()) / 2
-    A = rod.width() * rod.depth()
-    k = E * A / H
+    return {"E": E, "H": H, "A": A, "depth": max(0.0, min(H, side)), "env": env, "tip": tip}
+
+
+def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approximation,
+                       press_force):
+    """The environment's stiffness and damping along the probe's axis, from
+    the hydroelastic force law (REFERENCE.md section 3): a rigid flat face of
+    area A pressed into a compliant box of modulus E and smallest
+    half-dimension H gives k = E A / H; sap adds b = tau k (tau: the sum of
+    both relaxation times); lagged/similar give Hunt-Crossley damping
+    F = k x (1 + d x'), reported as its effective value d k x at the
+    steady press F = press_force. The capacity is the most the box pushes
+    back, k times the depth the law holds to (E A at H): pressed harder,
+    the probe goes through."""
+    law = flat_punch_law(plant, scene_graph, environment_body, tip_body)
+    env, tip = law["env"], law["tip"]
+    k = law["E"] * law["A"] / law["H"]
     if approximation == "sap":
         tau = sum(p.GetPropertyOrDefault("material", "relaxation_time", 0.1)
                   for p in (env, tip))
@@ -123,7 +159,8 @@ def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approxima
     else:
         d = env.GetPropertyOrDefault("material", "hunt_crossley_dissipation", 0.0)
         b = d * press_force
-    return {"k": k, "b": b, "E": E, "H": H, "A": A}
+    return {"k": k, "b": b, "E": law["E"], "H": law["H"], "A": law["A"],
+            "depth": law["depth"], "capacity": k * law["depth"]}
 
 
 def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
@@ -133,6 +170,14 @@ def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
         props = ProximityProperties(inspector.GetProximityProperties(gid))
         props.UpdateProperty("hydroelastic", "hydroelastic_modulus", modulus)
         scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
+
+
+def set_environment_stiffness(plant, scene_graph, environment_body, tip_body, stiffness):
+    """Give the environment the stiffness k against the probe's face: its
+    modulus becomes E = k H / A (before Finalize)."""
+    law = flat_punch_law(plant, scene_graph, environment_body, tip_body)
+    set_hydroelastic_modulus(plant, scene_graph, environment_body,
+                             stiffness * law["H"] / law["A"])
 
 
 def build_ur10_station(scenario, meshcat=None):
@@ -174,12 +219,14 @@ def build_ur10_station(scenario, meshcat=None):
         plant.get_mutable_joint_actuator(index).set_controller_gains(
             PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
     env_body = plant.GetFrameByName("surface", env).body()
+    probe = plant.GetBodyByName("probe", tool)
     if u.environment_modulus > 0:
         set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
+    elif u.environment_stiffness > 0:  # (validation excludes both)
+        set_environment_stiffness(plant, scene_graph, env_body, probe, u.environment_stiffness)
     plant.Finalize()
 
     tip = plant.GetFrameByName("tip", tool)
-    probe = plant.GetBodyByName("probe", tool)
     surface = np.asarray(u.surface_position, float)
     q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap])
     plant.SetDefaultPositions(arm, q0)
@@ -192,8 +239,16 @@ def build_ur10_station(scenario, meshcat=None):
         J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
     truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
                                u.contact_approximation, cc.desired_force[2])
+    limit = CAPACITY_MARGIN * truth["capacity"]
+    if not cc.desired_force[2] <= limit:
+        raise ForceCapacityError(
+            f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
+            f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (k = "
+            f"{truth['k']:.4g} N/m to {1e3 * truth['depth']:.3g} mm deep; pressed harder the "
+            f"probe goes through) (got {cc.desired_force[2]!r})")
     truth = {"k": [truth["k"]], "b": [truth["b"]], "p_e": [float((R_AW @ surface)[2])],
-             "law": {key: truth[key] for key in ("E", "H", "A")}}
+             "capacity": [truth["capacity"]],
+             "law": {key: truth[key] for key in ("E", "H", "A", "depth")}}
 
     wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
         plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))
@@ -211,14 +266,13 @@ def build_ur10_station(scenario, meshcat=None):
     loop = add_contact_loop(
         builder, scenario, tool_state.GetOutputPort("state"), wrist.GetOutputPort("force"),
         polynomial=[[p0[0]], [p0[1]], [p0[2], u.approach_speed]], offset=0.0,
-        controller_options={"initial_velocity": [0.0, 0.0, u.approach_speed]})
+        controller_options={"initial_velocity": [0.0, 0.0, u.approach_speed]}, axes=[2])
     speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
         plant, arm, tip, R_AW, q0, period=cc.period, offset=sample,
         hold_gain=u.hold_gain, qdot0=qdot0))
     gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
         plant, arm, q0, cc.period))
-    builder.Connect(loop.controller.GetOutputPort("velocity_command"),
-                    speedl.GetInputPort("velocity_command"))
+    builder.Connect(loop.command, speedl.GetInputPort("velocity_command"))
     builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
     builder.Connect(plant.get_state_output_port(arm), gravity.GetInputPort("robot_state"))
     builder.Connect(speedl.GetOutputPort("desired_state"),

@@ -5,6 +5,10 @@
 
 SCENARIO is a name from diagrams/scenarios.yaml or a path to a YAML file.
 With --out, writes DIR/summary.json, DIR/log.npz and PNG figures.
+
+The last line printed is the run's verdict. Exit codes: 0 settled; 4 the run
+completed but did not settle (not_settled, bounced, no_contact); 3 protective
+stop; 1 diverged or solver failure (what ran is kept in --out); 2 bad input.
 """
 
 import argparse
@@ -13,6 +17,7 @@ import sys
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
+from diagrams.results import VERDICTS  # noqa: E402
 from diagrams.run import SimulationError, run, start_meshcat  # noqa: E402
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
@@ -56,13 +61,11 @@ def main(argv=None):
     except OSError as e:
         print(f"error: cannot write results to {args.out}: {e.strerror}", file=sys.stderr)
         return 1
-    except FloatingPointError as e:
-        print(f"error: the simulation diverged ({e})", file=sys.stderr)
-        return 1
     except SimulationError as e:
         kept = f"; what ran is in {args.out}" if args.out else ""
-        print(f"error: {e}{kept}", file=sys.stderr)
-        return 1
+        print(f"error: {str(e).rstrip('.')}{kept}", file=sys.stderr)
+        print(f"verdict: {e.verdict}")
+        return VERDICTS[e.verdict]
     except (ReachError, ModelFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -83,8 +86,12 @@ def main(argv=None):
         print(f"  results: {os.path.join(args.out, 'summary.json')}, log.npz, "
               + ", ".join(summary["figures"] + [summary.get("replay")] * ("replay" in summary)))
     if meshcat is not None and sys.stdin.isatty():
-        input(f"Meshcat is still serving {meshcat.web_url()}; press Enter to quit. ")
-    return 0
+        try:
+            input(f"Meshcat is still serving {meshcat.web_url()}; press Enter to quit. ")
+        except (EOFError, KeyboardInterrupt):
+            print()
+    print(f"verdict: {summary['verdict']}: {summary['verdict_reason']}")
+    return VERDICTS[summary["verdict"]]
 
 
 if __name__ == "__main__":

@@ -4,9 +4,9 @@
   python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 8]
                                     [--out DIR]
 
-Runs the scenario with the plate's hydroelastic modulus swept so that
-k = E A / H spans about 6e3 to 1e5 N/m (the plate is 20 mm thick: F_d / k
-must stay below H = 10 mm), and prints per stiffness the worst force error over
+Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
+k = E A / H) swept from about 6e3 to 1e5 N/m (the plate's 50 mm deep layer
+carries k H, 314 N and more, far above F_d), and prints per stiffness the worst force error over
 the last second and the contact losses after detection; writes
 DIR/stiffness_range.png (default out/stiffness_range).
 """
@@ -35,10 +35,10 @@ def main():
     if not 2 <= args.points <= 50:
         parser.error("--points: must be in [2, 50]")
     rows = []
-    for E in np.geomspace(2e5, 3.2e6, args.points):
+    for stiffness in np.geomspace(6.2832e3, 1.0053e5, args.points):
         try:
             scenario = load_scenario(args.scenario,
-                                     f"{{ur10: {{environment_modulus: {E:.6g}}}}}")
+                                     f"{{ur10: {{environment_stiffness: {stiffness:.6g}}}}}")
         except ScenarioError as e:
             print(f"error: {e}", file=sys.stderr)
             return 2

@@ -1,10 +1,15 @@
 """The position/force switching controller with virtual semi-active damping,
 eqs. (4)-(6)."""
 
+import functools
 import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
+
+from systems.gain_schedule import default_bandwidth, scheduled_gains
+
+GAIN_SCHEDULES = ("paper", "estimate")
 
 
 def motion_control(mass, kp1, kd, p, v, pd, vd, ad):
@@ -12,6 +17,18 @@ def motion_control(mass, kp1, kd, p, v, pd, vd, ad):
     F_c = M p''_d - k_p1 (p - p_d) - k_d (p' - p'_d).
     (As printed, + k_p1 (p - p_d) + k_d p' is positive feedback.)"""
     return mass * ad - kp1 * (p - pd) - kd * (v - vd)
+
+
+def guarded_motion_control(mass, kp1, kd, p, v, pd, vd, ad, v_max):
+    """Eq. (4)'s motion branch with its speed limited to v_max. Eq. (4) is
+    F_c = M p''_d - k_d (p' - v_ref) with v_ref = p'_d + (k_p1 / k_d) (p_d - p);
+    while |v_ref| <= v_max it is unchanged, otherwise the branch tracks the
+    clipped speed, F_c = -k_d (p' - sign(v_ref) v_max) (no feed-forward: the
+    reference is not being followed)."""
+    v_ref = vd + kp1 / kd * (pd - p)
+    if abs(v_ref) <= v_max:
+        return motion_control(mass, kp1, kd, p, v, pd, vd, ad)
+    return -kd * (v - math.copysign(v_max, v_ref))
 
 
 def semi_active_damping(bf, lam, bv_max, p, pfd):
@@ -23,6 +40,13 @@ def semi_active_damping(bf, lam, bv_max, p, pfd):
 def force_control(fd, force, kp2, b_sem, v):
     """Eq. (4), force branch: F_c = F_d + k_p2 (F_d - F) - b_sem p'."""
     return fd + kp2 * (fd - force) - b_sem * v
+
+
+@functools.lru_cache(maxsize=256)
+def _scheduled(*args):
+    """scheduled_gains, memoised: the estimate changes once per estimator
+    period, the force branch runs every plant step."""
+    return scheduled_gains(*args)
 
 
 class HybridController(LeafSystem):
@@ -51,29 +75,86 @@ class HybridController(LeafSystem):
     (1 + T b_sem / M), which stays stable for any b_sem (REFERENCE.md
     section 2). The motion branch is always explicit.
 
+    Gain schedule. With gain_schedule "paper" the force branch uses the fixed
+    k_p2 and b_sem = b_f + b_v of eqs. (4)-(6). With "estimate" it uses, per
+    axis, systems.gain_schedule.scheduled_gains of the estimator's (k, b)
+    (the stiffness and damping inputs): k_p2 and b_sem (replacing b_f + b_v)
+    placing the sampled contact loop at target_bandwidth with damping_ratio.
+    Until an axis's estimate is accepted the gains assume
+    max_expected_stiffness: accepted means has_estimate is 1 and k differs
+    from prior_stiffness (the estimators start from their prior z0 and hold
+    it until their first fit is accepted; None: has_estimate alone). The loop is
+    modelled as schedule_mode "force" (the command is a force; latency 0 with
+    period 0, else one period) or "speed" (the velocity command of the
+    speed-control mode, one period of latency), sampled every
+    schedule_period (with period 0 the plant's step; with period > 0 the
+    period). target_bandwidth 0 means gain_schedule.default_bandwidth.
+
+    Guarded approach: max_approach_speed (per axis, inf = off) limits the
+    motion branch's speed (guarded_motion_control).
+
     Input ports:
       measured_state (6): [p, p'];  measured_force (3);  contact (1);
       desired_state (9): [p_d, p'_d, p''_d];  desired_force (3): F_d;
-      virtual_desired_position (3): p_fd;  has_estimate (3).
+      virtual_desired_position (3): p_fd;  has_estimate (3);
+      stiffness (3), damping (3): the estimate (k, b), read only with
+      gain_schedule "estimate".
     Output ports:
       control_force (3): F_c;  mode (1): 0 motion control, 1 force control;
       velocity_command (3) (period > 0 only).
-    Parameters (one vector): mass M (1), k_p1, k_d, k_p2, b_f, lambda,
-      b_v_max (3 each), implicit_damping (1: 0 or 1).
+    Parameters: (vector 0) mass M (1), k_p1, k_d, k_p2, b_f, lambda,
+      b_v_max (3 each), implicit_damping (1: 0 or 1); (vector 1) damping
+      ratio, target bandwidth (rad/s, the default resolved), max expected
+      stiffness (N/m), schedule period (s), max approach speed (3, m/s),
+      prior stiffness (3, N/m; NaN: none).
     Discrete state (period > 0): [F_c (3), mode (1), velocity command (3)].
     """
 
     def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max, period=0.0,
-                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0):
+                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0,
+                 gain_schedule="paper", damping_ratio=1.0, target_bandwidth=0.0,
+                 max_expected_stiffness=1e6, schedule_period=None, schedule_mode=None,
+                 max_approach_speed=(math.inf, math.inf, math.inf), prior_stiffness=None):
         super().__init__()
         if not mass > 0:
             raise ValueError("mass must be > 0")
         if not period >= 0:
             raise ValueError("period must be >= 0")
+        if gain_schedule not in GAIN_SCHEDULES:
+            raise ValueError(f"gain_schedule must be one of {list(GAIN_SCHEDULES)} "
+                             f"(got {gain_schedule!r})")
+        self.gain_schedule = gain_schedule
+        self.schedule_mode = schedule_mode or ("force" if period == 0 else "speed")
+        if self.schedule_mode not in ("force", "speed"):
+            raise ValueError(f"schedule_mode must be 'force' or 'speed' "
+                             f"(got {schedule_mode!r})")
+        self.schedule_latency = 0 if period == 0 else 1
+        T = float(schedule_period if schedule_period is not None else period)
+        implicit = bool(implicit_damping) and self.schedule_mode == "speed"
+        if gain_schedule == "estimate":
+            if not T > 0:
+                raise ValueError("schedule_period must be > 0 (with period 0, the "
+                                 "plant's step) for gain_schedule 'estimate'")
+            if not damping_ratio > 0:
+                raise ValueError("damping_ratio must be > 0")
+            if not max_expected_stiffness > 0:
+                raise ValueError("max_expected_stiffness must be > 0")
+            if not target_bandwidth > 0:
+                target_bandwidth = default_bandwidth(T, damping_ratio, self.schedule_mode,
+                                                     self.schedule_latency, implicit)
+        v_max = np.broadcast_to(np.asarray(max_approach_speed, float), (3,))
+        if not np.all(v_max > 0):
+            raise ValueError("max_approach_speed must be > 0 (inf: off)")
+        if np.any(np.isfinite(v_max) & ~(np.broadcast_to(np.asarray(kd, float), (3,)) > 0)):
+            raise ValueError("kd must be > 0 on an axis with a max_approach_speed")
         vec = [np.broadcast_to(np.asarray(g, float), (3,)) for g in
                (kp1, kd, kp2, bf, lam, bv_max)]
         self.DeclareNumericParameter(BasicVector(np.concatenate(
             [[mass], *vec, [1.0 if implicit_damping else 0.0]])))
+        self.DeclareNumericParameter(BasicVector(np.concatenate(
+            [[damping_ratio, target_bandwidth, max_expected_stiffness, T], v_max,
+             np.broadcast_to(np.asarray(math.nan if prior_stiffness is None
+                                        else prior_stiffness, float), (3,))])))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
         self._contact = self.DeclareVectorInputPort("contact", 1)
@@ -81,6 +162,8 @@ class HybridController(LeafSystem):
         self._fd = self.DeclareVectorInputPort("desired_force", 3)
         self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
         self._has = self.DeclareVectorInputPort("has_estimate", 3)
+        self._k = self.DeclareVectorInputPort("stiffness", 3)
+        self._b = self.DeclareVectorInputPort("damping", 3)
         self.period = float(period)
         if self.period > 0:
             held = self.DeclareDiscreteState(
@@ -128,11 +211,17 @@ class HybridController(LeafSystem):
         mass = prm[0]
         if not self._contact.Eval(context)[0] > 0.5:  # ||F|| = 0
             des = self._desired.Eval(context).tolist()
+            v_max = context.get_numeric_parameter(1).value()[4:7].tolist()
             return [motion_control(mass, prm[1 + i], prm[4 + i], x[i], x[3 + i],
                                    des[i], des[3 + i], des[6 + i])
+                    if math.isinf(v_max[i]) else
+                    guarded_motion_control(mass, prm[1 + i], prm[4 + i], x[i], x[3 + i],
+                                           des[i], des[3 + i], des[6 + i], v_max[i])
                     for i in range(3)], 0.0, None
         f = self._force.Eval(context).tolist()
         fd = self._fd.Eval(context).tolist()
+        if self.gain_schedule == "estimate":
+            return self._scheduled_force(context, x, f, fd, mass, prm[19] > 0.5)
         pfd = self._pfd.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
         b_sem = [semi_active_damping(prm[10 + i], prm[13 + i], prm[16 + i], x[i],
@@ -140,3 +229,18 @@ class HybridController(LeafSystem):
                                      else None) for i in range(3)]
         return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], prm[7 + i],
                               b_sem[i], x[3 + i]) for i in range(3)], 1.0, b_sem
+
+    def _scheduled_force(self, context, x, f, fd, mass, implicit):
+        """The force branch with gain_schedule "estimate": eq. (4) with k_p2 and
+        b_sem from scheduled_gains of the estimate (k, b)."""
+        prm = context.get_numeric_parameter(1).value().tolist()
+        zeta, w, k_max, T, prior = prm[0], prm[1], prm[2], prm[3], prm[7:10]
+        k, b = self._k.Eval(context).tolist(), self._b.Eval(context).tolist()
+        has = self._has.Eval(context).tolist()
+        accepted = [has[i] > 0.5 and k[i] != prior[i] for i in range(3)]
+        gains = [_scheduled(float(k[i]), float(b[i]), accepted[i], k_max, mass, T,
+                            zeta, w, self.schedule_mode, self.schedule_latency, implicit)
+                 for i in range(3)]
+        return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], gains[i][0],
+                              gains[i][1], x[3 + i]) for i in range(3)], 1.0, \
+            [g[1] for g in gains]

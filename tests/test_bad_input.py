@@ -39,7 +39,40 @@ BAD = [
     ("{simulation_duration: 0}", "simulation_duration"),
     ("{desired_trajectory: {polynomial: [[0, 1]]}}", "desired_trajectory.polynomial"),
     ("[1, 2", "scenario"),
+    # Values that pass alone but cannot work.
+    ("{estimator: {z0: [1.0e300, 0.0]}}", "estimator.z0[0]"),
+    ("{estimator: {z0: [1000, 1.0e9]}}", "estimator.z0[1]"),
+    ("{plant: {mass: 1.0e-12}}", "plant.mass"),
+    ("{plant: {time_step: 1.0e-9}}", "plant.time_step"),
+    ("{sensor: {threshold: 1.0e9}}", "sensor.threshold: must be below the desired force"),
+    ("{sensor: {range: 20}}", "sensor.range"),
+    ("{controller: {desired_force: [10, -20, 50]}}", "controller.desired_force[1]"),
+    ("{log_period: 1.0e-6, simulation_duration: 100}", "log_period"),
+    ("{safety: {max_force: 30}}", "safety.max_force: must be above"),
+    ("{safety: {max_tip_speed: 0}}", "safety.max_tip_speed"),
+    ("{safety: {max_penetration: -1}}", "safety.max_penetration"),
+    ("{safety: {period: 1.0e-9}}", "safety.period"),
+    ("{safety: {stop_deceleration: 0}}", "safety.stop_deceleration"),
+    ("{ur10: {approach_speed: 0.05}}", "ur10.approach_speed: has no effect on the point_mass"),
 ]
+
+# Fields that cannot take effect on the UR10 station.
+BAD_UR10 = [
+    ("{environment: {stiffness: [1, 2, 3]}}", "environment.stiffness: has no effect"),
+    ("{plant: {mass: 2.0}}", "plant.mass: has no effect"),
+    ("{desired_trajectory: {polynomial: [[0], [0], [0, 1]]}}",
+     "desired_trajectory.polynomial: has no effect"),
+    ("{controller: {desired_force: [5, 0, 50]}}", "controller.desired_force[0]"),
+    ("{controller: {desired_force: [0, 5, 50]}}", "controller.desired_force[1]"),
+    ("{controller: {period: 0}}", "controller.period"),
+]
+
+
+@pytest.mark.parametrize("text,field", BAD_UR10)
+def test_fields_without_effect_on_the_ur10_name_the_field(text, field):
+    with pytest.raises(ScenarioError) as info:
+        load_scenario("ur10_aluminium_plate", text)
+    assert str(info.value).startswith(field), str(info.value)
 
 
 @pytest.mark.parametrize("text,field", BAD)
@@ -105,12 +138,15 @@ def test_a_solver_failure_exits_1_with_one_line_and_keeps_what_ran(tmp_path, mon
     main = runpy.run_path(str(ROOT / "scripts" / "simulate.py"))["main"]
     out = tmp_path / "out"
     assert main(["paper_sim1", "--no-progress", "--out", str(out)]) == 1
-    lines = capsys.readouterr().err.strip().splitlines()
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
     assert len(lines) == 1, lines
     assert lines[0] == ("error: the simulation stopped at t = 1.5 s of 3 s: The SAP solver "
-                        f"failed to converge.; what ran is in {out}"), lines[0]
+                        f"failed to converge; what ran is in {out}"), lines[0]
+    assert captured.out.strip().splitlines()[-1] == "verdict: solver_failure"
     summary = json.loads((out / "summary.json").read_text())
     assert summary["sim_time_s"] == pytest.approx(1.5)
-    assert summary["failure"] == lines[0][len("error: "):].split("; what ran")[0]
+    assert summary["verdict"] == "solver_failure"
+    assert summary["failure"] == lines[0][len("error: "):].split("; what ran")[0] + "."
     with np.load(out / "log.npz") as log:
         assert 1.49 < log["time"][-1] <= 1.5

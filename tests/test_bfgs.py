@@ -75,7 +75,10 @@ def test_minimize_reaches_the_minimum_of_a_badly_scaled_quadratic(seed):
     rng = np.random.default_rng(seed)
     a = np.diag([1e-8, 1e-2]) @ random_spd(rng, 10) @ np.diag([1e-8, 1e-2])  # scales of k, b
     z_star = np.array([2e4, 15.0])
-    cost = quadratic(a, a @ z_star)
+
+    def cost(z):  # (z - z*)' A (z - z*): no cancellation near the minimum
+        e = np.asarray(z, float) - z_star
+        return float(e @ a @ e), tuple(2 * (a @ e))
     scale = tuple(np.sqrt(2 * np.diag(a)))
     h0 = (1 / scale[0] ** 2, 0.0, 1 / scale[1] ** 2)
     z, h, it = bfgs_minimize(cost, (1e3, 0.0), h0, 0.1, 0.5, 1e-12, 100, scale=scale)

@@ -98,3 +98,106 @@ def test_a_dropout_in_free_motion_reads_no_force_in_the_speed_command():
     np.testing.assert_allclose(fc, 0.0, atol=1e-12)  # on the desired trajectory
     np.testing.assert_allclose(ctrl.GetOutputPort("velocity_command").Eval(c),
                                [0.0, 0.0, 0.03], atol=1e-12)
+
+
+# -- the gain schedule -------------------------------------------------------
+
+from systems import gain_schedule as gs  # noqa: E402
+from systems.hybrid_controller import force_control, motion_control  # noqa: E402
+
+SCHEDULE = dict(damping_ratio=1.0, max_expected_stiffness=1e6, schedule_period=2e-4,
+                prior_stiffness=1000.0)
+
+
+def control_with(options, state, force, k=(2e4, 2e4, 2e4), b=(10.0, 10.0, 10.0),
+                 has=(1.0, 1.0, 1.0), period=0.0, desired=np.zeros(9), connect_estimate=True):
+    ctrl = HybridController(period=period, **GAINS, **options)
+    c = ctrl.CreateDefaultContext()
+    contact = [1.0 if np.any(np.asarray(force) != 0) else 0.0]
+    values = [("measured_state", state), ("measured_force", force), ("contact", contact),
+              ("desired_state", desired), ("desired_force", (10.0, 10.0, 10.0)),
+              ("virtual_desired_position", (0.011, 0.02, 0.0)), ("has_estimate", has)]
+    if connect_estimate:
+        values += [("stiffness", k), ("damping", b)]
+    for name, value in values:
+        ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
+    if period > 0:
+        c.SetDiscreteState(ctrl.EvalUniquePeriodicDiscreteUpdate(c))
+    return ctrl, c
+
+
+def test_paper_schedule_is_unchanged_and_reads_no_estimate():
+    """gain_schedule "paper": eqs. (4)-(6) exactly (==), whatever the new
+    stiffness and damping inputs say, and they need not be connected."""
+    state = np.array([0.0101, 0.02, 0.03, 0.1, -0.1, 0.02])
+    f = np.array([4.0, 2.0, 1.0])
+    outputs = []
+    for options, connect in (({}, False), ({"gain_schedule": "paper"}, True)):
+        for k in ((1.0, 1.0, 1.0), (1e9, 1e9, 1e9)):
+            ctrl, c = control_with(options, state, f, k=k, connect_estimate=connect)
+            outputs.append(ctrl.GetOutputPort("control_force").Eval(c))
+    bv = np.minimum(1e4 * np.abs(state[:3] - [0.011, 0.02, 0.0]), 50.0)
+    expected = [force_control(10.0, f[i], GAINS["kp2"][i], GAINS["bf"][i] + bv[i],
+                              state[3 + i]) for i in range(3)]
+    for out in outputs:
+        assert out.tolist() == expected
+    desired = np.r_[0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 4.0, 5.0, 6.0]
+    ctrl, c = control_with({"gain_schedule": "paper"}, state, np.zeros(3), desired=desired)
+    assert ctrl.GetOutputPort("control_force").Eval(c).tolist() == [
+        motion_control(2.0, GAINS["kp1"][i], GAINS["kd"][i], state[i], state[3 + i],
+                       desired[i], desired[3 + i], desired[6 + i]) for i in range(3)]
+
+
+def test_estimate_schedule_uses_the_estimate_once_accepted():
+    options = dict(gain_schedule="estimate", **SCHEDULE)
+    state = np.array([0.0101, 0.02, 0.03, 0.1, -0.1, 0.02])
+    f = np.array([4.0, 2.0, 1.0])
+    k, b = (2e4, 1e9, 1000.0), (10.0, 10.0, 10.0)  # y: too stiff; z: still the prior
+    ctrl, c = control_with(options, state, f, k=k, b=b, has=(1.0, 1.0, 1.0))
+    fc = ctrl.GetOutputPort("control_force").Eval(c)
+    w = gs.default_bandwidth(2e-4, 1.0)
+    for i, (ki, accepted) in enumerate(((2e4, True), (1e9, True), (1000.0, False))):
+        kp2, b_sem = gs.scheduled_gains(ki, b[i], accepted, 1e6, 2.0, 2e-4, 1.0, w)
+        assert fc[i] == pytest.approx(force_control(10.0, f[i], kp2, b_sem, state[3 + i]))
+    # No estimate yet: the stiffest expected surface on every axis.
+    ctrl, c = control_with(options, state, f, has=(0.0, 0.0, 0.0))
+    kp2, b_sem = gs.scheduled_gains(0.0, 0.0, False, 1e6, 2.0, 2e-4, 1.0, w)
+    np.testing.assert_allclose(ctrl.GetOutputPort("control_force").Eval(c),
+                               [force_control(10.0, f[i], kp2, b_sem, state[3 + i])
+                                for i in range(3)])
+
+
+def test_estimate_schedule_in_the_speed_mode_integrates_with_its_damping_implicit():
+    period, mass = 0.01, 2.0
+    options = dict(gain_schedule="estimate", damping_ratio=1.0, max_expected_stiffness=1e5,
+                   implicit_damping=True, initial_velocity=[0.0, 0.0, 0.03])
+    state = np.r_[0.0, 0.0, 0.0, 0.0, 0.0, 0.03]
+    f = np.array([0.0, 0.0, 6.0])
+    k = (1e4, 1e4, 1e4)
+    ctrl, c = control_with(options, state, f, k=k, b=(5.0, 5.0, 5.0), period=period)
+    assert ctrl.schedule_mode == "speed" and ctrl.schedule_latency == 1
+    w = gs.default_bandwidth(period, 1.0, "speed", 1, True)
+    kp2, b_sem = gs.scheduled_gains(1e4, 5.0, True, 1e5, mass, period, 1.0, w, "speed", 1,
+                                    True)
+    v = (0.03 + period * (1.0 + kp2) * (10.0 - 6.0) / mass) / (1.0 + period * b_sem / mass)
+    assert ctrl.GetOutputPort("velocity_command").Eval(c)[2] == pytest.approx(v)
+
+
+def test_guarded_motion_branch_limits_the_speed():
+    options = dict(max_approach_speed=[0.01, np.inf, 0.01])
+    desired = np.r_[1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    ctrl, c = control_with(options, np.r_[0.0, 0.0, 0.0, 0.0, 0.0, 0.0], np.zeros(3),
+                           desired=desired)
+    fc = ctrl.GetOutputPort("control_force").Eval(c)
+    assert fc[0] == pytest.approx(10.0 * 0.01)  # k_d (v_max - p'): towards v_max only
+    assert fc[1] == pytest.approx(200.0)  # unguarded: eq. (4)
+    assert fc[2] == pytest.approx(0.0)  # on its desired position
+
+
+def test_bad_schedule_options_are_refused():
+    with pytest.raises(ValueError, match="gain_schedule"):
+        HybridController(**GAINS, gain_schedule="adaptive")
+    with pytest.raises(ValueError, match="schedule_period"):
+        HybridController(**GAINS, gain_schedule="estimate")
+    with pytest.raises(ValueError, match="kd"):
+        HybridController(**{**GAINS, "kd": [0.0, 1.0, 1.0]}, max_approach_speed=0.1)

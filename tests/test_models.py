@@ -6,13 +6,15 @@ contact geometries carry the intended hydroelastic properties, and that a flat
 probe pressed into the plate or the balloon feels k = E A / H and b = tau k.
 """
 
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from models import offline_parser
-from pydrake.geometry import Box, Cylinder, HydroelasticContactRepresentation, Role, Sphere
+from pydrake.geometry import (Box, Cylinder, HydroelasticContactRepresentation, Mesh,
+                              ReadObjToTriangleSurfaceMesh, Role, Sphere)
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
@@ -45,13 +47,16 @@ TIP_FROM_SENSOR_FRAME = 0.136
 SENSOR_MASS, PROBE_MASS = 0.25, 0.12
 ENVIRONMENTS = {
     # model file: (body, collision, E [Pa], relaxation time [s], k, b)
-    "aluminium_plate": ("plate", "plate_collision", 3.0e5, 0.002, 9.42e3, 18.8),
+    "aluminium_plate": ("plate", "plate_collision", 1.5e6, 0.002, 9.42e3, 18.8),
     "balloon": ("balloon", "balloon_collision", 1.0e5, 0.066, 314.0, 20.7),
 }
 # Where "surface" sits on the top face: (x, y) off its centre [m], and how deep
-# the tip may go with the law intact, kept clear of every edge [m] (the plate:
-# H; the balloon: 50 mm, its 10 N press being 32 mm).
-SURFACE_OFFSET = {"aluminium_plate": ((-0.07, -0.12), 0.01), "balloon": ((-0.06, 0.0), 0.05)}
+# the tip may go with the law intact, kept clear of every edge [m]: H.
+SURFACE_OFFSET = {"aluminium_plate": ((-0.08, -0.02), 0.05), "balloon": ((-0.03, 0.0), 0.1)}
+# The plate carries k H before the probe punches through: at least this much
+# at every stiffness it can be given (diagrams/scenario.py's lower bound).
+PLATE_MIN_CAPACITY = 300.0  # N
+PLATE_MIN_STIFFNESS = 6000.0  # N/m
 
 
 def dh_forward_kinematics(q, upto=6):
@@ -114,8 +119,14 @@ def test_each_model_parses_and_is_left_free(name, frames):
 @pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon"])
 def test_model_files_need_nothing_from_outside(name):
     text = (MODELS / f"{name}.sdf").read_text()
-    for forbidden in ("package://", "model://", "http", "<mesh", "<uri", "<include"):
+    for forbidden in ("package://", "model://", "http", "<include", "file://"):
         assert forbidden not in text
+    # The one mesh (the tool's pressing face) is a file beside the model,
+    # named relative to it.
+    uris = re.findall(r"<uri>(.*?)</uri>", text)
+    assert uris == (["tip_face.obj"] if name == "tool" else [])
+    for uri in uris:
+        assert (MODELS / uri).is_file()
 
 
 @pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon"])
@@ -236,19 +247,24 @@ def test_tool_frames_masses_and_tip_properties():
     np.testing.assert_allclose(X_ST.translation(), [0, 0, TIP_FROM_SENSOR_FRAME], atol=1e-12)
     np.testing.assert_allclose(X_ST.rotation().matrix(), np.eye(3), atol=1e-12)
 
-    # The tip's flat face (the +z end of the rigid square rod) lies in the tip
-    # frame and has the area of a 10 mm radius disc.
+    # The only collision geometry is the tip's flat face: an open mesh of two
+    # triangles centred on the tip frame, in its xy plane, normals along its z
+    # (out of the tip), with the area of a 10 mm radius disc.
     probe = plant.GetBodyByName("probe", tool)
     inspector = scene_graph.model_inspector()
     geometry = only_proximity_geometry(plant, scene_graph, probe)
-    rod = inspector.GetShape(geometry)
-    assert isinstance(rod, Box)
-    assert rod.width() * rod.depth() == pytest.approx(TIP_AREA, rel=1e-5)
-    X_PG = inspector.GetPoseInFrame(geometry)
-    X_PT = tip.GetFixedPoseInBodyFrame()
-    face_centre = X_PG @ np.array([0, 0, rod.height() / 2])
-    np.testing.assert_allclose(face_centre, X_PT.translation(), atol=1e-12)
-    np.testing.assert_allclose(X_PG.rotation().col(2), X_PT.rotation().col(2), atol=1e-12)
+    face = inspector.GetShape(geometry)
+    assert isinstance(face, Mesh)
+    mesh = ReadObjToTriangleSurfaceMesh(face.source().path(), face.scale3())
+    assert mesh.num_triangles() == 2
+    assert mesh.total_area() == pytest.approx(TIP_AREA, rel=1e-9)
+    X_TG = tip.GetFixedPoseInBodyFrame().inverse() @ inspector.GetPoseInFrame(geometry)
+    vertices = np.array([X_TG @ mesh.vertex(i) for i in range(mesh.num_vertices())])
+    np.testing.assert_allclose(vertices[:, 2], 0.0, atol=1e-12)
+    np.testing.assert_allclose(vertices.mean(axis=0), [0, 0, 0], atol=1e-12)
+    for i in range(mesh.num_triangles()):
+        np.testing.assert_allclose(X_TG.rotation() @ mesh.face_normal(i), [0, 0, 1],
+                                   atol=1e-12)
 
     props = inspector.GetProximityProperties(geometry)
     assert props.HasProperty("hydroelastic", "compliance_type")
@@ -387,7 +403,8 @@ def test_arm_with_tool_presses_plate_statically():
     H = min(inspector.GetShape(plate_id).size()) / 2
     expected = E * TIP_AREA / H * depth
     assert force_on_tip[2] == pytest.approx(expected, rel=0.1)
-    assert force_on_tip[2] == pytest.approx(expected, rel=0.02)  # in fact within 2 %
+    # The face alone: the pressure integral is the law itself.
+    assert force_on_tip[2] == pytest.approx(expected, rel=1e-6)
     np.testing.assert_allclose(force_on_tip[:2], [0, 0], atol=1e-6 * expected)
 
 
@@ -408,7 +425,7 @@ def press_free_probe(name, added_mass, t_end=1.5):
 @pytest.mark.parametrize("name, added_mass", [("aluminium_plate", 2.0), ("balloon", 0.0)])
 def test_flat_tip_feels_kelvin_voigt_with_k_equal_EA_over_H(name, added_mass):
     _, _, E, tau, _, _ = ENVIRONMENTS[name]
-    H = 0.01 if name == "aluminium_plate" else 0.1
+    H = 0.05 if name == "aluminium_plate" else 0.1
     k = E * TIP_AREA / H
     depth, rate, force, weight = press_free_probe(name, added_mass)
     # Settled: the contact carries the weight, at the depth k predicts.
@@ -423,3 +440,45 @@ def test_flat_tip_feels_kelvin_voigt_with_k_equal_EA_over_H(name, added_mass):
     k_fit, b_fit = np.linalg.lstsq(A, force[touching], rcond=None)[0]
     assert k_fit == pytest.approx(k, rel=0.05)
     assert b_fit == pytest.approx(tau * k, rel=0.1)
+
+
+def test_plate_carries_300_newtons_at_every_settable_stiffness():
+    """The plate pushes back at most k times the depth its law holds to
+    (H = 50 mm): at the lowest stiffness the scenario accepts that is still
+    300 N, and the scenario's bounds on the modulus and the stiffness are
+    the same k."""
+    from diagrams.scenario import ScenarioError, load_scenario
+    from diagrams.ur10_station import flat_punch_law
+    _, plant, scene_graph, (tool, plate) = make_plant("tool", "aluminium_plate")
+    plant.Finalize()
+    law = flat_punch_law(plant, scene_graph, plant.GetBodyByName("plate", plate),
+                         plant.GetBodyByName("probe", tool))
+    assert law["H"] == pytest.approx(0.05) and law["depth"] == pytest.approx(law["H"])
+    assert law["A"] == pytest.approx(TIP_AREA, rel=1e-9)
+    assert PLATE_MIN_STIFFNESS * law["depth"] >= PLATE_MIN_CAPACITY
+    # The probe's 100 mm rod is longer than the deepest press: nothing but the
+    # face reaches the plate.
+    assert law["depth"] < 0.1
+    modulus_bound = PLATE_MIN_STIFFNESS * law["H"] / law["A"]
+    for field, bound in (("environment_stiffness", PLATE_MIN_STIFFNESS),
+                         ("environment_modulus", modulus_bound)):
+        load_scenario("ur10_aluminium_plate", f"{{ur10: {{{field}: {bound * 1.0001}}}}}")
+        with pytest.raises(ScenarioError, match=f"ur10.{field}: .*300 N"):
+            load_scenario("ur10_aluminium_plate", f"{{ur10: {{{field}: {bound * 0.9999}}}}}")
+
+
+def test_plate_holds_300_newtons_and_gives_way_past_its_capacity():
+    """Pressed with 300 N (plus the tool's weight) the probe settles at F / k,
+    inside the 50 mm layer; pressed with more than k H it goes through."""
+    from diagrams.calibration import probe_rig, run_rig
+    k, H = ENVIRONMENTS["aluminium_plate"][2] * TIP_AREA / 0.05, 0.05
+    rig = probe_rig("aluminium_plate", "sap", drive=300.0)
+    weight = rig.plant.CalcTotalMass(rig.plant.CreateDefaultContext(), [rig.tool]) * GRAVITY
+    _, depth, rate, force = run_rig(rig, 1.0, initial_depth=0.0)
+    assert abs(rate[-1]) < 1e-4
+    assert force[-1] == pytest.approx(300.0 + weight, rel=1e-3)
+    assert depth[-1] == pytest.approx((300.0 + weight) / k, rel=1e-3)
+    assert depth.max() < H
+    rig = probe_rig("aluminium_plate", "sap", drive=1.2 * k * H)
+    _, depth, _, force = run_rig(rig, 0.3, initial_depth=0.0)
+    assert depth[-1] > H and force[-1] == 0.0

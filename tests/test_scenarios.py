@@ -45,8 +45,12 @@ def test_cli_writes_results(tmp_path):
         [sys.executable, str(root / "scripts" / "simulate.py"), "paper_sim1",
          "--scenario_text", "{simulation_duration: 1.05}", "--out", str(tmp_path)],
         capture_output=True, text=True, cwd=root)
-    assert proc.returncode == 0, proc.stderr
+    # Contact at 1.0 s leaves too little of the run to judge the force: the
+    # run completed without settling, exit 4, and says so last.
+    assert proc.returncode == 4, proc.stderr
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["scenario"] == "paper_sim1" and summary["sim_time_s"] == 1.05
+    assert summary["verdict"] == "not_settled"
     assert "k   =" in proc.stdout
+    assert proc.stdout.splitlines()[-1].startswith("verdict: not_settled: contact began")
     assert (tmp_path / "log.npz").exists() and (tmp_path / "tracking.png").exists()

@@ -4,6 +4,7 @@ one trial by its seed, bad input; the ur10_faults campaign's draws,
 evaluation and a tiny campaign through the script. Short trials (the
 sweep's base with a shorter simulated time) keep it fast."""
 
+import collections
 import json
 import os
 import subprocess
@@ -76,6 +77,10 @@ def test_small_sweep_writes_trials_and_summary(tmp_path):
     assert summary["succeeded"] + summary["failed"] + summary["crashes"] == 4
     assert summary["crashes"] == 0 and summary["nan_count"] == 0
     assert summary["ran_this_invocation"] == 4 and summary["resumed"] == 0
+    verdicts = collections.Counter(
+        json.loads(p.read_text())["verdict"] for p in (out / "trials").iterdir())
+    assert summary["verdicts"] == dict(verdicts) and sum(verdicts.values()) == 4
+    assert "verdicts: " in sweep.report(summary)
     for key in ("k_relative", "b_relative", "p_e_m", "force_relative"):
         p = summary["error_percentiles"][key]
         assert p["n"] == 12 and p["median"] <= p["p90"] <= p["p99"] <= p["max"]
@@ -268,7 +273,7 @@ def test_ur10_draws_are_reproducible_in_range_and_reach_the_scenario():
     assert faults == set(sweep.UR10_FAULTS)
     assert sweep.draw_ur10_trial(1) != sweep.draw_ur10_trial(2)
     # The derived stiffness is where the loop settles (README: 6.3e3-1.4e4 N/m).
-    a_over_h = 3.14159265e-4 / 0.01
+    a_over_h = 3.14159265e-4 / 0.05
     assert 6.2e3 <= e["low"] * a_over_h and e["high"] * a_over_h <= 1.4e4
     # The draws reach the validated scenario.
     seen = set()
@@ -404,7 +409,7 @@ def test_tiny_ur10_campaign_through_the_script(tmp_path):
         assert rec["status"] in ("ok", "failed") and len(rec["errors"]["k_relative"]) == 1
         assert rec["params"] == sweep.draw_ur10_trial(rec["seed"])
         assert rec["truth"]["k"][0] == pytest.approx(
-            rec["params"]["environment_modulus"] * 3.14159265e-4 / 0.01, rel=1e-4)
+            rec["params"]["environment_modulus"] * 3.14159265e-4 / 0.05, rel=1e-4)
     assert json.loads((out / "sweep.json").read_text())["campaign"] == "ur10_faults"
     # Resuming it as another campaign is refused with one line.
     r = _cli("--trials", "2", "--seed", "5", "--out", str(out), timeout=60)

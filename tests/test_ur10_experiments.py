@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 
 from diagrams.run import run, start_meshcat
-from diagrams.scenario import load_scenario
-from diagrams.ur10_station import ReachError
+from diagrams.scenario import ScenarioError, load_scenario
+from diagrams.ur10_station import ReachError, build_ur10_station
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -33,6 +35,20 @@ def test_plate_truth_is_the_hydroelastic_law(plate):
     assert truth["k"][0] == pytest.approx(law["E"] * law["A"] / law["H"])
     assert truth["b"][0] == pytest.approx(0.002 * truth["k"][0])  # sap: tau k
     assert truth["p_e"][0] == pytest.approx(-0.42)  # the surface, task z = -world z
+    # The 50 mm deep law: the plate pushes back up to k H before the probe
+    # punches through, and that is at least 300 N.
+    assert law["H"] == pytest.approx(0.05) and law["depth"] == pytest.approx(0.05)
+    assert truth["capacity"][0] == pytest.approx(truth["k"][0] * law["H"])
+    assert truth["capacity"][0] >= 300.0
+
+
+def test_plate_lateral_force_stays_small(plate):
+    # Only the probe's face touches: no side walls inside the plate, so the
+    # true task x and y force is the face's friction at most (mu F = 0.5 N).
+    s, log, _ = plate
+    last = log["time"] >= log["time"][-1] - 2.0
+    assert np.all(np.std(log["true_force"][last, :2], axis=0) <= 0.5)
+    assert np.std(log["true_force"][last, 2]) <= 0.5
 
 
 def test_plate_identifies_k_and_the_surface(plate):
@@ -58,6 +74,58 @@ def test_balloon_settles_at_10_newtons(balloon):
     # above beta = 0.5 N: detection is within a millimetre of the surface.
     assert balloon["detection_position"][0] == pytest.approx(balloon["truth"]["p_e"][0],
                                                              abs=1e-3)
+
+
+def test_desired_force_beyond_half_the_capacity_is_refused():
+    scenario = load_scenario("ur10_aluminium_plate")
+    scenario.controller.desired_force = [0.0, 0.0, 240.0]  # capacity 471 N
+    with pytest.raises(ReachError, match=r"controller.desired_force\[2\]: must be at most "
+                                         r"235.6 N, half the aluminium_plate model's "
+                                         r"capacity of 471.2 N"):
+        build_ur10_station(scenario)
+    scenario.controller.desired_force = [0.0, 0.0, 235.0]
+    assert build_ur10_station(scenario).truth["capacity"][0] == pytest.approx(471.24, abs=0.01)
+
+
+def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
+    r = subprocess.run([str(ROOT / ".venv/bin/python"), str(ROOT / "scripts/simulate.py"),
+                        "ur10_balloon", "--no-progress", "--scenario_text",
+                        "{controller: {desired_force: [0, 0, 20]}}"],
+                       capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert r.returncode == 2
+    assert r.stdout == ""
+    (line,) = r.stderr.strip().splitlines()
+    assert line.startswith("error: controller.desired_force[2]: must be at most 15.71 N")
+
+
+@pytest.mark.parametrize("name, stiffness", [("ur10_aluminium_plate", 1.2e4),
+                                             ("ur10_balloon", 500.0)])
+def test_environment_stiffness_sets_k(name, stiffness):
+    station = build_ur10_station(load_scenario(
+        name, f"{{ur10: {{environment_stiffness: {stiffness}}}}}"))
+    truth = station.truth
+    law = truth["law"]
+    # The modulus is derived from the geometry (tests/test_calibration.py
+    # measures the k it gives by pressing).
+    assert truth["k"][0] == pytest.approx(stiffness, rel=1e-9)
+    assert law["E"] == pytest.approx(stiffness * law["H"] / law["A"], rel=1e-12)
+    assert truth["capacity"][0] == pytest.approx(stiffness * law["H"])
+
+
+@pytest.mark.parametrize("text, message", [
+    ("{ur10: {environment_stiffness: 1.0e4, environment_modulus: 1.0e6}}",
+     "ur10.environment_stiffness: set it or ur10.environment_modulus, not both"),
+    ("{ur10: {environment_stiffness: -1.0}}",
+     r"ur10.environment_stiffness: must be a finite number in \[0, 1e\+07\]"),
+    ("{ur10: {environment_stiffness: 5000.0}}",
+     r"ur10.environment_stiffness: must be 0 \(keep the model's\) or in \[6000, 1e\+07\] "
+     r"N/m on the aluminium_plate"),
+])
+def test_environment_stiffness_is_validated(text, message):
+    with pytest.raises(ScenarioError, match=message):
+        load_scenario("ur10_aluminium_plate", text)
+    # The balloon has no lower bound but zero.
+    load_scenario("ur10_balloon", "{ur10: {environment_stiffness: 100.0}}")
 
 
 def test_surface_out_of_reach_is_refused():

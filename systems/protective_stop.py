@@ -1,0 +1,215 @@
+"""A protective stop, like a robot controller's: it watches the measured force,
+the tool's speed and how far the tool has gone past the surface, and when one
+crosses its limit it takes the command away and ends the run."""
+
+import math
+
+import numpy as np
+from pydrake.common.containers import namedview
+from pydrake.symbolic import Variable
+from pydrake.systems.framework import (BasicVector, Diagram, DiagramBuilder, EventStatus,
+                                       LeafSystem)
+from pydrake.systems.primitives import Multiplexer, SymbolicVectorSystem
+
+# The limits, in the order they are checked; `limit` in the state is the
+# 1-based index of the one that tripped (0: none).
+LIMITS = ("max_force", "max_tip_speed", "max_penetration")
+# The state as the status output reports it: [tripped, time, limit, value].
+STATUS_SIZE = 4
+
+_SCALARS = ["tripped", "trip_time", "limit", "value", "detected"]
+_VECTORS = ["detection", "trip_command", "stop_command"]  # 3 each
+MonitorState = namedview("MonitorState", _SCALARS + [
+    f"{name}_{axis}" for name in _VECTORS for axis in "xyz"])
+# The vector fields' slices of the state (the position at detection, the
+# command at the trip, the stop's command).
+DETECTION, TRIP_COMMAND, STOP_COMMAND = (
+    slice(len(_SCALARS) + 3 * i, len(_SCALARS) + 3 * i + 3) for i in range(3))
+MonitorParameters = namedview("MonitorParameters", [
+    "max_force", "max_tip_speed", "max_penetration", "deceleration",
+    "axis_x", "axis_y", "axis_z"])
+
+
+def penetration(position, surface, detected_at, has_estimate, axes):
+    """How far past the surface the tool is, on the task axes (positive into
+    it): past the estimated surface where there is an estimate, past the
+    position at detection where there is none. None before detection."""
+    if detected_at is None:
+        return None
+    depth = -math.inf
+    for i in axes:
+        ref = surface[i] if has_estimate[i] > 0.5 and math.isfinite(surface[i]) \
+            else detected_at[i]
+        depth = max(depth, position[i] - ref)
+    return depth
+
+
+def ramp_down(command, elapsed, deceleration):
+    """The command of a stop that brings `command` (a velocity) to zero along
+    its direction at `deceleration`, `elapsed` after the stop began; with
+    deceleration 0 the command is removed at once."""
+    size = math.sqrt(sum(c * c for c in command))
+    if not deceleration > 0 or size == 0.0:
+        return [0.0, 0.0, 0.0]
+    factor = max(0.0, 1.0 - deceleration * elapsed / size)
+    return [factor * c for c in command]
+
+
+class ProtectiveStopMonitor(LeafSystem):
+    """Checks the limits every `period` and latches the first one crossed.
+
+    .. pydrake_system::
+
+        name: ProtectiveStopMonitor
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - surface_position
+        - has_estimate
+        - command
+        output_ports:
+        - enable
+        - stop_command
+        - status
+
+    measured_state (6) is [p, p'] in the task frame, measured_force (3) the
+    sensor's reading (a NaN dropout is no information and trips nothing),
+    contact (1) the sensor's flag, surface_position and has_estimate (3 each)
+    the estimator's, command (3) what the controller commands. enable (1) is
+    1 until a limit trips, then 0; stop_command (3) is 0 until then, and
+    afterwards the stop's own command (`ramp_down` of the command at the
+    trip). status (4) is [tripped, trip time, limit (1-based index into
+    LIMITS), the value that crossed it]. The limits: the norm of the measured
+    force above max_force (N), the norm of p' above max_tip_speed (m/s), the
+    `penetration` above max_penetration (m) on the task `axes`. A limit of
+    inf is off. When the stop is complete (at once with deceleration 0, or
+    once the ramp reaches zero) the update asks the Simulator to end the run.
+    """
+
+    def __init__(self, max_force, max_tip_speed, max_penetration, period, offset=0.0,
+                 axes=(0, 1, 2), deceleration=0.0):
+        super().__init__()
+        if not period > 0:
+            raise ValueError("period must be > 0")
+        mask = [1.0 if i in axes else 0.0 for i in range(3)]
+        self.DeclareNumericParameter(BasicVector(
+            [max_force, max_tip_speed, max_penetration, deceleration] + mask))
+        self._state = self.DeclareVectorInputPort("measured_state", 6)
+        self._force = self.DeclareVectorInputPort("measured_force", 3)
+        self._contact = self.DeclareVectorInputPort("contact", 1)
+        self._surface = self.DeclareVectorInputPort("surface_position", 3)
+        self._has = self.DeclareVectorInputPort("has_estimate", 3)
+        self._command = self.DeclareVectorInputPort("command", 3)
+        held = self.DeclareDiscreteState(len(MonitorState.get_fields()))
+        self.period = float(period)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
+        deps = {self.discrete_state_ticket(held)}
+        self.DeclareVectorOutputPort(
+            "enable", 1, lambda c, o: o.SetAtIndex(0, 1.0 - self._view(c).tripped),
+            prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "stop_command", 3, lambda c, o: o.set_value(
+                np.asarray(self._view(c))[STOP_COMMAND]), prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "status", STATUS_SIZE, lambda c, o: o.set_value(
+                np.asarray(self._view(c))[:STATUS_SIZE]), prerequisites_of_calc=deps)
+
+    @staticmethod
+    def _view(context):
+        return MonitorState(context.get_discrete_state(0).value())
+
+    def _update(self, context, discrete_state):
+        x = MonitorState(discrete_state.get_mutable_value(0))
+        vectors = np.asarray(x)  # aliases x: the vector fields by slice
+        prm = MonitorParameters(context.get_numeric_parameter(0).value())
+        t = context.get_time()
+        if x.tripped > 0.5:
+            stop = ramp_down(vectors[TRIP_COMMAND].tolist(), t - x.trip_time,
+                             prm.deceleration)
+            vectors[STOP_COMMAND] = stop
+            if not any(stop):
+                return self._terminate(x)
+            return EventStatus.Succeeded()
+        state = self._state.Eval(context)
+        p, v = state[:3], state[3:]
+        if not x.detected > 0.5 and self._contact.Eval(context)[0] > 0.5:
+            x.detected = 1.0
+            vectors[DETECTION] = p
+        force = self._force.Eval(context)
+        axes = [i for i, on in enumerate((prm.axis_x, prm.axis_y, prm.axis_z)) if on > 0.5]
+        values = (
+            float(np.linalg.norm(force)) if np.all(np.isfinite(force)) else None,
+            float(np.linalg.norm(v)),
+            penetration(p, self._surface.Eval(context), vectors[DETECTION]
+                        if x.detected > 0.5 else None, self._has.Eval(context), axes))
+        limits = [getattr(prm, name) for name in LIMITS]
+        for index, (value, limit) in enumerate(zip(values, limits)):
+            if value is not None and value > limit:
+                x.tripped, x.trip_time, x.limit, x.value = 1.0, t, index + 1.0, value
+                trip_command = self._command.Eval(context).tolist()
+                vectors[TRIP_COMMAND] = trip_command
+                stop = ramp_down(trip_command, 0.0, prm.deceleration)
+                vectors[STOP_COMMAND] = stop
+                if not any(stop):
+                    return self._terminate(x)
+                break
+        return EventStatus.Succeeded()
+
+    def _terminate(self, x):
+        return EventStatus.ReachedTermination(
+            self, f"protective stop: {LIMITS[int(x.limit) - 1]} crossed "
+                  f"({x.value:.6g} at t = {x.trip_time:.6g} s)")
+
+
+def command_gate():
+    """command = enable * controller_command + stop_command: the controller's
+    command passed through until the stop, the stop's own command after it.
+    A SymbolicVectorSystem (evaluated in C++ at whatever rate consumes it)."""
+    u = [Variable(f"u_{i}") for i in range(3)]
+    enable = Variable("enable")
+    stop = [Variable(f"stop_{i}") for i in range(3)]
+    return SymbolicVectorSystem(input=u + [enable] + stop,
+                                output=[enable * u[i] + stop[i] for i in range(3)])
+
+
+class ProtectiveStop(Diagram):
+    """`ProtectiveStopMonitor` and `command_gate`: the controller's command in,
+    the command the robot gets out.
+
+    .. pydrake_system::
+
+        name: ProtectiveStop
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - surface_position
+        - has_estimate
+        - command
+        output_ports:
+        - command
+        - status
+
+    Arguments: ProtectiveStopMonitor's."""
+
+    def __init__(self, max_force, max_tip_speed, max_penetration, period, offset=0.0,
+                 axes=(0, 1, 2), deceleration=0.0):
+        Diagram.__init__(self)
+        builder = DiagramBuilder()
+        monitor = builder.AddNamedSystem("monitor", ProtectiveStopMonitor(
+            max_force, max_tip_speed, max_penetration, period, offset, axes, deceleration))
+        gate = builder.AddNamedSystem("gate", command_gate())
+        mux = builder.AddNamedSystem("gate_inputs", Multiplexer([3, 1, 3]))
+        for name in ("measured_state", "measured_force", "contact", "surface_position",
+                     "has_estimate"):
+            builder.ExportInput(monitor.GetInputPort(name), name)
+        command = builder.ExportInput(monitor.GetInputPort("command"), "command")
+        builder.ConnectInput(command, mux.get_input_port(0))
+        builder.Connect(monitor.GetOutputPort("enable"), mux.get_input_port(1))
+        builder.Connect(monitor.GetOutputPort("stop_command"), mux.get_input_port(2))
+        builder.Connect(mux.get_output_port(), gate.get_input_port())
+        builder.ExportOutput(gate.get_output_port(), "command")
+        builder.ExportOutput(monitor.GetOutputPort("status"), "status")
+        builder.BuildInto(self)
+        self.monitor = monitor
