@@ -92,3 +92,9 @@ def test_paper_literal_mode_runs_and_misses_the_truth():
     # One sample cannot separate k from p_e: stiffness stays far from the truth.
     assert all(abs(k - t) / t > 0.5 for k, t in zip(s["estimate"]["k"], s["truth"]["k"]))
     assert all(c is None for c in s["convergence_time_s"])
+
+
+def test_both_simulations_settle(sim1, sim2):
+    assert sim1[0]["verdict"] == "settled", sim1[0]["verdict_reason"]
+    assert sim2["verdict"] == "settled", sim2["verdict_reason"]
+    assert sim1[0]["protective_stop"] is None and sim2["protective_stop"] is None

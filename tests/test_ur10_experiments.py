@@ -166,3 +166,8 @@ def test_replay_shows_the_robot(plate, tmp_path):
     blank = screenshot(empty, tmp_path / "empty.png", tmp_path)
     changed = np.abs(robot - blank).max(axis=2) > 0.1
     assert changed.mean() > 0.05, f"only {changed.mean():.1%} of the pixels differ"
+
+
+def test_both_experiments_settle(plate, balloon):
+    assert plate[0]["verdict"] == "settled", plate[0]["verdict_reason"]
+    assert balloon["verdict"] == "settled", balloon["verdict_reason"]
