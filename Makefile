@@ -2,8 +2,12 @@
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
-# Also: make paper (the paper's two simulations), make benchmark, make compare
-# (the estimator comparison, docs/estimator_comparison.md; about 45 min).
+# Also: make paper (the paper's two simulations), make docs (every results
+# page in docs/ but the comparison and the campaigns; about 10 min), make
+# benchmark, make compare
+# (the estimator comparison, docs/estimator_comparison.md; about 45 min),
+# make campaigns (the Monte Carlo campaigns' results pages in docs/; about
+# 7 min on 2 cores).
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -12,7 +16,7 @@ STAMP := $(VENV)/.installed
 export DRAKE_ALLOW_NETWORK := meshcat
 export MPLBACKEND := Agg
 
-.PHONY: demo paper test benchmark compare clean
+.PHONY: demo paper docs test benchmark compare campaigns clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -27,6 +31,15 @@ paper: $(STAMP)
 	$(PY) scripts/simulate.py paper_sim1 --out out/paper_sim1
 	$(PY) scripts/simulate.py paper_sim2 --out out/paper_sim2
 
+docs: $(STAMP)
+	$(PY) scripts/scenario_schema.py
+	$(PY) scripts/paper_table.py --figures docs/figures --doc docs/paper_simulations.md
+	$(PY) scripts/experiments_table.py --figures docs/figures --doc docs/experiments.md
+	$(PY) scripts/stiffness_range.py --out out/stiffness_range
+	cp out/stiffness_range/stiffness_range.png docs/figures/ur10_stiffness_range.png
+	$(PY) scripts/gain_schedule_study.py
+	$(PY) scripts/benchmark.py --doc docs/speed.md
+
 test: $(STAMP)
 	$(PY) -m pytest -q
 
@@ -35,6 +48,12 @@ benchmark: $(STAMP)
 
 compare: $(STAMP)
 	$(PY) scripts/compare_estimators.py --seeds 20 --workers 2
+
+campaigns: $(STAMP)
+	$(PY) scripts/sweep.py --trials 500 --seed 1 --out out/campaign_point_mass \
+		--no-progress --doc docs/campaign_point_mass.md
+	$(PY) scripts/sweep.py --campaign ur10_faults --trials 100 --seed 1 \
+		--out out/campaign_ur10_faults --no-progress --doc docs/campaign_ur10_faults.md
 
 clean:
 	rm -rf $(VENV) out

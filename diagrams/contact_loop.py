@@ -1,13 +1,25 @@
-"""What every station shares: the paper's loop of thresholded sensor,
-impedance estimator and hybrid controller, built from a scenario, wired to a
-plant's kinematics and force, and logged."""
+"""The paper's loop around a station: the impedance estimator, the hybrid
+controller, the protective stop, the desired trajectory and force, and the
+loggers, connected to a station's exported ports by name. A station (a
+Diagram: diagrams/point_mass_station.py, diagrams/ur10_station.py) holds
+the plant, its sensors and, on the UR10, the robot's own servo; everything
+here stands outside it and sees only its ports:
+
+  inputs   control_force (3, a force command: the point mass) or
+           velocity_command (3, a task-frame speed: the UR10's speedl)
+  outputs  measured_state (6, [p, p']), measured_force (3), contact (1)
+
+Also the station's thresholded force sensor, built from the scenario, which
+both stations hold."""
 
 import dataclasses as dc
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from pydrake.polynomial import Polynomial
+from pydrake.systems.framework import Diagram, DiagramBuilder, System
 from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
-                                        Multiplexer, TrajectorySource)
+                                        Multiplexer, TrajectorySource, VectorLogSink)
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
@@ -22,23 +34,38 @@ ESTIMATE_LAYOUT = ("stiffness", "damping", "surface_position",
 
 @dc.dataclass
 class ContactLoop:
-    """The loop's systems, added to a builder."""
-    sensor: object
-    estimator: object
-    controller: object
-    trajectory: object
-    desired_force: object
-    protective_stop: object
-    command: object  # output port: the command the plant (or the robot's servo) gets
+    """The loop's systems outside the station, added to a builder."""
+    estimator: System
+    controller: HybridController
+    trajectory: TrajectorySource
+    desired_force: ConstantVectorSource
+    protective_stop: Diagram
 
 
-def desired_trajectory(polynomial, end_time):
+def scenario_force_sensor(scenario, offset: float = 0.0) -> System:
+    """The thresholded force sensor the scenario's `sensor` section
+    describes (make_force_sensor: the noise-free C++ one when every stage
+    but a constant bias is off), sampling from `offset`: the robot's sensor,
+    which a station holds. Input port `force`; outputs `measured_force`,
+    `contact`."""
+    sc = scenario.sensor
+    return make_force_sensor(
+        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
+        lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
+        bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
+        seed=sc.seed, offset=offset, spike_probability=sc.spike_probability,
+        spike_magnitude=sc.spike_magnitude, dropout_probability=sc.dropout_probability,
+        dropout_mode=sc.dropout_mode, delay_samples=sc.delay_samples)
+
+
+def desired_trajectory(polynomial: Sequence[Sequence[float]],
+                       end_time: float) -> PiecewisePolynomial:
     """p_d(t) per axis from its polynomial coefficients, valid on [0, end_time]."""
     rows = np.array([[Polynomial(np.asarray(c, float))] for c in polynomial])
     return PiecewisePolynomial([rows], [0.0, float(end_time)])
 
 
-def schedule_options(scenario):
+def schedule_options(scenario) -> dict:
     """HybridController's gain-schedule and guarded-approach keywords from the
     scenario's controller section (the schedule's sampled loop from
     scenario.schedule_model; the guarded approach limits the motion branch's
@@ -54,23 +81,19 @@ def schedule_options(scenario):
                 if guarded else [float("inf")] * 3, prior_stiffness=scenario.estimator.z0[0])
 
 
-def add_contact_loop(builder, scenario, kinematics, force, polynomial=None, offset=0.0,
-                     controller_options=None, axes=(0, 1, 2)):
-    """Add the sensor (on `force`, a plant's true-force output port), the
-    estimator and the controller (both on `kinematics`, a [p, p'] output
-    port), the desired trajectory (`polynomial`, default the scenario's) and
-    force, and the protective stop (watching the task `axes`) between the
-    controller's command and `ContactLoop.command`, and connect them.
-    Samplers start at `offset`. Returns a ContactLoop; its command output is
-    left for the caller."""
-    sc, cc = scenario.sensor, scenario.controller
-    sensor = builder.AddNamedSystem("force_sensor", make_force_sensor(
-        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
-        lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
-        bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
-        seed=sc.seed, offset=offset, spike_probability=sc.spike_probability,
-        spike_magnitude=sc.spike_magnitude, dropout_probability=sc.dropout_probability,
-        dropout_mode=sc.dropout_mode, delay_samples=sc.delay_samples))
+def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
+                     polynomial: Sequence[Sequence[float]] | None = None,
+                     offset: float = 0.0, controller_options: Mapping | None = None,
+                     axes: Sequence[int] = (0, 1, 2)) -> ContactLoop:
+    """Add the estimator and the controller (both on the station's
+    measured_state, measured_force and contact outputs), the desired
+    trajectory (`polynomial`, default the scenario's) and force, and the
+    protective stop (watching the task `axes`) between the controller's
+    command and the station's command input, and connect them. The station
+    (already in `builder`) takes a velocity_command (the controller's speed
+    mode: the stop ramps the command down) or else a control_force.
+    Samplers start at `offset`."""
+    cc = scenario.controller
     estimator = builder.AddNamedSystem("estimator",
                                        make_estimator(scenario.estimator, offset))
     controller = builder.AddNamedSystem("controller", HybridController(
@@ -84,37 +107,38 @@ def add_contact_loop(builder, scenario, kinematics, force, polynomial=None, offs
     desired_force = builder.AddNamedSystem(
         "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
 
-    builder.Connect(force, sensor.GetInputPort("force"))
+    measured = {name: station.GetOutputPort(name)
+                for name in ("measured_state", "measured_force", "contact")}
     for consumer in (estimator, controller):
-        for name in ("measured_force", "contact"):
-            builder.Connect(sensor.GetOutputPort(name), consumer.GetInputPort(name))
-        builder.Connect(kinematics, consumer.GetInputPort("measured_state"))
+        for name, port in measured.items():
+            builder.Connect(port, consumer.GetInputPort(name))
         builder.Connect(desired_force.get_output_port(), consumer.GetInputPort("desired_force"))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
     for name in ("virtual_desired_position", "has_estimate", "stiffness", "damping"):
         builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
     safety = scenario.safety
-    speed_mode = cc.period > 0  # the command is a velocity: the stop ramps it down
+    command = "velocity_command" if station.HasInputPort("velocity_command") \
+        else "control_force"
     stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
         max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
         max_penetration=safety.max_penetration,
         period=safety.period or scenario.estimator.period, offset=offset, axes=axes,
-        deceleration=safety.stop_deceleration if speed_mode else 0.0))
-    for name in ("measured_force", "contact"):
-        builder.Connect(sensor.GetOutputPort(name), stop.GetInputPort(name))
-    builder.Connect(kinematics, stop.GetInputPort("measured_state"))
+        deceleration=safety.stop_deceleration if command == "velocity_command" else 0.0))
+    for name, port in measured.items():
+        builder.Connect(port, stop.GetInputPort(name))
     for name in ("surface_position", "has_estimate"):
         builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
-    builder.Connect(controller.GetOutputPort(
-        "velocity_command" if speed_mode else "control_force"), stop.GetInputPort("command"))
-    return ContactLoop(sensor, estimator, controller, trajectory, desired_force, stop,
-                       stop.GetOutputPort("command"))
+    builder.Connect(controller.GetOutputPort(command), stop.GetInputPort("command"))
+    builder.Connect(stop.GetOutputPort("command"), station.GetInputPort(command))
+    return ContactLoop(estimator, controller, trajectory, desired_force, stop)
 
 
-def add_loggers(builder, loop_logged, estimator, log_period):
-    """Export and log the `loop_logged` signals ({name: (system, port)}),
-    multiplexed, every log_period, and the estimator's outputs once per
-    estimator period. Returns (loop_logger, estimate_logger)."""
+def add_loggers(builder: DiagramBuilder, loop_logged: Mapping[str, tuple[str, str]],
+                estimator: System, log_period: float) -> tuple[VectorLogSink, VectorLogSink]:
+    """Export and log the `loop_logged` signals ({name: (system, port)},
+    system a name in `builder`, e.g. "station"), multiplexed, every
+    log_period, and the estimator's outputs once per estimator period.
+    Returns (loop_logger, estimate_logger)."""
     def export(name, system, port):
         out = builder.GetSubsystemByName(system).GetOutputPort(port)
         builder.ExportOutput(out, name)

@@ -1,61 +1,74 @@
-"""The paper's simulation loop (Section 4) as one Drake diagram: point-mass
-plant, thresholded force sensor, impedance estimator and hybrid controller."""
+"""The paper's simulated robot (Section 4) as a station: a Diagram holding
+the point-mass plant and its thresholded force sensor, with named ports.
 
-import dataclasses as dc
+The station is the seam between the robot and the loop that runs it
+(diagrams/contact_loop.py: the estimator, the hybrid controller, the
+protective stop, the desired trajectory and force, the loggers), which sees
+only the ports below. A driver of a real robot taking a force command and
+reading back its state and a force sensor could stand in for it with the
+same ports; the loop would not change. `true_force` is the simulation's
+own: a real robot has no such output, and the loop does not read it (it is
+logged)."""
 
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-from diagrams.contact_loop import add_contact_loop, add_loggers
+from diagrams.contact_loop import scenario_force_sensor
 from systems.point_mass_plant import PointMassPlant
 
-# What every run logs: name -> (system name, output port name). The loop's
-# signals are logged together (one multiplexed logger) every log_period, the
-# estimator's once per estimator period (they change no more often).
-LOOP_LOGGED = {
-    "state": ("plant", "state"),
-    "true_force": ("plant", "contact_force"),
-    "measured_force": ("force_sensor", "measured_force"),
-    "control_force": ("controller", "control_force"),
-}
 
+class PointMassStation(Diagram):
+    """The point-mass plant ("plant", PointMassPlant, eq. 1 of the paper)
+    and the thresholded force sensor ("force_sensor") reading its contact
+    force, built from a point-mass scenario's environment, plant and sensor
+    sections.
 
-@dc.dataclass
-class Station:
-    """A built diagram, the logger of its loop signals (`loop_logged`,
-    multiplexed in that order), the logger of the estimator's estimate port,
-    the axes the results report, the environment's truth on them, and
-    initialize(root_context), which sets the initial conditions in a
-    Context of the diagram before it is simulated."""
-    diagram: object
-    loop_logger: object
-    estimate_logger: object
-    loop_logged: dict
-    axes: list
-    truth: dict  # k, b, p_e: lists over `axes`
-    initialize: object
+    .. pydrake_system::
 
+        name: PointMassStation
+        input_ports:
+        - control_force
+        output_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - true_force
 
-def build_point_mass_station(scenario):
-    """The closed loop of a point-mass scenario, its LOOP_LOGGED signals and
-    the estimator's outputs logged and exported under their names."""
-    builder = DiagramBuilder()
-    env, pm = scenario.environment, scenario.plant
-    plant = builder.AddNamedSystem("plant", PointMassPlant(
-        stiffness=env.stiffness, damping=env.damping,
-        surface_position=env.surface_position, mass=pm.mass,
-        viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
-        initial_velocity=pm.initial_velocity, time_step=pm.time_step))
-    loop = add_contact_loop(builder, scenario, plant.GetOutputPort("state"),
-                            plant.GetOutputPort("contact_force"))
-    builder.Connect(loop.command, plant.GetInputPort("control_force"))
-    loop_logger, estimate_logger = add_loggers(builder, LOOP_LOGGED, loop.estimator,
-                                               scenario.log_period)
-    truth = {"k": list(env.stiffness), "b": list(env.damping),
-             "p_e": list(env.surface_position)}
-    diagram = builder.Build()
+    Input port:
+      control_force (3): F_c, held over each plant step.
+    Output ports:
+      measured_state (6): [p, p'] after the most recent step.
+      measured_force (3): the sensor's reading (zero while the norm of the
+        force is not above beta).
+      contact (1): 1 while the sensor reads a force above beta, else 0.
+      true_force (3): the environment's force F_e (what the sensor reads).
+    Attributes: plant, force_sensor; axes (the task axes, all three);
+      truth ({"k", "b", "p_e"}: lists over axes, the environment's).
+    """
 
-    def initialize(root_context):
-        plant.initialize_context(plant.GetMyMutableContextFromRoot(root_context))
+    def __init__(self, scenario):
+        Diagram.__init__(self)
+        env, pm = scenario.environment, scenario.plant
+        builder = DiagramBuilder()
+        self.plant = builder.AddNamedSystem("plant", PointMassPlant(
+            stiffness=env.stiffness, damping=env.damping,
+            surface_position=env.surface_position, mass=pm.mass,
+            viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
+            initial_velocity=pm.initial_velocity, time_step=pm.time_step))
+        self.force_sensor = builder.AddNamedSystem("force_sensor",
+                                                   scenario_force_sensor(scenario))
+        builder.Connect(self.plant.GetOutputPort("contact_force"),
+                        self.force_sensor.GetInputPort("force"))
+        builder.ExportInput(self.plant.GetInputPort("control_force"), "control_force")
+        builder.ExportOutput(self.plant.GetOutputPort("state"), "measured_state")
+        for name in ("measured_force", "contact"):
+            builder.ExportOutput(self.force_sensor.GetOutputPort(name), name)
+        builder.ExportOutput(self.plant.GetOutputPort("contact_force"), "true_force")
+        builder.BuildInto(self)
+        self.axes = [0, 1, 2]
+        self.truth = {"k": list(env.stiffness), "b": list(env.damping),
+                      "p_e": list(env.surface_position)}
 
-    return Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [0, 1, 2], truth,
-                   initialize)
+    def initialize(self, root_context: Context) -> None:
+        """Set the plant's initial [p, p'] in a Context of any diagram
+        holding this station (its root Context)."""
+        self.plant.initialize_context(self.plant.GetMyMutableContextFromRoot(root_context))

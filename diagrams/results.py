@@ -1,9 +1,13 @@
 """Logs of a run turned into the results contract (summary.json) and figures."""
 
 import warnings
+from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
+from pydrake.systems.framework import Context
 
+from diagrams.closed_loop import ClosedLoop
 from diagrams.scenario import AXES
 from systems.protective_stop import LIMITS
 
@@ -37,17 +41,19 @@ LIMIT_WORDS = {"max_force": ("the measured force's norm", "N"),
                "max_penetration": ("the penetration past the surface", "m")}
 
 
-def collect_logs(station, context):
+def collect_logs(station: ClosedLoop, context: Context) -> dict[str, np.ndarray]:
     """{name: samples x dims} of every logged signal on the loop's sample
-    times, plus "time". The estimator's signals, piecewise constant between
-    its updates, are held onto those times (exactly)."""
+    times, plus "time", from a Context of the closed loop's diagram
+    (`station`, diagrams.run.build_station's). The estimator's signals,
+    piecewise constant between their updates, are held onto those times
+    (exactly)."""
     from diagrams.contact_loop import ESTIMATE_LAYOUT
     loop = station.loop_logger.FindLog(context)
     time = loop.sample_times()
     logs = {"time": time}
     data, start = loop.data().T, 0
-    for name, (system, port) in station.loop_logged.items():
-        size = station.diagram.GetSubsystemByName(system).GetOutputPort(port).size()
+    for name in station.loop_logged:
+        size = station.diagram.GetOutputPort(name).size()  # exported under its name
         logs[name] = data[:, start:start + size].copy()
         start += size
     log = station.estimate_logger.FindLog(context)
@@ -142,12 +148,16 @@ def _first_time_after_which(time, ok):
     return float(time[0] if len(bad) == 0 else time[min(bad[-1] + 1, len(time) - 1)])
 
 
-def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None, failure=None):
+def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2),
+              truth: dict | None = None, failure: tuple[str, str] | None = None,
+              source: str | None = None, scenario_text: str | None = None) -> dict:
     """The summary.json dictionary of a run (schema in the README), on the
     task axes `axes` (indices into x, y, z) with the environment's `truth`
     {k, b, p_e} given per reported axis (default: the scenario's
     environment section). `failure`: (verdict, message) of a run that could
-    not go on (see `judge`)."""
+    not go on (see `judge`). `source` (the scenario's name or file as given,
+    default `name`) and `scenario_text` (the overrides, or None) say where
+    the scenario came from."""
     axes = list(axes)
     if truth is None:
         env = scenario.environment
@@ -173,7 +183,9 @@ def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None, fai
               & (np.abs(pe[:, i] - pe_true[i]) <= PE_TOLERANCE))
         conv.append(_first_time_after_which(t, ok))
         after = f_true[det:, i] if det is not None else np.zeros(1)
-        overshoot.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i] else 0.0)
+        with np.errstate(over="ignore"):  # a diverged run's overshoot is inf (null in JSON)
+            overshoot.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i]
+                             else 0.0)
         band = np.abs(f_true[:, i] - fd[i]) <= FORCE_BAND * abs(fd[i])
         settle.append(_first_time_after_which(t, band) if det is not None else None)
     losses = [0] * len(axes)  # per axis: a nonzero reading followed by a zero one
@@ -192,6 +204,8 @@ def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None, fai
              ("stiffness", "damping", "surface_position", "virtual_desired_position")}
     return {
         "scenario": name,
+        "scenario_source": name if source is None else source,
+        "scenario_text": scenario_text,
         "verdict": verdict,
         "verdict_reason": reason,
         "protective_stop": stop,
@@ -225,14 +239,42 @@ def summarize(scenario, name, logs, wall_time_s, axes=(0, 1, 2), truth=None, fai
     }
 
 
-def write_figures(logs, summary, out_dir, zoom_s=0.06):
-    """PNG figures showing what the paper's Figs. 3-5 and 6-8 (simulations)
-    or 10-11 and 13-14 (experiments) show, on the summary's axes; the
-    estimate figures zoom on [detection - zoom_s / 6, detection + zoom_s].
-    Returns their paths."""
+# Figure sizes: inches per task-axis column and per row of panels.
+FIGURE_COLUMN_WIDTH = 4.6
+FIGURE_ROW_HEIGHT = 2.4
+
+
+def _fit_title(fig, text: str) -> None:
+    """The figure's title, wrapped onto as many lines as keep it inside the
+    figure's width (measured on the renderer)."""
+    import textwrap
+    renderer = fig.canvas.get_renderer()
+    title = fig.suptitle(text)
+    width = len(text)
+    while width > 12:
+        extent = title.get_window_extent(renderer=renderer)
+        if extent.width <= 0.96 * fig.bbox.width:
+            return
+        width = max(12, int(width * 0.96 * fig.bbox.width / extent.width) - 1)
+        title.set_text(textwrap.fill(text, width))
+
+
+def _finite(values, where=None):
+    """The values with every non-finite one, and every one where `where` is
+    false, as NaN (not drawn); and whether a value was non-finite."""
+    values = np.asarray(values, float)
+    bad = ~np.isfinite(values)
+    shown = ~bad if where is None else ~bad & where
+    return np.where(shown, values, np.nan), bool(bad.any())
+
+
+def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
+            world_down_axes: Sequence[str] = ()) -> dict[str, "matplotlib.figure.Figure"]:
+    """{file name: matplotlib Figure} of write_figures, drawn but not saved."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     t = logs["time"]
     det = summary["detection_time_s"][0]
@@ -240,70 +282,172 @@ def write_figures(logs, summary, out_dir, zoom_s=0.06):
     columns = [AXES.index(a) for a in names]
     n = len(names)
     has = logs["has_estimate"] > 0.5
-    t0 = max(0.0, det - zoom_s / 6) if det is not None else 0.0
-    zoom = (t >= t0) & (t <= (t0 + zoom_s if det is not None else t[-1]))
+    # p_fd = p_e + F_d / k means something once k is fitted: the estimators
+    # hold their prior k (the first logged one) until their first accepted fit.
+    k_all = logs["stiffness"]
+    fitted = has & (np.cumsum(has & (k_all != k_all[:1]), axis=0) > 0)
+    if det is not None:
+        t0 = max(float(t[0]), det - zoom_s / 6)
+        zoom = (t >= t0) & (t <= t0 + zoom_s)
+        window = (t0, min(t0 + zoom_s, float(t[-1])))
+    else:
+        zoom, window = None, None
     truth = summary["truth"]
-    paths = []
+    out, noted = {}, set()
 
-    def masked(key, i):
-        return np.where(has[:, i], logs[key][:, i], np.nan)
+    def down(ax_name):
+        return ax_name in world_down_axes
 
-    def save(fig, name, title):
-        fig.suptitle(f"{summary['scenario']}: {title}")
-        fig.tight_layout()
-        paths.append(out_dir / name)
-        fig.savefig(paths[-1], dpi=110)
-        plt.close(fig)
+    def position(ax_name, values):
+        """mm, a world height on a world-down axis (pressing reads as down)."""
+        return (-1e3 if down(ax_name) else 1e3) * np.asarray(values, float)
 
-    fig, axes = plt.subplots(2, n, figsize=(4.4 * n + 0.5, 6.5), sharex=True, squeeze=False)
+    def position_label(ax_name):
+        return (f"tip height, world {ax_name} [mm]" if down(ax_name)
+                else f"{ax_name} [mm]")
+
+    def force_label(ax_name):
+        return f"F_{ax_name}, pushing down [N]" if down(ax_name) else f"F_{ax_name} [N]"
+
+    def plot(ax, x, y, *args, where=None, **kw):
+        """y where `where` holds; a note on the axes when a sample is not finite."""
+        y, clipped = _finite(y, where)
+        ax.plot(x, y, *args, **kw)
+        if clipped and ax not in noted:
+            ax.text(0.01, 0.02, "non-finite samples (NaN readings, divergence) not drawn",
+                    transform=ax.transAxes, fontsize=7, color="r")
+            noted.add(ax)
+
+    def mark_window(ax):
+        if window is not None:
+            ax.axvspan(*window, color="0.85", lw=0, label="zoomed below")
+
+    def no_contact(ax):
+        ax.text(0.5, 0.5, "no contact: nothing to zoom on", transform=ax.transAxes,
+                ha="center", va="center", fontsize=9)
+        ax.set_axis_off()
+
+    def legend(fig):
+        """One legend for the figure, below its panels (the panels stay clear);
+        at most 5 time ticks a panel (their labels do not run together)."""
+        entries = {}
+        for ax in fig.axes:
+            ax.xaxis.set_major_locator(MaxNLocator(5))
+            for handle, label in zip(*ax.get_legend_handles_labels()):
+                entries.setdefault(label, handle)
+        if entries:
+            fig.legend(entries.values(), entries.keys(), loc="outside lower center",
+                       ncols=min(len(entries), 4 if n == 1 else 8), fontsize=8)
+
+    def mark_stop(ax, zoomed=False):
+        """The protective stop's time (in a zoomed panel, if within its window)."""
+        stop = summary.get("protective_stop")
+        if stop and not (zoomed and not window[0] <= stop["time_s"] <= window[1]):
+            ax.axvline(stop["time_s"], color="m", ls="-.", lw=0.8,
+                       label=f"protective stop ({stop['limit']})")
+
+    def new(rows, title):
+        fig, axes = plt.subplots(rows, n, figsize=(FIGURE_COLUMN_WIDTH * n + 0.6,
+                                                   FIGURE_ROW_HEIGHT * rows + 0.9),
+                                 squeeze=False, layout="constrained")
+        _fit_title(fig, f"{summary['scenario']}: {title}")
+        return fig, axes
+
+    fig, axes = new(4, f"stiffness and damping estimates ({summary['estimator']}, "
+                       f"{summary['estimator_mode']}): the whole run, and zoomed on the "
+                       "first contact")
     for j, (ax_name, i) in enumerate(zip(names, columns)):
-        for row, (key, sym, unit) in enumerate((("stiffness", "k", "N/m"),
-                                                ("damping", "b", "N s/m"))):
-            ax = axes[row, j]
-            ax.plot(t[zoom], logs[key][zoom, i], label=f"estimated {sym}_{ax_name}")
-            ax.axhline(truth[sym][j], color="k", ls="--", lw=0.8, label="true")
-            if det is not None:
-                ax.axvline(det, color="r", ls=":", lw=0.8, label="detection")
-            ax.set_ylabel(f"{sym}_{ax_name} [{unit}]")
-            ax.legend(fontsize=7)
-        axes[1, j].set_xlabel("t [s]")
-    save(fig, "estimates.png", f"stiffness and damping estimates ({summary['estimator']}, "
-                               f"{summary['estimator_mode']})")
+        for pair, (key, sym, unit) in enumerate((("stiffness", "k", "N/m"),
+                                                 ("damping", "b", "N s/m"))):
+            for row, part in ((2 * pair, None), (2 * pair + 1, zoom)):
+                ax = axes[row, j]
+                if row % 2 and part is None:
+                    no_contact(ax)
+                    continue
+                sel = slice(None) if part is None else part
+                if part is None:
+                    mark_window(ax)
+                plot(ax, t[sel], logs[key][sel, i], label="estimated")
+                ax.axhline(truth[sym][j], color="k", ls="--", lw=0.8, label="true")
+                if det is not None:
+                    ax.axvline(det, color="r", ls=":", lw=0.8, label="detection")
+                mark_stop(ax, part is not None)
+                ax.set_title(f"{sym}_{ax_name}: " + ("whole run" if part is None
+                                                     else "first contact"), fontsize=9)
+                ax.set_ylabel(f"{sym}_{ax_name} [{unit}]")
+                ax.set_xlabel("t [s]")
+    legend(fig)
+    out["estimates.png"] = fig
 
-    fig, axes = plt.subplots(1, n, figsize=(4.4 * n + 0.5, 4), squeeze=False)
+    fig, axes = new(2, "surface position p_e and virtual desired position p_fd: the whole "
+                       "run, and zoomed on the first contact")
     for j, (ax_name, i) in enumerate(zip(names, columns)):
-        ax = axes[0, j]
         p = logs["state"][:, i]
-        ax.plot(t[zoom], 1e3 * p[zoom], color="0.6", label=f"p_{ax_name}")
-        ax.plot(t[zoom], 1e3 * masked("surface_position", i)[zoom], label="p_e estimated")
-        ax.plot(t[zoom], 1e3 * masked("virtual_desired_position", i)[zoom],
-                label="p_fd estimated")
-        ax.axhline(1e3 * truth["p_e"][j], color="k", ls="--", lw=0.8, label="true p_e")
-        ax.axhline(1e3 * truth["p_fd"][j], color="k", ls=":", lw=0.8, label="true p_fd")
-        if det is not None:
-            ax.plot([det], [1e3 * summary["detection_position"][j]], "rx", label="detection")
-        lo = 1e3 * min(truth["p_e"][j], p[zoom].min()) - 0.5
-        hi = 1e3 * max(truth["p_fd"][j], p[zoom].max()) + 0.5
-        ax.set_ylim(lo, hi)
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel(f"{ax_name} [mm]")
-        ax.legend(fontsize=7)
-    save(fig, "surface_position.png", "surface position p_e and virtual desired position p_fd")
+        pe, pfd = logs["surface_position"][:, i], logs["virtual_desired_position"][:, i]
+        for row, part in ((0, None), (1, zoom)):
+            ax = axes[row, j]
+            if row and part is None:
+                no_contact(ax)
+                continue
+            sel = slice(None) if part is None else part
+            if part is None:
+                mark_window(ax)
+            plot(ax, t[sel], position(ax_name, p[sel]), color="0.6", label="p, the tool")
+            plot(ax, t[sel], position(ax_name, pe[sel]), where=has[sel, i],
+                 label="p_e estimated")
+            plot(ax, t[sel], position(ax_name, pfd[sel]), where=fitted[sel, i],
+                 label="p_fd (once k is fitted)")
+            ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls="--", lw=0.8,
+                       label="true p_e")
+            ax.axhline(position(ax_name, truth["p_fd"][j]), color="k", ls=":", lw=0.8,
+                       label="true p_fd")
+            if det is not None:
+                ax.plot([det], [position(ax_name, summary["detection_position"][j])], "rx",
+                        label="detection")
+            mark_stop(ax, part is not None)
+            ax.set_title(f"{ax_name}: " + ("whole run" if part is None
+                                           else "first contact"), fontsize=9)
+            ax.set_xlabel("t [s]")
+            ax.set_ylabel(position_label(ax_name))
+    legend(fig)
+    out["surface_position.png"] = fig
 
-    fig, axes = plt.subplots(2, n, figsize=(4.4 * n + 0.5, 6.5), sharex=True, squeeze=False)
+    fig, axes = new(2, "position and force tracking")
     for j, (ax_name, i) in enumerate(zip(names, columns)):
         ax = axes[0, j]
-        ax.plot(t, 1e3 * logs["state"][:, i], label=f"p_{ax_name}")
-        ax.plot(t, 1e3 * masked("virtual_desired_position", i), "--", label="p_fd")
-        ax.axhline(1e3 * truth["p_e"][j], color="k", ls=":", lw=0.8, label="surface")
-        ax.set_ylabel(f"{ax_name} [mm]")
-        ax.legend(fontsize=7)
+        plot(ax, t, position(ax_name, logs["state"][:, i]), label="p, the tool")
+        plot(ax, t, position(ax_name, logs["virtual_desired_position"][:, i]), "--",
+             where=fitted[:, i], label="p_fd (once k is fitted)")
+        ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls=":", lw=0.8,
+                   label="surface")
+        ax.set_ylabel(position_label(ax_name))
+        ax.set_xlabel("t [s]")
+        mark_stop(ax)
         ax = axes[1, j]
-        ax.plot(t, logs["true_force"][:, i], label=f"F_{ax_name} true")
-        ax.plot(t, logs["measured_force"][:, i], ":", label="F measured")
+        plot(ax, t, logs["true_force"][:, i], color="C2", label="F true")
+        plot(ax, t, logs["measured_force"][:, i], ":", color="0.25", label="F measured")
         ax.axhline(summary["force_desired"][j], color="k", ls="--", lw=0.8, label="F_d")
         ax.set_xlabel("t [s]")
-        ax.set_ylabel(f"F_{ax_name} [N]")
-        ax.legend(fontsize=7)
-    save(fig, "tracking.png", "position and force tracking")
+        ax.set_ylabel(force_label(ax_name))
+        mark_stop(ax)
+    legend(fig)
+    out["tracking.png"] = fig
+    return out
+
+
+def write_figures(logs: dict, summary: dict, out_dir: str | Path, zoom_s: float = 0.06,
+                  world_down_axes: Sequence[str] = ()) -> list[Path]:
+    """PNG figures showing what the paper's Figs. 3-5 and 6-8 (simulations)
+    or 10-11 and 13-14 (experiments) show, on the summary's axes: the
+    estimates and the surface position over the whole run and zoomed on
+    [detection - zoom_s / 6, detection + zoom_s], the tracking over the whole
+    run. p_fd is drawn once k is fitted. The axes named in world_down_axes
+    point down in the world (the UR10's task z): their positions are plotted
+    as world heights, so that pressing reads as down. Returns their paths."""
+    import matplotlib.pyplot as plt
+    paths = []
+    for name, fig in figures(logs, summary, zoom_s, world_down_axes).items():
+        paths.append(Path(out_dir) / name)
+        fig.savefig(paths[-1], dpi=110)
+        plt.close(fig)
     return paths

@@ -1,7 +1,10 @@
 """One run of a scenario: build, simulate with progress, report."""
 
+import dataclasses
 import json
 import math
+import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -9,10 +12,9 @@ from pathlib import Path
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
-from diagrams.point_mass_station import build_point_mass_station
-from diagrams.ur10_station import build_ur10_station
+from diagrams.closed_loop import ClosedLoop, build_closed_loop
 from diagrams.results import collect_logs, summarize, write_figures
-from diagrams.scenario import validate
+from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, validate
 
 
 def _progress(fraction, started, stream):
@@ -30,11 +32,11 @@ def _progress(fraction, started, stream):
     stream.flush()
 
 
-def build_station(scenario, meshcat=None):
-    """The diagram the scenario's `station` names."""
-    if scenario.station == "ur10":
-        return build_ur10_station(scenario, meshcat=meshcat)
-    return build_point_mass_station(scenario)
+def build_station(scenario: Scenario, meshcat=None) -> ClosedLoop:
+    """The closed loop of the station the scenario's `station` names (a
+    sub-diagram "station" and the loop around it, diagrams/closed_loop.py);
+    with a Meshcat, shown there (the UR10)."""
+    return build_closed_loop(scenario, meshcat=meshcat)
 
 
 class SimulationError(RuntimeError):
@@ -143,14 +145,21 @@ def frame_tool_and_surface(meshcat, station):
     meshcat.SetCameraPose(target + [0.45, -0.55, 0.25], target)
 
 
-def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=None):
+def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike | None = None,
+        progress=sys.stderr, meshcat=None, source: str | None = None,
+        scenario_text: str | None = None) -> dict:
     """Simulate a scenario and return its summary, whose `verdict` says how
-    the run ended; with out_dir, also write summary.json, log.npz and the
-    figures there, and for a 3-D station replay.html, a self-contained
-    Meshcat recording. With a Meshcat the run is also shown live. A run that
-    the Simulator stops or that diverges raises SimulationError after writing
-    what ran (its summary has the verdict and the failure)."""
+    the run ended; with out_dir, also write summary.json, log.npz,
+    scenario.yaml (the resolved scenario, every field: `scripts/simulate.py
+    DIR/scenario.yaml` reruns it bit for bit) and the figures there, and for
+    a 3-D station replay.html, a self-contained Meshcat recording. `source`
+    (the scenario's name or file, default `name`) and `scenario_text` (its
+    overrides) are recorded in the summary. With a Meshcat the run is also
+    shown live. A run that the Simulator stops or that diverges raises
+    SimulationError after writing what ran (its summary has the verdict and
+    the failure)."""
     validate(scenario)  # a Scenario built in Python gets the same checks as a file
+    origin = {"source": name if source is None else source, "scenario_text": scenario_text}
     record = out_dir is not None and scenario.station == "ur10"
     if record and meshcat is None:
         meshcat = start_meshcat()
@@ -160,29 +169,79 @@ def run(scenario, name="scenario", out_dir=None, progress=sys.stderr, meshcat=No
     except SimulationError as e:
         if out_dir is not None:  # keep what was simulated
             summary = summarize(scenario, name, e.logs, e.wall_time_s, e.station.axes,
-                                e.station.truth, failure=(e.verdict, str(e)))
+                                e.station.truth, failure=(e.verdict, str(e)), **origin)
             summary["sim_time_s"] = e.time_s
             summary["failure"] = str(e)
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
-    summary = summarize(scenario, name, logs, wall, station.axes, station.truth)
+    summary = summarize(scenario, name, logs, wall, station.axes, station.truth, **origin)
     if out_dir is not None:
         _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
     return summary
 
 
+# scenario.yaml's comment line that keeps the run's name (a rerun from the
+# file reports the original scenario's name, not "scenario").
+_NAME_LINE = re.compile(r"^# name: (.+)$", re.MULTILINE)
+
+
+def write_scenario(path: str | os.PathLike, scenario: Scenario, name: str,
+                   source: str | None = None, scenario_text: str | None = None) -> Path:
+    """Write the resolved scenario, every field, as YAML that load_scenario
+    reads back equal (floats round-trip exactly). A header of comments says
+    where it came from and keeps `name` (read back by `scenario_name`). A
+    relative model file path is made absolute, so that the file reruns from
+    any directory."""
+    from pydrake.common.yaml import yaml_dump_typed
+    model = scenario.ur10.environment_model
+    if model.endswith(MODEL_FILE_SUFFIXES) and os.path.isfile(model):
+        scenario = dataclasses.replace(scenario, ur10=dataclasses.replace(
+            scenario.ur10, environment_model=os.path.abspath(model)))
+
+    def one_line(text):
+        return " ".join(str(text).split())
+    header = [f"# The resolved scenario of a run, every field (from {one_line(source or name)}"
+              + (f", overridden by {json.dumps(one_line(scenario_text))})." if scenario_text
+                 else ")."),
+              "# Rerun it with: scripts/simulate.py THIS_FILE [--out DIR]",
+              f"# name: {one_line(name)}"]
+    path = Path(path)
+    path.write_text("\n".join(header) + "\n" + yaml_dump_typed(scenario))
+    return path
+
+
+def scenario_name(scenario: str) -> str:
+    """The name a run of `scenario` (a name or a YAML file) reports: a file's
+    recorded name (the `# name:` line that write_scenario writes), else the
+    file's name without its extension; a name as it is."""
+    if os.path.isfile(scenario):
+        try:
+            with open(scenario) as f:
+                head = "".join(line for _, line in zip(range(10), f))
+        except (OSError, UnicodeDecodeError):
+            head = ""
+        found = _NAME_LINE.search(head)
+        if found:
+            return found.group(1).strip()
+    return os.path.splitext(os.path.basename(scenario))[0]
+
+
 def _write(out_dir, scenario, logs, summary, station, meshcat):
-    """log.npz, the figures, replay.html (with a recording Meshcat) and
-    summary.json in out_dir."""
+    """scenario.yaml, log.npz, the figures, replay.html (with a recording
+    Meshcat) and summary.json in out_dir."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    write_scenario(out / "scenario.yaml", scenario, summary["scenario"],
+                   summary.get("scenario_source"), summary.get("scenario_text"))
     reading = np.nan_to_num(logs["measured_force"])
     mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
     np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
     if len(logs["time"]) > 1:
         with np.errstate(all="ignore"):  # a diverged run's logs are plotted as they are
             summary["figures"] = [p.name for p in write_figures(
-                logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period))]
+                logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period),
+                # the UR10's task z is world down: its figures plot world heights
+                world_down_axes=("z",) if scenario.station == "ur10" else ())]
     else:
         summary["figures"] = []
     if meshcat is not None:

@@ -5,12 +5,19 @@ file, then overridden by a --scenario_text YAML string.
 Every field a user can set is checked by `validate`, which raises
 ScenarioError with one line naming the field and its allowed range."""
 
+import copy
 import dataclasses as dc
 import math
 import os
 from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
+
+from diagrams.estimators import ESTIMATORS, make_estimator
+from systems.bfgs_impedance_estimator import ANCHORS as BFGS_ANCHORS
+from systems.bfgs_impedance_estimator import MODES as BFGS_MODES
+from systems.hybrid_controller import GAIN_SCHEDULES
+from systems.thresholded_force_sensor import DROPOUT_MODES
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
 AXES = ("x", "y", "z")
@@ -20,105 +27,190 @@ class ScenarioError(ValueError):
     """A scenario a user gave is malformed or out of range."""
 
 
-def _three(value=0.0):
-    return dc.field(default_factory=lambda: [value] * 3)
+@dc.dataclass(frozen=True)
+class Allowed:
+    """The values a field may take: a number range (open or closed ends,
+    integers only) or a set of choices. Read by `validate` and by the schema
+    table (`schema_rows`), so a range is written once."""
+    lo: float = -math.inf
+    hi: float = math.inf
+    lo_open: bool = False
+    hi_open: bool = False
+    integer: bool = False
+    choices: tuple = ()
+
+    def text(self) -> str:
+        if self.choices:
+            return "one of " + ", ".join(f"`{c}`" for c in self.choices)
+        def number(x):
+            return str(int(x)) if self.integer and math.isfinite(x) else f"{x:g}"
+        lo = "(" if self.lo_open or self.lo == -math.inf else "["
+        hi = ")" if self.hi_open or self.hi == math.inf else "]"
+        kind = "integer in " if self.integer else ""
+        return f"{kind}{lo}{number(self.lo)}, {number(self.hi)}{hi}"
+
+
+POSITIVE = Allowed(lo=0.0, lo_open=True)
+NONNEGATIVE = Allowed(lo=0.0)
+# Sampling periods: below a microsecond a run would take days.
+PERIOD = Allowed(lo=1e-6, hi=1.0)
+UNIT_INTERVAL = Allowed(lo=0.0, hi=1.0)
+# The most samples a run may log (a sample holds a few dozen numbers).
+MAX_LOG_SAMPLES = 5_000_000
+# A check written out in `validate` (the table prints the field's doc).
+CUSTOM = None
+
+
+def field(default, doc, unit="", allowed=CUSTOM, size=None):
+    """A schema field: its default, what it means, its unit, the values it
+    may take (`Allowed`, or CUSTOM) and, for a list, its length."""
+    metadata = {"doc": doc, "unit": unit, "allowed": allowed, "size": size}
+    if isinstance(default, (list, dict)):
+        return dc.field(default_factory=lambda: copy.deepcopy(default), metadata=metadata)
+    return dc.field(default=default, metadata=metadata)
+
+
+STATIONS = ("point_mass", "ur10")
+ENVIRONMENT_MODELS = ("aluminium_plate", "balloon")
+MODEL_FILE_SUFFIXES = (".sdf", ".urdf", ".xml")  # ur10.environment_model as a file
+CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")  # Drake's discrete ones with hydroelastic
 
 
 @dc.dataclass
 class EnvironmentConfig:
     """Per axis, a Kelvin-Voigt surface (eq. 2), unknown to the controller."""
-    stiffness: list[float] = dc.field(default_factory=lambda: [1e4] * 3)  # k_e, N/m
-    damping: list[float] = _three(10.0)  # b_e, N s/m
-    surface_position: list[float] = _three(0.05)  # p_e, m
+    stiffness: list[float] = field([1e4] * 3, "k_e per axis", "N/m", POSITIVE, 3)
+    damping: list[float] = field([10.0] * 3, "b_e per axis", "N s/m", NONNEGATIVE, 3)
+    surface_position: list[float] = field([0.05] * 3, "p_e per axis", "m",
+                                          Allowed(-10.0, 10.0), 3)
 
 
 @dc.dataclass
 class PointMassConfig:
     """Eq. (1): the end effector as a point mass on three axes."""
-    mass: float = 1.0  # kg
-    viscous_friction: list[float] = _three(0.0)  # b, N s/m (the paper's is 0)
-    initial_position: list[float] = _three(0.0)  # m
-    initial_velocity: list[float] = _three(0.0)  # m/s
-    time_step: float = 2e-4  # s: the plant samples the controller every step
+    # Lighter than 10 g, the sampled loops' gains are far out of their range.
+    mass: float = field(1.0, "M of eq. (1)", "kg", Allowed(1e-2, 1e4))
+    viscous_friction: list[float] = field([0.0] * 3, "b per axis (the paper's is 0)",
+                                          "N s/m", NONNEGATIVE, 3)
+    initial_position: list[float] = field([0.0] * 3, "p(0)", "m", Allowed(-10.0, 10.0), 3)
+    initial_velocity: list[float] = field([0.0] * 3, "p'(0)", "m/s", Allowed(-10.0, 10.0), 3)
+    time_step: float = field(2e-4, "the plant's step; it samples the controller every step",
+                             "s", Allowed(1e-6, 0.1))
 
 
 @dc.dataclass
 class SensorConfig:
     """The thresholded force sensor and its imperfections (0 = off)."""
-    threshold: float = 5.0  # beta, N
-    noise_std: list[float] = _three(0.0)  # N, one sigma of white noise per axis
-    period: float = 2e-4  # s, the sensor's sampling period
-    seed: int = 0
-    lowpass_cutoff_hz: float = 0.0  # first-order low-pass, Hz
-    bias: list[float] = _three(0.0)  # N, constant offset
-    bias_walk_std: list[float] = _three(0.0)  # N/sqrt(s), bias random walk
-    quantum: float = 0.0  # N, quantisation step
-    range: float = 0.0  # N, saturation at +-range
-    spike_probability: float = 0.0  # per sample
-    spike_magnitude: float = 0.0  # N, added to every axis with a random sign
-    dropout_probability: float = 0.0  # per sample
-    dropout_mode: str = "stale"  # a dropped sample repeats the last one, or "nan"
-    delay_samples: int = 0  # pure delay, in sensor periods
+    threshold: float = field(5.0, "beta: every axis reads 0 while the norm is not above it; "
+                             "below the norm of controller.desired_force", "N", NONNEGATIVE)
+    noise_std: list[float] = field([0.0] * 3, "white noise, one sigma per axis", "N",
+                                   NONNEGATIVE, 3)
+    period: float = field(2e-4, "the sampling period", "s", PERIOD)
+    seed: int = field(0, "the noise's seed (counter-based draws)", "",
+                      Allowed(0, 2**32 - 1, integer=True))
+    lowpass_cutoff_hz: float = field(0.0, "first-order low-pass cutoff, up to Nyquist",
+                                     "Hz", NONNEGATIVE)
+    bias: list[float] = field([0.0] * 3, "constant offset", "N", Allowed(-1e4, 1e4), 3)
+    bias_walk_std: list[float] = field([0.0] * 3, "bias random walk", "N/sqrt(s)",
+                                       NONNEGATIVE, 3)
+    quantum: float = field(0.0, "quantisation step", "N", Allowed(0.0, 1e3))
+    range: float = field(0.0, "saturation at +-range; above every desired force component",
+                         "N", NONNEGATIVE)
+    spike_probability: float = field(0.0, "per sample", "", UNIT_INTERVAL)
+    spike_magnitude: float = field(0.0, "added to every axis with a random sign", "N",
+                                   Allowed(0.0, 1e4))
+    dropout_probability: float = field(0.0, "per sample", "", UNIT_INTERVAL)
+    dropout_mode: str = field("stale", "a dropped sample repeats the last one (stale) or "
+                              "reads NaN", "", Allowed(choices=DROPOUT_MODES))
+    delay_samples: int = field(0, "pure delay, in sensor periods", "",
+                               Allowed(0, 1000, integer=True))
 
 
 @dc.dataclass
 class EstimatorConfig:
     """The environment-impedance estimator (Section 3)."""
-    type: str = "bfgs"
-    mode: str = "windowed"  # or "paper_literal" (Algorithm 1 as printed)
-    period: float = 1e-3  # s
-    z0: list[float] = dc.field(default_factory=lambda: [1000.0, 0.0])  # [k0, b0]
-    delta1: float = 0.1  # eq. (21)
-    delta2: float = 0.5  # eq. (22)
-    epsilon: float = 1e-3  # gradient tolerance (N in the windowed mode)
-    window: int = 20  # contact samples in the windowed cost
-    # What the windowed cost's differences and eq. (9) are taken to: "newest"
-    # (the newest sample, REFERENCE.md section 2) or "mean" (the window's means).
-    anchor: str = "newest"
-    reject_repeated_readings: bool = False  # a reading repeated exactly is stale: reject it
-    max_iterations: int = 50  # BFGS iterations per sample and axis
-    min_position_excitation: float = 1e-7  # m, RMS of position changes in the window
-    min_velocity_excitation: float = 1e-5  # m/s, RMS of velocity changes in the window
-    min_decorrelation: float = 1e-6  # 1 - rho^2 of position and velocity changes
-    force_noise_std: float = 0.0  # N, the least residual noise assumed in a fit
-    max_stiffness_error: float = 0.05  # hold fits whose k standard error is larger
-    outlier_threshold: float = 0.0  # N: reject samples the estimate misses by more (0: off)
-    max_consecutive_outliers: int = 5  # then accept: the environment changed
-    # The peer estimators' (type != bfgs) keyword arguments, by name.
-    parameters: dict[str, float] = dc.field(default_factory=dict)
+    type: str = field("bfgs", "the estimator (diagrams/estimators.py)", "",
+                      Allowed(choices=tuple(ESTIMATORS)))
+    mode: str = field("windowed", "windowed, or Algorithm 1 as printed (docs/design.md)",
+                      "", Allowed(choices=BFGS_MODES))
+    period: float = field(1e-3, "the sampling period", "s", PERIOD)
+    z0: list[float] = field([1000.0, 0.0], "the initial guess [k0, b0]: k0 in (0, 1e8] N/m, "
+                            "b0 in [0, 1e6] N s/m", "", CUSTOM, 2)
+    delta1: float = field(0.1, "eq. (21)", "", Allowed(0.0, 1.0, lo_open=True, hi_open=True))
+    delta2: float = field(0.5, "eq. (22); in [delta1, 1)", "")
+    epsilon: float = field(1e-3, "gradient tolerance (N in the windowed mode)", "", POSITIVE)
+    window: int = field(20, "contact samples in the windowed cost", "",
+                        Allowed(3, 10000, integer=True))
+    anchor: str = field("newest", "what the windowed cost's differences and eq. (9) are "
+                        "taken to: the newest sample, or the window's means", "",
+                        Allowed(choices=BFGS_ANCHORS))
+    reject_repeated_readings: bool = field(False, "a reading repeated exactly is stale: "
+                                           "reject it")
+    max_iterations: int = field(50, "BFGS iterations per sample and axis", "",
+                                Allowed(1, 10000, integer=True))
+    min_position_excitation: float = field(1e-7, "RMS of position changes in the window",
+                                           "m", NONNEGATIVE)
+    min_velocity_excitation: float = field(1e-5, "RMS of velocity changes in the window",
+                                           "m/s", NONNEGATIVE)
+    min_decorrelation: float = field(1e-6, "1 - rho^2 of position and velocity changes", "",
+                                     UNIT_INTERVAL)
+    force_noise_std: float = field(0.0, "the least residual noise assumed in a fit", "N",
+                                   NONNEGATIVE)
+    max_stiffness_error: float = field(0.05, "hold fits whose k standard error is larger "
+                                       "(relative)", "", POSITIVE)
+    outlier_threshold: float = field(0.0, "reject samples the estimate misses by more (0: "
+                                     "off)", "N", NONNEGATIVE)
+    max_consecutive_outliers: int = field(5, "then accept: the environment changed", "",
+                                          Allowed(0, 10000, integer=True))
+    parameters: dict[str, float] = field({}, "the peer estimators' (type != bfgs) keyword "
+                                         "arguments, by name")
 
 
 @dc.dataclass
 class ControllerConfig:
     """The switching controller, eqs. (4)-(6)."""
-    period: float = 0.0  # s; 0 = sampled by the plant every step, no latency
-    mass: float = 1.0  # M, kg
-    kp1: list[float] = _three(1000.0)  # motion stiffness, N/m
-    kd: list[float] = _three(100.0)  # motion damping, N s/m
-    kp2: list[float] = _three(10.0)  # force gain, 1
-    bf: list[float] = _three(1.0)  # fixed damping b_f, N s/m
-    virtual_damping_gain: list[float] = _three(1e4)  # lambda, N s/m^2
-    max_virtual_damping: list[float] = _three(2000.0)  # b_v_max, N s/m
-    desired_force: list[float] = _three(10.0)  # F_d, N
-    implicit_damping: bool = False  # speed-control mode (period > 0) only
-    # "paper": the fixed k_p2, b_f, b_v above; "estimate": k_p2 and b_sem
-    # scheduled on the estimator's (k, b) (systems/gain_schedule.py).
-    gain_schedule: str = "paper"
-    damping_ratio: float = 1.0  # zeta of the scheduled contact loop
-    target_bandwidth: float = 0.0  # w, rad/s; 0 = half the largest stable one at the period
-    max_expected_stiffness: float = 1e6  # N/m: the stiffest environment allowed
-    # Limit the free-motion approach speed so that the impact bound
-    # beta + k_max v (T + latency) stays below (1 - margin) F_d.
-    guarded_approach: bool = False
-    guarded_approach_margin: float = 0.1  # fraction of F_d
+    period: float = field(0.0, "0: sampled by the plant every step, no latency; > 0: the "
+                          "speed-control mode's period", "s", UNIT_INTERVAL)
+    mass: float = field(1.0, "M", "kg", POSITIVE)
+    kp1: list[float] = field([1000.0] * 3, "motion stiffness", "N/m", NONNEGATIVE, 3)
+    kd: list[float] = field([100.0] * 3, "motion damping", "N s/m", NONNEGATIVE, 3)
+    kp2: list[float] = field([10.0] * 3, "force gain", "", NONNEGATIVE, 3)
+    bf: list[float] = field([1.0] * 3, "fixed damping b_f", "N s/m", NONNEGATIVE, 3)
+    virtual_damping_gain: list[float] = field([1e4] * 3, "lambda of eq. (6)", "N s/m^2",
+                                              NONNEGATIVE, 3)
+    max_virtual_damping: list[float] = field([2000.0] * 3, "b_v_max of eq. (6)", "N s/m",
+                                             NONNEGATIVE, 3)
+    # The surfaces push, never pull: a negative desired force cannot be reached.
+    desired_force: list[float] = field([10.0] * 3, "F_d", "N", Allowed(0.0, 1e4), 3)
+    implicit_damping: bool = field(False, "speed-control mode (period > 0) only: b_sem "
+                                   "acts on the new velocity")
+    gain_schedule: str = field("paper", "paper: the fixed k_p2, b_f, b_v above; estimate: "
+                               "k_p2 and b_sem from the estimator's (k, b) "
+                               "(docs/controller.md)", "", Allowed(choices=GAIN_SCHEDULES))
+    damping_ratio: float = field(1.0, "zeta of the scheduled contact loop", "",
+                                 Allowed(0.1, 10.0))
+    target_bandwidth: float = field(0.0, "w of the scheduled loop; 0: half the largest "
+                                    "stable one at the period, at most 0.8 of it", "rad/s",
+                                    NONNEGATIVE)
+    max_expected_stiffness: float = field(1e6, "the stiffest environment allowed (the "
+                                          "gains before an estimate); at least the "
+                                          "environment's", "N/m",
+                                          Allowed(0.0, 1e9, lo_open=True))
+    guarded_approach: bool = field(False, "limit the free-motion approach speed so that "
+                                   "the impact bound beta + k_max v (T + latency) stays "
+                                   "below (1 - margin) F_d")
+    guarded_approach_margin: float = field(0.1, "fraction of F_d", "",
+                                           Allowed(0.0, 1.0, hi_open=True))
 
 
 @dc.dataclass
 class TrajectoryConfig:
     """The free-motion desired trajectory, per axis a polynomial in time:
     p_d(t) = c0 + c1 t + c2 t^2 + ..."""
-    polynomial: list[list[float]] = dc.field(
-        default_factory=lambda: [[0.0, 0.05], [0.0, 0.05], [0.0, 0.05]])
+    polynomial: list[list[float]] = field(
+        [[0.0, 0.05], [0.0, 0.05], [0.0, 0.05]],
+        "per axis the coefficients [c0, c1, c2, ...] of p_d(t) = c0 + c1 t + c2 t^2 + ..., "
+        "each in [-1e3, 1e3]", "m, m/s, ...")
 
 
 @dc.dataclass
@@ -127,15 +219,20 @@ class SafetyConfig:
     crossed the command is taken away (the force command at once; the UR10's
     speed command ramped down at stop_deceleration) and the run ends with
     the verdict protective_stop. The defaults never trip on the named
-    scenarios."""
-    # The point mass under the paper's gains peaks at 59 N and 1.9 m/s on
-    # sim 1 (the force branch's first sample pushes hard); the UR10
-    # scenarios set limits of their own.
-    max_force: float = 500.0  # N, on the norm of the measured force
-    max_tip_speed: float = 5.0  # m/s, the norm of the tool's velocity
-    max_penetration: float = 0.1  # m past the estimated surface (before an estimate: past detection)
-    period: float = 0.0  # s, how often the limits are checked; 0: the estimator's period
-    stop_deceleration: float = 10.0  # m/s^2, the speed command's ramp to zero (speed mode)
+    scenarios: the point mass under the paper's gains peaks at 59 N and
+    1.9 m/s on sim 1 (the force branch's first sample pushes hard); the
+    UR10 scenarios set limits of their own."""
+    max_force: float = field(500.0, "on the norm of the measured force; above the desired "
+                             "force's norm", "N", Allowed(0.0, 1e9, lo_open=True))
+    max_tip_speed: float = field(5.0, "on the norm of the tool's velocity", "m/s",
+                                 Allowed(0.0, 100.0, lo_open=True))
+    # A soft point-mass surface (100 N/m) pressed with 50 N is 0.5 m deep.
+    max_penetration: float = field(1.0, "past the estimated surface (before an estimate: "
+                                   "past detection)", "m", Allowed(0.0, 10.0, lo_open=True))
+    period: float = field(0.0, "how often the limits are checked; 0: the estimator's "
+                          "period, else in [1e-6, 1]", "s", UNIT_INTERVAL)
+    stop_deceleration: float = field(10.0, "the speed command's ramp to zero (speed mode)",
+                                     "m/s^2", Allowed(0.0, 1e3, lo_open=True))
 
 
 @dc.dataclass
@@ -144,30 +241,43 @@ class Ur10Config:
     against an environment model, in a MultibodyPlant with hydroelastic
     contact. The controller works along the task frame's z axis (world -z,
     down); it is never told where the surface is."""
-    environment_model: str = "aluminium_plate"  # "balloon", or a model file's path
-    surface_position: list[float] = dc.field(
-        default_factory=lambda: [-0.688, -0.164, 0.49])  # m, world, the truth
-    start_gap: float = 0.01  # m, the tip starts this far above the surface
-    approach_speed: float = 0.03  # m/s
-    time_step: float = 2.5e-3  # s, the plant's (and the joint servo's) step
-    contact_approximation: str = "sap"  # sap (Kelvin-Voigt), lagged or similar
-    joint_stiffness: list[float] = dc.field(
-        default_factory=lambda: [1e6, 1e6, 5e5, 2e4, 2e4, 2e4])  # N m/rad
-    joint_damping: list[float] = dc.field(
-        default_factory=lambda: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0])  # N m s/rad
-    hold_gain: float = 10.0  # 1/s, the five held directions of the speed command
-    environment_modulus: float = 0.0  # Pa, replaces the model's hydroelastic modulus (0: keep)
-    # N/m, sets the environment's k = E A / H through E = k H / A (0: keep);
-    # exclusive with environment_modulus
-    environment_stiffness: float = 0.0
+    environment_model: str = field("aluminium_plate", "one of `aluminium_plate`, `balloon`, "
+                                   "or a model file's path")
+    surface_position: list[float] = field([-0.688, -0.164, 0.49], "the surface, world "
+                                          "(the truth)", "m", Allowed(-3.0, 3.0), 3)
+    start_gap: float = field(0.01, "the tip starts this far above the surface", "m",
+                             Allowed(0.0, 0.5))
+    approach_speed: float = field(0.03, "the free-motion speed toward the surface", "m/s",
+                                  Allowed(0.0, 0.5, lo_open=True))
+    time_step: float = field(2.5e-3, "the plant's (and the joint servo's) step", "s",
+                             Allowed(0.0, 0.01, lo_open=True))
+    contact_approximation: str = field("sap", "Drake's discrete contact approximation: sap "
+                                       "(Kelvin-Voigt), lagged or similar (Hunt-Crossley)",
+                                       "", Allowed(choices=CONTACT_APPROXIMATIONS))
+    joint_stiffness: list[float] = field([1e6, 1e6, 5e5, 2e4, 2e4, 2e4], "the joint "
+                                         "servo's", "N m/rad", POSITIVE, 6)
+    joint_damping: list[float] = field([3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0],
+                                       "the joint servo's", "N m s/rad", NONNEGATIVE, 6)
+    hold_gain: float = field(10.0, "the five held directions of the speed command; at most "
+                             "1 / controller.period", "1/s", NONNEGATIVE)
+    environment_modulus: float = field(0.0, "replaces the model's hydroelastic modulus (0: "
+                                       "keep; on the plate at least 9.55e5)", "Pa",
+                                       Allowed(0.0, 1e12))
+    environment_stiffness: float = field(0.0, "sets the environment's k = E A / H through "
+                                         "E = k H / A (0: keep; on the plate at least "
+                                         "6000); exclusive with environment_modulus",
+                                         "N/m", Allowed(0.0, 1e7))
 
 
 @dc.dataclass
 class Scenario:
     """Everything one run needs; see diagrams/scenarios.yaml for examples."""
-    station: str = "point_mass"  # or "ur10"
-    simulation_duration: float = 3.0  # s
-    log_period: float = 2e-4  # s
+    station: str = field("point_mass", "point_mass (the simulations) or ur10 (the "
+                         "experiments)", "", Allowed(choices=STATIONS))
+    simulation_duration: float = field(3.0, "simulated time", "s",
+                                       Allowed(0.0, 3600.0, lo_open=True))
+    log_period: float = field(2e-4, "the loop's logging period; at most "
+                              f"{MAX_LOG_SAMPLES:.0e} samples a run", "s", PERIOD)
     environment: EnvironmentConfig = dc.field(default_factory=EnvironmentConfig)
     plant: PointMassConfig = dc.field(default_factory=PointMassConfig)
     sensor: SensorConfig = dc.field(default_factory=SensorConfig)
@@ -178,7 +288,86 @@ class Scenario:
     safety: SafetyConfig = dc.field(default_factory=SafetyConfig)
 
 
-def scenario_names():
+def sections(s: Scenario):  # -> Iterator[tuple[str, object]]
+    """(name, config) of the scenario's top level ("") and its sections, in
+    schema order."""
+    yield "", s
+    for f in dc.fields(s):
+        if dc.is_dataclass(f.type):
+            yield f.name, getattr(s, f.name)
+
+
+def schema_rows():
+    """The schema table: (field path, default, unit, allowed, meaning) for
+    every field, in schema order (docs/scenarios.md is generated from it)."""
+    for section, config in sections(Scenario()):
+        for f in dc.fields(config):
+            if dc.is_dataclass(f.type):
+                continue
+            allowed = f.metadata.get("allowed")
+            size = f.metadata.get("size")
+            text = "" if allowed is None else allowed.text()
+            if size and allowed is not None:
+                text = f"{size} x {text}"
+            yield (f"{section}.{f.name}" if section else f.name, getattr(config, f.name),
+                   f.metadata.get("unit", ""), text, f.metadata.get("doc", ""))
+
+
+def schema_markdown() -> str:
+    """docs/scenarios.md: the schema table, generated from `schema_rows`."""
+    def cell(x):
+        return str(x).replace("|", "\\|")
+    lines = [
+        "# Scenario fields",
+        "",
+        "Generated from the schema (`diagrams/scenario.py`) by `scripts/scenario_schema.py`;",
+        "a test keeps it in step with the code. Do not edit by hand.",
+        "",
+        "A scenario is the dataclass `Scenario`, loaded from a named entry of",
+        "`diagrams/scenarios.yaml` or a YAML file with Drake's `yaml_load_typed`, then",
+        "overridden by `--scenario_text` (nested partial overrides keep the other fields).",
+        "Every field is checked against the values below; a bad one exits with code 2 and",
+        "one line naming the field and its range. Checks that involve several fields are",
+        "listed after the table.",
+        "",
+        "| field | default | unit | allowed | meaning |",
+        "|---|---|---|---|---|",
+    ]
+    for path, default, unit, allowed, doc in schema_rows():
+        lines.append(f"| `{path}` | `{cell(default)}` | {cell(unit)} | {cell(allowed)} | "
+                     f"{cell(doc)} |")
+    lines += ["", "Checks across fields:", ""]
+    lines += [f"* {line}" for line in CROSS_FIELD_CHECKS]
+    return "\n".join(lines) + "\n"
+
+
+# What `validate` checks beyond each field's own values (the schema page
+# lists these).
+CROSS_FIELD_CHECKS = (
+    "`sensor.lowpass_cutoff_hz` at most Nyquist, 0.5 / `sensor.period`.",
+    "`sensor.threshold` below the norm of `controller.desired_force` (or contact at F_d is "
+    "never detected); `sensor.range`, when set, above every desired force component; "
+    "`safety.max_force` above the desired force's norm.",
+    "`estimator.z0`: k0 in (0, 1e8] N/m, b0 in [0, 1e6] N s/m; `estimator.delta2` in "
+    "[`delta1`, 1); `estimator.parameters` only for the peers, each checked by its "
+    "estimator's constructor.",
+    f"`log_period` at least `simulation_duration` / {MAX_LOG_SAMPLES:.0e}.",
+    "`safety.period` 0 or at least 1e-6 s.",
+    "`controller.target_bandwidth` at most 0.8 of the largest stable bandwidth at the loop's "
+    "period; `controller.max_expected_stiffness` at least every `environment.stiffness` "
+    "with the `estimate` schedule or the guarded approach; with the guarded approach, an "
+    "`ur10.approach_speed` within its limit (docs/controller.md).",
+    "On the `ur10` station: no `environment`, `plant` or `desired_trajectory` field (the "
+    "environment is the model, the plant the arm, the approach `ur10.approach_speed`), the "
+    "x and y components of `controller.desired_force` 0 (the loop is 1-D along the task z "
+    "axis), `controller.period` > 0, `ur10.hold_gain` at most 1 / `controller.period`, "
+    "`ur10.environment_modulus` and `ur10.environment_stiffness` not both, and a desired "
+    "force at most half the environment model's capacity (checked when the station is "
+    "built). On the `point_mass` station: no `ur10` field.",
+)
+
+
+def scenario_names() -> list[str]:
     """The named scenarios in diagrams/scenarios.yaml."""
     import yaml  # pyyaml ships with drake
     with open(SCENARIOS_FILE) as f:
@@ -242,13 +431,29 @@ def _load(text, child_name=None, defaults=None):
         raise ScenarioError("scenario: " + " ".join(str(e).split())) from None
 
 
-def load_scenario(scenario, scenario_text=None):
+def _named(name, inheriting=()):
+    """The named scenario of scenarios.yaml. An entry with `base: OTHER`
+    is OTHER with the entry's fields overriding it (nested partial
+    overrides keep the other fields, as --scenario_text does)."""
+    import yaml  # pyyaml ships with drake
+    entry = yaml.safe_load(SCENARIOS_FILE.read_text())[name]
+    base = entry.get("base") if isinstance(entry, dict) else None
+    if base is None:
+        return _load(SCENARIOS_FILE.read_text(), child_name=name)
+    if base not in scenario_names() or base in inheriting:
+        raise ScenarioError(f"{name}.base: must name another scenario of "
+                            f"{SCENARIOS_FILE.name}, without a cycle (got {base!r})")
+    body = {key: value for key, value in entry.items() if key != "base"}
+    return _load(yaml.safe_dump(body), defaults=_named(base, inheriting + (name,)))
+
+
+def load_scenario(scenario: str, scenario_text: str | None = None) -> "Scenario":
     """A Scenario from a name in scenarios.yaml or a path to a YAML file,
     overridden by the YAML string scenario_text, then validated."""
     if os.path.isfile(scenario):
         result = _load(Path(scenario).read_text())
     elif scenario in scenario_names():
-        result = _load(SCENARIOS_FILE.read_text(), child_name=scenario)
+        result = _named(scenario)
     else:
         raise ScenarioError(
             f"scenario: '{scenario}' is neither a file nor one of {scenario_names()}")
@@ -273,6 +478,34 @@ def _check_number(path, x, lo=-math.inf, hi=math.inf, lo_open=False, hi_open=Fal
         raise ScenarioError(f"{path}: must be {kind} in {rng} (got {x!r})")
 
 
+def _check_allowed(path, x, allowed):
+    """One value against its Allowed."""
+    if allowed.choices:
+        if x not in allowed.choices:
+            raise ScenarioError(f"{path}: must be one of {list(allowed.choices)} (got {x!r})")
+        return
+    _check_number(path, x, lo=allowed.lo, hi=allowed.hi, lo_open=allowed.lo_open,
+                  hi_open=allowed.hi_open, integer=allowed.integer)
+
+
+def _check_fields(s):
+    """Every field with an `Allowed` in its metadata, in schema order."""
+    for section, config in sections(s):
+        for f in dc.fields(config):
+            allowed = f.metadata.get("allowed")
+            if allowed is None:
+                continue
+            path = f"{section}.{f.name}" if section else f.name
+            value, size = getattr(config, f.name), f.metadata["size"]
+            if size is None:
+                _check_allowed(path, value, allowed)
+                continue
+            if not isinstance(value, list) or len(value) != size:
+                raise ScenarioError(f"{path}: must be a list of {size} numbers (got {value!r})")
+            for i, x in enumerate(value):
+                _check_allowed(f"{path}[{i}]", x, allowed)
+
+
 def _check_vector(path, xs, n=3, **kw):
     if not isinstance(xs, list) or len(xs) != n:
         raise ScenarioError(f"{path}: must be a list of {n} numbers (got {xs!r})")
@@ -280,12 +513,6 @@ def _check_vector(path, xs, n=3, **kw):
         _check_number(f"{path}[{i}]", x, **kw)
 
 
-POSITIVE = dict(lo=0.0, lo_open=True)
-NONNEGATIVE = dict(lo=0.0)
-# Sampling periods: below a microsecond a run would take days.
-PERIOD = dict(lo=1e-6, hi=1.0)
-# The most samples a run may log (a sample holds a few dozen numbers).
-MAX_LOG_SAMPLES = 5_000_000
 
 
 def _default_fields(config, defaults):
@@ -355,14 +582,6 @@ def _check_gain_schedule(s):
     """The controller's gain schedule and guarded approach (systems/gain_schedule.py)."""
     from systems import gain_schedule as gs
     c = s.controller
-    if c.gain_schedule not in ("paper", "estimate"):
-        raise ScenarioError("controller.gain_schedule: must be one of ['paper', "
-                            f"'estimate'] (got {c.gain_schedule!r})")
-    _check_number("controller.damping_ratio", c.damping_ratio, lo=0.1, hi=10.0)
-    _check_number("controller.max_expected_stiffness", c.max_expected_stiffness,
-                  lo=0.0, lo_open=True, hi=1e9)
-    _check_number("controller.guarded_approach_margin", c.guarded_approach_margin,
-                  lo=0.0, hi=1.0, hi_open=True)
     period, mode, latency, implicit = schedule_model(s)
     w_max = gs.max_bandwidth(period, c.damping_ratio, mode, latency, implicit)
     _check_number("controller.target_bandwidth", c.target_bandwidth, lo=0.0,
@@ -393,7 +612,7 @@ def _check_gain_schedule(s):
             f"(got {s.ur10.approach_speed!r})")
 
 
-def schedule_model(s):
+def schedule_model(s: Scenario) -> tuple[float, str, int, bool]:
     """(T, mode, latency, implicit) of the sampled contact loop the gain
     schedule is designed for: period 0 is the plant's step, a force command
     with no latency; period > 0 is one period of latency, on the UR10 the
@@ -405,7 +624,7 @@ def schedule_model(s):
     return s.plant.time_step, "force", 0, False
 
 
-def guarded_approach_speeds(s):
+def guarded_approach_speeds(s: Scenario) -> list[float]:
     """Per axis, the approach speed that keeps the impact bound
     beta + k_max v (T + latency + t_b) at most (1 - margin) F_d (inf where
     F_d = 0: no contact is sought); T is the slower of the sensor's and the
@@ -427,86 +646,23 @@ def guarded_approach_speeds(s):
             if fd > 0 else math.inf for fd in c.desired_force]
 
 
-def validate(s: Scenario):
-    """Raise ScenarioError naming the first field out of its range."""
-    if s.station not in ("point_mass", "ur10"):
-        raise ScenarioError(f"station: must be one of ['point_mass', 'ur10'] "
-                            f"(got {s.station!r})")
-    _check_number("simulation_duration", s.simulation_duration, lo=0.0, lo_open=True,
-                  hi=3600.0)
-    _check_number("log_period", s.log_period, **PERIOD)
-    f = s.safety
-    _check_number("safety.max_force", f.max_force, lo=0.0, lo_open=True, hi=1e9)
-    _check_number("safety.max_tip_speed", f.max_tip_speed, lo=0.0, lo_open=True, hi=100.0)
-    _check_number("safety.max_penetration", f.max_penetration, lo=0.0, lo_open=True,
-                  hi=10.0)
-    _check_number("safety.period", f.period, lo=0.0, hi=1.0)
-    if 0 < f.period < PERIOD["lo"]:
-        raise ScenarioError(f"safety.period: must be 0 or in [{PERIOD['lo']:g}, 1] "
-                            f"(got {f.period!r})")
-    _check_number("safety.stop_deceleration", f.stop_deceleration, lo=0.0, lo_open=True,
-                  hi=1e3)
-    e = s.environment
-    _check_vector("environment.stiffness", e.stiffness, **POSITIVE)
-    _check_vector("environment.damping", e.damping, **NONNEGATIVE)
-    _check_vector("environment.surface_position", e.surface_position, lo=-10.0, hi=10.0)
-    p = s.plant
-    # Lighter than 10 g, the sampled loops' gains are far out of their range.
-    _check_number("plant.mass", p.mass, lo=1e-2, hi=1e4)
-    _check_vector("plant.viscous_friction", p.viscous_friction, **NONNEGATIVE)
-    _check_vector("plant.initial_position", p.initial_position, lo=-10.0, hi=10.0)
-    _check_vector("plant.initial_velocity", p.initial_velocity, lo=-10.0, hi=10.0)
-    _check_number("plant.time_step", p.time_step, lo=PERIOD["lo"], hi=0.1)
+def validate(s: Scenario) -> None:
+    """Raise ScenarioError naming the first field out of its range: each
+    field against the `Allowed` of its schema entry, then the checks that
+    involve several fields."""
+    _check_fields(s)
+    if 0 < s.safety.period < PERIOD.lo:
+        raise ScenarioError(f"safety.period: must be 0 or in [{PERIOD.lo:g}, 1] "
+                            f"(got {s.safety.period!r})")
     r = s.sensor
-    _check_number("sensor.threshold", r.threshold, **NONNEGATIVE)
-    _check_vector("sensor.noise_std", r.noise_std, **NONNEGATIVE)
-    _check_number("sensor.period", r.period, **PERIOD)
-    _check_number("sensor.seed", r.seed, lo=0, hi=2**32 - 1, integer=True)
     _check_number("sensor.lowpass_cutoff_hz", r.lowpass_cutoff_hz, lo=0.0,
                   hi=0.5 / r.period)  # up to Nyquist
-    _check_vector("sensor.bias", r.bias, lo=-1e4, hi=1e4)
-    _check_vector("sensor.bias_walk_std", r.bias_walk_std, **NONNEGATIVE)
-    _check_number("sensor.quantum", r.quantum, lo=0.0, hi=1e3)
-    _check_number("sensor.range", r.range, **NONNEGATIVE)
-    _check_number("sensor.spike_probability", r.spike_probability, lo=0.0, hi=1.0)
-    _check_number("sensor.spike_magnitude", r.spike_magnitude, lo=0.0, hi=1e4)
-    _check_number("sensor.dropout_probability", r.dropout_probability, lo=0.0, hi=1.0)
-    if r.dropout_mode not in ("stale", "nan"):
-        raise ScenarioError(f"sensor.dropout_mode: must be one of ['stale', 'nan'] "
-                            f"(got {r.dropout_mode!r})")
-    _check_number("sensor.delay_samples", r.delay_samples, lo=0, hi=1000, integer=True)
     t = s.estimator
-    from diagrams.estimators import ESTIMATORS, make_estimator
-    if t.type not in ESTIMATORS:
-        raise ScenarioError(f"estimator.type: must be one of {sorted(ESTIMATORS)} "
-                            f"(got {t.type!r})")
-    if t.mode not in ("windowed", "paper_literal"):
-        raise ScenarioError("estimator.mode: must be one of ['windowed', "
-                            f"'paper_literal'] (got {t.mode!r})")
-    if t.anchor not in ("newest", "mean"):
-        raise ScenarioError("estimator.anchor: must be one of ['newest', 'mean'] "
-                            f"(got {t.anchor!r})")
-    _check_number("estimator.period", t.period, **PERIOD)
-    # The initial guess [k0, b0]: within what any environment here can be.
     _check_vector("estimator.z0", t.z0, n=2, lo=0.0, hi=1e8)
+    # The initial guess [k0, b0]: within what any environment here can be.
     _check_number("estimator.z0[0]", t.z0[0], lo=0.0, lo_open=True, hi=1e8)
     _check_number("estimator.z0[1]", t.z0[1], lo=0.0, hi=1e6)
-    _check_number("estimator.delta1", t.delta1, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
     _check_number("estimator.delta2", t.delta2, lo=t.delta1, hi=1.0, hi_open=True)
-    _check_number("estimator.epsilon", t.epsilon, **POSITIVE)
-    _check_number("estimator.window", t.window, lo=3, hi=10000, integer=True)
-    _check_number("estimator.max_iterations", t.max_iterations, lo=1, hi=10000,
-                  integer=True)
-    _check_number("estimator.min_position_excitation", t.min_position_excitation,
-                  **NONNEGATIVE)
-    _check_number("estimator.min_velocity_excitation", t.min_velocity_excitation,
-                  **NONNEGATIVE)
-    _check_number("estimator.min_decorrelation", t.min_decorrelation, lo=0.0, hi=1.0)
-    _check_number("estimator.force_noise_std", t.force_noise_std, **NONNEGATIVE)
-    _check_number("estimator.max_stiffness_error", t.max_stiffness_error, **POSITIVE)
-    _check_number("estimator.outlier_threshold", t.outlier_threshold, **NONNEGATIVE)
-    _check_number("estimator.max_consecutive_outliers", t.max_consecutive_outliers, lo=0,
-                  hi=10000, integer=True)
     if t.type == "bfgs" and t.parameters:
         raise ScenarioError("estimator.parameters: only the peer estimators take "
                             f"parameters; bfgs has named fields (got {sorted(t.parameters)})")
@@ -518,14 +674,6 @@ def validate(s: Scenario):
         raise ScenarioError(f"estimator.parameters: {e}") from None
     except ValueError as e:
         raise ScenarioError(f"estimator.parameters ({t.type}): {e}") from None
-    c = s.controller
-    _check_number("controller.period", c.period, lo=0.0, hi=1.0)
-    _check_number("controller.mass", c.mass, **POSITIVE)
-    for name in ("kp1", "kd", "kp2", "bf", "virtual_damping_gain",
-                 "max_virtual_damping"):
-        _check_vector(f"controller.{name}", getattr(c, name), **NONNEGATIVE)
-    # The surfaces push, never pull: a negative desired force cannot be reached.
-    _check_vector("controller.desired_force", c.desired_force, lo=0.0, hi=1e4)
     _check_gain_schedule(s)
     poly = s.desired_trajectory.polynomial
     if not isinstance(poly, list) or len(poly) != 3:
@@ -538,24 +686,14 @@ def validate(s: Scenario):
     _check_station_fields(s)
     _check_reachable(s)
     u = s.ur10
-    models = ("aluminium_plate", "balloon")
-    if u.environment_model.endswith((".sdf", ".urdf", ".xml")):
+    if u.environment_model.endswith(MODEL_FILE_SUFFIXES):
         if not os.path.isfile(u.environment_model):
             raise ScenarioError(f"ur10.environment_model: no such model file "
                                 f"{u.environment_model!r}")
-    elif u.environment_model not in models:
-        raise ScenarioError(f"ur10.environment_model: must be one of {list(models)} "
-                            f"or a path to a model file (got {u.environment_model!r})")
-    _check_vector("ur10.surface_position", u.surface_position, lo=-3.0, hi=3.0)
-    _check_number("ur10.start_gap", u.start_gap, lo=0.0, hi=0.5)
-    _check_number("ur10.approach_speed", u.approach_speed, lo=0.0, lo_open=True, hi=0.5)
-    _check_number("ur10.time_step", u.time_step, lo=0.0, lo_open=True, hi=0.01)
-    approximations = ("sap", "lagged", "similar")
-    if u.contact_approximation not in approximations:
-        raise ScenarioError(f"ur10.contact_approximation: must be one of "
-                            f"{list(approximations)} (got {u.contact_approximation!r})")
-    _check_vector("ur10.joint_stiffness", u.joint_stiffness, n=6, **POSITIVE)
-    _check_vector("ur10.joint_damping", u.joint_damping, n=6, **NONNEGATIVE)
+    elif u.environment_model not in ENVIRONMENT_MODELS:
+        raise ScenarioError(f"ur10.environment_model: must be one of "
+                            f"{list(ENVIRONMENT_MODELS)} or a path to a model file "
+                            f"(got {u.environment_model!r})")
     # The plate's compliant layer (H = 50 mm, tip face A = pi 1e-4 m^2) carries
     # k H before the probe punches through: at least 300 N from k = 6000 N/m,
     # E = k H / A = 9.55e5 Pa (tests/test_models.py ties these to the file).
@@ -564,7 +702,6 @@ def validate(s: Scenario):
             ("ur10.environment_modulus", u.environment_modulus, 1e12,
              6000.0 * 0.05 / (math.pi * 1e-4), "Pa"),
             ("ur10.environment_stiffness", u.environment_stiffness, 1e7, 6000.0, "N/m")):
-        _check_number(path, x, lo=0.0, hi=hi)
         if plate and 0 < x < lo:
             raise ScenarioError(f"{path}: must be 0 (keep the model's) or in [{lo:g}, {hi:g}] "
                                 f"{unit} on the aluminium_plate, whose 50 mm layer then "

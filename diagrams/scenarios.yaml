@@ -1,11 +1,13 @@
-# Named scenarios. Each is a Scenario (diagrams/scenario.py); fields left out
-# keep the schema's defaults. Override any field from the command line with
-# --scenario_text, e.g. --scenario_text '{environment: {stiffness: [5e3, 5e3, 5e3]}}'.
+# Named scenarios. Each is a Scenario (diagrams/scenario.py; the fields, units
+# and ranges in docs/scenarios.md); fields left out keep the schema's
+# defaults, and an entry with `base: NAME` starts from that scenario instead.
+# Override any field from the command line with --scenario_text, e.g.
+# --scenario_text '{environment: {stiffness: [5e3, 5e3, 5e3]}}'.
 
 # Simulation 1 of Wang et al. (2021): a stiff environment. The force at the
 # instant of contact is only damping, |b_e v| = 1.095 N < beta = 5 N, so the
 # sensor detects contact only after some penetration.
-paper_sim1: &paper_sim1
+paper_sim1:
   simulation_duration: 3.0
   log_period: 2.0e-4
   environment:
@@ -49,53 +51,31 @@ paper_sim1: &paper_sim1
 # Simulation 2: a soft environment. The damping force at contact, 1.095 N,
 # exceeds beta = 1 N, so detection happens at the surface.
 # Its gains make the force loop's velocity path fast: on z, (1 + k_p2) b_e =
-# 40020 N s/m against M = 1 kg. Sampled at 0.2 ms the loop bounces (measured),
-# so this scenario samples the loop at 20 us.
+# 40020 N s/m against M = 1 kg. Sampled at 0.2 ms the loop bounces, so this
+# scenario samples the loop at 20 us (docs/design.md, sampling limits).
 paper_sim2:
-  <<: *paper_sim1
+  base: paper_sim1
   log_period: 2.0e-5
   plant:
-    mass: 1.0
-    viscous_friction: [0.0, 0.0, 0.0]
-    initial_position: [0.0, 0.0, 0.0]
-    initial_velocity: [0.0, 0.0, 0.02]
     time_step: 2.0e-5
   environment:
     stiffness: [500.0, 200.0, 100.0]
-    damping: [10.0, 10.0, 20.0]
-    surface_position: [0.05, 0.01, 0.02]
   sensor:
     threshold: 1.0
-    noise_std: [0.0, 0.0, 0.0]
     period: 2.0e-5
-    seed: 0
   estimator:
-    type: bfgs
-    mode: windowed
-    period: 1.0e-3
     z0: [100.0, 0.0]
-    delta1: 0.1
-    delta2: 0.5
-    epsilon: 1.0e-3
-    window: 20
   controller:
-    period: 0.0
-    mass: 1.0
-    kp1: [5000.0, 3000.0, 2000.0]
-    kd: [100.0, 50.0, 50.0]
     kp2: [1000.0, 500.0, 2000.0]
-    bf: [1.0, 1.0, 1.0]
-    virtual_damping_gain: [20000.0, 10000.0, 50000.0]
-    max_virtual_damping: [2000.0, 2000.0, 2000.0]
     desired_force: [5.0, 1.0, 2.0]
 
 # Experiment 1 of the paper, simulated: a UR10 presses an aluminium plate
 # (models/aluminium_plate.sdf; an effective plate, see models/README.md) with
 # F_d = 50 N. 1-D along the task z axis (world down) at a 0.01 s control
-# period in speed-control mode; the realistic sensor model of REFERENCE
-# section 5 is on. The environment section does not apply: the truth follows
-# from the hydroelastic model (k = E A / H, b = tau k).
-ur10_aluminium_plate: &ur10_aluminium_plate
+# period in speed-control mode; the realistic sensor model (docs/design.md)
+# is on. The truth follows from the hydroelastic model (k = E A / H,
+# b = tau k).
+ur10_aluminium_plate:
   station: ur10
   simulation_duration: 4.0
   log_period: 0.01
@@ -156,64 +136,25 @@ ur10_aluminium_plate: &ur10_aluminium_plate
 # Experiment 2: a balloon (soft, damping-dominated first contact), F_d = 10 N,
 # beta = 0.5 N, b_f = 50, lambda = 20000, epsilon = 0.01, z0 = [50, 0].
 ur10_balloon:
-  <<: *ur10_aluminium_plate
+  base: ur10_aluminium_plate
   simulation_duration: 6.0
   ur10:
     environment_model: balloon
-    surface_position: [-0.688, -0.164, 0.42]
-    start_gap: 0.01
-    approach_speed: 0.03
-    time_step: 2.5e-3
-    contact_approximation: sap
-    joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
-    joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
-    hold_gain: 10.0
   sensor:
     threshold: 0.5
-    period: 0.01
-    seed: 1
-    noise_std: [0.035, 0.035, 0.15]
-    lowpass_cutoff_hz: 50.0
-    bias: [0.0, 0.0, 0.0]
-    bias_walk_std: [0.1, 0.1, 0.1]
-    quantum: 0.01
-    range: 200.0
   estimator:
-    type: bfgs
-    mode: windowed
-    period: 0.01
     z0: [50.0, 0.0]
-    delta1: 0.1
-    delta2: 0.5
     epsilon: 0.01
-    window: 20
-    force_noise_std: 0.15
     max_stiffness_error: 0.03
-    reject_repeated_readings: true
   controller:
-    period: 0.01
-    mass: 10.0
-    kp1: [1000.0, 1000.0, 1000.0]
-    kd: [10.0, 10.0, 10.0]
-    kp2: [10.0, 10.0, 10.0]
     bf: [50.0, 50.0, 50.0]
     virtual_damping_gain: [20000.0, 20000.0, 20000.0]
-    max_virtual_damping: [1000.0, 1000.0, 1000.0]
     desired_force: [0.0, 0.0, 10.0]
-    implicit_damping: true
 
 # The plate under Drake's lagged approximation: Hunt-Crossley contact,
 # F = k x (1 + d x'), which the Kelvin-Voigt estimators do not model (a
 # model-mismatch case; its truth b is the effective d F_d at the press).
 ur10_aluminium_plate_lagged:
-  <<: *ur10_aluminium_plate
+  base: ur10_aluminium_plate
   ur10:
-    environment_model: aluminium_plate
-    surface_position: [-0.688, -0.164, 0.42]
-    start_gap: 0.01
-    approach_speed: 0.03
-    time_step: 2.5e-3
     contact_approximation: lagged
-    joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
-    joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
-    hold_gain: 10.0

@@ -1,9 +1,19 @@
-"""The paper's experiments (Section 5) as one Drake diagram: a UR10 with a
+"""The paper's experiments' robot (Section 5) as a station: a UR10 with a
 wrist force sensor and a probe, in a MultibodyPlant with hydroelastic
 contact, against an aluminium plate or a balloon whose position the
-controller is not told."""
+controller is not told; a Diagram holding the plant, the robot's sensors
+and its own servo, with named ports (in the manner of the manipulation
+course's MakeHardwareStation and Drake's examples/hardware_sim).
 
-import dataclasses as dc
+The station is the seam between the robot and the loop that runs it
+(diagrams/contact_loop.py: the estimator, the hybrid controller, the
+protective stop, the desired trajectory and force, the loggers), which
+sees only its ports: it sends a task-frame speed (UR's speedl) to
+`velocity_command` and reads `measured_state`, `measured_force` and
+`contact`. A driver of the real arm (a speedl stream out, the joint state,
+the tool's forward kinematics and the tared wrist sensor in) could stand in
+for it with the same ports; the loop would not change. `true_force`,
+`contact_results` and `query_object` are the simulation's own."""
 
 import numpy as np
 from pydrake.geometry import (Box, Mesh, ProximityProperties, ReadObjToTriangleSurfaceMesh,
@@ -11,10 +21,10 @@ from pydrake.geometry import (Box, Mesh, ProximityProperties, ReadObjToTriangleS
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-from diagrams.contact_loop import add_contact_loop, add_loggers
-from diagrams.point_mass_station import Station
+from diagrams.contact_loop import scenario_force_sensor
+from diagrams.scenario import MODEL_FILE_SUFFIXES
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
@@ -26,14 +36,6 @@ from systems.tool_frame_state import ToolFrameState
 R_AW = np.diag([1.0, -1.0, -1.0])
 # The reference configuration: tool straight down (models/README.md).
 Q_DOWN = np.array([0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0])
-# What the loop logs, multiplexed, every controller period.
-LOOP_LOGGED = {
-    "state": ("tool_state", "state"),
-    "true_force": ("wrist_force", "force"),
-    "measured_force": ("force_sensor", "measured_force"),
-    "control_force": ("controller", "control_force"),
-    "velocity_command": ("controller", "velocity_command"),
-}
 
 
 class ReachError(ValueError):
@@ -58,7 +60,7 @@ CAPACITY_MARGIN = 0.5
 
 def environment_file(name):
     """models/NAME.sdf for a model name, or NAME itself for a file path."""
-    return name if name.endswith((".sdf", ".urdf", ".xml")) else model_file(name)
+    return name if name.endswith(MODEL_FILE_SUFFIXES) else model_file(name)
 
 
 def add_model(parser, path, field):
@@ -69,14 +71,6 @@ def add_model(parser, path, field):
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise ModelFileError(f"{field}: the model file {path} does not parse: {first}") \
             from None
-
-
-@dc.dataclass
-class Ur10Station(Station):
-    """A Station (the truth along the task z axis; initialize sets the arm's
-    start velocity) with the arm's start configuration."""
-    q0: np.ndarray
-    camera_target: list  # world point to frame: the surface under the tip
 
 
 def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
@@ -141,7 +135,8 @@ def flat_punch_law(plant, scene_graph, environment_body, tip_body):
 def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approximation,
                        press_force):
     """The environment's stiffness and damping along the probe's axis, from
-    the hydroelastic force law (REFERENCE.md section 3): a rigid flat face of
+    Drake's hydroelastic force law (the compliant box's pressure rises as
+    E d / H with the depth d below its surface): a rigid flat face of
     area A pressed into a compliant box of modulus E and smallest
     half-dimension H gives k = E A / H; sap adds b = tau k (tau: the sum of
     both relaxation times); lagged/similar give Hunt-Crossley damping
@@ -180,119 +175,187 @@ def set_environment_stiffness(plant, scene_graph, environment_body, tip_body, st
                              stiffness * law["H"] / law["A"])
 
 
-def build_ur10_station(scenario, meshcat=None):
-    """The closed loop of a UR10 scenario, logged every controller period."""
-    u, cc = scenario.ur10, scenario.controller
-    if not cc.period > 0:
-        raise ValueError("controller.period: must be > 0 on the UR10 (its control period)")
-    # The samplers run at the control period from t = 0, on plant steps: the
-    # plant's step (an unrestricted update: its output ports are sampled)
-    # comes first, so a sample at t reads the force and the kinematics of the
-    # step ending at t + time_step, together. (The loggers, which publish
-    # before the updates, read the step ending at t: the tool's state and
-    # force are computed twice per period. Unsampled output ports would
-    # share them, but pair the state at t with the force of the step after
-    # it: measured, the plate's estimated b doubled.) The speed command
-    # reaches the joint servo one plant step later (the computation's
-    # latency).
-    sample = u.time_step
-    builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
-        time_step=u.time_step, contact_model="hydroelastic",
-        discrete_contact_approximation=u.contact_approximation), builder)
-    parser = offline_parser(plant)
-    arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
-    tool = add_model(parser, model_file("tool"), "models/tool.sdf")
-    env = add_model(parser, environment_file(u.environment_model), "ur10.environment_model")
-    if not plant.HasFrameNamed("surface", env):
-        raise ModelFileError(f"ur10.environment_model: {u.environment_model} has no frame "
-                             "named 'surface' (the top of its compliant body)")
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
-    plant.WeldFrames(plant.GetFrameByName("flange", arm),
-                     plant.GetFrameByName("sensor_frame", tool))
-    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env),
-                     RigidTransform(np.asarray(u.surface_position, float)))
-    # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
-    arm_actuators = [i for i in plant.GetJointActuatorIndices()
-                     if plant.get_joint_actuator(i).model_instance() == arm]
-    for i, index in enumerate(arm_actuators):
-        plant.get_mutable_joint_actuator(index).set_controller_gains(
-            PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
-    env_body = plant.GetFrameByName("surface", env).body()
-    probe = plant.GetBodyByName("probe", tool)
-    if u.environment_modulus > 0:
-        set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
-    elif u.environment_stiffness > 0:  # (validation excludes both)
-        set_environment_stiffness(plant, scene_graph, env_body, probe, u.environment_stiffness)
-    plant.Finalize()
+class Ur10Station(Diagram):
+    """The UR10 (models/ur10.sdf) with the tool (models/tool.sdf: wrist
+    sensor and probe) against the scenario's environment model, in a
+    MultibodyPlant with hydroelastic contact, with the robot's sensors and
+    servo, built from a UR10 scenario (its ur10, controller and sensor
+    sections): "plant" and "scene_graph"; "wrist_force" (TaredWristForce:
+    the wrist's force on the probe, tared, in the task frame A);
+    "force_sensor" (the thresholded sensor on that force); "tool_state"
+    (ToolFrameState: the tip's [p, p'] in A); and the servo: "speedl"
+    (SpeedlDifferentialIK: the speed command to joint setpoints every
+    controller period), "gravity_compensation" and the plant's joint PD
+    (ur10.joint_stiffness, joint_damping). With a Meshcat, also its
+    visualizer and contact visualizer.
 
-    tip = plant.GetFrameByName("tip", tool)
-    surface = np.asarray(u.surface_position, float)
-    q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap])
-    plant.SetDefaultPositions(arm, q0)
-    # The arm starts moving at the approach speed (as speedl does once it runs).
-    context = plant.CreateDefaultContext()
-    J = plant.CalcJacobianSpatialVelocity(
-        context, JacobianWrtVariable.kV, tip, np.zeros(3), plant.world_frame(),
-        plant.world_frame())
-    qdot0 = damped_pseudoinverse_solve(
-        J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
-    truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
-                               u.contact_approximation, cc.desired_force[2])
-    limit = CAPACITY_MARGIN * truth["capacity"]
-    if not cc.desired_force[2] <= limit:
-        raise ForceCapacityError(
-            f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
-            f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (k = "
-            f"{truth['k']:.4g} N/m to {1e3 * truth['depth']:.3g} mm deep; pressed harder the "
-            f"probe goes through) (got {cc.desired_force[2]!r})")
-    truth = {"k": [truth["k"]], "b": [truth["b"]], "p_e": [float((R_AW @ surface)[2])],
-             "capacity": [truth["capacity"]],
-             "law": {key: truth[key] for key in ("E", "H", "A", "depth")}}
+    .. pydrake_system::
 
-    wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
-        plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))
-    for name in ("reaction_forces", "body_poses", "body_spatial_velocities",
-                 "body_spatial_accelerations"):
-        builder.Connect(getattr(plant, f"get_{name}_output_port")(),
-                        wrist.GetInputPort(name))
-    tool_state = builder.AddNamedSystem("tool_state", ToolFrameState(
-        plant, probe, tip.GetFixedPoseInBodyFrame().translation(), R_AW))
-    builder.Connect(plant.get_body_poses_output_port(), tool_state.GetInputPort("body_poses"))
-    builder.Connect(plant.get_body_spatial_velocities_output_port(),
-                    tool_state.GetInputPort("body_spatial_velocities"))
-    # Free motion: approach along z at the commanded speed from the start pose.
-    p0 = R_AW @ tip.CalcPoseInWorld(context).translation()
-    loop = add_contact_loop(
-        builder, scenario, tool_state.GetOutputPort("state"), wrist.GetOutputPort("force"),
-        polynomial=[[p0[0]], [p0[1]], [p0[2], u.approach_speed]], offset=0.0,
-        controller_options={"initial_velocity": [0.0, 0.0, u.approach_speed]}, axes=[2])
-    speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
-        plant, arm, tip, R_AW, q0, period=cc.period, offset=sample,
-        hold_gain=u.hold_gain, qdot0=qdot0))
-    gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
-        plant, arm, q0, cc.period))
-    builder.Connect(loop.command, speedl.GetInputPort("velocity_command"))
-    builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
-    builder.Connect(plant.get_state_output_port(arm), gravity.GetInputPort("robot_state"))
-    builder.Connect(speedl.GetOutputPort("desired_state"),
-                    plant.get_desired_state_input_port(arm))
-    builder.Connect(gravity.GetOutputPort("actuation"), plant.get_actuation_input_port(arm))
+        name: Ur10Station
+        input_ports:
+        - velocity_command
+        output_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - true_force
+        - arm_state
+        - arm_desired_state
+        - contact_results
+        - query_object
 
-    if meshcat is not None:
-        from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
-        from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
-        MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
-                                       MeshcatVisualizerParams(publish_period=cc.period))
-        ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
-            publish_period=cc.period, newtons_per_meter=200.0))
+    Input port:
+      velocity_command (3): the tool's speed in A (speedl's), sampled every
+        controller period one plant step after the period starts (the
+        computation's latency).
+    Output ports:
+      measured_state (6): the tip's [p, p'] in A.
+      measured_force (3), contact (1): the thresholded sensor's reading and
+        whether it is above beta.
+      true_force (3): the tared wrist force in A (what the sensor reads).
+      arm_state (12): the arm's joint positions and velocities.
+      arm_desired_state (12): the joint servo's setpoints.
+      contact_results, query_object: the plant's and the scene graph's.
 
-    loop_logger, estimate_logger = add_loggers(builder, LOOP_LOGGED, loop.estimator,
-                                               cc.period)
-    diagram = builder.Build()
+    The samplers run at the control period from t = 0, on plant steps: the
+    plant's step (an unrestricted update: its output ports are sampled)
+    comes first, so a sample at t reads the force and the kinematics of the
+    step ending at t + time_step, together. (Loggers, which publish before
+    the updates, read the step ending at t: the tool's state and force are
+    computed twice per period. Unsampled output ports would share them, but
+    pair the state at t with the force of the step after it: measured, the
+    plate's estimated b doubled.)
 
-    def initialize(root_context):
-        plant.SetVelocities(plant.GetMyMutableContextFromRoot(root_context), arm, qdot0)
+    Raises ReachError (the surface is out of reach), ModelFileError and
+    ForceCapacityError. Attributes: plant, scene_graph, arm, tool; q0 (the
+    start configuration: the tip start_gap above the surface), qdot0 (the
+    start joint velocities: the approach speed, as speedl gives once it
+    runs); start_tool_position (the tip's start position in A); axes ([2]:
+    the task's z); truth (along z: "k", "b", "p_e", "capacity" as
+    one-element lists, and "law": the force law's E, H, A, depth);
+    camera_target (world point to frame: the surface under the tip).
+    """
 
-    return Ur10Station(diagram, loop_logger, estimate_logger, LOOP_LOGGED, [2], truth,
-                       initialize, q0, surface.tolist())
+    def __init__(self, scenario, meshcat=None):
+        Diagram.__init__(self)
+        u, cc = scenario.ur10, scenario.controller
+        if not cc.period > 0:
+            raise ValueError("controller.period: must be > 0 on the UR10 (its control "
+                             "period)")
+        builder = DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+            time_step=u.time_step, contact_model="hydroelastic",
+            discrete_contact_approximation=u.contact_approximation), builder)
+        parser = offline_parser(plant)
+        arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
+        tool = add_model(parser, model_file("tool"), "models/tool.sdf")
+        env = add_model(parser, environment_file(u.environment_model),
+                        "ur10.environment_model")
+        if not plant.HasFrameNamed("surface", env):
+            raise ModelFileError(f"ur10.environment_model: {u.environment_model} has no "
+                                 "frame named 'surface' (the top of its compliant body)")
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
+        plant.WeldFrames(plant.GetFrameByName("flange", arm),
+                         plant.GetFrameByName("sensor_frame", tool))
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env),
+                         RigidTransform(np.asarray(u.surface_position, float)))
+        # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
+        arm_actuators = [i for i in plant.GetJointActuatorIndices()
+                         if plant.get_joint_actuator(i).model_instance() == arm]
+        for i, index in enumerate(arm_actuators):
+            plant.get_mutable_joint_actuator(index).set_controller_gains(
+                PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
+        env_body = plant.GetFrameByName("surface", env).body()
+        probe = plant.GetBodyByName("probe", tool)
+        if u.environment_modulus > 0:
+            set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
+        elif u.environment_stiffness > 0:  # (validation excludes both)
+            set_environment_stiffness(plant, scene_graph, env_body, probe,
+                                      u.environment_stiffness)
+        plant.Finalize()
+
+        tip = plant.GetFrameByName("tip", tool)
+        surface = np.asarray(u.surface_position, float)
+        q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap])
+        plant.SetDefaultPositions(arm, q0)
+        # The arm starts moving at the approach speed (as speedl does once it runs).
+        context = plant.CreateDefaultContext()
+        J = plant.CalcJacobianSpatialVelocity(
+            context, JacobianWrtVariable.kV, tip, np.zeros(3), plant.world_frame(),
+            plant.world_frame())
+        qdot0 = damped_pseudoinverse_solve(
+            J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
+        truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
+                                   u.contact_approximation, cc.desired_force[2])
+        limit = CAPACITY_MARGIN * truth["capacity"]
+        if not cc.desired_force[2] <= limit:
+            raise ForceCapacityError(
+                f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
+                f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (k = "
+                f"{truth['k']:.4g} N/m to {1e3 * truth['depth']:.3g} mm deep; pressed "
+                f"harder the probe goes through) (got {cc.desired_force[2]!r})")
+
+        wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
+            plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))
+        for name in ("reaction_forces", "body_poses", "body_spatial_velocities",
+                     "body_spatial_accelerations"):
+            builder.Connect(getattr(plant, f"get_{name}_output_port")(),
+                            wrist.GetInputPort(name))
+        tool_state = builder.AddNamedSystem("tool_state", ToolFrameState(
+            plant, probe, tip.GetFixedPoseInBodyFrame().translation(), R_AW))
+        builder.Connect(plant.get_body_poses_output_port(),
+                        tool_state.GetInputPort("body_poses"))
+        builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                        tool_state.GetInputPort("body_spatial_velocities"))
+        sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(scenario))
+        builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
+        # The speed command reaches the joint servo one plant step after the
+        # samplers' period starts (the computation's latency).
+        speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
+            plant, arm, tip, R_AW, q0, period=cc.period, offset=u.time_step,
+            hold_gain=u.hold_gain, qdot0=qdot0))
+        gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
+            plant, arm, q0, cc.period))
+        builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
+        builder.Connect(plant.get_state_output_port(arm),
+                        gravity.GetInputPort("robot_state"))
+        builder.Connect(speedl.GetOutputPort("desired_state"),
+                        plant.get_desired_state_input_port(arm))
+        builder.Connect(gravity.GetOutputPort("actuation"),
+                        plant.get_actuation_input_port(arm))
+
+        if meshcat is not None:
+            from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+            from pydrake.multibody.meshcat import ContactVisualizer, ContactVisualizerParams
+            MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat,
+                                           MeshcatVisualizerParams(publish_period=cc.period))
+            ContactVisualizer.AddToBuilder(builder, plant, meshcat, ContactVisualizerParams(
+                publish_period=cc.period, newtons_per_meter=200.0))
+
+        builder.ExportInput(speedl.GetInputPort("velocity_command"), "velocity_command")
+        builder.ExportOutput(tool_state.GetOutputPort("state"), "measured_state")
+        for name in ("measured_force", "contact"):
+            builder.ExportOutput(sensor.GetOutputPort(name), name)
+        builder.ExportOutput(wrist.GetOutputPort("force"), "true_force")
+        builder.ExportOutput(plant.get_state_output_port(arm), "arm_state")
+        builder.ExportOutput(speedl.GetOutputPort("desired_state"), "arm_desired_state")
+        builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
+        builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
+        builder.BuildInto(self)
+
+        self.plant, self.scene_graph, self.arm, self.tool = plant, scene_graph, arm, tool
+        self.q0, self.qdot0 = q0, qdot0
+        self.start_tool_position = R_AW @ tip.CalcPoseInWorld(context).translation()
+        self.axes = [2]
+        self.truth = {"k": [truth["k"]], "b": [truth["b"]],
+                      "p_e": [float((R_AW @ surface)[2])],
+                      "capacity": [truth["capacity"]],
+                      "law": {key: truth[key] for key in ("E", "H", "A", "depth")}}
+        self.camera_target = surface.tolist()
+
+    def initialize(self, root_context: Context) -> None:
+        """Set the arm's start velocities (qdot0) in a Context of any diagram
+        holding this station (its root Context); its start configuration q0
+        is the plant's default."""
+        self.plant.SetVelocities(self.plant.GetMyMutableContextFromRoot(root_context),
+                                 self.arm, self.qdot0)

@@ -2,7 +2,10 @@
 """Speed figures: real-time factor of each scenario (median of 5 runs), the
 estimator's microseconds per update, and where a run's time goes.
 
-  python scripts/benchmark.py [SCENARIO ...] [--repeats N] [--json FILE]
+  python scripts/benchmark.py [SCENARIO ...] [--repeats N] [--json FILE] [--doc PAGE]
+
+With --doc, also writes the figures as a page (docs/speed.md). The machines
+are shared and noisy: compare medians and ratios measured in one run.
 """
 
 import argparse
@@ -10,12 +13,50 @@ import json
 import os
 import statistics
 import sys
+import time
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.benchmarks import (estimator_update_cost, numpy_reference_loop,  # noqa: E402
                                  python_loop_floor, realtime_factor, time_by_file)
+from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
+
+
+def page(results, scenarios, command, wall):
+    """docs/speed.md from the benchmark's results."""
+    lines = page_header("Speed", command, wall) + [
+        "Real-time factor of each named scenario (median of the repeats), the estimator's "
+        "microseconds per 3-axis update (its ports fixed sample by sample from a run's log), "
+        "two references for the machine's speed at that moment, and where a run's time goes "
+        "(profiled own time per file). All from one run of the command: on a shared machine "
+        "medians move by tens of percent within an hour, so compare ratios within one page.",
+        "", "| scenario | simulated [s] | wall [s] (median) | x real time | "
+        "estimator us/update (median, p90) |", "|---|---|---|---|---|"]
+    for name, scenario in scenarios.items():
+        r = results[name]
+        cost = r["estimator_update"]
+        lines.append(f"| {name} | {scenario.simulation_duration:g} | "
+                     f"{r['median_wall_time_s']:.3f} | {r['realtime_factor']:.2f} | "
+                     f"{cost['median_us']:.1f}, {cost['p90_us']:.1f} |")
+    lines.append("")
+    if "numpy_reference" in results:
+        ref, floor = results["numpy_reference"], results["python_loop_floor"]
+        name = ref["scenario"]
+        lines += [
+            f"References, same run: a plain numpy loop of {name} (plant, sensor and "
+            "controller on 3-vectors, no estimator) ran in "
+            f"{ref['median_wall_time_s']:.3f} s; the Drake diagram runs "
+            f"{ref['diagram_speed_over_numpy']:.2f} times as fast as it. The same loop with "
+            "a do-nothing Python controller (the C++ plant and sensor, the logger) ran at "
+            f"{floor['realtime_factor']:.2f}x real time ({floor['us_per_step']:.1f} us per "
+            "step): the most a loop with a Python controller reaches.", ""]
+    for name, shares in results["time_by_file"].items():
+        lines += [f"Where the time goes in {name} (own time):", "",
+                  "| share | where |", "|---|---|"]
+        lines += [f"| {100 * share:.1f} % | {key} |" for key, share in shares.items()]
+        lines.append("")
+    return "\n".join(lines)
 
 
 def main():
@@ -23,6 +64,7 @@ def main():
     parser.add_argument("scenarios", nargs="*", help="default: every named scenario")
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--json", help="also write the figures to this file")
+    parser.add_argument("--doc", help="also write them as a page (e.g. docs/speed.md)")
     args = parser.parse_args()
     if args.repeats < 1:
         parser.error("--repeats: must be >= 1")
@@ -32,6 +74,7 @@ def main():
         print(f"error: {e}", file=sys.stderr)
         return 2
     results = {}
+    started = time.perf_counter()
     print(f"{'scenario':<16} {'sim s':>6} {'wall s (median)':>16} {'x real time':>12} "
           f"{'estimator us/update (median, p90)':>34}")
     for name, scenario in scenarios.items():
@@ -71,6 +114,11 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)
+    if args.doc:
+        command = " ".join(["scripts/benchmark.py", *sys.argv[1:]])
+        with open(args.doc, "w") as f:
+            f.write(page(results, scenarios, command, time.perf_counter() - started))
+        print(f"wrote {args.doc}", file=sys.stderr)
     return 0
 
 

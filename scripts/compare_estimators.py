@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The estimators side by side: the paper's BFGS (both modes), RLS, the EKF,
 Hunt-Crossley, the naive baseline and an offline L-BFGS-B reference, on the
-same scenarios, noise levels and seeds (diagrams/comparison.py).
+same scenarios, noise levels and seeds (campaigns/comparison.py).
 
   python scripts/compare_estimators.py [--seeds N] [--scenarios S ...]
       [--seeds-for SCENARIO=N ...] [--estimators E ...] [--noise L ...]
@@ -10,7 +10,7 @@ same scenarios, noise levels and seeds (diagrams/comparison.py).
 Writes each run's record to DIR/runs/ as it finishes (rerunning the same
 command resumes an interrupted campaign; a record is reused only for the same
 task and the same named scenario as loaded, not across code changes: after
-changing systems/ or diagrams/, use a fresh --out), then the Markdown table at --doc
+changing systems/, diagrams/ or campaigns/, use a fresh --out), then the Markdown table at --doc
 (default docs/estimator_comparison.md; with --small DIR/estimator_comparison.md)
 and its figures in figures/ beside it (comparison_*.png).
 --small is the CI-size configuration: paper_sim1 only, 1.1 s simulated,
@@ -26,7 +26,7 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")  # one core per worker process
 
-from diagrams import comparison  # noqa: E402
+from campaigns import comparison  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -97,30 +97,27 @@ def main(argv=None):
         seeds = {"default": seeds, **per_scenario}
     if args.workers < 1:
         return _error(f"--workers: must be an integer >= 1 (got {args.workers})")
-    # Keep the orders canonical and drop repeats: the table follows them.
-    scenarios = [s for s in comparison.SCENARIOS if s in scenarios]
-    estimators = [e for e in comparison.ESTIMATORS if e in estimators]
-    noise = [n for n in comparison.NOISE_LEVELS if n in noise]
     out = Path(args.out or ROOT / "out" / ("estimator_comparison_small" if args.small
                                            else "estimator_comparison"))
     doc = Path(args.doc) if args.doc else (out / "estimator_comparison.md" if args.small
                                            else ROOT / "docs" / "estimator_comparison.md")
-    extra = small.get("scenario_text")
-    config = {"scenarios": scenarios, "estimators": estimators, "noise": noise,
-              "seeds": seeds, "scenario_text": extra}
     command = "scripts/compare_estimators.py " + " ".join(
         a for a in (argv if argv is not None else sys.argv[1:]))
     try:
-        records, info = comparison.run_comparison(
-            out, scenarios, estimators, noise, seeds, args.workers, extra,
-            progress=None if args.no_progress else sys.stderr)
+        records, info = comparison.compare(
+            out, doc, command.strip(), scenarios, estimators, noise, seeds, args.workers,
+            small.get("scenario_text"), progress=None if args.no_progress else sys.stderr)
     except KeyboardInterrupt:
         print(f"\ninterrupted: the finished runs are kept in {out}/runs; rerun the same "
               "command to resume", file=sys.stderr)
         return 130
     except OSError as e:
-        return _error(f"--out: cannot write to {out}: {e.strerror or e}")
-    _, rows = comparison.report(records, config, info, doc, command.strip())
+        written = Path(e.filename or out).resolve()
+        is_doc = not written.is_relative_to(out.resolve()) \
+            or written in (doc.resolve(), doc.with_name(f".{doc.name}.tmp").resolve()) \
+            or written.is_relative_to((doc.parent / "figures").resolve())
+        flag, where = ("--doc", doc) if is_doc else ("--out", out)
+        return _error(f"{flag}: cannot write to {where}: {e.strerror or e}")
     crashes = [r for r in records if r["status"] == "crash"]
     print(f"{len(records)} tasks ({info['ran']} run now, {info['resumed']} resumed), "
           f"{info['campaign_wall_time_s']:.0f} s wall; {len(crashes)} crashed")

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The paper's reported values beside fresh measurements, as a Markdown table.
 
-  python scripts/paper_table.py [--figures DIR]
+  python scripts/paper_table.py [--figures DIR] [--doc PAGE]
 
 Runs paper_sim1 and paper_sim2 in both estimator modes (about 20 s) and
-prints the table the README carries; with --figures, also writes sim 1's
-figures (windowed mode) to DIR.
+prints the tables; with --figures, also writes sim 1's figures (windowed
+mode) to DIR; with --doc, writes the page docs/paper_simulations.md is
+(`make paper-doc` writes both into docs/).
 """
 
 import argparse
@@ -13,13 +14,15 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
+from diagrams.provenance import page_header  # noqa: E402
 from diagrams.run import run  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
 
-# What the paper reports (Section 4; REFERENCE.md section 1), as text.
+# What the paper reports (its Section 4), as text.
 PAPER = {
     "paper_sim1": {
         "k": "10000, 20000, 50000 (converge)", "b": "10, 10, 20 (converge)",
@@ -52,30 +55,74 @@ def rows(name, s):
         ("converged (k 1 %, b 5 %, p_e 0.1 mm)", f"{_v(conv, 1, '{:.1f}')} ms after detection"),
         ("final force [N]", _v(s["force_final"], 1, "{:.4f}")),
         ("force overshoot", _v(s["force_overshoot"], 100, "{:.1f}") + " %"),
+        ("verdict", s["verdict"]),
     ]
+
+
+def tables(results):
+    """The Markdown tables, one per simulation, of the paper beside both modes."""
+    lines = []
+    for name in ("paper_sim1", "paper_sim2"):
+        lines += [f"**{name}** (x, y, z)", "",
+                  "| quantity | paper | windowed (default) | paper_literal |",
+                  "|---|---|---|---|"]
+        paper = PAPER[name]
+        keys = ["k", "b", "p_e", "p_fd", "detection", None, "force", None, None]
+        for key, (label, win), (_, lit) in zip(keys, rows(name, results[name, "windowed"]),
+                                               rows(name, results[name, "paper_literal"])):
+            lines.append(f"| {label} | {paper.get(key, '') if key else ''} | {win} | {lit} |")
+        lines.append("")
+    return lines
+
+
+def page(results, command, wall, figures):
+    """docs/paper_simulations.md."""
+    sim1 = results["paper_sim1", "windowed"]
+    det = sim1["detection_time_s"][0]
+    conv = [1e3 * (c - det) for c in sim1["convergence_time_s"] if c is not None]
+    lines = page_header("The paper's simulations, reproduced", command, wall) + [
+        "Both simulations of the paper (Section 4) on the point-mass loop, in both estimator "
+        "modes: `windowed` (the default: the paper's BFGS on a windowed cost, docs/design.md) "
+        "and `paper_literal` (Algorithm 1 as printed). The paper's column is what it "
+        "reports.", ""] + tables(results) + [
+        "What the tables show. The windowed estimator identifies k, b and p_e "
+        f"{min(conv):.1f}-{max(conv):.1f} ms after detection on sim 1, and p_fd is the "
+        "paper's; on sim 1 the sensor detects contact past the surface (the damping force at "
+        "contact is below beta) and the estimated p_e is the surface, not the detection "
+        "position; on sim 2 detection is at the surface. The force overshoot on sim 1's x and "
+        f"y ({100 * sim1['force_overshoot'][0]:.1f} and {100 * sim1['force_overshoot'][1]:.1f} %) "
+        "comes from the paper's fixed gains, whatever the estimate: with the estimate exact, "
+        "p_fd is within a millimetre of p, so b_v is small and the damping left on those axes "
+        "is mostly b_f = 1 N s/m. `controller.gain_schedule: estimate` (docs/controller.md) "
+        "removes it. The literal mode settles on (k, b, p_e) triples that explain the current "
+        "force but not the surface; the force still tracks F_d (docs/design.md).", ""]
+    if figures:
+        lines += [f"![sim 1 {f}](figures/paper_sim1_{f})" for f in figures] + [""]
+    return "\n".join(lines)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--figures", help="write sim 1's figures here")
+    parser.add_argument("--doc", help="write the page here (e.g. docs/paper_simulations.md)")
     args = parser.parse_args()
     tmp = tempfile.mkdtemp()
     results = {}
+    started = time.perf_counter()
     for name in ("paper_sim1", "paper_sim2"):
         for mode in ("windowed", "paper_literal"):
             scenario = load_scenario(name, f"{{estimator: {{mode: {mode}}}}}")
             out = os.path.join(tmp, f"{name}_{mode}")
             results[name, mode] = run(scenario, name, out, progress=None)
             print(f"ran {name} ({mode})", file=sys.stderr)
-    for name in ("paper_sim1", "paper_sim2"):
-        print(f"\n**{name}** (x, y, z)\n")
-        print("| quantity | paper | windowed (default) | paper_literal |")
-        print("|---|---|---|---|")
-        paper = PAPER[name]
-        keys = ["k", "b", "p_e", "p_fd", "detection", None, "force", None]
-        for key, (label, win), (_, lit) in zip(keys, rows(name, results[name, "windowed"]),
-                                               rows(name, results[name, "paper_literal"])):
-            print(f"| {label} | {paper.get(key, '') if key else ''} | {win} | {lit} |")
+    print("\n".join(tables(results)))
+    if args.doc:
+        command = "scripts/paper_table.py" + (f" --figures {args.figures}" if args.figures
+                                              else "") + f" --doc {args.doc}"
+        figures = results["paper_sim1", "windowed"]["figures"] if args.figures else []
+        with open(args.doc, "w") as f:
+            f.write(page(results, command, time.perf_counter() - started, figures))
+        print(f"wrote {args.doc}", file=sys.stderr)
     if args.figures:
         os.makedirs(args.figures, exist_ok=True)
         src = os.path.join(tmp, "paper_sim1_windowed")

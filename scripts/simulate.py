@@ -4,7 +4,9 @@
   python scripts/simulate.py SCENARIO [--scenario_text YAML] [--out DIR]
 
 SCENARIO is a name from diagrams/scenarios.yaml or a path to a YAML file.
-With --out, writes DIR/summary.json, DIR/log.npz and PNG figures.
+With --out, writes DIR/summary.json, DIR/log.npz, PNG figures and
+DIR/scenario.yaml, the resolved scenario: `simulate.py DIR/scenario.yaml`
+reruns the run bit for bit (and reports the original scenario's name).
 
 The last line printed is the run's verdict. Exit codes: 0 settled; 4 the run
 completed but did not settle (not_settled, bounced, no_contact); 3 protective
@@ -14,11 +16,12 @@ stop; 1 diverged or solver failure (what ran is kept in --out); 2 bad input.
 import argparse
 import os
 import sys
+import tempfile
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.results import VERDICTS  # noqa: E402
-from diagrams.run import SimulationError, run, start_meshcat  # noqa: E402
+from diagrams.run import SimulationError, run, scenario_name, start_meshcat  # noqa: E402
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
@@ -27,7 +30,7 @@ def _fmt(values, scale=1.0, digits=4):
     return "[" + ", ".join("-" if v is None else f"{scale * v:.{digits}g}" for v in values) + "]"
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description="Simulate a contact scenario (named scenarios: "
                     + ", ".join(scenario_names()) + ").")
@@ -37,7 +40,11 @@ def main(argv=None):
     parser.add_argument("--out", default=None, help="directory for results and figures")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--meshcat", action="store_true",
-                        help="show the run live in Meshcat (a 3-D station), then wait")
+                        help="show the run live in Meshcat (a 3-D station) and record it "
+                             "(replay.html in --out, or without --out in a temporary "
+                             "folder whose path is printed); then, on a terminal, keep "
+                             "serving until Enter or end of input (without a terminal on "
+                             "stdin it does not wait)")
     parser.add_argument("--meshcat_host", default="localhost",
                         help="the interface Meshcat listens on (default localhost)")
     args = parser.parse_args(argv)
@@ -46,18 +53,28 @@ def main(argv=None):
     except ScenarioError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    name = os.path.splitext(os.path.basename(args.scenario))[0]
+    name = scenario_name(args.scenario)
     meshcat = None
     if args.meshcat:
         if scenario.station != "ur10":
             print("error: --meshcat: this scenario has no 3-D model (station "
                   f"'{scenario.station}'); use a ur10 scenario", file=sys.stderr)
             return 2
+        if args.out is None:  # keep the recording: results go to a temporary folder
+            try:
+                safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+                args.out = tempfile.mkdtemp(prefix=f"simulate_{safe}_")
+                print(f"Meshcat: no --out; the results and replay.html go to {args.out}",
+                      flush=True)
+            except OSError as e:
+                print(f"Meshcat: no --out and no temporary folder ({e.strerror}): the run "
+                      "is shown live but not recorded", file=sys.stderr)
         meshcat = start_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     try:
         summary = run(scenario, name=name, out_dir=args.out,
-                      progress=None if args.no_progress else sys.stderr, meshcat=meshcat)
+                      progress=None if args.no_progress else sys.stderr, meshcat=meshcat,
+                      source=args.scenario, scenario_text=args.scenario_text)
     except OSError as e:
         print(f"error: cannot write results to {args.out}: {e.strerror}", file=sys.stderr)
         return 1
@@ -83,15 +100,24 @@ def main(argv=None):
           f"{_fmt(summary['force_final'])} N (desired {_fmt(summary['force_desired'])}), "
           f"overshoot {_fmt(summary['force_overshoot'], 100, 3)} %")
     if args.out:
-        print(f"  results: {os.path.join(args.out, 'summary.json')}, log.npz, "
+        print(f"  results: {os.path.join(args.out, 'summary.json')}, scenario.yaml, log.npz, "
               + ", ".join(summary["figures"] + [summary.get("replay")] * ("replay" in summary)))
-    if meshcat is not None and sys.stdin.isatty():
-        try:
-            input(f"Meshcat is still serving {meshcat.web_url()}; press Enter to quit. ")
-        except (EOFError, KeyboardInterrupt):
-            print()
+    if meshcat is not None:
+        _wait_for_enter(meshcat)
     print(f"verdict: {summary['verdict']}: {summary['verdict_reason']}")
     return VERDICTS[summary["verdict"]]
+
+
+def _wait_for_enter(meshcat) -> None:
+    """Keep Meshcat serving until Enter, end of input or Ctrl-C on a
+    terminal; without a terminal on stdin, return at once."""
+    if not (sys.stdin is not None and sys.stdin.isatty()):
+        print("Meshcat: stdin is not a terminal; not waiting", file=sys.stderr)
+        return
+    try:
+        input(f"Meshcat is still serving {meshcat.web_url()}; press Enter to quit. ")
+    except (EOFError, KeyboardInterrupt):
+        print()
 
 
 if __name__ == "__main__":

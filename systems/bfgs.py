@@ -4,7 +4,8 @@ Plain floats rather than numpy: at two variables a numpy call costs more than
 the arithmetic, and the estimator runs these every sample. A symmetric 2x2
 matrix is the tuple (h11, h12, h22); a vector is the tuple (z1, z2).
 scipy.optimize.line_search would serve for the line search, but it tests the
-strong Wolfe conditions and costs tens of microseconds a call.
+strong Wolfe conditions, and its per-call overhead is large next to the
+arithmetic of two variables.
 """
 
 import math

@@ -4,13 +4,39 @@ search on z = [k, b] per axis, and the surface position from eq. (9)."""
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
 from systems.bfgs import bfgs_minimize, is_positive_definite
-from systems.impedance_estimator_base import ImpedanceEstimatorBase
+from systems.impedance_estimator_base import B_X, HAS_X, K_X, PE_X, ImpedanceEstimatorBase
+from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 
+# The estimator's modes and the windowed mode's anchors (see the class).
 MODES = ("windowed", "paper_literal")
 ANCHORS = ("newest", "mean")
+
+BfgsParameters = namedview("BfgsParameters", [
+    "delta1", "delta2", "epsilon", "max_iterations", "min_position_excitation",
+    "min_velocity_excitation", "min_decorrelation", "force_noise_std",
+    "max_stiffness_error", "outlier_threshold", "max_consecutive_outliers",
+    "anchor_mean", "reject_repeated_readings"])
+# State group 1: B^-1 per axis, (h11, h12, h22).
+InverseHessian, _H_AXIS = per_axis_view("InverseHessian", ("h11", "h12", "h22"))
+# State group 3.
+BfgsCounters = namedview("BfgsCounters", axis_fields("contact_samples") + [
+    "fits", "iterations", "rejected", "outliers_in_a_row"])
+
+# Indices and slices for the per-sample code (systems.named_vectors).
+(_DELTA1, _DELTA2, _EPSILON, _MAX_ITERATIONS, _MIN_DP, _MIN_DV, _MIN_DECORRELATION,
+ _NOISE_STD, _MAX_K_ERROR, _OUTLIER_THRESHOLD, _MAX_OUTLIERS, _ANCHOR_MEAN,
+ _REJECT_REPEATED) = (field_index(BfgsParameters, name)
+                      for name in BfgsParameters.get_fields())
+_CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
+_FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW = (
+    field_index(BfgsCounters, name)
+    for name in ("fits", "iterations", "rejected", "outliers_in_a_row"))
+# The window's rows: the x row of F, p and p' (axis i's is that + i).
+_F_ROW, _P_ROW, _V_ROW = 0, 3, 6
 
 
 def surface_from_force(p, v, force, k, b):
@@ -19,30 +45,51 @@ def surface_from_force(p, v, force, k, b):
 
 
 class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
-    """Algorithm 1, started at the first contact sample, in one of two modes.
+    """Algorithm 1, started at the first contact sample, in one of two modes
+    (MODES).
+
+    .. pydrake_system::
+
+        name: BfgsImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Ports as ImpedanceEstimatorBase's.
 
     paper_literal: the cost of eq. (8) at the newest sample alone, with p_e
       moved by eq. (9) after every BFGS step (Algorithm 1's lines 6-7) and
       B^0 = I in physical units, as printed. One sample cannot separate k
-      from p_e: this mode settles on a pair that explains the current force.
+      from p_e: this mode settles on a pair that explains the current force
+      (docs/design.md, "Algorithm 1 as printed cannot identify k and p_e").
     windowed (default): eq. (8) averaged over the last `window` contact
       samples with p_e eliminated by eq. (9) at the newest sample N:
         r_i = (F_i - F_N) - k (p_i - p_N) - b (p'_i - p'_N),
         J(z) = mean_i r_i^2,
-      a convex quadratic in z = [k, b] (REFERENCE.md section 2). With
-      anchor = "mean" the differences are taken to the window's mean
-      instead of its newest sample, and eq. (9) is applied to the window's
-      means: the least-squares fit of F = k p + b p' + c with an intercept,
-      which does not carry the newest sample's noise into every residual
-      and into p_e (its noise falls as 1 / sqrt(window)). BFGS runs in variables scaled so that
-      the Hessian has a unit diagonal (where B^0 = I is meaningful); B^-1 is
-      kept in physical units in the state and carried from sample to sample.
-      Then p_e follows from eq. (9) at sample N (or at the means). While the window cannot
-      identify (k, b) (fewer than three samples, too little motion, position
-      and velocity changes too nearly proportional, or a least-squares
-      standard error of k above max_stiffness_error times k, with the
-      residual noise taken as the fit's own and at least force_noise_std)
-      the estimate is held.
+      a convex quadratic in z = [k, b] (docs/design.md, "The windowed
+      cost"). With anchor (one of ANCHORS) "mean" the differences are taken
+      to the window's mean instead of its newest sample, and eq. (9) is
+      applied to the window's means: the least-squares fit of
+      F = k p + b p' + c with an intercept, which does not carry the newest
+      sample's noise into every residual and into p_e (its noise falls as
+      1 / sqrt(window)). BFGS runs in variables scaled so that the Hessian
+      has a unit diagonal (where B^0 = I is meaningful); B^-1 is kept in
+      physical units in the state and carried from sample to sample. Then
+      p_e follows from eq. (9) at sample N (or at the means). While the
+      window cannot identify (k, b) (fewer than three samples, too little
+      motion, position and velocity changes too nearly proportional, or a
+      least-squares standard error of k above max_stiffness_error times k,
+      with the residual noise taken as the fit's own and at least
+      force_noise_std) the estimate is held.
 
     With reject_repeated_readings (windowed mode), a reading equal on every
     axis to the last one the window took is rejected (counted) as stale: a
@@ -65,17 +112,18 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
     y's > 0).
 
     Discrete state groups beyond the base's estimate:
-      1 inverse_hessian (9): per axis (h11, h12, h22) of B^-1.
+      1 inverse_hessian (9), InverseHessian: per axis (h11, h12, h22) of B^-1.
       2 window (9 * window): rows [F_xyz, p_xyz, p'_xyz] x sample, newest last.
-      3 counters (7): [contact samples in the window per axis (3), fits,
-        BFGS iterations of the last update (sum over axes), rejected samples
-        (non-finite, outliers, fits with k <= 0), outliers in a row].
-    Parameters (one vector): delta1, delta2, epsilon, max_iterations,
-      min_position_excitation (m), min_velocity_excitation (m/s),
-      min_decorrelation (1 - rho^2 of the position and velocity changes),
-      force_noise_std (N), max_stiffness_error (relative),
-      outlier_threshold (N, 0 = off), max_consecutive_outliers,
-      anchor (0 = newest, 1 = mean), reject_repeated_readings (0 or 1).
+      3 counters (7), BfgsCounters: [contact samples in the window per axis
+        (3), fits, BFGS iterations of the last update (sum over axes),
+        rejected samples (non-finite, outliers, fits with k <= 0), outliers
+        in a row].
+    Parameters (one vector), BfgsParameters: delta1, delta2, epsilon,
+      max_iterations, min_position_excitation (m), min_velocity_excitation
+      (m/s), min_decorrelation (1 - rho^2 of the position and velocity
+      changes), force_noise_std (N), max_stiffness_error (relative),
+      outlier_threshold (N, 0 = off), max_consecutive_outliers, anchor_mean
+      (0 = newest, 1 = mean), reject_repeated_readings (0 or 1).
     """
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
@@ -95,14 +143,20 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             raise ValueError("window must be >= 3")
         if anchor not in ANCHORS:
             raise ValueError(f"anchor must be one of {ANCHORS}")
-        self.DeclareNumericParameter(BasicVector(np.array(
-            [delta1, delta2, epsilon, max_iterations, min_position_excitation,
-             min_velocity_excitation, min_decorrelation, force_noise_std,
-             max_stiffness_error, outlier_threshold, max_consecutive_outliers,
-             float(anchor == "mean"), float(bool(reject_repeated_readings))], float)))
-        self.DeclareDiscreteState(np.tile([1.0, 0.0, 1.0], 3))  # B^0 = I
-        self.DeclareDiscreteState(np.zeros(9 * self._w))
-        self.DeclareDiscreteState(np.zeros(7))
+        self.DeclareNumericParameter(BasicVector(vector(
+            BfgsParameters, delta1=delta1, delta2=delta2, epsilon=epsilon,
+            max_iterations=max_iterations, min_position_excitation=min_position_excitation,
+            min_velocity_excitation=min_velocity_excitation,
+            min_decorrelation=min_decorrelation, force_noise_std=force_noise_std,
+            max_stiffness_error=max_stiffness_error, outlier_threshold=outlier_threshold,
+            max_consecutive_outliers=max_consecutive_outliers,
+            anchor_mean=float(anchor == "mean"),
+            reject_repeated_readings=float(bool(reject_repeated_readings)))))
+        self._inverse_hessian = int(self.DeclareDiscreteState(  # B^0 = I
+            np.tile([1.0, 0.0, 1.0], 3)))
+        self._window = int(self.DeclareDiscreteState(np.zeros(9 * self._w)))
+        self._counters = int(self.DeclareDiscreteState(
+            np.zeros(len(BfgsCounters.get_fields()))))
         # _valid[c]: which differences to the newest sample belong to the last
         # c samples (a constant table, not state).
         self._valid = np.arange(1 - self._w, 0)[None, :] >= 1 - np.arange(self._w + 1)[:, None]
@@ -115,75 +169,80 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
     def _update(self, context, discrete_state):
         contact = self._contact.Eval(context)[0] > 0.5
         # discrete_state arrives holding the current state (Drake's contract).
-        counters = discrete_state.value(3)
+        counters = discrete_state.value(self._counters)
         if not contact:
-            if counters[:3].any():  # contact lost: the windows start afresh
+            if counters[_CONTACT_SAMPLES].any():  # contact lost: the windows start afresh
                 cnt = counters.copy()
-                cnt[:3] = 0.0
-                discrete_state.set_value(3, cnt)
+                cnt[_CONTACT_SAMPLES] = 0.0
+                discrete_state.set_value(self._counters, cnt)
             return
-        sample = self._finite_sample(context, discrete_state, 3, 5)
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, _ = sample
         prm = context.get_numeric_parameter(0).value().tolist()
-        est = discrete_state.value(0).tolist()
-        h = discrete_state.value(1).tolist()
+        est = discrete_state.value(self._estimate).tolist()
+        h = discrete_state.value(self._inverse_hessian).tolist()
         cnt = counters.tolist()
         p, v = x[:3], x[3:]
         # An axis whose reading is zero while another axis is in contact is
         # not touching its own surface: its sample is not contact data.
         touching = [fi != 0.0 for fi in f]
-        if prm[12] > 0.5 and self.mode == "windowed" and any(cnt[:3]):
-            window = discrete_state.get_vector(2)  # rows of w samples, newest last
-            if all(f[r] == window.GetAtIndex((r + 1) * self._w - 1) for r in range(3)):
+        if (prm[_REJECT_REPEATED] > 0.5 and self.mode == "windowed"
+                and any(cnt[_CONTACT_SAMPLES])):
+            window = discrete_state.get_vector(self._window)  # rows of w samples, newest last
+            w = self._w
+            if all(f[r] == window.GetAtIndex((_F_ROW + r) * w + w - 1) for r in range(3)):
                 # a stale sample: the last reading again
-                cnt[5] += 1.0
-                discrete_state.set_value(3, np.array(cnt))
+                cnt[_REJECTED] += 1.0
+                discrete_state.set_value(self._counters, np.array(cnt))
                 return
         if self._is_outlier(prm, est, cnt, f, p, v, touching):
-            if cnt[6] < prm[10]:
-                cnt[5] += 1.0
-                cnt[6] += 1.0
-                discrete_state.set_value(3, np.array(cnt))
+            if cnt[_OUTLIERS_IN_A_ROW] < prm[_MAX_OUTLIERS]:
+                cnt[_REJECTED] += 1.0
+                cnt[_OUTLIERS_IN_A_ROW] += 1.0
+                discrete_state.set_value(self._counters, np.array(cnt))
                 return
             # max_consecutive_outliers in a row: the environment changed;
             # accept samples until the estimate explains them again.
         else:
-            cnt[6] = 0.0
+            cnt[_OUTLIERS_IN_A_ROW] = 0.0
         for i in range(3):
-            if touching[i] and est[12 + i] == 0.0:  # first contact: eq. (9) from z0
-                est[6 + i] = surface_from_force(p[i], v[i], f[i], est[i], est[3 + i])
-                est[12 + i] = 1.0
+            if touching[i] and est[HAS_X + i] == 0.0:  # first contact: eq. (9) from z0
+                est[PE_X + i] = surface_from_force(p[i], v[i], f[i], est[K_X + i],
+                                                   est[B_X + i])
+                est[HAS_X + i] = 1.0
         if self.mode == "windowed":
             iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
                                                f, p, v, touching)
         else:
             iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
-        cnt[4] = iterations
+        cnt[_ITERATIONS] = iterations
         self._store_estimate(context, discrete_state, est)
-        discrete_state.set_value(1, np.array(h))
-        discrete_state.set_value(3, np.array(cnt))
+        discrete_state.set_value(self._inverse_hessian, np.array(h))
+        discrete_state.set_value(self._counters, np.array(cnt))
 
     @staticmethod
     def _is_outlier(prm, est, cnt, f, p, v, touching):
         """A sample the current estimate (once fitted) misses by more than
         outlier_threshold on a touching axis."""
-        threshold = prm[9]
-        if not threshold > 0 or cnt[3] == 0.0:
+        threshold = prm[_OUTLIER_THRESHOLD]
+        if not threshold > 0 or cnt[_FITS] == 0.0:
             return False
-        return any(touching[i] and est[12 + i] > 0.0
-                   and abs(f[i] - est[i] * (p[i] - est[6 + i]) - est[3 + i] * v[i]) > threshold
+        return any(touching[i] and est[HAS_X + i] > 0.0
+                   and abs(f[i] - est[K_X + i] * (p[i] - est[PE_X + i])
+                           - est[B_X + i] * v[i]) > threshold
                    for i in range(3))
 
     def _update_literal(self, prm, est, h, cnt, f, p, v, touching):
-        delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
+        delta1, delta2, eps = prm[_DELTA1], prm[_DELTA2], prm[_EPSILON]
+        max_it = int(prm[_MAX_ITERATIONS])
         total = 0
         for i in range(3):
             if not touching[i]:
                 continue
             fi, pi, vi = f[i], p[i], v[i]
-            pe = [est[6 + i]]
+            pe = [est[PE_X + i]]
 
             def cost_at(p_e):
                 dp = pi - p_e
@@ -198,32 +257,35 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                     pe[0] = surface_from_force(pi, vi, fi, z[0], z[1])
                 return cost_at(pe[0])
 
-            hi = (h[3 * i], h[3 * i + 1], h[3 * i + 2])
-            z, hi, it = bfgs_minimize(cost_at(pe[0]), (est[i], est[3 + i]), hi,
+            hi = tuple(h[_H_AXIS[i]])
+            z, hi, it = bfgs_minimize(cost_at(pe[0]), (est[K_X + i], est[B_X + i]), hi,
                                       delta1, delta2, eps, max_it, recost=recost)
             total += it
             if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
-                cnt[5] += 1.0
+                cnt[_REJECTED] += 1.0
                 continue
-            est[i], est[3 + i], est[6 + i] = z[0], z[1], pe[0]
-            h[3 * i:3 * i + 3] = hi
+            est[K_X + i], est[B_X + i], est[PE_X + i] = z[0], z[1], pe[0]
+            h[_H_AXIS[i]] = hi
         return total
 
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
         w = self._w
-        window = discrete_state.value(2).reshape(9, w)
+        window = discrete_state.value(self._window).reshape(9, w)
         new = np.empty((9, w))
         new[:, :-1] = window[:, 1:]
-        new[:, -1] = fN + pN + vN
-        discrete_state.set_value(2, new.reshape(-1))
+        new[:, -1] = fN + pN + vN  # the rows' order: F, p, p'
+        discrete_state.set_value(self._window, new.reshape(-1))
+        contact_samples = cnt[_CONTACT_SAMPLES]
         for i in range(3):  # per axis, how many of the newest samples are contact data
-            cnt[i] = float(min(int(cnt[i]) + 1, w)) if touching[i] else 0.0
-        if max(cnt[:3]) < 3:
+            contact_samples[i] = float(min(int(contact_samples[i]) + 1, w)) \
+                if touching[i] else 0.0
+        cnt[_CONTACT_SAMPLES] = contact_samples
+        if max(contact_samples) < 3:
             return 0
-        full = min(cnt[:3]) >= w
-        rows = [int(c) for c in cnt[:3]] * 3  # each row's count of contact samples
-        if prm[11] > 0.5:  # anchor = mean: differences to the window's means
+        full = min(contact_samples) >= w
+        rows = [int(c) for c in contact_samples] * 3  # each row's count of contact samples
+        if prm[_ANCHOR_MEAN] > 0.5:  # anchor = mean: differences to the window's means
             if full:
                 anchor = new.mean(axis=1)
                 d = new - anchor[:, None]
@@ -236,20 +298,23 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             d = new[:, :-1] - new[:, -1:]  # differences to the newest sample N
             if not full:  # keep each axis's contact samples only
                 d *= self._valid[rows]
-        fa, pa, va = anchor[:3], anchor[3:6], anchor[6:]
+        fa, pa, va = anchor[_F_ROW:_F_ROW + 3], anchor[_P_ROW:_P_ROW + 3], \
+            anchor[_V_ROW:_V_ROW + 3]
         # Gram matrix of the rows [dF_xyz, dp_xyz, dp'_xyz] (one BLAS call).
         gram = (d @ d.T).tolist()
-        delta1, delta2, eps, max_it = prm[0], prm[1], prm[2], int(prm[3])
-        min_dp, min_dv, min_decorr = prm[4] ** 2, prm[5] ** 2, prm[6]
-        noise2, max_k_err = prm[7] ** 2, prm[8]
+        delta1, delta2, eps = prm[_DELTA1], prm[_DELTA2], prm[_EPSILON]
+        max_it = int(prm[_MAX_ITERATIONS])
+        min_dp, min_dv, min_decorr = prm[_MIN_DP] ** 2, prm[_MIN_DV] ** 2, \
+            prm[_MIN_DECORRELATION]
+        noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
         total = 0
         for i in range(3):
-            n = cnt[i] - 1.0
+            n = contact_samples[i] - 1.0
             if n < 2.0:
                 continue  # fewer than three contact samples: nothing to fit yet
-            fi, pi, vi = gram[i], gram[3 + i], gram[6 + i]
-            c, g1, g2 = fi[i] / n, fi[3 + i] / n, fi[6 + i] / n
-            a11, a12, a22 = pi[3 + i] / n, pi[6 + i] / n, vi[6 + i] / n
+            fi, pi, vi = gram[_F_ROW + i], gram[_P_ROW + i], gram[_V_ROW + i]
+            c, g1, g2 = fi[_F_ROW + i] / n, fi[_P_ROW + i] / n, fi[_V_ROW + i] / n
+            a11, a12, a22 = pi[_P_ROW + i] / n, pi[_V_ROW + i] / n, vi[_V_ROW + i] / n
             if a11 < min_dp or a22 < min_dv:
                 continue  # too little motion in the window to identify (k, b): hold
             rho = a12 / math.sqrt(a11 * a22)
@@ -264,21 +329,21 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                         (2.0 * (ak - g1), 2.0 * (ab - g2)))
 
             s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
-            hi = (h[3 * i], h[3 * i + 1], h[3 * i + 2])
+            hi = tuple(h[_H_AXIS[i]])
             hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
             tr = hu[0] + hu[2]
-            if cnt[3] == 0.0 or not (is_positive_definite(hu) and tr < 1e3
-                                     and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+            if cnt[_FITS] == 0.0 or not (is_positive_definite(hu) and tr < 1e3
+                                         and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
                 hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
             # Stop when the scaled gradient is epsilon times its size at z = 0
             # (about 2 RMS(F_i - F_N)), times the scaled Hessian's smallest
             # eigenvalue 1 - |rho|: then epsilon bounds the relative error of z.
             tol = 2.0 * eps * math.sqrt(c) * (1.0 - abs(rho))
-            z, hi, it = bfgs_minimize(cost, (est[i], est[3 + i]), hi, delta1, delta2,
-                                      tol, max_it, scale=(s1, s2))
+            z, hi, it = bfgs_minimize(cost, (est[K_X + i], est[B_X + i]), hi, delta1,
+                                      delta2, tol, max_it, scale=(s1, s2))
             total += it
             if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
-                cnt[5] += 1.0
+                cnt[_REJECTED] += 1.0
                 continue
             # Least-squares standard error of k: hold unless the window pins k
             # down to max_stiffness_error. The residual noise is the fit's own
@@ -287,8 +352,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
             if sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
                 continue
-            est[i], est[3 + i] = z
-            est[6 + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
-            h[3 * i:3 * i + 3] = hi
-            cnt[3] += 1.0
+            est[K_X + i], est[B_X + i] = z
+            est[PE_X + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
+            h[_H_AXIS[i]] = hi
+            cnt[_FITS] += 1.0
         return total

@@ -4,15 +4,55 @@ the approach of Verscheure et al. (ICRA 2008)."""
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import ImpedanceEstimatorBase
-from systems.rls_impedance_estimator import (check_positive, check_positive_vector,
+from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X,
+                                              ImpedanceEstimatorBase)
+from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
+from systems.rls_impedance_estimator import (SYM3_ENTRIES, check_positive,
+                                             check_positive_vector,
                                              sym3_is_positive_definite, sym3_matrices)
+
+EkfParameters = namedview("EkfParameters", [
+    "process_noise_k", "process_noise_b", "process_noise_p_e", "noise_variance",
+    "initial_covariance_k", "initial_covariance_b", "initial_covariance_p_e",
+    "min_position_change", "min_velocity_change", "max_normalized_trace", "iterations"])
+_Q_K, _Q_B, _Q_PE, _P0_K, _P0_B, _P0_PE = (
+    field_index(EkfParameters, name) for name in (
+        "process_noise_k", "process_noise_b", "process_noise_p_e",
+        "initial_covariance_k", "initial_covariance_b", "initial_covariance_p_e"))
+# State group 1: the covariance of x = [k, b, p_e] per axis.
+EkfCovariance, _COV_AXIS = per_axis_view("EkfCovariance", SYM3_ENTRIES)
+# State group 2: p and p' of the last sample used.
+EkfLastUsed = namedview("EkfLastUsed", axis_fields("p", "v"))
+_P_X, _V_X = (field_index(EkfLastUsed, f"{name}_x") for name in ("p", "v"))
+# State group 3.
+EkfCounters = namedview("EkfCounters", ["updates", "skipped", "discarded", "rejected"])
+_UPDATES, _SKIPPED, _DISCARDED, _REJECTED = (
+    field_index(EkfCounters, name) for name in EkfCounters.get_fields())
 
 
 class EkfImpedanceEstimator(ImpedanceEstimatorBase):
     """An extended Kalman filter per axis on x = [k, b, p_e].
+
+    .. pydrake_system::
+
+        name: EkfImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Ports as ImpedanceEstimatorBase's.
 
     Process model: a random walk, x+ = x + w, w ~ N(0, diag(process_noise))
       per sample used.
@@ -36,16 +76,24 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
       estimate holds).
 
     Discrete state groups beyond the base's estimate (which holds x):
-      1 covariance (18): per axis (P11, P12, P13, P22, P23, P33) of x.
-      2 last_used (6): p and p' of the last sample used (3 + 3).
-      3 counters (4): [updates, samples skipped for no motion, steps
-        discarded, rejected non-finite samples].
-    Parameters (one vector): process_noise (3: (N/m)^2, (N s/m)^2, m^2 per
-      sample), noise_variance R (N^2), initial_covariance (3), min_position_change
-      (m), min_velocity_change (m/s), max_normalized_trace, iterations.
+      1 covariance (18), EkfCovariance: per axis (P11, P12, P13, P22, P23,
+        P33) of x.
+      2 last_used (6), EkfLastUsed: p and p' of the last sample used (3 + 3).
+      3 counters (4), EkfCounters: [updates, samples skipped for no motion,
+        steps discarded, rejected non-finite samples].
+    Parameters (one vector), EkfParameters: process_noise (3: (N/m)^2,
+      (N s/m)^2, m^2 per sample), noise_variance R (N^2), initial_covariance
+      (3), min_position_change (m), min_velocity_change (m/s),
+      max_normalized_trace, iterations.
     """
 
-    Q0, R, P0, MIN_DP, MIN_DV, MAX_TRACE, ITERATIONS = 0, 3, 4, 7, 8, 9, 10
+    # The first index of process_noise and of initial_covariance, and the
+    # scalars' indices, in EkfParameters.
+    Q0, R, P0, MIN_DP, MIN_DV, MAX_TRACE, ITERATIONS = (
+        field_index(EkfParameters, name) for name in (
+            "process_noise_k", "noise_variance", "initial_covariance_k",
+            "min_position_change", "min_velocity_change", "max_normalized_trace",
+            "iterations"))
 
     def __init__(self, period, z0, process_noise=(1e2, 1e-2, 1e-13),
                  noise_variance=0.01, initial_covariance=(1e10, 1e4, 1e-4),
@@ -65,57 +113,63 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
                              f"P0 / P0), got {max_normalized_trace!r}")
         if int(iterations) != iterations or not 1 <= iterations <= 20:
             raise ValueError(f"iterations must be an integer in [1, 20], got {iterations!r}")
-        self.DeclareNumericParameter(BasicVector(np.array(
-            [*q, r, *p0, min_dp, min_dv, max_normalized_trace, iterations], float)))
-        self.DeclareDiscreteState(np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3))
-        self.DeclareDiscreteState(np.zeros(6))
-        self.DeclareDiscreteState(np.zeros(4))
+        self.DeclareNumericParameter(BasicVector(vector(
+            EkfParameters, process_noise_k=q[0], process_noise_b=q[1],
+            process_noise_p_e=q[2], noise_variance=r, initial_covariance_k=p0[0],
+            initial_covariance_b=p0[1], initial_covariance_p_e=p0[2],
+            min_position_change=min_dp, min_velocity_change=min_dv,
+            max_normalized_trace=max_normalized_trace, iterations=iterations)))
+        self._covariance = int(self.DeclareDiscreteState(
+            np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3)))
+        self._last_used = int(self.DeclareDiscreteState(np.zeros(6)))
+        self._counters = int(self.DeclareDiscreteState(np.zeros(4)))
 
     def covariances(self, context):
         """The three 3x3 covariances of x = [k, b, p_e] in the context."""
-        return sym3_matrices(context.get_discrete_state(1).value())
+        return sym3_matrices(context.get_discrete_state(self._covariance).value())
 
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        sample = self._finite_sample(context, discrete_state, 3, 3)
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, fd = sample
-        cnt = discrete_state.value(3).tolist()
+        cnt = discrete_state.value(self._counters).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
-        q1, q2, q3, r = prm[0], prm[1], prm[2], prm[self.R]
-        p01, p02, p03 = prm[4], prm[5], prm[6]
+        q1, q2, q3, r = prm[_Q_K], prm[_Q_B], prm[_Q_PE], prm[self.R]
+        p01, p02, p03 = prm[_P0_K], prm[_P0_B], prm[_P0_PE]
         min_dp, min_dv = prm[self.MIN_DP], prm[self.MIN_DV]
         max_tr, iterations = prm[self.MAX_TRACE], int(prm[self.ITERATIONS])
         tr_q = q1 / p01 + q2 / p02 + q3 / p03
-        est = discrete_state.value(0).tolist()
-        cov = discrete_state.value(1).tolist()
-        last = discrete_state.value(2).tolist()
+        est = discrete_state.value(self._estimate).tolist()
+        cov = discrete_state.value(self._covariance).tolist()
+        last = discrete_state.value(self._last_used).tolist()
+        p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
             if fi == 0.0:  # this axis is not touching its surface
                 continue
-            pi, vi = x[i], x[3 + i]
-            q = 6 * i
-            if est[12 + i] == 0.0:  # first contact: x0 with eq. (9), P0
-                est[6 + i] = pi - (fi - est[3 + i] * vi) / est[i]
-                est[12 + i] = 1.0
-                cov[q:q + 6] = p01, 0.0, 0.0, p02, 0.0, p03
-                last[i], last[3 + i] = pi, vi
+            pi, vi = p[i], v[i]
+            q = _COV_AXIS[i]
+            if est[HAS_X + i] == 0.0:  # first contact: x0 with eq. (9), P0
+                est[PE_X + i] = pi - (fi - est[B_X + i] * vi) / est[K_X + i]
+                est[HAS_X + i] = 1.0
+                cov[q] = p01, 0.0, 0.0, p02, 0.0, p03
+                last[_P_X + i], last[_V_X + i] = pi, vi
                 continue
-            if abs(pi - last[i]) < min_dp and abs(vi - last[3 + i]) < min_dv:
-                cnt[1] += 1.0  # no motion since the last sample used: hold
+            if abs(pi - last[_P_X + i]) < min_dp and abs(vi - last[_V_X + i]) < min_dv:
+                cnt[_SKIPPED] += 1.0  # no motion since the last sample used: hold
                 continue
             # Prediction, random walk: P- = P + a Q, a <= 1 bounding the trace.
-            a11, a12, a13, a22, a23, a33 = cov[q:q + 6]
+            a11, a12, a13, a22, a23, a33 = cov[q]
             tr = a11 / p01 + a22 / p02 + a33 / p03
             if tr + tr_q <= max_tr:
                 a = 1.0
             else:
                 a = max(0.0, (max_tr - tr) / tr_q) if tr_q > 0.0 else 0.0
             a11, a22, a33 = a11 + a * q1, a22 + a * q2, a33 + a * q3
-            k0, b0, pe0 = est[i], est[3 + i], est[6 + i]
+            k0, b0, pe0 = est[K_X + i], est[B_X + i], est[PE_X + i]
             k, b, pe = k0, b0, pe0
             for _ in range(iterations):  # iterated EKF; one pass is the EKF
                 h1, h2, h3 = pi - pe, vi, -k  # H at the linearisation point
@@ -150,13 +204,13 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
                    n31 * m31 + n32 * m32 + n33 * m33 + r * c3 * c3)
             if not (k >= self.MIN_STIFFNESS and math.isfinite(k + b + pe) and all(map(math.isfinite, new))
                     and sym3_is_positive_definite(new)):
-                cnt[2] += 1.0  # discarded: x and P hold
+                cnt[_DISCARDED] += 1.0  # discarded: x and P hold
                 continue
-            est[i], est[3 + i], est[6 + i] = k, b, pe
-            cov[q:q + 6] = new
-            last[i], last[3 + i] = pi, vi
-            cnt[0] += 1.0
+            est[K_X + i], est[B_X + i], est[PE_X + i] = k, b, pe
+            cov[q] = new
+            last[_P_X + i], last[_V_X + i] = pi, vi
+            cnt[_UPDATES] += 1.0
         self._store_estimate(context, discrete_state, est)
-        discrete_state.set_value(1, np.array(cov))
-        discrete_state.set_value(2, np.array(last))
-        discrete_state.set_value(3, np.array(cnt))
+        discrete_state.set_value(self._covariance, np.array(cov))
+        discrete_state.set_value(self._last_used, np.array(last))
+        discrete_state.set_value(self._counters, np.array(cnt))

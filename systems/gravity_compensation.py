@@ -9,7 +9,15 @@ class GravityCompensation(LeafSystem):
     its measured configuration, -tau_g(q), held until the next sample (the
     feed-forward term a robot's servo adds to its PD law).
 
-    Input port: robot_state (2 nq). Output port: actuation (nq).
+    .. pydrake_system::
+
+        name: GravityCompensation
+        input_ports:
+        - robot_state
+        output_ports:
+        - actuation
+
+    robot_state (2 nq) is the arm's [q, qdot]; actuation (nq) the torques.
     Discrete state: the held torques. A scratch plant Context evaluates
     tau_g; it holds nothing between calls."""
 
@@ -22,6 +30,7 @@ class GravityCompensation(LeafSystem):
         held = self.DeclareDiscreteState(self._torques(np.asarray(q0, float)))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareStateOutputPort("actuation", held)
+        self._held = int(held)
 
     def _torques(self, q):
         self._plant.SetPositions(self._scratch, self._instance, q)
@@ -30,4 +39,5 @@ class GravityCompensation(LeafSystem):
 
     def _update(self, context, discrete_state):
         nq = self._plant.num_positions(self._instance)
-        discrete_state.set_value(0, self._torques(self._robot_state.Eval(context)[:nq]))
+        q = self._robot_state.Eval(context)[:nq]
+        discrete_state.set_value(self._held, self._torques(q))

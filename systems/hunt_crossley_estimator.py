@@ -5,16 +5,61 @@ Hashtrudi-Zaad, T-RO 2012), with the surface position p_e as an unknown."""
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import ImpedanceEstimatorBase
+from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X, PFD_X,
+                                              ImpedanceEstimatorBase)
+from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 
 _TINY_X = 1e-12  # m, the smallest penetration a residual is evaluated at
 _MU0, _MU_MIN, _MU_MAX = 1e-2, 1e-12, 1e12  # Levenberg-Marquardt damping
 
+HuntCrossleyParameters = namedview("HuntCrossleyParameters", [
+    "n_min", "n_max", "max_surface_depth", "min_position_excitation", "iterations",
+    "min_samples", "min_position_step", "viscous_damping", "n0"])
+# State group 1: the model per axis, and each entry's place in an axis's five.
+_MODEL_ENTRIES = ("k", "n", "lam", "b", "p_e")
+HuntCrossleyModel, _MODEL_AXIS = per_axis_view("HuntCrossleyModel", _MODEL_ENTRIES)
+_N, _PE = (_MODEL_ENTRIES.index(entry) for entry in ("n", "p_e"))
+# State group 2, per axis: the window's rows F, p, p'.
+_F_ROW, _P_ROW, _V_ROW = 0, 1, 2
+# State group 3: per axis the sign sigma, the Marquardt damping mu, the
+# number of samples in the window and the first contact position.
+HuntCrossleyAxes = namedview("HuntCrossleyAxes", axis_fields(
+    "sigma", "mu", "samples", "p_first"))
+_SIGMA_X, _MU_X, _SAMPLES_X, _P_FIRST_X = (
+    field_index(HuntCrossleyAxes, f"{name}_x")
+    for name in ("sigma", "mu", "samples", "p_first"))
+_SAMPLES = axis_slice(HuntCrossleyAxes, "samples")
+# State group 4.
+HuntCrossleyCounters = namedview("HuntCrossleyCounters", [
+    "steps_accepted", "steps_rejected", "held", "rejected"])
+_ACCEPTED, _STEP_REJECTED, _HELD, _REJECTED = (
+    field_index(HuntCrossleyCounters, name) for name in HuntCrossleyCounters.get_fields())
+
 
 class HuntCrossleyEstimator(ImpedanceEstimatorBase):
     """Windowed single-stage Hunt-Crossley identification per axis.
+
+    .. pydrake_system::
+
+        name: HuntCrossleyEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Ports as ImpedanceEstimatorBase's; the outputs are the fit's Kelvin-Voigt
+    equivalents (below).
 
     Model, per axis, in the axis's penetration frame (sigma = the sign of
       the force at the axis's first contact sample, so that pushing into
@@ -27,8 +72,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
       Hunt-Crossley counterpart) is an exact special case, as is
       Hunt-Crossley (b = 0). Without it, Kelvin-Voigt data is fitted with
       the surface too deep and n > 1, for lam x^n x' has to mimic b x'
-      near x = 0 (on the tests' approach: p_e 15-220 um too deep, n
-      1.07-1.3, k within 5%).
+      near x = 0.
     The unknown surface: Haddadi and Hashtrudi-Zaad identify (k, n, lam) in
       one stage with the contact position known (their regression
       ln F = ln k + n ln x + ln(1 + (lam/k) x')). Here p_e is unknown too
@@ -71,20 +115,22 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
       k, n, lam and b themselves: `model(context)` (state group 1).
 
     Discrete state groups beyond the base's estimate:
-      1 model (15): per axis [k (N/m^n), n, lam (N s/m^(n+1)), b (N s/m),
-        p_e (m)].
+      1 model (15), HuntCrossleyModel: per axis [k (N/m^n), n,
+        lam (N s/m^(n+1)), b (N s/m), p_e (m)].
       2 window (9 * window): per axis rows [F, p, p'] x window, newest last.
-      3 axis (12): [sigma (3), Marquardt damping mu (3), samples in the
-        window (3), first contact position (3)].
-      4 counters (4): [steps accepted, steps rejected, fits held for too
-        little motion, rejected non-finite samples].
-    Parameters (one vector): n_min, n_max, max_surface_depth (m),
-      min_position_excitation (m), iterations, min_samples,
-      min_position_step (m), viscous_damping (0 or 1), n0.
+      3 axis (12), HuntCrossleyAxes: [sigma (3), Marquardt damping mu (3),
+        samples in the window (3), first contact position (3)].
+      4 counters (4), HuntCrossleyCounters: [steps accepted, steps
+        rejected, fits held for too little motion, rejected non-finite
+        samples].
+    Parameters (one vector), HuntCrossleyParameters: n_min, n_max,
+      max_surface_depth (m), min_position_excitation (m), iterations,
+      min_samples, min_position_step (m), viscous_damping (0 or 1), n0.
     """
 
     (N_MIN, N_MAX, MAX_DEPTH, MIN_EXCITATION, ITERATIONS, MIN_SAMPLES, MIN_STEP,
-     VISCOUS, N0) = range(9)
+     VISCOUS, N0) = (field_index(HuntCrossleyParameters, name)
+                     for name in HuntCrossleyParameters.get_fields())
 
     def __init__(self, period, z0, n0=1.0, window=60, iterations=1, n_min=0.5,
                  n_max=3.0, max_surface_depth=0.05, min_position_excitation=1e-5,
@@ -107,99 +153,105 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         if not 0.0 <= min_position_step < math.inf:
             raise ValueError(f"min_position_step must be >= 0, got {min_position_step!r}")
         self._w = int(window)  # sizes the state: fixed at construction
-        self.DeclareNumericParameter(BasicVector(np.array(
-            [n_min, n_max, max_surface_depth, min_position_excitation, iterations,
-             min_samples, min_position_step, bool(viscous_damping), n0], float)))
+        self.DeclareNumericParameter(BasicVector(vector(
+            HuntCrossleyParameters, n_min=n_min, n_max=n_max,
+            max_surface_depth=max_surface_depth,
+            min_position_excitation=min_position_excitation, iterations=iterations,
+            min_samples=min_samples, min_position_step=min_position_step,
+            viscous_damping=bool(viscous_damping), n0=n0)))
         k0 = np.broadcast_to(np.asarray(z0[0], float), (3,))
-        self.DeclareDiscreteState(np.column_stack(
-            [k0, np.full((3, 1), n0), np.zeros((3, 3))]).reshape(-1))
-        self.DeclareDiscreteState(np.zeros(9 * self._w))
-        self.DeclareDiscreteState(np.concatenate([np.ones(3), np.full(3, _MU0),
-                                                  np.zeros(6)]))
-        self.DeclareDiscreteState(np.zeros(4))
+        self._model = int(self.DeclareDiscreteState(np.column_stack(
+            [k0, np.full((3, 1), n0), np.zeros((3, 3))]).reshape(-1)))
+        self._window = int(self.DeclareDiscreteState(np.zeros(9 * self._w)))
+        self._axes = int(self.DeclareDiscreteState(vector(
+            HuntCrossleyAxes, sigma=1.0, mu=_MU0, samples=0.0, p_first=0.0)))
+        self._counters = int(self.DeclareDiscreteState(
+            np.zeros(len(HuntCrossleyCounters.get_fields()))))
         # _valid[c]: which window columns hold the last c samples (a constant).
         self._valid = (np.arange(self._w)[None, :]
                        >= self._w - np.arange(self._w + 1)[:, None]).astype(float)
 
     def model(self, context):
         """Per axis [k, n, lam, b, p_e] of the fit in the context (3 x 5)."""
-        return context.get_discrete_state(1).value().reshape(3, 5).copy()
+        return context.get_discrete_state(self._model).value().reshape(3, 5).copy()
 
     # -- the periodic update -------------------------------------------------
 
     def _update(self, context, discrete_state):
         contact = self._contact.Eval(context)[0] > 0.5
-        axis = discrete_state.value(3)
+        axis = discrete_state.value(self._axes)
         if not contact:
-            if axis[6:9].any():  # contact lost: the windows start afresh
+            if axis[_SAMPLES].any():  # contact lost: the windows start afresh
                 a = axis.copy()
-                a[6:9] = 0.0
-                discrete_state.set_value(3, a)
+                a[_SAMPLES] = 0.0
+                discrete_state.set_value(self._axes, a)
             return
-        sample = self._finite_sample(context, discrete_state, 4, 3)
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, fd = sample
-        cnt = discrete_state.value(4).tolist()
+        cnt = discrete_state.value(self._counters).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
-        est = discrete_state.value(0).tolist()
-        th = discrete_state.value(1).tolist()
+        est = discrete_state.value(self._estimate).tolist()
+        th = discrete_state.value(self._model).tolist()
         ax = axis.tolist()
         w = self._w
-        win = discrete_state.value(2).reshape(3, 3, w)
-        newest = win[:, 1, -1].tolist()  # the newest window entry's position
+        win = discrete_state.value(self._window).reshape(3, 3, w)
+        newest = win[:, _P_ROW, -1].tolist()  # the newest window entry's position
         p, v = x[:3], x[3:]
         max_depth, min_step = prm[self.MAX_DEPTH], prm[self.MIN_STEP]
         fit, appended = [False] * 3, []
         for i in range(3):
             if f[i] == 0.0:  # this axis is not touching its surface
-                ax[6 + i] = 0.0
+                ax[_SAMPLES_X + i] = 0.0
                 continue
-            if ax[6 + i] > 0.0 and abs(p[i] - newest[i]) < min_step:
+            if ax[_SAMPLES_X + i] > 0.0 and abs(p[i] - newest[i]) < min_step:
                 continue  # not moved: nothing new for the window (hold)
             appended.append(i)
-            ax[6 + i] = float(min(int(ax[6 + i]) + 1, w))
-            if est[12 + i] == 0.0:  # first contact: theta0 with eq. (9)
+            ax[_SAMPLES_X + i] = float(min(int(ax[_SAMPLES_X + i]) + 1, w))
+            if est[HAS_X + i] == 0.0:  # first contact: theta0 with eq. (9)
                 s = 1.0 if f[i] > 0.0 else -1.0
-                k0, b0, n0 = est[i], est[3 + i], prm[self.N0]
+                k0, b0, n0 = est[K_X + i], est[B_X + i], prm[self.N0]
                 x0 = s * (f[i] - b0 * v[i]) / k0  # the depth eq. (9) implies
                 if not x0 > 0.0:
                     x0 = s * f[i] / k0
                 x0 = min(x0, max_depth)
                 if prm[self.VISCOUS] > 0.5:
-                    th[5 * i:5 * i + 5] = k0, n0, 0.0, b0, p[i] - s * x0
+                    th[_MODEL_AXIS[i]] = k0, n0, 0.0, b0, p[i] - s * x0
                 else:
-                    th[5 * i:5 * i + 5] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
-                ax[i], ax[3 + i], ax[9 + i] = s, _MU0, p[i]
-                est[6 + i], est[12 + i] = p[i] - s * x0, 1.0
+                    th[_MODEL_AXIS[i]] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
+                ax[_SIGMA_X + i], ax[_MU_X + i], ax[_P_FIRST_X + i] = s, _MU0, p[i]
+                est[PE_X + i], est[HAS_X + i] = p[i] - s * x0, 1.0
                 continue
-            fit[i] = ax[6 + i] >= prm[self.MIN_SAMPLES]
+            fit[i] = ax[_SAMPLES_X + i] >= prm[self.MIN_SAMPLES]
         if appended:  # shift the window in place, newest last
-            win = discrete_state.get_mutable_vector(2).get_mutable_value().reshape(3, 3, w)
+            win = discrete_state.get_mutable_vector(
+                self._window).get_mutable_value().reshape(3, 3, w)
             for i in appended:
                 win[i, :, :-1] = win[i, :, 1:]
-                win[i, :, -1] = f[i], p[i], v[i]
+                win[i, :, -1] = f[i], p[i], v[i]  # the rows' order: F, p, p'
         if any(fit):
             self._fit(win, prm, th, ax, cnt, fit)
         for i in range(3):
-            if f[i] == 0.0 or est[12 + i] == 0.0:
+            if f[i] == 0.0 or est[HAS_X + i] == 0.0:
                 continue
-            k, n, lam, b, pe = th[5 * i:5 * i + 5]
-            xi = max(ax[i] * (p[i] - pe), _TINY_X)
+            k, n, lam, b, pe = th[_MODEL_AXIS[i]]
+            xi = max(ax[_SIGMA_X + i] * (p[i] - pe), _TINY_X)
             xn = xi ** n
             k_eff, b_eff = n * k * xn / xi, lam * xn + b  # dF/dp, dF/dp'
             if k_eff >= self.MIN_STIFFNESS and math.isfinite(k_eff + b_eff):
-                est[i], est[3 + i], est[6 + i] = k_eff, b_eff, pe
+                est[K_X + i], est[B_X + i], est[PE_X + i] = k_eff, b_eff, pe
         self._store_estimate(context, discrete_state, est)
         # p_fd where the static force k x^n equals F_d (see docstring).
-        out = discrete_state.get_mutable_vector(0)
+        out = discrete_state.get_mutable_vector(self._estimate)
         for i in range(3):
-            if est[12 + i] != 0.0:
-                k, n, pe, s = th[5 * i], th[5 * i + 1], th[5 * i + 4], ax[i]
-                out.SetAtIndex(9 + i, pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n))
-        discrete_state.set_value(1, np.array(th))
-        discrete_state.set_value(3, np.array(ax))
-        discrete_state.set_value(4, np.array(cnt))
+            if est[HAS_X + i] != 0.0:
+                k, n, _, _, pe = th[_MODEL_AXIS[i]]
+                s = ax[_SIGMA_X + i]
+                out.SetAtIndex(PFD_X + i, pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n))
+        discrete_state.set_value(self._model, np.array(th))
+        discrete_state.set_value(self._axes, np.array(ax))
+        discrete_state.set_value(self._counters, np.array(cnt))
 
     def _fit(self, window, prm, th, ax, cnt, fit):
         """Levenberg-Marquardt steps on (n, p_e) with (k, lam, b) projected
@@ -213,52 +265,54 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         for i in range(3):
             if not fit[i]:
                 continue
-            pos = window[i, 1, w - int(ax[6 + i]):] * ax[i]  # the axis's samples
+            sigma = ax[_SIGMA_X + i]
+            pos = window[i, _P_ROW, w - int(ax[_SAMPLES_X + i]):] * sigma  # the axis's samples
             low = pos.min()
             if pos.max() - low < min_exc:
-                cnt[2] += 1.0  # too little motion in the window: hold
+                cnt[_HELD] += 1.0  # too little motion in the window: hold
                 continue
             axes.append(i)
-            lo.append(float(low) - ax[i] * ax[9 + i])
+            lo.append(float(low) - sigma * ax[_P_FIRST_X + i])
         if not axes:
             return
         # Arrays over the fitted axes only (a for axis index, j for position).
-        sg = [ax[i] for i in axes]
-        origin = [ax[i] * ax[9 + i] for i in axes]  # p_first, penetration frame
+        sg = [ax[_SIGMA_X + i] for i in axes]
+        origin = [ax[_SIGMA_X + i] * ax[_P_FIRST_X + i]
+                  for i in axes]  # p_first, penetration frame
         s = np.array(sg)[:, None]
         data = window[axes]
-        pc = data[:, 1] * s - np.array(origin)[:, None]
-        vs = data[:, 2] * s
-        if all(ax[6 + i] == w for i in axes):
+        pc = data[:, _P_ROW] * s - np.array(origin)[:, None]
+        vs = data[:, _V_ROW] * s
+        if all(ax[_SAMPLES_X + i] == w for i in axes):
             m = valid = None  # full windows: nothing to mask
         else:
-            m = self._valid[[int(ax[6 + i]) for i in axes]]
+            m = self._valid[[int(ax[_SAMPLES_X + i]) for i in axes]]
             valid = m > 0.0
         n_min, n_max = prm[self.N_MIN], prm[self.N_MAX]
         viscous = prm[self.VISCOUS] > 0.5
         # The surface bracket relative to p_first: [-max_depth, min_i p_i).
         lower, upper = -max_depth, [low - 1e-9 for low in lo]
-        n = [th[5 * i + 1] for i in axes]
-        pe = [min(max(sg[j] * th[5 * i + 4] - origin[j], lower), upper[j])
+        n = [th[_MODEL_AXIS[i]][_N] for i in axes]
+        pe = [min(max(sg[j] * th[_MODEL_AXIS[i]][_PE] - origin[j], lower), upper[j])
               for j, i in enumerate(axes)]
-        mu = [ax[3 + i] for i in axes]
+        mu = [ax[_MU_X + i] for i in axes]
         # Columns that do not depend on (n, p_e): x', F, p, 1, p x' (masked).
         cols = np.empty((len(axes), 11, w))
         if m is None:
             cols[:, 2] = vs
-            cols[:, 7] = data[:, 0] * s
+            cols[:, 7] = data[:, _F_ROW] * s
             cols[:, 8] = pc
             cols[:, 9] = 1.0
         else:
             cols[:, 2] = vs * m
-            cols[:, 7] = data[:, 0] * s * m
+            cols[:, 7] = data[:, _F_ROW] * s * m
             cols[:, 8] = pc * m
             cols[:, 9] = m
         cols[:, 10] = cols[:, 8] * vs
         light = cols[:, [0, 1, 2, 7]]
 
         def store(j, k, lam, b):
-            th[5 * axes[j]:5 * axes[j] + 5] = k, n[j], lam, b, sg[j] * (pe[j] + origin[j])
+            th[_MODEL_AXIS[axes[j]]] = k, n[j], lam, b, sg[j] * (pe[j] + origin[j])
 
         iterations, it = int(prm[self.ITERATIONS]), -1
         while it + 1 < iterations:
@@ -281,7 +335,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                             and (sol[j] is None or cand[3] < 0.5 * sol[j][3])):
                         n[j], pe[j], mu[j], sol[j] = 1.0, cand[4], _MU0, None
                         store(j, *cand[:3])
-                        cnt[0] += 1.0
+                        cnt[_ACCEPTED] += 1.0
                         if iterations == it + 1:
                             iterations += 1  # one more pass, from the candidate
                         continue
@@ -308,12 +362,12 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                     n[j], pe[j] = trial_n[j], trial_pe[j]
                     store(j, *new[:3])
                     mu[j] = max(mu[j] * 0.3, _MU_MIN)
-                    cnt[0] += 1.0
+                    cnt[_ACCEPTED] += 1.0
                 else:
                     mu[j] = min(mu[j] * 10.0, _MU_MAX)
-                    cnt[1] += 1.0
+                    cnt[_STEP_REJECTED] += 1.0
         for j, i in enumerate(axes):
-            ax[3 + i] = mu[j]
+            ax[_MU_X + i] = mu[j]
 
     def _gram(self, cols, pc, vs, valid, n, pe, full):
         """Per fitted axis the Gram matrix (nested lists) over the window of

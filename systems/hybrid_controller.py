@@ -5,17 +5,48 @@ import functools
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector, LeafSystem
 
+from systems.gain_schedule import MODES as SCHEDULE_MODES
 from systems.gain_schedule import default_bandwidth, scheduled_gains
+from systems.named_vectors import axis_fields, axis_slice, field_index, vector
 
 GAIN_SCHEDULES = ("paper", "estimate")
+
+# Parameter vector 0: the gains of eqs. (4)-(6).
+ControllerParameters = namedview("ControllerParameters", ["mass"] + axis_fields(
+    "kp1", "kd", "kp2", "bf", "lam", "bv_max") + ["implicit_damping"])
+# Parameter vector 1: the gain schedule and the guarded approach.
+ScheduleParameters = namedview("ScheduleParameters", [
+    "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"]
+    + axis_fields("max_approach_speed", "prior_stiffness"))
+# The discrete state (period > 0): the sample's outputs.
+ControllerState = namedview("ControllerState", axis_fields("control_force") + ["mode"]
+                            + axis_fields("velocity_command"))
+
+# Indices for the per-step code (systems.named_vectors); a per-axis
+# quantity's _X index is its x entry's, axis i's is that + i.
+_MASS = field_index(ControllerParameters, "mass")
+_IMPLICIT = field_index(ControllerParameters, "implicit_damping")
+_KP1_X, _KD_X, _KP2_X, _BF_X, _LAM_X, _BV_MAX_X = (
+    field_index(ControllerParameters, f"{name}_x")
+    for name in ("kp1", "kd", "kp2", "bf", "lam", "bv_max"))
+_ZETA, _BANDWIDTH, _K_MAX, _T = (
+    field_index(ScheduleParameters, name) for name in (
+        "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"))
+_PRIOR_X = field_index(ScheduleParameters, "prior_stiffness_x")
+_V_MAX = axis_slice(ScheduleParameters, "max_approach_speed")
+_FC, _VELOCITY = (axis_slice(ControllerState, name)
+                  for name in ("control_force", "velocity_command"))
+_MODE = field_index(ControllerState, "mode")
 
 
 def motion_control(mass, kp1, kd, p, v, pd, vd, ad):
     """Eq. (4), motion branch, in its stable form:
     F_c = M p''_d - k_p1 (p - p_d) - k_d (p' - p'_d).
-    (As printed, + k_p1 (p - p_d) + k_d p' is positive feedback.)"""
+    (As printed, + k_p1 (p - p_d) + k_d p' is positive feedback: docs/design.md,
+    "The sign of eq. (4)".)"""
     return mass * ad - kp1 * (p - pd) - kd * (v - vd)
 
 
@@ -55,6 +86,32 @@ class HybridController(LeafSystem):
     control with virtual semi-active damping otherwise, on all three axes
     together.
 
+    .. pydrake_system::
+
+        name: HybridController
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - desired_state
+        - desired_force
+        - virtual_desired_position
+        - has_estimate
+        - stiffness
+        - damping
+        output_ports:
+        - control_force
+        - mode
+        - velocity_command
+
+    measured_state (6) is [p, p'], measured_force (3) the sensor's reading,
+    contact (1) its flag, desired_state (9) [p_d, p'_d, p''_d],
+    desired_force (3) F_d, virtual_desired_position (3) p_fd and
+    has_estimate (3) the estimator's; stiffness (3) and damping (3), the
+    estimate (k, b), are read only with gain_schedule "estimate".
+    control_force (3) is F_c, mode (1) 0 in motion control and 1 in force
+    control; velocity_command (3) exists with period > 0 only.
+
     Fallbacks, so that the command stays finite and bounded whatever the
     sensor and the estimator report: while an axis has no estimate yet, or
     its p_fd is not finite, its virtual damping is b_v_max (the damping eq.
@@ -72,42 +129,38 @@ class HybridController(LeafSystem):
         v[n+1] = v[n] + T (F_c - F) / M,
     or, with implicit_damping, with the force branch's damping taken at the
     new velocity, v[n+1] = (v[n] + T (F_d + k_p2 (F_d - F) - F) / M) /
-    (1 + T b_sem / M), which stays stable for any b_sem (REFERENCE.md
-    section 2). The motion branch is always explicit.
+    (1 + T b_sem / M): the damping alone then scales the velocity by
+    1 / (1 + T b_sem / M), inside the unit circle for any b_sem >= 0, where
+    the explicit step's 1 - T b_sem / M leaves it once T b_sem / M > 2
+    (docs/design.md, "Sampling limits"). The motion branch is always
+    explicit.
 
-    Gain schedule. With gain_schedule "paper" the force branch uses the fixed
-    k_p2 and b_sem = b_f + b_v of eqs. (4)-(6). With "estimate" it uses, per
-    axis, systems.gain_schedule.scheduled_gains of the estimator's (k, b)
-    (the stiffness and damping inputs): k_p2 and b_sem (replacing b_f + b_v)
-    placing the sampled contact loop at target_bandwidth with damping_ratio.
-    Until an axis's estimate is accepted the gains assume
-    max_expected_stiffness: accepted means has_estimate is 1 and k differs
-    from prior_stiffness (the estimators start from their prior z0 and hold
-    it until their first fit is accepted; None: has_estimate alone). The loop is
-    modelled as schedule_mode "force" (the command is a force; latency 0 with
-    period 0, else one period) or "speed" (the velocity command of the
-    speed-control mode, one period of latency), sampled every
-    schedule_period (with period 0 the plant's step; with period > 0 the
-    period). target_bandwidth 0 means gain_schedule.default_bandwidth.
+    Gain schedule (one of GAIN_SCHEDULES). With gain_schedule "paper" the
+    force branch uses the fixed k_p2 and b_sem = b_f + b_v of eqs. (4)-(6).
+    With "estimate" it uses, per axis, systems.gain_schedule.scheduled_gains
+    of the estimator's (k, b) (the stiffness and damping inputs): k_p2 and
+    b_sem (replacing b_f + b_v) placing the sampled contact loop at
+    target_bandwidth with damping_ratio. Until an axis's estimate is
+    accepted the gains assume max_expected_stiffness: accepted means
+    has_estimate is 1 and k differs from prior_stiffness (the estimators
+    start from their prior z0 and hold it until their first fit is
+    accepted; None: has_estimate alone). The loop is modelled as
+    schedule_mode (one of SCHEDULE_MODES) "force" (the command is a force;
+    latency 0 with period 0, else one period) or "speed" (the velocity
+    command of the speed-control mode, one period of latency), sampled
+    every schedule_period (with period 0 the plant's step; with period > 0
+    the period). target_bandwidth 0 means gain_schedule.default_bandwidth.
 
     Guarded approach: max_approach_speed (per axis, inf = off) limits the
     motion branch's speed (guarded_motion_control).
 
-    Input ports:
-      measured_state (6): [p, p'];  measured_force (3);  contact (1);
-      desired_state (9): [p_d, p'_d, p''_d];  desired_force (3): F_d;
-      virtual_desired_position (3): p_fd;  has_estimate (3);
-      stiffness (3), damping (3): the estimate (k, b), read only with
-      gain_schedule "estimate".
-    Output ports:
-      control_force (3): F_c;  mode (1): 0 motion control, 1 force control;
-      velocity_command (3) (period > 0 only).
-    Parameters: (vector 0) mass M (1), k_p1, k_d, k_p2, b_f, lambda,
-      b_v_max (3 each), implicit_damping (1: 0 or 1); (vector 1) damping
-      ratio, target bandwidth (rad/s, the default resolved), max expected
-      stiffness (N/m), schedule period (s), max approach speed (3, m/s),
-      prior stiffness (3, N/m; NaN: none).
-    Discrete state (period > 0): [F_c (3), mode (1), velocity command (3)].
+    Parameters: vector 0 is ControllerParameters (mass M; k_p1, k_d, k_p2,
+    b_f, lam (lambda) and b_v_max per axis; implicit_damping, 0 or 1);
+    vector 1 is ScheduleParameters (damping ratio, target bandwidth in rad/s with the
+    default resolved, max expected stiffness in N/m, schedule period in s,
+    max approach speed per axis in m/s, prior stiffness per axis in N/m,
+    NaN: none). Discrete state (period > 0): ControllerState, [F_c (3),
+    mode (1), velocity command (3)].
     """
 
     def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max, period=0.0,
@@ -125,7 +178,7 @@ class HybridController(LeafSystem):
                              f"(got {gain_schedule!r})")
         self.gain_schedule = gain_schedule
         self.schedule_mode = schedule_mode or ("force" if period == 0 else "speed")
-        if self.schedule_mode not in ("force", "speed"):
+        if self.schedule_mode not in SCHEDULE_MODES:
             raise ValueError(f"schedule_mode must be 'force' or 'speed' "
                              f"(got {schedule_mode!r})")
         self.schedule_latency = 0 if period == 0 else 1
@@ -147,14 +200,14 @@ class HybridController(LeafSystem):
             raise ValueError("max_approach_speed must be > 0 (inf: off)")
         if np.any(np.isfinite(v_max) & ~(np.broadcast_to(np.asarray(kd, float), (3,)) > 0)):
             raise ValueError("kd must be > 0 on an axis with a max_approach_speed")
-        vec = [np.broadcast_to(np.asarray(g, float), (3,)) for g in
-               (kp1, kd, kp2, bf, lam, bv_max)]
-        self.DeclareNumericParameter(BasicVector(np.concatenate(
-            [[mass], *vec, [1.0 if implicit_damping else 0.0]])))
-        self.DeclareNumericParameter(BasicVector(np.concatenate(
-            [[damping_ratio, target_bandwidth, max_expected_stiffness, T], v_max,
-             np.broadcast_to(np.asarray(math.nan if prior_stiffness is None
-                                        else prior_stiffness, float), (3,))])))
+        self._gains = self.DeclareNumericParameter(BasicVector(vector(
+            ControllerParameters, mass=mass, kp1=kp1, kd=kd, kp2=kp2, bf=bf, lam=lam,
+            bv_max=bv_max, implicit_damping=1.0 if implicit_damping else 0.0)))
+        self._schedule = self.DeclareNumericParameter(BasicVector(vector(
+            ScheduleParameters, damping_ratio=damping_ratio, target_bandwidth=target_bandwidth,
+            max_expected_stiffness=max_expected_stiffness, schedule_period=T,
+            max_approach_speed=v_max,
+            prior_stiffness=math.nan if prior_stiffness is None else prior_stiffness)))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
         self._contact = self.DeclareVectorInputPort("contact", 1)
@@ -166,12 +219,13 @@ class HybridController(LeafSystem):
         self._b = self.DeclareVectorInputPort("damping", 3)
         self.period = float(period)
         if self.period > 0:
-            held = self.DeclareDiscreteState(
-                np.concatenate([np.zeros(4), np.asarray(initial_velocity, float)]))
+            held = self.DeclareDiscreteState(vector(
+                ControllerState, control_force=0.0, mode=0.0,
+                velocity_command=initial_velocity))
             self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
             deps = {self.discrete_state_ticket(held)}
-            for name, sl in (("control_force", slice(0, 3)), ("mode", slice(3, 4)),
-                             ("velocity_command", slice(4, 7))):
+            for name, sl in (("control_force", _FC), ("mode", slice(_MODE, _MODE + 1)),
+                             ("velocity_command", _VELOCITY)):
                 self.DeclareVectorOutputPort(
                     name, sl.stop - sl.start,
                     lambda c, o, sl=sl: o.set_value(c.get_discrete_state(0).value()[sl]),
@@ -189,55 +243,56 @@ class HybridController(LeafSystem):
 
     def _sample(self, context, discrete_state):
         fc, mode, b_sem = self._control(context)
-        prm = context.get_numeric_parameter(0).value().tolist()
-        mass, dt = prm[0], self.period
+        prm = context.get_numeric_parameter(self._gains).value().tolist()
+        mass, dt = prm[_MASS], self.period
         fd = self._fd.Eval(context).tolist()
         # A dropout (NaN reading) carries no information: in contact no force
         # error (F = F_d), in free motion no force (what the sensor read).
         f = [fi if math.isfinite(fi) else (fd[i] if mode else 0.0)
              for i, fi in enumerate(self._force.Eval(context).tolist())]
-        v = discrete_state.value(0)[4:].tolist()
-        if mode and prm[19] > 0.5:  # implicit damping: b_sem acts on v[n+1]
+        v = discrete_state.value(0)[_VELOCITY].tolist()
+        if mode and prm[_IMPLICIT] > 0.5:  # implicit damping: b_sem acts on v[n+1]
             v = [(v[i] + dt * (fc[i] + b_sem[i] * self._state.Eval(context)[3 + i] - f[i])
                   / mass) / (1.0 + dt * b_sem[i] / mass) for i in range(3)]
         else:
             v = [v[i] + dt * (fc[i] - f[i]) / mass for i in range(3)]
-        discrete_state.set_value(0, np.array(fc + [mode] + v))
+        discrete_state.set_value(0, np.array(fc + [mode] + v))  # ControllerState's order
 
     def _control(self, context):
         """(F_c, mode, b_sem) from the current inputs: eq. (4)."""
-        x = self._state.Eval(context).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
-        mass = prm[0]
+        x = self._state.Eval(context).tolist()  # [p, p']
+        prm = context.get_numeric_parameter(self._gains).value().tolist()
+        mass = prm[_MASS]
         if not self._contact.Eval(context)[0] > 0.5:  # ||F|| = 0
-            des = self._desired.Eval(context).tolist()
-            v_max = context.get_numeric_parameter(1).value()[4:7].tolist()
-            return [motion_control(mass, prm[1 + i], prm[4 + i], x[i], x[3 + i],
+            des = self._desired.Eval(context).tolist()  # [p_d, p'_d, p''_d]
+            v_max = context.get_numeric_parameter(self._schedule).value()[_V_MAX].tolist()
+            return [motion_control(mass, prm[_KP1_X + i], prm[_KD_X + i], x[i], x[3 + i],
                                    des[i], des[3 + i], des[6 + i])
                     if math.isinf(v_max[i]) else
-                    guarded_motion_control(mass, prm[1 + i], prm[4 + i], x[i], x[3 + i],
-                                           des[i], des[3 + i], des[6 + i], v_max[i])
+                    guarded_motion_control(mass, prm[_KP1_X + i], prm[_KD_X + i], x[i],
+                                           x[3 + i], des[i], des[3 + i], des[6 + i], v_max[i])
                     for i in range(3)], 0.0, None
         f = self._force.Eval(context).tolist()
         fd = self._fd.Eval(context).tolist()
         if self.gain_schedule == "estimate":
-            return self._scheduled_force(context, x, f, fd, mass, prm[19] > 0.5)
+            return self._scheduled_force(context, x, f, fd, mass, prm[_IMPLICIT] > 0.5)
         pfd = self._pfd.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
-        b_sem = [semi_active_damping(prm[10 + i], prm[13 + i], prm[16 + i], x[i],
-                                     pfd[i] if has[i] > 0.5 and math.isfinite(pfd[i])
+        b_sem = [semi_active_damping(prm[_BF_X + i], prm[_LAM_X + i], prm[_BV_MAX_X + i],
+                                     x[i], pfd[i] if has[i] > 0.5 and math.isfinite(pfd[i])
                                      else None) for i in range(3)]
-        return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], prm[7 + i],
-                              b_sem[i], x[3 + i]) for i in range(3)], 1.0, b_sem
+        return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i],
+                              prm[_KP2_X + i], b_sem[i], x[3 + i]) for i in range(3)], \
+            1.0, b_sem
 
     def _scheduled_force(self, context, x, f, fd, mass, implicit):
         """The force branch with gain_schedule "estimate": eq. (4) with k_p2 and
-        b_sem from scheduled_gains of the estimate (k, b)."""
-        prm = context.get_numeric_parameter(1).value().tolist()
-        zeta, w, k_max, T, prior = prm[0], prm[1], prm[2], prm[3], prm[7:10]
+        b_sem from scheduled_gains of the estimate (k, b); x is [p, p']."""
+        prm = context.get_numeric_parameter(self._schedule).value().tolist()
+        zeta, w, k_max, T = prm[_ZETA], prm[_BANDWIDTH], prm[_K_MAX], prm[_T]
         k, b = self._k.Eval(context).tolist(), self._b.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
-        accepted = [has[i] > 0.5 and k[i] != prior[i] for i in range(3)]
+        accepted = [has[i] > 0.5 and k[i] != prm[_PRIOR_X + i] for i in range(3)]
         gains = [_scheduled(float(k[i]), float(b[i]), accepted[i], k_max, mass, T,
                             zeta, w, self.schedule_mode, self.schedule_latency, implicit)
                  for i in range(3)]

@@ -4,37 +4,63 @@ peer estimator drops in where the paper's estimator stands."""
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import LeafSystem
+
+from systems.named_vectors import axis_fields, axis_slice, field_index
+
+# Discrete state group 0 of every estimator: the published estimate.
+EstimateState = namedview("EstimateState", axis_fields(
+    "k", "b", "p_e", "p_fd", "has_estimate"))
+# The index of each quantity's x entry (axis i's is that + i), for the
+# per-sample loops, which work on the estimate as a list.
+K_X, B_X, PE_X, PFD_X, HAS_X = (field_index(EstimateState, f"{name}_x") for name in
+                                ("k", "b", "p_e", "p_fd", "has_estimate"))
 
 
 class ImpedanceEstimatorBase(LeafSystem):
     """Samples force and kinematics every `period` and estimates, per axis,
     the Kelvin-Voigt stiffness k, damping b and surface position p_e.
 
-    Input ports:
-      measured_force (3): the thresholded sensor's reading.
-      contact (1): the sensor's contact flag (1.0 while ||F|| > beta).
-      measured_state (6): [p, p'] of the end effector.
-      desired_force (3): F_d, for the virtual desired position.
-    Output ports (from the discrete state, so they change once a period):
-      stiffness (3), damping (3), surface_position (3),
-      virtual_desired_position (3): p_fd = p_e + F_d / k (Section 2), with
-        F_d sampled with the estimate,
-      has_estimate (3): 1.0 on an axis once it has an estimate. Before that,
-        surface_position and virtual_desired_position are 0 and carry no
-        information; stiffness and damping hold the prior.
-      estimate (15): all of the above, [k, b, p_e, p_fd, has] (for logging).
+    .. pydrake_system::
 
-    Discrete state group 0 is the estimate [k (3), b (3), p_e (3), p_fd (3),
-    has (3)]; subclasses declare further groups and implement
-    `_update(context, discrete_state)`, called every period, which ends with
-    `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a smaller k
-    is no stiffness: F_d / k overflows p_fd).
+        name: ImpedanceEstimatorBase
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Input ports: measured_force (3), the thresholded sensor's reading;
+    contact (1), the sensor's contact flag (1.0 while ||F|| > beta);
+    measured_state (6), [p, p'] of the end effector; desired_force (3),
+    F_d, for the virtual desired position.
+
+    Output ports (from the discrete state, so they change once a period):
+    stiffness (3), damping (3), surface_position (3),
+    virtual_desired_position (3): p_fd = p_e + F_d / k (Section 2), with F_d
+    sampled with the estimate; has_estimate (3): 1.0 on an axis once it has
+    an estimate. Before that, surface_position and virtual_desired_position
+    are 0 and carry no information; stiffness and damping hold the prior.
+    estimate (15): all of the above, [k, b, p_e, p_fd, has] (for logging).
+
+    Discrete state group 0 is the estimate, EstimateState: [k (3), b (3),
+    p_e (3), p_fd (3), has_estimate (3)]; subclasses declare further groups
+    and implement `_update(context, discrete_state)`, called every period,
+    which ends with `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a
+    smaller k is no stiffness: F_d / k overflows p_fd).
     """
 
     MIN_STIFFNESS = 1e-6  # N/m
-    K, B, PE, PFD, HAS = (slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12),
-                          slice(12, 15))
+    K, B, PE, PFD, HAS = (axis_slice(EstimateState, name) for name in
+                          ("k", "b", "p_e", "p_fd", "has_estimate"))
 
     def __init__(self, period, initial_stiffness, initial_damping, offset=0.0):
         super().__init__()
@@ -49,9 +75,9 @@ class ImpedanceEstimatorBase(LeafSystem):
         self._contact = self.DeclareVectorInputPort("contact", 1)
         self._measured_state = self.DeclareVectorInputPort("measured_state", 6)
         self._desired_force = self.DeclareVectorInputPort("desired_force", 3)
-        self._estimate = self.DeclareDiscreteState(
-            np.concatenate([k0, b0, np.zeros(9)]))
-        self.DeclareStateOutputPort("estimate", self._estimate)
+        estimate = self.DeclareDiscreteState(np.concatenate([k0, b0, np.zeros(9)]))
+        self.DeclareStateOutputPort("estimate", estimate)
+        self._estimate = int(estimate)  # as an int, which pybind passes fastest
         xd = {self.xd_ticket()}
         for name, sl in (("stiffness", self.K), ("damping", self.B),
                          ("surface_position", self.PE),
@@ -59,13 +85,13 @@ class ImpedanceEstimatorBase(LeafSystem):
                          ("has_estimate", self.HAS)):
             self.DeclareVectorOutputPort(
                 name, 3, lambda c, o, sl=sl: o.set_value(
-                    c.get_discrete_state(0).value()[sl]),
+                    c.get_discrete_state(self._estimate).value()[sl]),
                 prerequisites_of_calc=xd)
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
 
     def _finite_sample(self, context, discrete_state, counters, rejected):
         """The sample (F, [p, p'], F_d) as lists, or None if any of it is not
-        finite, in which case counters[rejected] (group `counters`) is
+        finite, in which case entry `rejected` of state group `counters` is
         incremented: a bad sample changes nothing but that counter."""
         f = self._measured_force.Eval(context).tolist()
         x = self._measured_state.Eval(context).tolist()
@@ -78,11 +104,11 @@ class ImpedanceEstimatorBase(LeafSystem):
         return None
 
     def _store_estimate(self, context, discrete_state, est):
-        """Write est = [k, b, p_e, (ignored), has] as lists, with p_fd."""
+        """Write est, EstimateState as a list, with its p_fd computed."""
         fd = self._desired_force.Eval(context).tolist()
         for i in range(3):
-            est[9 + i] = est[6 + i] + fd[i] / est[i]  # p_fd = p_e + F_d / k
-        discrete_state.set_value(0, np.array(est))
+            est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]  # p_fd = p_e + F_d / k
+        discrete_state.set_value(self._estimate, np.array(est))
 
     def _update(self, context, discrete_state):
         raise NotImplementedError

@@ -4,13 +4,40 @@ detected, and the stiffness is force over penetration from there."""
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import ImpedanceEstimatorBase
+from systems.impedance_estimator_base import HAS_X, K_X, PE_X, ImpedanceEstimatorBase
+from systems.named_vectors import field_index, vector
+
+NaiveParameters = namedview("NaiveParameters", ["min_penetration"])
+# State group 1.
+NaiveCounters = namedview("NaiveCounters", ["updates", "held", "rejected"])
+_MIN_PENETRATION = field_index(NaiveParameters, "min_penetration")
+_UPDATES, _HELD, _REJECTED = (field_index(NaiveCounters, name)
+                              for name in NaiveCounters.get_fields())
 
 
 class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
     """Detection position as surface, static force over penetration as k.
+
+    .. pydrake_system::
+
+        name: NaiveImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Ports as ImpedanceEstimatorBase's.
 
     Per axis: p_e = p at the axis's first contact sample (the detection
     position, never revised); then k = F / (p - p_e) while |p - p_e| is at
@@ -23,40 +50,43 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
     read as stiffness.
 
     Discrete state groups beyond the base's estimate:
-      1 counters (3): [stiffness updates, samples held below
+      1 counters (3), NaiveCounters: [stiffness updates, samples held below
         min_penetration (or with k <= 0), rejected non-finite samples].
-    Parameters (one vector): min_penetration (m).
+    Parameters (one vector), NaiveParameters: min_penetration (m).
     """
 
     def __init__(self, period, z0, min_penetration=1e-4, offset=0.0):
         super().__init__(period, z0[0], z0[1], offset)
         if not 0.0 < float(min_penetration) < math.inf:
             raise ValueError(f"min_penetration must be > 0, got {min_penetration!r}")
-        self.DeclareNumericParameter(BasicVector(np.array([min_penetration], float)))
-        self.DeclareDiscreteState(np.zeros(3))
+        self.DeclareNumericParameter(BasicVector(vector(
+            NaiveParameters, min_penetration=min_penetration)))
+        self._counters = int(self.DeclareDiscreteState(
+            np.zeros(len(NaiveCounters.get_fields()))))
 
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        sample = self._finite_sample(context, discrete_state, 1, 2)
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, fd = sample
-        cnt = discrete_state.value(1).tolist()
-        min_pen = context.get_numeric_parameter(0).GetAtIndex(0)
-        est = discrete_state.value(0).tolist()
+        cnt = discrete_state.value(self._counters).tolist()
+        min_pen = context.get_numeric_parameter(0).GetAtIndex(_MIN_PENETRATION)
+        est = discrete_state.value(self._estimate).tolist()
+        p = x[:3]
         for i in range(3):
             if f[i] == 0.0:  # this axis is not touching its surface
                 continue
-            if est[12 + i] == 0.0:  # first detection: the surface is here
-                est[6 + i], est[12 + i] = x[i], 1.0
+            if est[HAS_X + i] == 0.0:  # first detection: the surface is here
+                est[PE_X + i], est[HAS_X + i] = p[i], 1.0
                 continue
-            d = x[i] - est[6 + i]
+            d = p[i] - est[PE_X + i]
             k = f[i] / d if abs(d) >= min_pen else 0.0  # k = F / (p - p_e)
             if self.MIN_STIFFNESS <= k < math.inf:
-                est[i] = k
-                cnt[0] += 1.0
+                est[K_X + i] = k
+                cnt[_UPDATES] += 1.0
             else:
-                cnt[1] += 1.0
+                cnt[_HELD] += 1.0
         self._store_estimate(context, discrete_state, est)
-        discrete_state.set_value(1, np.array(cnt))
+        discrete_state.set_value(self._counters, np.array(cnt))

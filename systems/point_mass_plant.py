@@ -3,8 +3,7 @@ pressing on its own Kelvin-Voigt surface (eq. (2)).
 
 The equations are written once, in Drake's symbolic algebra, and become a
 SymbolicVectorSystem: Drake evaluates them in C++ every step, so the plant
-costs the 0.2 ms loop no Python call (as a Python LeafSystem it was a
-quarter of the loop's time)."""
+costs the loop no Python call."""
 
 import numpy as np
 from scipy.linalg import expm
@@ -113,17 +112,23 @@ class PointMassPlant(Diagram):
     Built from Drake's SymbolicVectorSystem ("point_mass", state [p, p']) and
     a Demultiplexer ("split").
 
-    Input port:
-      control_force (3): F_c, held over the step.
-    Output ports:
-      state (6): [p, p'] after the most recent step.
-      contact_force (3): F_e at that state (what a perfect sensor would read).
+    .. pydrake_system::
+
+        name: PointMassPlant
+        input_ports:
+        - control_force
+        output_ports:
+        - state
+        - contact_force
+
+    control_force (3) is F_c, held over the step; state (6) is [p, p'] after
+    the most recent step; contact_force (3) is F_e at that state (what a
+    perfect sensor would read).
     Parameters: stiffness, damping, surface_position, viscous_friction (3
       each) and mass are numbers in the plant's equations, not Context
-      parameters: as symbolic parameters every coefficient is re-evaluated
-      each step, and the step cost 4.6 times as much (measured on the plant
-      alone); rebuild the plant to change them. They are readable as
-      attributes.
+      parameters: as symbolic parameters every coefficient would be
+      re-evaluated each step; rebuild the plant to change them. They are
+      readable as attributes.
     Initial state: SymbolicVectorSystem's default state is zero;
       `initialize_context` sets [initial_position, initial_velocity].
     """

@@ -1,13 +1,37 @@
-"""The classic peer (REFERENCE.md section 2): recursive least squares with a
-forgetting factor on the Kelvin-Voigt law written linearly,
-F = k p + b p' + c with c = -k p_e."""
+"""The classic peer: recursive least squares with a forgetting factor on the
+Kelvin-Voigt law written linearly, F = k p + b p' + c with c = -k p_e, the
+standard on-line identification of a linear environment (the paper's
+estimator with anchor "mean" fits the same model by batch least squares
+over its window)."""
 
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import ImpedanceEstimatorBase
+from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X,
+                                              ImpedanceEstimatorBase)
+from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
+
+# A symmetric 3x3 per axis stored as its upper triangle (the covariances).
+SYM3_ENTRIES = ("p11", "p12", "p13", "p22", "p23", "p33")
+
+
+RlsParameters = namedview("RlsParameters", [
+    "forgetting_factor", "noise_variance", "initial_covariance_k",
+    "initial_covariance_b", "initial_covariance_c", "min_position_change",
+    "min_velocity_change", "min_information", "max_normalized_trace"])
+# State group 1: theta = [k, b, c] per axis; group 2: its covariance.
+RlsTheta, _THETA_AXIS = per_axis_view("RlsTheta", ("k", "b", "c"))
+RlsCovariance, _COV_AXIS = per_axis_view("RlsCovariance", SYM3_ENTRIES)
+# State group 3: the first contact position and the last sample used.
+RlsReference = namedview("RlsReference", axis_fields("p0", "p", "v"))
+_P0_X, _P_X, _V_X = (field_index(RlsReference, f"{name}_x") for name in ("p0", "p", "v"))
+# State group 4.
+RlsCounters = namedview("RlsCounters", ["updates", "skipped", "discarded", "rejected"])
+_UPDATES, _SKIPPED, _DISCARDED, _REJECTED = (
+    field_index(RlsCounters, name) for name in RlsCounters.get_fields())
 
 
 def sym3_is_positive_definite(a, eps=1e-13):
@@ -52,6 +76,24 @@ def check_positive(name, value, allow_zero=False):
 class RlsImpedanceEstimator(ImpedanceEstimatorBase):
     """Recursive least squares with exponential forgetting, per axis.
 
+    .. pydrake_system::
+
+        name: RlsImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+
+    Ports as ImpedanceEstimatorBase's.
+
     Model: F = k (p - p0) + b p' + c, linear in theta = [k, b, c] with the
       regressor phi = [p - p0, p', 1]. p0 is the axis's first contact
       position: measuring p from p0 is an exact reparametrisation of
@@ -78,18 +120,22 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
       as the least-squares state but not published (the estimate holds).
 
     Discrete state groups beyond the base's estimate:
-      1 theta (9): per axis [k, b, c] (c relative to p0, as above).
-      2 covariance (18): per axis (P11, P12, P13, P22, P23, P33) of theta.
-      3 reference (9): [p0 (3), p and p' of the last sample used (3 + 3)].
-      4 counters (4): [updates, samples skipped (no motion or no
-        information), updates discarded or not published, rejected
+      1 theta (9), RlsTheta: per axis [k, b, c] (c relative to p0, as above).
+      2 covariance (18), RlsCovariance: per axis (P11, P12, P13, P22, P23,
+        P33) of theta.
+      3 reference (9), RlsReference: [p0 (3), p and p' of the last sample
+        used (3 + 3)].
+      4 counters (4), RlsCounters: [updates, samples skipped (no motion or
+        no information), updates discarded or not published, rejected
         non-finite samples].
-    Parameters (one vector): forgetting_factor, noise_variance (N^2),
-      initial_covariance (3: (N/m)^2, (N s/m)^2, N^2), min_position_change
-      (m), min_velocity_change (m/s), min_information, max_normalized_trace.
+    Parameters (one vector), RlsParameters: forgetting_factor,
+      noise_variance (N^2), initial_covariance (3: (N/m)^2, (N s/m)^2, N^2),
+      min_position_change (m), min_velocity_change (m/s), min_information,
+      max_normalized_trace.
     """
 
-    (LAMBDA, R, P0K, P0B, P0C, MIN_DP, MIN_DV, MIN_INFO, MAX_TRACE) = range(9)
+    (LAMBDA, R, P0K, P0B, P0C, MIN_DP, MIN_DV, MIN_INFO, MAX_TRACE) = (
+        field_index(RlsParameters, name) for name in RlsParameters.get_fields())
 
     def __init__(self, period, z0, forgetting_factor=0.995, noise_variance=0.01,
                  initial_covariance=(1e12, 1e6, 1e4), min_position_change=1e-7,
@@ -107,66 +153,71 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
         if not float(max_normalized_trace) >= 3.0:
             raise ValueError("max_normalized_trace must be >= 3 (the trace of "
                              f"P0 / P0), got {max_normalized_trace!r}")
-        self.DeclareNumericParameter(BasicVector(np.array(
-            [forgetting_factor, r, *p0, min_dp, min_dv, min_info,
-             max_normalized_trace], float)))
-        self.DeclareDiscreteState(np.zeros(9))
-        self.DeclareDiscreteState(np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3))
-        self.DeclareDiscreteState(np.zeros(9))
-        self.DeclareDiscreteState(np.zeros(4))
+        self.DeclareNumericParameter(BasicVector(vector(
+            RlsParameters, forgetting_factor=forgetting_factor, noise_variance=r,
+            initial_covariance_k=p0[0], initial_covariance_b=p0[1],
+            initial_covariance_c=p0[2], min_position_change=min_dp,
+            min_velocity_change=min_dv, min_information=min_info,
+            max_normalized_trace=max_normalized_trace)))
+        self._theta = int(self.DeclareDiscreteState(np.zeros(9)))
+        self._covariance = int(self.DeclareDiscreteState(
+            np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3)))
+        self._reference = int(self.DeclareDiscreteState(np.zeros(9)))
+        self._counters = int(self.DeclareDiscreteState(np.zeros(4)))
 
     def covariances(self, context):
         """The three 3x3 covariances of theta = [k, b, c] in the context."""
-        return sym3_matrices(context.get_discrete_state(2).value())
+        return sym3_matrices(context.get_discrete_state(self._covariance).value())
 
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
             return
-        sample = self._finite_sample(context, discrete_state, 4, 3)
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, fd = sample
-        cnt = discrete_state.value(4).tolist()
+        cnt = discrete_state.value(self._counters).tolist()
         prm = context.get_numeric_parameter(0).value().tolist()
         inv_lambda, r = 1.0 / prm[self.LAMBDA], prm[self.R]
         p0k, p0b, p0c = prm[self.P0K], prm[self.P0B], prm[self.P0C]
         min_dp, min_dv = prm[self.MIN_DP], prm[self.MIN_DV]
         min_s, max_tr = prm[self.MIN_INFO] * r, prm[self.MAX_TRACE]
-        est = discrete_state.value(0).tolist()
-        th = discrete_state.value(1).tolist()
-        cov = discrete_state.value(2).tolist()
-        ref = discrete_state.value(3).tolist()
+        est = discrete_state.value(self._estimate).tolist()
+        th = discrete_state.value(self._theta).tolist()
+        cov = discrete_state.value(self._covariance).tolist()
+        ref = discrete_state.value(self._reference).tolist()
+        p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
             if fi == 0.0:  # this axis is not touching its surface
                 continue
-            pi, vi = x[i], x[3 + i]
-            j, q = 3 * i, 6 * i
-            if est[12 + i] == 0.0:  # first contact: theta0, P0 (see docstring)
-                c0 = fi - est[3 + i] * vi
-                th[j:j + 3] = est[i], est[3 + i], c0
-                cov[q:q + 6] = p0k, 0.0, 0.0, p0b, 0.0, p0c
-                ref[i], ref[3 + i], ref[6 + i] = pi, pi, vi
-                est[6 + i] = pi - c0 / est[i]
-                est[12 + i] = 1.0
+            pi, vi = p[i], v[i]
+            j, q = _THETA_AXIS[i], _COV_AXIS[i]
+            if est[HAS_X + i] == 0.0:  # first contact: theta0, P0 (see docstring)
+                c0 = fi - est[B_X + i] * vi
+                th[j] = est[K_X + i], est[B_X + i], c0
+                cov[q] = p0k, 0.0, 0.0, p0b, 0.0, p0c
+                ref[_P0_X + i], ref[_P_X + i], ref[_V_X + i] = pi, pi, vi
+                est[PE_X + i] = pi - c0 / est[K_X + i]
+                est[HAS_X + i] = 1.0
                 continue
-            if abs(pi - ref[3 + i]) < min_dp and abs(vi - ref[6 + i]) < min_dv:
-                cnt[1] += 1.0  # no motion since the last sample used: hold
+            if abs(pi - ref[_P_X + i]) < min_dp and abs(vi - ref[_V_X + i]) < min_dv:
+                cnt[_SKIPPED] += 1.0  # no motion since the last sample used: hold
                 continue
-            p11, p12, p13, p22, p23, p33 = cov[q:q + 6]
+            p11, p12, p13, p22, p23, p33 = cov[q]
             tr = p11 / p0k + p22 / p0b + p33 / p0c
             a = inv_lambda if tr * inv_lambda <= max_tr else max(1.0, max_tr / tr)
             p11, p12, p13, p22, p23, p33 = (p11 * a, p12 * a, p13 * a, p22 * a,
                                             p23 * a, p33 * a)
-            u = pi - ref[i]
+            u = pi - ref[_P0_X + i]
             g1 = p11 * u + p12 * vi + p13
             g2 = p12 * u + p22 * vi + p23
             g3 = p13 * u + p23 * vi + p33
             s = u * g1 + vi * g2 + g3
             if not s > min_s:
-                cnt[1] += 1.0  # the sample adds no information: hold
+                cnt[_SKIPPED] += 1.0  # the sample adds no information: hold
                 continue
-            k, b, c = th[j:j + 3]
+            k, b, c = th[j]
             inv_d = 1.0 / (r + s)
             e = (fi - (k * u + b * vi + c)) * inv_d
             k, b, c = k + g1 * e, b + g2 * e, c + g3 * e  # theta += K e
@@ -175,18 +226,19 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                    p23 - g2 * g3 * inv_d, p33 - g3 * g3 * inv_d)  # P- - g g'/(R + s)
             if not (math.isfinite(k + b + c) and all(map(math.isfinite, new))
                     and sym3_is_positive_definite(new)):
-                cnt[2] += 1.0
+                cnt[_DISCARDED] += 1.0
                 continue
-            th[j:j + 3] = k, b, c
-            cov[q:q + 6] = new
-            ref[3 + i], ref[6 + i] = pi, vi
-            cnt[0] += 1.0
-            if k >= self.MIN_STIFFNESS and math.isfinite(ref[i] - c / k):
-                est[i], est[3 + i], est[6 + i] = k, b, ref[i] - c / k
+            th[j] = k, b, c
+            cov[q] = new
+            ref[_P_X + i], ref[_V_X + i] = pi, vi
+            cnt[_UPDATES] += 1.0
+            p0 = ref[_P0_X + i]
+            if k >= self.MIN_STIFFNESS and math.isfinite(p0 - c / k):
+                est[K_X + i], est[B_X + i], est[PE_X + i] = k, b, p0 - c / k
             else:
-                cnt[2] += 1.0  # k <= 0 is not published: the estimate holds
+                cnt[_DISCARDED] += 1.0  # k <= 0 is not published: the estimate holds
         self._store_estimate(context, discrete_state, est)
-        discrete_state.set_value(1, np.array(th))
-        discrete_state.set_value(2, np.array(cov))
-        discrete_state.set_value(3, np.array(ref))
-        discrete_state.set_value(4, np.array(cnt))
+        discrete_state.set_value(self._theta, np.array(th))
+        discrete_state.set_value(self._covariance, np.array(cov))
+        discrete_state.set_value(self._reference, np.array(ref))
+        discrete_state.set_value(self._counters, np.array(cnt))

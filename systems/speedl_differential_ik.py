@@ -3,10 +3,15 @@ differential inverse kinematics into joint velocity and position commands
 that the arm's own joint servo tracks."""
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.symbolic import Variable
 from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import SymbolicVectorSystem
+
+from systems.named_vectors import vector
+
+SpeedlParameters = namedview("SpeedlParameters", ["hold_gain", "damping"])
 
 
 def damped_pseudoinverse_solve(J, V, damping):
@@ -29,8 +34,19 @@ def joint_command_ramp(nq):
 class SpeedlDifferentialIK(Diagram):
     """UR's speedl: `SpeedlSampler` (the differential IK, every `period`)
     and `joint_command_ramp` (the joint command between its updates, at the
-    plant's rate, in C++). Ports as SpeedlSampler's, with desired_state from
-    the ramp. Arguments: SpeedlSampler's."""
+    plant's rate, in C++).
+
+    .. pydrake_system::
+
+        name: SpeedlDifferentialIK
+        input_ports:
+        - velocity_command
+        - robot_state
+        output_ports:
+        - desired_state
+
+    The inputs are SpeedlSampler's; desired_state (2 nq) is the ramp's
+    [q, qdot] joint command. Arguments: SpeedlSampler's."""
 
     def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
                  hold_gain=10.0, damping=1e-3, qdot0=None):
@@ -59,11 +75,19 @@ class SpeedlSampler(LeafSystem):
     (by joint_command_ramp): desired q(t) = q_n + (t - t_n) qdot_n, desired
     qdot = qdot_n.
 
-    Input ports:
-      velocity_command (3): task frame; only its z component is executed.
-      robot_state (2 nq): the arm's measured [q, qdot].
-    Output port: command (2 nq + 1): [q_n, qdot_n, t_n], the state.
-    Parameters (one vector): hold_gain (1), damping (1).
+    .. pydrake_system::
+
+        name: SpeedlSampler
+        input_ports:
+        - velocity_command
+        - robot_state
+        output_ports:
+        - command
+
+    velocity_command (3) is in the task frame; only its z component is
+    executed. robot_state (2 nq) is the arm's measured [q, qdot]. command
+    (2 nq + 1) is [q_n, qdot_n, t_n], the state.
+    Parameters (one vector), SpeedlParameters: hold_gain (1), damping (1).
     Discrete state: [q_n (nq), qdot_n (nq), t_n (1)].
     The tool frame's start pose and the task frame are fixed at construction.
     A scratch plant Context evaluates the kinematics; it holds nothing
@@ -88,20 +112,25 @@ class SpeedlSampler(LeafSystem):
                          for j in plant.GetJointIndices(model_instance)
                          if plant.get_joint(j).num_velocities() == 1]
         self._vmax = plant.GetVelocityUpperLimits()[self._columns]
-        self.DeclareNumericParameter(BasicVector(np.array([hold_gain, damping])))
+        self.DeclareNumericParameter(BasicVector(vector(
+            SpeedlParameters, hold_gain=hold_gain, damping=damping)))
+        # The state's parts: q_n, qdot_n and t_n.
+        self._q, self._qdot, self._t = slice(0, nq), slice(nq, 2 * nq), 2 * nq
         self._command = self.DeclareVectorInputPort("velocity_command", 3)
         self._robot_state = self.DeclareVectorInputPort("robot_state", 2 * nq)
         qdot0 = np.zeros(nq) if qdot0 is None else np.asarray(qdot0, float)
         command = self.DeclareDiscreteState(np.concatenate([q0, qdot0, [0.0]]))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareStateOutputPort("command", command)
+        self._command_state = int(command)
 
     def _update(self, context, discrete_state):
-        gain, damping = context.get_numeric_parameter(0).value()
+        prm = SpeedlParameters(context.get_numeric_parameter(0).value())
+        gain, damping = prm.hold_gain, prm.damping
         nq, plant = self._nq, self._plant
-        x = discrete_state.value(0)
+        x = discrete_state.value(self._command_state)
         t = context.get_time()
-        q_cmd = x[:nq] + (t - x[2 * nq]) * x[nq:2 * nq]
+        q_cmd = x[self._q] + (t - x[self._t]) * x[self._qdot]
         measured = self._robot_state.Eval(context)
         plant.SetPositions(self._scratch, self._instance, measured[:nq])
         X_WT = self._frame.CalcPoseInWorld(self._scratch)
@@ -120,4 +149,4 @@ class SpeedlSampler(LeafSystem):
         scale = np.max(np.abs(qdot) / self._vmax)
         if scale > 1.0:
             qdot = qdot / scale
-        discrete_state.set_value(0, np.concatenate([q_cmd, qdot, [t]]))
+        discrete_state.set_value(self._command_state, np.concatenate([q_cmd, qdot, [t]]))

@@ -1,11 +1,24 @@
 """A wrist force/torque sensor read from a MultibodyPlant weld, tared."""
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector, LeafSystem
+
+from systems.named_vectors import axis_fields, axis_slice, field_index
+
+# R_AW's entries, row-major (the rotation from world to task frame).
+ROTATION_FIELDS = [f"r_aw_{row}{col}" for row in range(3) for col in range(3)]
+WristForceParameters = namedview("WristForceParameters", ["mass"] + axis_fields(
+    "com", "gravity") + ROTATION_FIELDS)
+_MASS = field_index(WristForceParameters, "mass")
+_COM, _GRAVITY = (axis_slice(WristForceParameters, name) for name in ("com", "gravity"))
+_R_AW = slice(field_index(WristForceParameters, ROTATION_FIELDS[0]),
+              field_index(WristForceParameters, ROTATION_FIELDS[-1]) + 1)
 
 
 def cross(a, b):
-    """a x b for 3-vectors (np.cross costs tens of microseconds a call)."""
+    """a x b for 3-vectors (np.cross's per-call overhead is large next to six
+    products)."""
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
                      a[0] * b[1] - a[1] * b[0]])
 
@@ -22,13 +35,22 @@ class TaredWristForce(LeafSystem):
     exerts on the environment (the paper's measured force F, positive when
     pressing), -F_environment, expressed in the task frame A (R_AW).
 
-    Input ports (a MultibodyPlant's outputs of the same names):
-      reaction_forces, body_poses, body_spatial_velocities,
-      body_spatial_accelerations.
-    Output port: force (3), in frame A (zero until the plant's first step,
-      when its sampled outputs are still all zero).
-    Parameters (one vector): mass m (1), r_B (3), gravity g_W (3), R_AW (9,
-      row-major).
+    .. pydrake_system::
+
+        name: TaredWristForce
+        input_ports:
+        - reaction_forces
+        - body_poses
+        - body_spatial_velocities
+        - body_spatial_accelerations
+        output_ports:
+        - force
+
+    The inputs are a MultibodyPlant's outputs of the same names. force (3)
+    is in frame A (zero until the plant's first step, when its sampled
+    outputs are still all zero).
+    Parameters (one vector), WristForceParameters: mass m (1), r_B (com, 3),
+    gravity g_W (3), R_AW (9, row-major).
     """
 
     def __init__(self, plant, weld, tool_body, R_AW, gravity=(0.0, 0.0, -9.81)):
@@ -67,7 +89,7 @@ class TaredWristForce(LeafSystem):
             output.set_value(np.zeros(3))
             return
         prm = context.get_numeric_parameter(0).value()
-        m, r_B, g, R_AW = prm[0], prm[1:4], prm[4:7], prm[7:16].reshape(3, 3)
+        m, r_B, g, R_AW = prm[_MASS], prm[_COM], prm[_GRAVITY], prm[_R_AW].reshape(3, 3)
         X_WB = poses.Eval(context)[self._body]
         V_WB = velocities.Eval(context)[self._body]
         A_WB = accelerations.Eval(context)[self._body]

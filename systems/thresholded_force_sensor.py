@@ -1,13 +1,17 @@
 """A force sensor that reads zero below a threshold beta (Section 2 of the
-paper), with the imperfections of a real one (REFERENCE.md section 5)."""
+paper), with the imperfections of a real one: noise, filtering, bias and its
+drift, quantisation, saturation, spikes, delay and dropouts (docs/design.md,
+"The sensor model")."""
 
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.symbolic import Variable, if_then_else
 from pydrake.systems.framework import BasicVector, Diagram, LeafSystem
 from pydrake.systems.primitives import SymbolicVectorSystem
 
+from systems.named_vectors import axis_fields, axis_slice, field_index, vector
 from systems.split_outputs import build_with_split_outputs
 
 
@@ -40,9 +44,42 @@ def sample_draws(seed, index):
 
 DROPOUT_MODES = ("stale", "nan")
 
+SensorParameters = namedview("SensorParameters", ["threshold"] + axis_fields(
+    "noise_std", "bias", "bias_walk_std") + [
+    "quantum", "range", "seed", "spike_probability", "spike_magnitude",
+    "dropout_probability"])
+# The discrete state's fixed part; the delay line (3 per sample of delay,
+# oldest first) follows it. The draws are sample_draws' nine numbers.
+SensorState = namedview("SensorState", axis_fields("filter", "walk") + ["index"]
+                        + axis_fields("noise_draw", "walk_draw")
+                        + ["dropout_draw", "spike_draw", "spike_sign_draw"]
+                        + axis_fields("last") + ["last_contact"])
+
+# Indices and slices for the per-sample code (systems.named_vectors).
+_THRESHOLD, _QUANTUM, _RANGE, _SEED, _SPIKE_PROBABILITY, _SPIKE_MAGNITUDE, \
+    _DROPOUT_PROBABILITY = (field_index(SensorParameters, name) for name in (
+        "threshold", "quantum", "range", "seed", "spike_probability", "spike_magnitude",
+        "dropout_probability"))
+_NOISE_STD, _BIAS, _BIAS_WALK_STD = (axis_slice(SensorParameters, name)
+                                     for name in ("noise_std", "bias", "bias_walk_std"))
+_DRAWS_START = field_index(SensorState, "noise_draw_x")
+# Within a sample's draws (sample_draws' order).
+_NOISE_DRAW_X, _WALK_DRAW_X, _DROPOUT_DRAW, _SPIKE_DRAW, _SPIKE_SIGN_DRAW = (
+    field_index(SensorState, name) - _DRAWS_START for name in (
+        "noise_draw_x", "walk_draw_x", "dropout_draw", "spike_draw", "spike_sign_draw"))
+
 
 class ThresholdedForceSensor(LeafSystem):
     """The measured force, as a real sensor reports it, every `period`:
+
+    .. pydrake_system::
+
+        name: ThresholdedForceSensor
+        input_ports:
+        - force
+        output_ports:
+        - measured_force
+        - contact
 
       r[n] = saturate(quantise(lowpass(u[n] + sigma w[n]) + bias[n])) + spike[n]
       y[n] = threshold_beta(dropout(r[n - delay]))
@@ -67,22 +104,25 @@ class ThresholdedForceSensor(LeafSystem):
     the point-mass simulations the plant, which samples it every step, sets
     the rate).
 
-    Input ports:
-      force (3): the true force.
-    Output ports:
-      measured_force (3), contact (1): 1.0 while the norm is above beta.
-    Parameters (one vector): threshold beta (1), noise_std sigma (3),
-      bias (3), bias_walk_std sigma_b (3, N/sqrt(s)), quantum (1), range (1),
-      seed (1), spike_probability (1), spike_magnitude (1),
+    force (3) is the true force; measured_force (3) the reading, contact
+    (1) 1.0 while the norm is above beta.
+    Parameters (one vector), SensorParameters: threshold beta (1), noise_std
+      sigma (3), bias (3), bias_walk_std sigma_b (3, N/sqrt(s)), quantum (1),
+      range (1), seed (1), spike_probability (1), spike_magnitude (1),
       dropout_probability (1).
-    Discrete state (only with a stateful stage on): [filter output y[n-1]
-      (3), walking bias (3), sample index n (1), this sample's draws (9),
-      last output (3), last contact flag (1), delay line (3 delay_samples,
-      oldest first)].
+    Discrete state (only with a stateful stage on): SensorState, [filter
+      output y[n-1] (3), walking bias (3), sample index n (1), this sample's
+      draws (9), last output (3), last contact flag (1)], then the delay
+      line (3 delay_samples, oldest first).
     """
 
-    FILTER, WALK, INDEX, DRAWS, LAST, LAST_CONTACT, DELAY = (
-        slice(0, 3), slice(3, 6), 6, slice(7, 16), slice(16, 19), 19, 20)
+    # The state's entries (SensorState), as indices and slices; DELAY is
+    # where the delay line starts.
+    FILTER, WALK, LAST = (axis_slice(SensorState, name) for name in ("filter", "walk", "last"))
+    INDEX, LAST_CONTACT = (field_index(SensorState, name)
+                           for name in ("index", "last_contact"))
+    DRAWS = slice(_DRAWS_START, field_index(SensorState, "spike_sign_draw") + 1)
+    DELAY = len(SensorState.get_fields())
 
     def __init__(self, threshold, noise_std=(0.0, 0.0, 0.0), period=1e-3,
                  lowpass_cutoff_hz=0.0, bias=(0.0, 0.0, 0.0),
@@ -108,10 +148,11 @@ class ThresholdedForceSensor(LeafSystem):
         self._alpha = lowpass_coefficient(lowpass_cutoff_hz, period)
         self._delay = int(delay_samples)
         self._nan_dropouts = dropout_mode == "nan"
-        self.DeclareNumericParameter(BasicVector(np.concatenate(
-            [[threshold], noise_std, bias, bias_walk_std,
-             [quantum, range, seed, spike_probability, spike_magnitude,
-              dropout_probability]]).astype(float)))
+        self.DeclareNumericParameter(BasicVector(vector(
+            SensorParameters, threshold=threshold, noise_std=noise_std, bias=bias,
+            bias_walk_std=bias_walk_std, quantum=quantum, range=range, seed=seed,
+            spike_probability=spike_probability, spike_magnitude=spike_magnitude,
+            dropout_probability=dropout_probability)))
         self._force = self.DeclareVectorInputPort("force", 3)
         self.stateful = (self._alpha > 0 or any(s > 0 for s in noise_std)
                           or any(s > 0 for s in bias_walk_std) or spike_probability > 0
@@ -131,22 +172,26 @@ class ThresholdedForceSensor(LeafSystem):
         """(r[n], the new filter output) of the current sample, before delay,
         dropout and threshold; x is the state as a list (None: stateless)."""
         f = self._force.Eval(context).tolist()
-        bias = prm[4:7]
+        bias = prm[_BIAS]
         lowpassed = None
         if x is not None:
             a, draws = self._alpha, x[self.DRAWS]
-            f = [a * x[i] + (1.0 - a) * (f[i] + prm[1 + i] * draws[i]) for i in range(3)]
+            filtered, walk, noise_std = x[self.FILTER], x[self.WALK], prm[_NOISE_STD]
+            f = [a * filtered[i] + (1.0 - a) * (f[i] + noise_std[i] * draws[_NOISE_DRAW_X + i])
+                 for i in range(3)]
             lowpassed = f
-            bias = [bias[i] + x[3 + i] for i in range(3)]
-        quantum, limit = prm[10], prm[11]
+            bias = [bias[i] + walk[i] for i in range(3)]
+        quantum, limit = prm[_QUANTUM], prm[_RANGE]
         if bias[0] or bias[1] or bias[2]:
             f = [f[i] + bias[i] for i in range(3)]
         if quantum > 0:
             f = [quantum * round(fi / quantum) for fi in f]
         if limit > 0:
             f = [min(max(fi, -limit), limit) for fi in f]
-        if x is not None and x[self.DRAWS][7] < prm[13]:  # a spike on every axis
-            jump = prm[14] if x[self.DRAWS][8] < 0.5 else -prm[14]
+        if x is not None and x[self.DRAWS][_SPIKE_DRAW] < prm[_SPIKE_PROBABILITY]:
+            # a spike on every axis
+            jump = prm[_SPIKE_MAGNITUDE] if x[self.DRAWS][_SPIKE_SIGN_DRAW] < 0.5 \
+                else -prm[_SPIKE_MAGNITUDE]
             f = [fi + jump for fi in f]
         return f, lowpassed
 
@@ -156,25 +201,27 @@ class ThresholdedForceSensor(LeafSystem):
         if prm is None:
             prm = context.get_numeric_parameter(0).value().tolist()
         if not self.stateful:
-            return thresholded_reading(self._raw(context, prm, None)[0], prm[0])
+            return thresholded_reading(self._raw(context, prm, None)[0], prm[_THRESHOLD])
         if x is None:
             x = context.get_discrete_state(0).value().tolist()
         if self._delay:
             f = x[self.DELAY:self.DELAY + 3]  # the oldest reading in the line
         else:
             f = raw if raw is not None else self._raw(context, prm, x)[0]
-        if x[self.DRAWS][6] < prm[15]:  # a dropout
+        if x[self.DRAWS][_DROPOUT_DRAW] < prm[_DROPOUT_PROBABILITY]:  # a dropout
             if self._nan_dropouts:
                 return [math.nan] * 3, x[self.LAST_CONTACT] > 0.5
             return x[self.LAST], x[self.LAST_CONTACT] > 0.5
-        return thresholded_reading(f, prm[0])
+        return thresholded_reading(f, prm[_THRESHOLD])
 
     def _start(self, context, discrete_state):
         # Sample 0's draws; the filter starts settled on the first reading
         # and the delay line full of it.
         prm = context.get_numeric_parameter(0).value().tolist()
         f = self._force.Eval(context).tolist()
-        x = f + [0.0] * 3 + [0.0] + sample_draws(prm[12], 0) + [0.0] * 4 + f * self._delay
+        # In SensorState's order: filter, walk, index, draws, last, last_contact.
+        x = (f + [0.0] * 3 + [0.0] + sample_draws(prm[_SEED], 0) + [0.0] * 3 + [0.0]
+             + f * self._delay)
         discrete_state.set_value(0, np.array(x))
 
     def _sample(self, context, discrete_state):
@@ -184,13 +231,14 @@ class ThresholdedForceSensor(LeafSystem):
         # (discrete_state arrives holding the current state: x is the context's.)
         reading, contact = self._read(context, prm, x, raw)
         root = math.sqrt(self.period)
-        walk = [x[3 + i] + prm[7 + i] * root * x[self.DRAWS][3 + i] for i in range(3)]
+        walk, walk_std, draws = x[self.WALK], prm[_BIAS_WALK_STD], x[self.DRAWS]
+        walk = [walk[i] + walk_std[i] * root * draws[_WALK_DRAW_X + i] for i in range(3)]
         index = x[self.INDEX] + 1.0
         if not all(map(math.isfinite, reading)):  # a NaN dropout: keep the last output
             reading = x[self.LAST]
         line = (x[self.DELAY + 3:] + raw) if self._delay else []
-        discrete_state.set_value(0, np.array(
-            lowpassed + walk + [index] + sample_draws(prm[12], index) + list(reading)
+        discrete_state.set_value(0, np.array(  # in SensorState's order, then the line
+            lowpassed + walk + [index] + sample_draws(prm[_SEED], index) + list(reading)
             + [1.0 if contact else 0.0] + line))
 
     def _calc_force(self, context, output):
@@ -212,13 +260,22 @@ class IdealThresholdedForceSensor(Diagram):
     """The sensor with every imperfection but a constant bias off: reading =
     F + bias while ||F + bias|| > beta, else zero on every axis (the rule of
     `thresholded_reading`, a reading exactly at beta reads zero), and the
-    contact flag. What `ThresholdedForceSensor` computes in that case, as a
-    Drake SymbolicVectorSystem evaluated in C++: no Python call per sample
-    (in sim 1 the sensor's two Python calcs per 0.2 ms step were a fifth of
-    the loop's time). Stateless: a consumer samples it at its own rate.
+    contact flag.
+
+    .. pydrake_system::
+
+        name: IdealThresholdedForceSensor
+        input_ports:
+        - force
+        output_ports:
+        - measured_force
+        - contact
 
     Ports as ThresholdedForceSensor's: force (3) in; measured_force (3),
-    contact (1) out. threshold and bias are constants of the equations, not
+    contact (1) out. What `ThresholdedForceSensor` computes in that case, as
+    a Drake SymbolicVectorSystem evaluated in C++, so that the sensor costs
+    the loop no Python call per sample. Stateless: a consumer samples it at
+    its own rate. threshold and bias are constants of the equations, not
     Context parameters (as for PointMassPlant)."""
 
     def __init__(self, threshold, bias=(0.0, 0.0, 0.0)):

@@ -1,9 +1,16 @@
 """Position and velocity of a point on a MultibodyPlant body, in a task frame."""
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from systems.tared_wrist_force import cross
+from systems.named_vectors import axis_fields, axis_slice, field_index
+from systems.tared_wrist_force import ROTATION_FIELDS, cross
+
+ToolFrameParameters = namedview("ToolFrameParameters", axis_fields("p_BT") + ROTATION_FIELDS)
+_P_BT = axis_slice(ToolFrameParameters, "p_BT")
+_R_AW = slice(field_index(ToolFrameParameters, ROTATION_FIELDS[0]),
+              field_index(ToolFrameParameters, ROTATION_FIELDS[-1]) + 1)
 
 
 class ToolFrameState(LeafSystem):
@@ -11,9 +18,19 @@ class ToolFrameState(LeafSystem):
     frame A: p = R_AW p_WT, p' = R_AW v_WT, from the plant's body poses and
     velocities. What the robot's joint encoders and forward kinematics give.
 
-    Input ports: body_poses, body_spatial_velocities (a MultibodyPlant's).
-    Output port: state (6).
-    Parameters (one vector): p_BT (3), R_AW (9, row-major).
+    .. pydrake_system::
+
+        name: ToolFrameState
+        input_ports:
+        - body_poses
+        - body_spatial_velocities
+        output_ports:
+        - state
+
+    The inputs are a MultibodyPlant's outputs of the same names; state (6)
+    is [p, p'].
+    Parameters (one vector), ToolFrameParameters: p_BT (3), R_AW (9,
+    row-major).
     """
 
     def __init__(self, plant, body, p_BT, R_AW):
@@ -34,7 +51,7 @@ class ToolFrameState(LeafSystem):
 
     def _calc(self, context, output):
         prm = context.get_numeric_parameter(0).value()
-        p_BT, R_AW = prm[:3], prm[3:12].reshape(3, 3)
+        p_BT, R_AW = prm[_P_BT], prm[_R_AW].reshape(3, 3)
         X_WB = self._poses.Eval(context)[self._body]
         V_WB = self._velocities.Eval(context)[self._body]
         r_W = X_WB.rotation().matrix() @ p_BT

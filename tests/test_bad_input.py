@@ -118,11 +118,10 @@ def test_cli_model_errors_exit_2_with_one_line(text, field, tmp_path):
 
 def test_a_solver_failure_exits_1_with_one_line_and_keeps_what_ran(tmp_path, monkeypatch,
                                                                   capsys):
-    """Drake's Simulator stops (as SAP did once in the estimator comparison:
-    the naive estimator on the balloon, sensor seed 3, "The SAP solver failed
-    to converge"; later code no longer hits that case, so the failure is
-    injected at t = 1.5 s, with Drake's message): one line, exit 1, and what
-    was simulated is written."""
+    """Drake's Simulator stops (SAP can fail to converge, "The SAP solver
+    failed to converge"; the failure is injected at t = 1.5 s, with Drake's
+    message, so that the test does not depend on finding such a run): one
+    line, exit 1, and what was simulated is written."""
     import runpy
 
     import diagrams.run

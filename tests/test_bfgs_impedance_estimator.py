@@ -4,7 +4,11 @@ import numpy as np
 import pytest
 
 from estimator_harness import FD, EstimatorHarness
-from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
+from systems.bfgs_impedance_estimator import (BfgsCounters, BfgsImpedanceEstimator,
+                                              InverseHessian)
+from systems.named_vectors import axis_slice
+
+CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
 
 K = np.array([1e4, 2e4, 5e4])
 B = np.array([10.0, 10.0, 20.0])
@@ -25,8 +29,12 @@ class Harness(EstimatorHarness):
         super().__init__(BfgsImpedanceEstimator, **kwargs)
 
     def inverse_hessians(self):
-        h = self.context.get_discrete_state(1).value().reshape(3, 3)
-        return [np.array([[a, b], [b, c]]) for a, b, c in h]
+        h = InverseHessian(self.context.get_discrete_state(1).value())
+        return [np.array([[getattr(h, f"h11_{a}"), getattr(h, f"h12_{a}")],
+                          [getattr(h, f"h12_{a}"), getattr(h, f"h22_{a}")]]) for a in "xyz"]
+
+    def counters(self):
+        return BfgsCounters(self.context.get_discrete_state(3).value().copy())
 
 
 def test_no_estimate_before_contact():
@@ -60,7 +68,7 @@ def test_mean_anchor_recovers_truth_exactly_and_with_a_partial_window():
     f[:4, 1] = 0.0  # y touches 4 samples later: its window is partial
     for n in range(30):
         h.step(f[n], p[n], v[n])
-    np.testing.assert_array_equal(h.context.get_discrete_state(3).value()[:3], [20, 20, 20])
+    np.testing.assert_array_equal(h.counters()[CONTACT_SAMPLES], [20, 20, 20])
     np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
     np.testing.assert_allclose(h.out("damping"), B, rtol=1e-3)
     np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
@@ -126,8 +134,11 @@ def test_non_finite_sample_changes_nothing_but_a_counter():
     after = [h.context.get_discrete_state(i).value() for i in range(4)]
     for i in range(3):
         np.testing.assert_array_equal(before[i], after[i])
-    assert after[3][5] == before[3][5] + 1  # rejected samples
-    np.testing.assert_array_equal(after[3][:5], before[3][:5])
+    a, b = BfgsCounters(after[3]), BfgsCounters(before[3])
+    assert a.rejected == b.rejected + 1
+    for name in BfgsCounters.get_fields():
+        if name != "rejected":
+            assert getattr(a, name) == getattr(b, name), name
 
 
 def test_axis_reading_zero_is_not_contact_data_for_that_axis():
@@ -173,8 +184,7 @@ def test_spikes_are_rejected_and_counted():
     for n in range(10, 40):
         spike = 30.0 if n % 7 == 0 else 0.0
         h.step(f[n] + spike, p[n], v[n])
-    counters = h.context.get_discrete_state(3).value()
-    assert counters[5] == sum(1 for n in range(10, 40) if n % 7 == 0)
+    assert h.counters().rejected == sum(1 for n in range(10, 40) if n % 7 == 0)
     np.testing.assert_allclose(h.out("stiffness"), k, rtol=1e-3)
     np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
 
@@ -186,9 +196,8 @@ def test_a_lasting_change_is_accepted_after_max_consecutive_outliers():
         h.step(f[n], p[n], v[n])
     for n in range(10, 20):  # the surface moved 1 mm: a lasting offset
         h.step(f[n] + K * 1e-3, p[n], v[n])
-    counters = h.context.get_discrete_state(3).value()
     # Three rejected, then the other seven entered the windows (10 + 7).
-    np.testing.assert_array_equal(counters[:3], [17, 17, 17])
+    np.testing.assert_array_equal(h.counters()[CONTACT_SAMPLES], [17, 17, 17])
 
 
 @pytest.mark.parametrize("reject", [True, False])
@@ -199,12 +208,12 @@ def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
         h.step(f[n], p[n], v[n])
     window = h.context.get_discrete_state(2).value().copy()
     h.step(f[5], p[6], v[6])  # the sensor repeats its last sample; the motion is new
-    counters = h.context.get_discrete_state(3).value()
+    counters = h.counters()
     if reject:
-        assert counters[5] == 1.0
+        assert counters.rejected == 1.0
         np.testing.assert_array_equal(h.context.get_discrete_state(2).value(), window)
     else:
-        assert counters[5] == 0.0
+        assert counters.rejected == 0.0
         assert not np.array_equal(h.context.get_discrete_state(2).value(), window)
     for n in range(7, 12):
         h.step(f[n], p[n], v[n])

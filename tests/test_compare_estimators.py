@@ -1,4 +1,4 @@
-"""The estimator comparison (diagrams/comparison.py, scripts/compare_estimators.py):
+"""The estimator comparison (campaigns/comparison.py, scripts/compare_estimators.py):
 the CI-size configuration end to end through the script, resume, the offline
 L-BFGS-B reference on a noise-free Kelvin-Voigt log, bad input (exit 2, one
 line), and peer parameters out of range through the scenario layer."""
@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from diagrams import comparison
+from campaigns import comparison
 from diagrams.scenario import ScenarioError, load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]

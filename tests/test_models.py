@@ -23,7 +23,7 @@ from pydrake.systems.framework import DiagramBuilder
 MODELS = Path(__file__).resolve().parents[1] / "models"
 GRAVITY = 9.81  # Drake's default
 
-# REFERENCE section 4: standard DH of the UR10 (CB3).
+# The standard DH parameters of the UR10 (CB3), as models/README.md lists them.
 DH_D = [0.1273, 0.0, 0.0, 0.163941, 0.1157, 0.0922]
 DH_A = [0.0, -0.612, -0.5723, 0.0, 0.0, 0.0]
 DH_ALPHA = [np.pi / 2, 0.0, 0.0, np.pi / 2, -np.pi / 2, 0.0]
@@ -340,7 +340,7 @@ def test_environment_is_compliant_with_the_chosen_modulus(name):
 def test_documented_truth_is_in_the_intended_ranges():
     # (The files are tied to these numbers by the test above.)
     k_plate = ENVIRONMENTS["aluminium_plate"][4]
-    assert 5e3 <= k_plate <= 1e4  # REFERENCE section 2: the 0.01 s loop settles up to 1e4 N/m
+    assert 5e3 <= k_plate <= 1e4  # where the 0.01 s loop settles (scripts/stiffness_range.py)
     _, _, _, _, k_balloon, b_balloon = ENVIRONMENTS["balloon"]
     assert 100 <= k_balloon <= 1000
     assert 0.03 * b_balloon == pytest.approx(0.621, rel=0.01)  # experiment 2's first force

@@ -50,6 +50,10 @@ def test_cli_writes_results(tmp_path):
     assert proc.returncode == 4, proc.stderr
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["scenario"] == "paper_sim1" and summary["sim_time_s"] == 1.05
+    assert summary["scenario_source"] == "paper_sim1"
+    assert summary["scenario_text"] == "{simulation_duration: 1.05}"
+    recorded = load_scenario(str(tmp_path / "scenario.yaml"))  # every field, resolved
+    assert recorded == load_scenario("paper_sim1", "{simulation_duration: 1.05}")
     assert summary["verdict"] == "not_settled"
     assert "k   =" in proc.stdout
     assert proc.stdout.splitlines()[-1].startswith("verdict: not_settled: contact began")

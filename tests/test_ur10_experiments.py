@@ -4,14 +4,17 @@ hydroelastic contact, through Drake's Simulator."""
 import json
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from diagrams.replay_image import chromium
+from diagrams.replay_image import screenshot as render
 from diagrams.run import run, start_meshcat
 from diagrams.scenario import ScenarioError, load_scenario
-from diagrams.ur10_station import ReachError, build_ur10_station
+from diagrams.ur10_station import ReachError, Ur10Station
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -82,13 +85,13 @@ def test_desired_force_beyond_half_the_capacity_is_refused():
     with pytest.raises(ReachError, match=r"controller.desired_force\[2\]: must be at most "
                                          r"235.6 N, half the aluminium_plate model's "
                                          r"capacity of 471.2 N"):
-        build_ur10_station(scenario)
+        Ur10Station(scenario)
     scenario.controller.desired_force = [0.0, 0.0, 235.0]
-    assert build_ur10_station(scenario).truth["capacity"][0] == pytest.approx(471.24, abs=0.01)
+    assert Ur10Station(scenario).truth["capacity"][0] == pytest.approx(471.24, abs=0.01)
 
 
 def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
-    r = subprocess.run([str(ROOT / ".venv/bin/python"), str(ROOT / "scripts/simulate.py"),
+    r = subprocess.run([sys.executable, str(ROOT / "scripts/simulate.py"),
                         "ur10_balloon", "--no-progress", "--scenario_text",
                         "{controller: {desired_force: [0, 0, 20]}}"],
                        capture_output=True, text=True, cwd=ROOT, timeout=120)
@@ -101,7 +104,7 @@ def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
 @pytest.mark.parametrize("name, stiffness", [("ur10_aluminium_plate", 1.2e4),
                                              ("ur10_balloon", 500.0)])
 def test_environment_stiffness_sets_k(name, stiffness):
-    station = build_ur10_station(load_scenario(
+    station = Ur10Station(load_scenario(
         name, f"{{ur10: {{environment_stiffness: {stiffness}}}}}"))
     truth = station.truth
     law = truth["law"]
@@ -135,23 +138,10 @@ def test_surface_out_of_reach_is_refused():
                           "simulation_duration: 0.01}"), progress=None)
 
 
-def chromium():
-    for name in ("chromium-headless-shell", "chromium"):
-        if shutil.which(name):
-            return shutil.which(name)
-    return None
-
-
 def screenshot(html, png, tmp_path):
-    subprocess.run([chromium(), "--no-sandbox", "--enable-unsafe-swiftshader",
-                    "--use-angle=swiftshader", "--disable-gpu", "--no-first-run",
-                    "--disable-background-networking", "--disable-component-update",
-                    "--disable-sync", f"--user-data-dir={tmp_path / 'profile'}",
-                    "--window-size=640,480", "--virtual-time-budget=20000",
-                    f"--screenshot={png}", Path(html).as_uri()],
-                   check=True, capture_output=True, timeout=120)
+    del tmp_path  # the renderer makes its own browser profile
     from matplotlib.image import imread
-    return imread(png)[..., :3]
+    return imread(render(html, png))[..., :3]
 
 
 @pytest.mark.skipif(chromium() is None, reason="needs Debian's chromium-headless-shell "
@@ -166,6 +156,45 @@ def test_replay_shows_the_robot(plate, tmp_path):
     blank = screenshot(empty, tmp_path / "empty.png", tmp_path)
     changed = np.abs(robot - blank).max(axis=2) > 0.1
     assert changed.mean() > 0.05, f"only {changed.mean():.1%} of the pixels differ"
+
+
+def meshcat_cli(*args, stdin=subprocess.DEVNULL):
+    return subprocess.Popen(
+        [sys.executable, str(ROOT / "scripts/simulate.py"), "ur10_balloon",
+         "--meshcat", "--no-progress", "--scenario_text", "{simulation_duration: 0.3}", *args],
+        stdin=stdin, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+
+
+def test_meshcat_without_out_keeps_a_replay_and_does_not_wait_without_a_terminal():
+    proc = meshcat_cli()
+    out, err = proc.communicate(timeout=180)
+    assert proc.returncode == 4, err  # 0.3 s: the tip is still above the balloon
+    assert "Traceback" not in err
+    line = next(line for line in out.splitlines() if "replay.html go to" in line)
+    kept = Path(line.split(" go to ", 1)[1].strip())
+    try:
+        assert (kept / "replay.html").is_file() and (kept / "scenario.yaml").is_file()
+        assert json.loads((kept / "summary.json").read_text())["replay"] == "replay.html"
+        assert "not waiting" in err and "press Enter" not in out
+    finally:
+        shutil.rmtree(kept, ignore_errors=True)
+
+
+def test_meshcat_prompt_ends_quietly_at_end_of_input(tmp_path):
+    import os
+    import pty
+    master, slave = pty.openpty()  # a terminal on stdin: the run waits for Enter
+    try:
+        proc = meshcat_cli("--out", str(tmp_path), stdin=slave)
+        os.close(slave)
+        os.write(master, b"\x04")  # Ctrl-D: end of input
+        out, err = proc.communicate(timeout=180)
+    finally:
+        os.close(master)
+    assert proc.returncode == 4, err
+    assert "press Enter to quit" in out and "Traceback" not in err
+    assert out.splitlines()[-1].startswith("verdict: no_contact")
+    assert (tmp_path / "replay.html").is_file()
 
 
 def test_both_experiments_settle(plate, balloon):

@@ -125,7 +125,6 @@ def test_penetration_past_the_estimate_else_past_detection():
 @pytest.mark.parametrize("limit", LIMITS)
 def test_the_monitor_latches_the_first_limit_and_ends_the_run(limit):
     from pydrake.systems.analysis import Simulator
-    from pydrake.systems.framework import EventStatus  # noqa: F401 (the monitor's return)
     monitor = ProtectiveStopMonitor(100.0, 1.0, 0.01, period=1e-3)
     context = monitor.CreateDefaultContext()
     state = {"max_force": [0, 0, 0, 0, 0, 0], "max_tip_speed": [0, 0, 0, 0, 0, 2.0],

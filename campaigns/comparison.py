@@ -1,4 +1,4 @@
-"""The estimators side by side (issue 4): the paper's BFGS in both modes,
+"""The estimators side by side: the paper's BFGS in both modes,
 its peers and an offline L-BFGS-B reference, on the same scenarios, noise
 levels and seeds.
 
@@ -26,12 +26,12 @@ seeds are the sensor's seed (scenario.sensor.seed = 0 .. seeds - 1).
 Estimator settings (ESTIMATORS, `estimator_section`): the scenario's own
 estimator section (its z0 and period, and for bfgs its named fields, e.g.
 the UR10's force_noise_std), the peers at their defaults, and nothing
-retuned per noise level (measured: telling sim 1's windowed BFGS the noise,
-force_noise_std = 0.15 N, held its z axis at the prior). Hunt-Crossley on the point-mass scenarios
-gets smaller excitation thresholds (its defaults held sim 1's z axis, which
-settles within a few samples at 50000 N/m, at the prior). The EKF keeps the
-scenario's prior z0 (the paper's): from it the filter is known not to
-converge; that is reported, not tuned away.
+retuned per noise level (telling sim 1's windowed BFGS the noise,
+force_noise_std = 0.15 N, holds its z axis at the prior). Hunt-Crossley on
+the point-mass scenarios gets smaller excitation thresholds (its defaults
+hold sim 1's z axis, which settles within a few samples at 50000 N/m, at
+the prior). The EKF keeps the scenario's prior z0 (the paper's): from it
+the filter is known not to converge; that is reported, not tuned away.
 
 The offline reference (`offline_fit`) has no closed loop: it fits k, b,
 p_e of F = k (p - p_e) + b p' with scipy.optimize.minimize(method=
@@ -43,11 +43,15 @@ The campaign (`run_comparison`) writes OUT/runs/.../*.json as each task
 finishes, atomically, skips tasks whose record exists for the same task
 and the same named scenario as loaded (so an interrupted campaign resumes;
 the code's version is recorded, in OUT/campaign.json and the table, but a
-code change does not invalidate records: use a fresh OUT), runs tasks in spawned local processes
-(diagrams.sweep's pool), and aggregates (`aggregate`): median and 90th
-percentile over seeds and task axes, into a Markdown table (`markdown`) and
-figures (`write_figures`).
+code change does not invalidate records: use a fresh OUT), runs tasks in
+spawned local processes (campaigns.runner.run_jobs), and aggregates
+(`aggregate`): median and 90th percentile over seeds and task axes, into a
+Markdown table (`markdown`) and figures (`write_figures`); `compare` does
+all of it.
 """
+
+from __future__ import annotations
+
 
 import hashlib
 import json
@@ -57,10 +61,12 @@ import sys
 import time
 from functools import lru_cache
 from pathlib import Path
+from typing import Any, Iterable, Mapping, TextIO
 
 import numpy as np
 
-from diagrams.sweep import _run_local, count_verdicts, one_line_error, write_json_atomic
+from campaigns.runner import (code_version, count_verdicts, one_line_error, read_json,
+                              run_jobs, write_json_atomic, write_text_atomic)
 
 SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
              "ur10_aluminium_plate_lagged")
@@ -85,7 +91,7 @@ OFFLINE_SOURCE = "bfgs_windowed"  # whose run's log the offline reference fits
 PEER_PARAMETERS = {
     # Sim 1's z axis (50000 N/m) moves about 1 mm in all and settles within
     # a few samples: with the defaults (1e-5 m span, 1e-6 m steps, 10
-    # samples) the fit never started on that axis (k held at the prior).
+    # samples) the fit never starts on that axis (k held at the prior).
     ("hunt_crossley", "point_mass"): {"min_position_excitation": 1e-6,
                                       "min_position_step": 1e-7, "min_samples": 5},
 }
@@ -112,7 +118,7 @@ def _base(scenario_name):
     return load_scenario(scenario_name)
 
 
-def sensor_sigma(scenario_name):
+def sensor_sigma(scenario_name: str) -> list[float]:
     """The white-noise sigma (N, per axis) of level "sigma"."""
     s = _base(scenario_name)
     if s.station == "ur10":
@@ -120,7 +126,7 @@ def sensor_sigma(scenario_name):
     return [PAPER_SIM_SIGMA] * 3
 
 
-def estimator_section(estimator, scenario_name, noise):
+def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
     """The `estimator:` overrides of one entry on one scenario and level."""
     del noise  # no estimator is retuned per noise level (see the module docstring)
     section = dict(ESTIMATORS[estimator][1])
@@ -130,7 +136,7 @@ def estimator_section(estimator, scenario_name, noise):
     return section
 
 
-def sensor_section(scenario_name, noise, seed):
+def sensor_section(scenario_name: str, noise: str, seed: int) -> dict:
     level = NOISE_LEVELS[noise]
     section = {"noise_std": [level * s for s in sensor_sigma(scenario_name)],
                "seed": int(seed)}
@@ -139,7 +145,8 @@ def sensor_section(scenario_name, noise, seed):
     return section
 
 
-def run_overrides(scenario_name, estimator, noise, seed, extra=None):
+def run_overrides(scenario_name: str, estimator: str, noise: str, seed: int,
+                  extra: Mapping | None = None) -> str:
     """The scenario_text (one-line YAML) of one run."""
     import yaml
     over = dict(extra or {})
@@ -152,23 +159,24 @@ def run_overrides(scenario_name, estimator, noise, seed, extra=None):
     return yaml.safe_dump(over, default_flow_style=True, width=100000).strip()
 
 
-def seeds_of(noise, seeds):
+def seeds_of(noise: str, seeds: int) -> list[int]:
     return [0] if NOISE_LEVELS[noise] == 0 else list(range(seeds))
 
 
-def cost_noise(noises):
+def cost_noise(noises: Iterable[str]) -> str:
     """The level the us/update is measured at: the lowest nonzero one asked
     for (the update cost depends on the noise), else 0."""
     nonzero = [n for n in noises if NOISE_LEVELS[n] > 0]
     return min(nonzero, key=NOISE_LEVELS.get) if nonzero else "0"
 
 
-def seeds_for(seeds, scenario):
+def seeds_for(seeds: int | Mapping[str, int], scenario: str) -> int:
     """seeds: an int, or {scenario: int} (with "default")."""
     return seeds if isinstance(seeds, int) else seeds.get(scenario, seeds["default"])
 
 
-def make_tasks(scenarios, estimators, noises, seeds, extra=None):
+def make_tasks(scenarios: Iterable[str], estimators: Iterable[str], noises: Iterable[str],
+               seeds: int | Mapping[str, int], extra: Mapping | None = None) -> list[dict]:
     """Every task of a campaign, as JSON-able dicts with their record path.
     seeds: per noisy level, an int or {scenario: int, "default": int}."""
     online = [e for e in estimators if e != OFFLINE]
@@ -210,7 +218,7 @@ def _after(t, t0):
     return None if t is None or t0 is None else float(t - t0)
 
 
-def run_errors(estimate, truth):
+def run_errors(estimate: Mapping, truth: Mapping) -> dict[str, list]:
     """Per axis: |k - k_true| / k_true, |b - b_true| / b_true, |p_e - p_e_true| (m)."""
     k, b, pe = (np.asarray(estimate[key], float) for key in ("k", "b", "p_e"))
     kt, bt, pet = (np.asarray(truth[key], float) for key in ("k", "b", "p_e"))
@@ -220,7 +228,8 @@ def run_errors(estimate, truth):
                 "p_e_m": [_f(v) for v in np.abs(pe - pet)]}
 
 
-def offline_fit(force, position, velocity, k0, b0):
+def offline_fit(force: Any, position: Any, velocity: Any, k0: float, b0: float
+                ) -> dict | None:
     """Fit F = k (p - p_e) + b p' by L-BFGS-B over every sample where the
     force reads nonzero (and finite). Returns {k, b, p_e, samples, success,
     message, iterations, rms_residual, wall_time_s}, or None with fewer
@@ -273,7 +282,7 @@ def offline_fit(force, position, velocity, k0, b0):
             "wall_time_s": time.perf_counter() - started}
 
 
-def offline_reference(logs, axes, scenario):
+def offline_reference(logs: Mapping, axes: Iterable[int], scenario: Any) -> dict:
     """offline_fit on each task axis of a run's log."""
     fits = []
     n = logs["state"].shape[1] // 2
@@ -288,7 +297,7 @@ def offline_reference(logs, axes, scenario):
             "wall_time_s": sum(fit["wall_time_s"] for fit in fits)}
 
 
-def run_task(task):
+def run_task(task: Mapping) -> dict:
     """Run one task; returns its record (JSON-able; never raises: an
     exception is a crash record with its one-line error)."""
     started = time.perf_counter()
@@ -313,7 +322,7 @@ def run_task(task):
 class VerdictError(RuntimeError):
     """A run that could not go on (diverged, solver failure), with its verdict."""
 
-    def __init__(self, verdict, message):
+    def __init__(self, verdict: str, message: str):
         super().__init__(message)
         self.verdict = verdict
 
@@ -352,27 +361,13 @@ def _run(scenario, task):
     return out
 
 
-@lru_cache(maxsize=4)
-def _tasks_file(path):
-    return json.loads(Path(path).read_text())["tasks"]
-
-
-def _pool_task(_seed, tasks_path, _text, index):
-    """diagrams.sweep's pool calls trial_fn(seed, base, base_text, index);
-    here base is the campaign's tasks.json, read once per worker."""
-    return run_task(_tasks_file(tasks_path)[index])
-
-
 # -- the campaign ------------------------------------------------------------------
 
-def read_record(out, task):
+def read_record(out: str | os.PathLike, task: Mapping) -> dict | None:
     """The recorded result of this very task, or None (missing, unreadable
     or of another task: another configuration in the same directory)."""
-    try:
-        record = json.loads((Path(out) / task["path"]).read_text())
-    except (OSError, ValueError):
-        return None
-    return record if record.get("task") == task else None
+    record = read_json(Path(out) / task["path"])
+    return record if isinstance(record, dict) and record.get("task") == task else None
 
 
 def _describe(record):
@@ -394,23 +389,12 @@ def _describe(record):
     return f"{head}: {record['status']}"
 
 
-def code_version():
-    """The git commit the campaign runs (with "+ uncommitted changes" when
-    the working tree differs from it), or None outside a checkout."""
-    import subprocess
-    root = Path(__file__).resolve().parents[1]
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root,
-                              capture_output=True, text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
-                               cwd=root, capture_output=True, text=True, check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return head + (" + uncommitted changes" if dirty.strip() else "")
-
-
-def run_comparison(out_dir, scenarios=SCENARIOS, estimators=tuple(ESTIMATORS), noises=tuple(
-        NOISE_LEVELS), seeds=20, workers=2, extra=None, progress=sys.stderr):
+def run_comparison(out_dir: str | os.PathLike, scenarios: Iterable[str] = SCENARIOS,
+                   estimators: Iterable[str] = tuple(ESTIMATORS),
+                   noises: Iterable[str] = tuple(NOISE_LEVELS),
+                   seeds: int | Mapping[str, int] = 20, workers: int = 2,
+                   extra: Mapping | None = None, progress: TextIO | None = sys.stderr
+                   ) -> tuple[list[dict], dict]:
     """Run (or resume) the campaign into out_dir; returns (records, info)."""
     started = time.perf_counter()
     out = Path(out_dir)
@@ -446,10 +430,7 @@ def run_comparison(out_dir, scenarios=SCENARIOS, estimators=tuple(ESTIMATORS), n
                      "wall_time_s": 0.0})
 
     digest = hashlib.sha256(json.dumps(tasks, sort_keys=True).encode()).hexdigest()
-    try:
-        previous = json.loads((out / "campaign.json").read_text())
-    except (OSError, ValueError):
-        previous = None
+    previous = read_json(out / "campaign.json")
     # Earlier invocations whose records this one reuses (an interrupted
     # campaign, or one extended with more seeds): their wall times count.
     code = code_version()
@@ -472,9 +453,7 @@ def run_comparison(out_dir, scenarios=SCENARIOS, estimators=tuple(ESTIMATORS), n
         return result
 
     try:
-        if pending:
-            _run_local(min(workers, len(pending)), pending, 0, str(tasks_path), None,
-                       _pool_task, finished, crashed)
+        run_jobs(run_task, {i: (tasks[i],) for i in pending}, finished, crashed, workers)
     except BaseException:
         info(False)  # the wall time so far, carried into the resumed run
         raise
@@ -496,7 +475,7 @@ def _stats(values):
             "n": int(np.isfinite(v).sum()), "of": int(v.size)}
 
 
-def aggregate(records):
+def aggregate(records: Iterable[Mapping]) -> dict[tuple, dict]:
     """{(scenario, estimator, noise): row}, rows with the pooled statistics
     over seeds and task axes, the us/update per (scenario, estimator)."""
     runs, costs = {}, {}
@@ -563,7 +542,7 @@ def _sigma_text(sc):
             else "[" + ", ".join(f"{x:g}" for x in s) + "] N (x, y, z)")
 
 
-def summary_markdown(rows, config, noise="sigma"):
+def summary_markdown(rows: Mapping, config: Mapping, noise: str = "sigma") -> list[str]:
     """The summary: per estimator (rows) and scenario (columns), the final k
     error in % and p_e error in mm at one noise level, median / p90."""
     if noise not in config["noise"]:
@@ -584,12 +563,12 @@ def summary_markdown(rows, config, noise="sigma"):
     return lines + [""]
 
 
-def markdown(rows, config, info, command):
+def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str:
     """The Markdown document of a campaign's aggregate (every number from
     the records)."""
     lines = ["# Estimators side by side", "",
              f"Generated by `{command}`; every number below is measured by that command "
-             "(diagrams/comparison.py describes the runs).", ""]
+             "(campaigns/comparison.py describes the runs).", ""]
     seeds = config["seeds"]
     per = sorted({seeds_for(seeds, sc) for sc in config["scenarios"]}, reverse=True)
     if len(per) == 1:
@@ -694,7 +673,7 @@ def markdown(rows, config, info, command):
 
 # -- figures ----------------------------------------------------------------------
 
-def write_figures(rows, config, fig_dir):
+def write_figures(rows: Mapping, config: Mapping, fig_dir: str | os.PathLike) -> list[Path]:
     """comparison_errors.png (k, b, p_e errors) and comparison_convergence.png
     (t_conv, overshoot, settling): per scenario, per estimator, per noise
     level, the median as a marker and the 90th percentile as the bar's end.
@@ -770,10 +749,10 @@ def write_figures(rows, config, fig_dir):
     return paths
 
 
-def report(records, config, info, doc_path, command):
+def report(records: list[dict], config: Mapping, info: Mapping,
+           doc_path: str | os.PathLike, command: str) -> tuple[str, dict]:
     """Aggregate, write the figures beside doc_path (figures/) and the
-    Markdown table at doc_path, and the aggregate as JSON in the campaign
-    directory. Returns the Markdown text."""
+    Markdown table at doc_path. Returns (the Markdown text, the rows)."""
     doc_path = Path(doc_path)
     rows = aggregate(records)
     figures = write_figures(rows, config, doc_path.parent / "figures")
@@ -782,8 +761,25 @@ def report(records, config, info, doc_path, command):
     info["runs"] = sum(r["task"]["kind"] == "run" for r in records)
     info["cost_tasks"] = sum(r["task"]["kind"] == "cost" for r in records)
     text = markdown(rows, config, info, command)
-    doc_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = doc_path.with_name(f".{doc_path.name}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, doc_path)
+    write_text_atomic(doc_path, text)
     return text, rows
+
+
+def compare(out_dir: str | os.PathLike, doc_path: str | os.PathLike, command: str,
+            scenarios: Iterable[str] = SCENARIOS, estimators: Iterable[str] = tuple(ESTIMATORS),
+            noises: Iterable[str] = tuple(NOISE_LEVELS), seeds: int | Mapping[str, int] = 20,
+            workers: int = 2, extra: Mapping | None = None,
+            progress: TextIO | None = sys.stderr) -> tuple[list[dict], dict]:
+    """Run (or resume) the comparison into out_dir and write its table at
+    doc_path (and its figures beside it); returns (records, info). The
+    scenarios, estimators and noise levels are taken in their canonical
+    orders (the table follows them), repeats dropped."""
+    scenarios = [s for s in SCENARIOS if s in scenarios]
+    estimators = [e for e in ESTIMATORS if e in estimators]
+    noises = [n for n in NOISE_LEVELS if n in noises]
+    records, info = run_comparison(out_dir, scenarios, estimators, noises, seeds, workers,
+                                   extra, progress)
+    config = {"scenarios": scenarios, "estimators": estimators, "noise": noises,
+              "seeds": seeds, "scenario_text": extra}
+    report(records, config, info, doc_path, command)
+    return records, info

@@ -1,0 +1,9 @@
+"""Campaigns: many runs of the diagrams, recorded and summarized.
+
+runner.py is the machinery they share (local processes or Dask, atomic
+per-trial records, resume, the manifest, summaries and reports);
+point_mass.py and ur10_faults.py are the Monte Carlo campaigns, each with
+its base scenario's overrides in the YAML file of its name; comparison.py
+runs the estimators side by side. Scripts use this package; it uses
+diagrams/ and systems/, never scripts/.
+"""

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""The paper's two experiments, simulated on the UR10 station: truth beside
+estimate, detection, force, verdict; the balloon's surface estimate over
+sensor seeds; the lateral force; a frame of the replay.
+
+  python scripts/experiments_table.py [--doc docs/experiments.md] [--figures docs/figures]
+
+About a minute. Prints the tables; with --doc writes the page, with --figures
+the plate's figures and a frame of its replay (needs headless Chromium).
+"""
+
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
+
+import numpy as np  # noqa: E402
+
+from diagrams.provenance import page_header  # noqa: E402
+from diagrams.replay_image import chromium, screenshot  # noqa: E402
+from diagrams.run import run  # noqa: E402
+from diagrams.scenario import load_scenario  # noqa: E402
+
+SCENARIOS = ("ur10_aluminium_plate", "ur10_balloon", "ur10_aluminium_plate_lagged")
+BALLOON_SEEDS = range(6)
+
+
+def row(name, s, lateral):
+    t, e = s["truth"], s["estimate"]
+    det = s["detection_time_s"][0]
+    past = 1e3 * (s["detection_position"][0] - t["p_e"][0])
+    return (f"| {name} | k {t['k'][0]:.4g}, b {t['b'][0]:.4g}, p_e {1e3 * t['p_e'][0]:.1f} mm "
+            f"| k {e['k'][0]:.4g} ({100 * (e['k'][0] / t['k'][0] - 1):+.1f} %), b "
+            f"{e['b'][0]:.4g}, p_e {1e3 * e['p_e'][0]:.1f} mm | t = {det:.2f} s, "
+            f"{past:.1f} mm past the surface | {s['force_final'][0]:.2f} N | "
+            f"{100 * s['force_overshoot'][0]:.1f} % | "
+            f"{s['contact_losses_after_detection'][0]} | {lateral:.2f} N | {s['verdict']} |")
+
+
+def lateral_std(out):
+    """The true task x, y force's largest standard deviation over the last 2 s."""
+    with np.load(Path(out) / "log.npz") as log:
+        last = log["time"] >= log["time"][-1] - 2.0
+        return float(log["true_force"][last][:, :2].std(axis=0).max())
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--doc", help="write the page here (e.g. docs/experiments.md)")
+    parser.add_argument("--figures", help="write the plate's figures and replay frame here")
+    args = parser.parse_args()
+    started = time.perf_counter()
+    tmp = Path(tempfile.mkdtemp())
+    summaries, lateral = {}, {}
+    for name in SCENARIOS:
+        summaries[name] = run(load_scenario(name), name, tmp / name, progress=None)
+        lateral[name] = lateral_std(tmp / name)
+        print(f"ran {name}", file=sys.stderr)
+    seeds = []
+    for seed in BALLOON_SEEDS:
+        s = run(load_scenario("ur10_balloon", f"{{sensor: {{seed: {seed}}}}}"),
+                progress=None)
+        seeds.append(1e3 * (s["estimate"]["p_e"][0] - s["truth"]["p_e"][0]))
+    table = ["| scenario | truth | estimate | detection | final force | overshoot | "
+             "contact losses | lateral force std | verdict |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    table += [row(name, summaries[name], lateral[name]) for name in SCENARIOS]
+    spread = (f"The balloon's p_e over sensor seeds {BALLOON_SEEDS[0]}-{BALLOON_SEEDS[-1]}: "
+              f"{min(seeds):+.1f} to {max(seeds):+.1f} mm from the truth "
+              f"(the scenario's seed is 1).")
+    print("\n".join(table + ["", spread]))
+    figures = []
+    if args.figures:
+        fig_dir = Path(args.figures)
+        fig_dir.mkdir(parents=True, exist_ok=True)
+        plate = tmp / "ur10_aluminium_plate"
+        for f in summaries["ur10_aluminium_plate"]["figures"]:
+            shutil.copy(plate / f, fig_dir / f"ur10_plate_{f}")
+            figures.append(f"ur10_plate_{f}")
+        if chromium():
+            screenshot(plate / "replay.html", fig_dir / "ur10_replay.png", size=(800, 500))
+            figures.insert(0, "ur10_replay.png")
+        else:
+            print("no headless Chromium: the replay frame is not made", file=sys.stderr)
+    if args.doc:
+        command = "scripts/experiments_table.py" + (
+            f" --figures {args.figures}" if args.figures else "") + f" --doc {args.doc}"
+        lines = page_header("The paper's experiments, simulated on a UR10", command,
+                            time.perf_counter() - started) + [
+            "Experiment 1 (`ur10_aluminium_plate`: an effective aluminium plate, F_d = 50 N) and "
+            "experiment 2 (`ur10_balloon`: F_d = 10 N, beta = 0.5 N), and the plate under "
+            "Drake's Hunt-Crossley contact (`ur10_aluminium_plate_lagged`, a model-mismatch "
+            "case), each a UR10 in a `MultibodyPlant` with hydroelastic contact, 1-D along the "
+            "task z axis (world down: -420 mm is the surface 0.42 m above the floor), 0.01 s "
+            "speed-control loop, the realistic sensor on (docs/design.md). Lateral force: the "
+            "true task x, y force's standard deviation over the last 2 s.", ""] + table + [
+            "", spread, "",
+            "Where the speed loop settles, against the plate's stiffness: "
+            "`scripts/stiffness_range.py` (figure `figures/ur10_stiffness_range.png`). The "
+            "deviations from the paper (the balloon's detection, the effective plate, the "
+            "sensor's filter) are in docs/design.md.", ""]
+        lines += [f"![{f}](figures/{f})" for f in figures] + [""]
+        Path(args.doc).write_text("\n".join(lines))
+        print(f"wrote {args.doc}", file=sys.stderr)
+    shutil.rmtree(tmp)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
