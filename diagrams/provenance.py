@@ -10,12 +10,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def code_version(root=ROOT) -> str | None:
     """The git commit of the checkout at root (this project's by default),
-    with " + uncommitted changes" when its tracked files differ from it; None
-    outside a checkout."""
+    with " + uncommitted changes" when its tracked files other than docs/
+    differ from it; None outside a checkout."""
     try:
         head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root,
                               capture_output=True, text=True, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+        # The generated pages themselves (docs/) are outputs, not code.
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--",
+                                ".", ":(exclude)docs"],
                                cwd=root, capture_output=True, text=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
         return None
