@@ -24,7 +24,7 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
 from systems.hybrid_controller import HybridController
-from systems.protective_stop import ProtectiveStop
+from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
 from systems.thresholded_force_sensor import make_force_sensor
 
 # The estimator's "estimate" port, [k, b, p_e, p_fd, has] per axis, split.
@@ -119,17 +119,25 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
     safety = scenario.safety
     command = "velocity_command" if station.HasInputPort("velocity_command") \
         else "control_force"
-    stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
-        max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
-        max_penetration=safety.max_penetration,
-        period=safety.period or scenario.estimator.period, offset=offset, axes=axes,
-        deceleration=safety.stop_deceleration if command == "velocity_command" else 0.0))
+    limits = dict(max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
+                  max_penetration=safety.max_penetration,
+                  period=safety.period or scenario.estimator.period, offset=offset, axes=axes)
+    if command == "velocity_command":
+        # The speed command ramps down after a trip: the stop gates it.
+        stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
+            **limits, deceleration=safety.stop_deceleration))
+        builder.Connect(stop.GetOutputPort("command"), station.GetInputPort(command))
+    else:
+        # The force command is removed at the trip, where the run ends: nothing
+        # acts after it, so the command goes to the plant ungated (no system
+        # on the per-step path).
+        stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(**limits))
+        builder.Connect(controller.GetOutputPort(command), station.GetInputPort(command))
     for name, port in measured.items():
         builder.Connect(port, stop.GetInputPort(name))
     for name in ("surface_position", "has_estimate"):
         builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
     builder.Connect(controller.GetOutputPort(command), stop.GetInputPort("command"))
-    builder.Connect(stop.GetOutputPort("command"), station.GetInputPort(command))
     return ContactLoop(estimator, controller, trajectory, desired_force, stop)
 
 

@@ -25,9 +25,13 @@ MonitorState = namedview("MonitorState", _SCALARS + [
 # command at the trip, the stop's command).
 DETECTION, TRIP_COMMAND, STOP_COMMAND = (
     slice(len(_SCALARS) + 3 * i, len(_SCALARS) + 3 * i + 3) for i in range(3))
+_TRIPPED, _TRIP_TIME, _LIMIT, _VALUE, _DETECTED = (
+    MonitorState.get_fields().index(name) for name in _SCALARS)
 MonitorParameters = namedview("MonitorParameters", [
     "max_force", "max_tip_speed", "max_penetration", "deceleration",
     "axis_x", "axis_y", "axis_z"])
+_LIMIT_INDICES = tuple(MonitorParameters.get_fields().index(name) for name in LIMITS)
+_DECELERATION = MonitorParameters.get_fields().index("deceleration")
 
 
 def penetration(position, surface, detected_at, has_estimate, axes):
@@ -93,6 +97,9 @@ class ProtectiveStopMonitor(LeafSystem):
         if not period > 0:
             raise ValueError("period must be > 0")
         mask = [1.0 if i in axes else 0.0 for i in range(3)]
+        # The task axes are the diagram's structure, fixed here (the mask in
+        # the parameters records them).
+        self._axes = [i for i in range(3) if mask[i]]
         self.DeclareNumericParameter(BasicVector(
             [max_force, max_tip_speed, max_penetration, deceleration] + mask))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
@@ -120,39 +127,38 @@ class ProtectiveStopMonitor(LeafSystem):
         return MonitorState(context.get_discrete_state(0).value())
 
     def _update(self, context, discrete_state):
-        x = MonitorState(discrete_state.get_mutable_value(0))
-        vectors = np.asarray(x)  # aliases x: the vector fields by slice
-        prm = MonitorParameters(context.get_numeric_parameter(0).value())
+        # Every sample of the run passes here: plain floats and the fields'
+        # indices (a view's property per read costs more than the check).
+        x = discrete_state.get_mutable_value(0)
+        prm = context.get_numeric_parameter(0).value().tolist()
         t = context.get_time()
-        if x.tripped > 0.5:
-            stop = ramp_down(vectors[TRIP_COMMAND].tolist(), t - x.trip_time,
-                             prm.deceleration)
-            vectors[STOP_COMMAND] = stop
+        if x[_TRIPPED] > 0.5:
+            stop = ramp_down(x[TRIP_COMMAND].tolist(), t - x[_TRIP_TIME], prm[_DECELERATION])
+            x[STOP_COMMAND] = stop
             if not any(stop):
-                return self._terminate(x)
+                return self._terminate(MonitorState(x))
             return EventStatus.Succeeded()
-        state = self._state.Eval(context)
-        p, v = state[:3], state[3:]
-        if not x.detected > 0.5 and self._contact.Eval(context)[0] > 0.5:
-            x.detected = 1.0
-            vectors[DETECTION] = p
-        force = self._force.Eval(context)
-        axes = [i for i, on in enumerate((prm.axis_x, prm.axis_y, prm.axis_z)) if on > 0.5]
-        values = (
-            float(np.linalg.norm(force)) if np.all(np.isfinite(force)) else None,
-            float(np.linalg.norm(v)),
-            penetration(p, self._surface.Eval(context), vectors[DETECTION]
-                        if x.detected > 0.5 else None, self._has.Eval(context), axes))
-        limits = [getattr(prm, name) for name in LIMITS]
-        for index, (value, limit) in enumerate(zip(values, limits)):
-            if value is not None and value > limit:
-                x.tripped, x.trip_time, x.limit, x.value = 1.0, t, index + 1.0, value
+        p0, p1, p2, v0, v1, v2 = self._state.Eval(context).tolist()
+        if not x[_DETECTED] > 0.5 and self._contact.Eval(context)[0] > 0.5:
+            x[_DETECTED] = 1.0
+            x[DETECTION] = (p0, p1, p2)
+        f0, f1, f2 = self._force.Eval(context).tolist()
+        force = math.sqrt(f0 * f0 + f1 * f1 + f2 * f2)  # NaN for a NaN dropout: no trip
+        values = [force if force == force else None, math.sqrt(v0 * v0 + v1 * v1 + v2 * v2),
+                  None]
+        if x[_DETECTED] > 0.5:
+            values[2] = penetration((p0, p1, p2), self._surface.Eval(context).tolist(),
+                                    x[DETECTION].tolist(), self._has.Eval(context).tolist(),
+                                    self._axes)
+        for index, value in enumerate(values):
+            if value is not None and value > prm[_LIMIT_INDICES[index]]:
+                x[_TRIPPED], x[_TRIP_TIME], x[_LIMIT], x[_VALUE] = 1.0, t, index + 1.0, value
                 trip_command = self._command.Eval(context).tolist()
-                vectors[TRIP_COMMAND] = trip_command
-                stop = ramp_down(trip_command, 0.0, prm.deceleration)
-                vectors[STOP_COMMAND] = stop
+                x[TRIP_COMMAND] = trip_command
+                stop = ramp_down(trip_command, 0.0, prm[_DECELERATION])
+                x[STOP_COMMAND] = stop
                 if not any(stop):
-                    return self._terminate(x)
+                    return self._terminate(MonitorState(x))
                 break
         return EventStatus.Succeeded()
 

@@ -70,12 +70,26 @@ def test_point_mass_station_runs_alone():
 
 def test_a_sampled_point_mass_controller_sends_the_station_a_force():
     """With controller.period > 0 the point-mass station still takes the
-    controller's control_force (its velocity_command is the UR10's)."""
+    controller's control_force (its velocity_command is the UR10's); the
+    protective stop watches it (a force command is removed by ending the run
+    at the trip, so it reaches the plant ungated)."""
     loop = build_station(load_scenario("paper_sim1", "{controller: {period: 2.0e-4}}"))
     stop = loop.diagram.GetSubsystemByName("protective_stop")
     controller = loop.diagram.GetSubsystemByName("controller")
     connections = loop.diagram.connection_map()
+    force = (controller, controller.GetOutputPort("control_force").get_index())
     assert connections[(loop.station, loop.station.GetInputPort("control_force").get_index())] \
+        == force
+    assert connections[(stop, stop.GetInputPort("command").get_index())] == force
+
+
+def test_the_ur10_speed_command_passes_the_protective_stop():
+    loop = build_station(load_scenario("ur10_aluminium_plate"))
+    stop = loop.diagram.GetSubsystemByName("protective_stop")
+    controller = loop.diagram.GetSubsystemByName("controller")
+    connections = loop.diagram.connection_map()
+    assert connections[(loop.station,
+                        loop.station.GetInputPort("velocity_command").get_index())] \
         == (stop, stop.GetOutputPort("command").get_index())
     assert connections[(stop, stop.GetInputPort("command").get_index())] \
-        == (controller, controller.GetOutputPort("control_force").get_index())
+        == (controller, controller.GetOutputPort("velocity_command").get_index())
