@@ -11,6 +11,7 @@ from pydrake.systems.primitives import VectorLogSink
 
 from diagrams.contact_loop import add_contact_loop, add_loggers
 from diagrams.point_mass_station import PointMassStation
+from diagrams.scenario import approach_speed
 from diagrams.ur10_station import Ur10Station
 
 # What every run logs: name -> (system name, output port name). The loop's
@@ -69,7 +70,7 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
     if scenario.station == "ur10":
         station = builder.AddNamedSystem("station", Ur10Station(scenario, meshcat))
         # Free motion: approach along z at the commanded speed from the start pose.
-        p0, speed = station.start_tool_position, scenario.ur10.approach_speed
+        p0, speed = station.start_tool_position, approach_speed(scenario)
         loop = add_contact_loop(
             builder, scenario, station, polynomial=[[p0[0]], [p0[1]], [p0[2], speed]],
             controller_options={"initial_velocity": [0.0, 0.0, speed]}, axes=station.axes)

@@ -355,8 +355,8 @@ CROSS_FIELD_CHECKS = (
     "`safety.period` 0 or at least 1e-6 s.",
     "`controller.target_bandwidth` at most 0.8 of the largest stable bandwidth at the loop's "
     "period; `controller.max_expected_stiffness` at least every `environment.stiffness` "
-    "with the `estimate` schedule or the guarded approach; with the guarded approach, an "
-    "`ur10.approach_speed` within its limit (docs/controller.md).",
+    "with the `estimate` schedule or the guarded approach (which limits "
+    "`ur10.approach_speed` on the UR10, docs/controller.md).",
     "On the `ur10` station: no `environment`, `plant` or `desired_trajectory` field (the "
     "environment is the model, the plant the arm, the approach `ur10.approach_speed`), the "
     "x and y components of `controller.desired_force` 0 (the loop is 1-D along the task z "
@@ -605,11 +605,6 @@ def _check_gain_schedule(s):
         if s.station == "point_mass" and c.desired_force[i] > 0 and not c.kd[i] > 0:
             raise ScenarioError(f"controller.kd[{i}]: must be a finite number in (0, inf) "
                                 f"for a guarded approach (got {c.kd[i]!r})")
-    if s.station == "ur10" and s.ur10.approach_speed > speeds[2]:
-        raise ScenarioError(
-            f"ur10.approach_speed: must be a finite number in (0, {speeds[2]:.4g}] with "
-            f"the guarded approach (the impact bound at controller.max_expected_stiffness) "
-            f"(got {s.ur10.approach_speed!r})")
 
 
 def schedule_model(s: Scenario) -> tuple[float, str, int, bool]:
@@ -622,6 +617,15 @@ def schedule_model(s: Scenario) -> tuple[float, str, int, bool]:
         return (c.period, "speed" if s.station == "ur10" else "force", 1,
                 bool(c.implicit_damping))
     return s.plant.time_step, "force", 0, False
+
+
+def approach_speed(s: Scenario) -> float:
+    """The UR10's free-motion speed toward the surface: ur10.approach_speed,
+    limited with the guarded approach to what keeps the impact bound below
+    F_d (guarded_approach_speeds)."""
+    if s.controller.guarded_approach:
+        return min(s.ur10.approach_speed, guarded_approach_speeds(s)[2])
+    return s.ur10.approach_speed
 
 
 def guarded_approach_speeds(s: Scenario) -> list[float]:

@@ -24,7 +24,7 @@ from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.contact_loop import scenario_force_sensor
-from diagrams.scenario import MODEL_FILE_SUFFIXES
+from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
@@ -284,7 +284,8 @@ class Ur10Station(Diagram):
             context, JacobianWrtVariable.kV, tip, np.zeros(3), plant.world_frame(),
             plant.world_frame())
         qdot0 = damped_pseudoinverse_solve(
-            J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, u.approach_speed]]), 1e-6)
+            J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, approach_speed(scenario)]]),
+            1e-6)
         truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
                                    u.contact_approximation, cc.desired_force[2])
         limit = CAPACITY_MARGIN * truth["capacity"]

@@ -352,8 +352,8 @@ period when `period > 0`, `t_b` as above with `gain_schedule: estimate`, 0 with 
 point mass the motion branch's speed is limited: eq. (4) is `F_c = M p''_d - k_d (p' - v_ref)`,
 `v_ref = p'_d + (k_p1 / k_d)(p_d - p)`; while `|v_ref| > v_max` the branch tracks
 `sign(v_ref) v_max` instead (without the feed-forward), so it needs `k_d > 0`. On the UR10 the
-approach speed is `ur10.approach_speed`: validation refuses one above `v_max` (one line naming
-the field and the limit). An axis whose `(1 - margin) F_d <= beta` has no such speed: refused.
+approach (the speedl command in free motion) runs at the smaller of `ur10.approach_speed` and
+`v_max`. An axis whose `(1 - margin) F_d <= beta` has no such speed: refused.
 The guard slows the whole free motion (the surface's position is unknown), so a surface far
 away takes long to reach.
 

@@ -172,11 +172,18 @@ def test_bad_schedule_settings_are_refused_in_one_line(text, field):
     assert str(e.value).startswith(field + ":") and "\n" not in str(e.value)
 
 
-def test_guarded_approach_on_the_ur10_bounds_its_approach_speed():
-    with pytest.raises(ScenarioError, match=r"^ur10\.approach_speed: .*guarded"):
-        load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}}")
-    load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true, "
-                  "max_expected_stiffness: 2.0e4}}")
+def test_guarded_approach_on_the_ur10_limits_its_approach_speed():
+    from diagrams.scenario import approach_speed, guarded_approach_speeds
+    plain = load_scenario("ur10_aluminium_plate")
+    assert approach_speed(plain) == plain.ur10.approach_speed
+    guarded = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}}")
+    limit = guarded_approach_speeds(guarded)[2]
+    assert 0 < limit < guarded.ur10.approach_speed and approach_speed(guarded) == limit
+    # The arm approaches at it (the tool's speed along the task z in free motion).
+    short = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}, "
+                          "simulation_duration: 0.1}")
+    _, logs, _ = simulate(short)
+    np.testing.assert_allclose(logs["state"][2:, 5], limit, rtol=0.02)
 
 
 def run_point_mass(text):
