@@ -31,6 +31,7 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 import numpy as np  # noqa: E402
 
 from diagrams.provenance import page_header  # noqa: E402
+from diagrams.scenario import SafetyConfig  # noqa: E402
 from systems import gain_schedule as gs  # noqa: E402
 
 AXES = "xyz"
@@ -368,8 +369,8 @@ away takes long to reach.
 `--points {points}` stiffnesses from 1e2 to 1e6 N/m (log-spaced), b in {{0, 25, 50}}
 N s/m, `simulation_duration` {duration:g} s (contact at about 1 s; settled: within 2 % of `F_d`
 over the last {SETTLE_WINDOW:g} s), safety limits at their defaults (the protective stop's
-`max_penetration` 0.1 m trips where `F_d / k` is deeper). Approach speeds at contact: x 0.1,
-y and z 0.02 m/s.
+`max_penetration`, {SafetyConfig().max_penetration:g} m, trips where `F_d / k` is deeper).
+Approach speeds at contact: x 0.1, y and z 0.02 m/s.
 
 ![sweep](figures/{figures[1].name})
 
@@ -386,7 +387,11 @@ it, named runs above). On softer surfaces with `max_expected_stiffness` = 1e6 th
 an estimate brake the approach to a crawl (`b_sem = 2 zeta sqrt(M k_max)`): where the contact
 force at detection is mostly damping (`b v` a large share of `beta`) the braking takes it back
 below `beta` and contact is lost a few times (more, the softer the surface) until the estimator
-accepts a fit; without damping on soft surfaces the crawl does not reach `F_d` within the run.
+accepts a fit: braking with time constant `M / b_sem`, the force changes at about
+`F' = k v + b v' = v (k - b b_sem / M)`, which is negative on every surface softer than
+`b b_sem / M` (5e4 N/m for b = 25 N s/m and the 1e6 N/m prior's 2000 N s/m), so no braking
+that is safe for the stiffest surface keeps a soft, damped one's reading above `beta`. Without
+damping on soft surfaces the crawl does not reach `F_d` within the run.
 Setting `max_expected_stiffness` to what the task can meet removes that (tests/test_gain_schedule.py:
 2000 N/m with `max_expected_stiffness` 1e4 settles without a loss).
 """
