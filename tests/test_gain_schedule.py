@@ -213,3 +213,20 @@ def test_scheduled_point_mass_settles_without_losing_contact(text):
     np.testing.assert_allclose(f[-1], fd, rtol=0.02)
     last = logs["time"] >= logs["time"][-1] - 0.05
     assert np.all(np.abs(f[last] - fd) <= 0.02 * fd)
+
+
+@pytest.mark.parametrize("name, text, overshoot", [
+    # Stiff for the 0.01 s speed loop: the plate at 1.5e4 N/m (the paper's gains
+    # leave it near their stability edge), the schedule told it may meet 2e4.
+    ("ur10_aluminium_plate", "{ur10: {environment_stiffness: 1.5e4}, controller: "
+     "{gain_schedule: estimate, max_expected_stiffness: 2.0e4}}", 0.05),
+    # Soft: the balloon (314 N/m) with a prior of 1e3 N/m.
+    ("ur10_balloon", "{controller: {gain_schedule: estimate, max_expected_stiffness: 1.0e3}}",
+     0.05),
+])
+def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):
+    from diagrams.run import run
+    summary = run(load_scenario(name, text), name, progress=None)
+    assert summary["verdict"] == "settled", summary["verdict_reason"]
+    assert summary["contact_losses_after_detection"] == [0]
+    assert summary["force_overshoot"][0] <= overshoot
