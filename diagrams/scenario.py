@@ -355,8 +355,9 @@ CROSS_FIELD_CHECKS = (
     "`safety.period` 0 or at least 1e-6 s.",
     "`controller.target_bandwidth` at most 0.8 of the largest stable bandwidth at the loop's "
     "period; `controller.max_expected_stiffness` at least every `environment.stiffness` "
-    "with the `estimate` schedule or the guarded approach (which limits "
-    "`ur10.approach_speed` on the UR10, docs/controller.md).",
+    "with the `estimate` schedule or the guarded approach (on the UR10 the model's k, "
+    "checked when the station is built; the guarded approach limits "
+    "`ur10.approach_speed` there, docs/controller.md).",
     "On the `ur10` station: no `environment`, `plant` or `desired_trajectory` field (the "
     "environment is the model, the plant the arm, the approach `ur10.approach_speed`), the "
     "x and y components of `controller.desired_force` 0 (the loop is 1-D along the task z "

@@ -51,6 +51,11 @@ class ForceCapacityError(ReachError):
     (handled as ReachError: one line naming the field, exit code 2)."""
 
 
+class StiffnessLimitError(ReachError):
+    """The environment model is stiffer than the controller is told it can
+    be (handled as ReachError: one line naming the field, exit code 2)."""
+
+
 # The most of its capacity (the force at which the probe punches through)
 # the desired force may ask: the press overshoots the desired force on
 # contact (the plate's by 19 %, README) and the controller's damping acts
@@ -295,6 +300,14 @@ class Ur10Station(Diagram):
                 f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (k = "
                 f"{truth['k']:.4g} N/m to {1e3 * truth['depth']:.3g} mm deep; pressed "
                 f"harder the probe goes through) (got {cc.desired_force[2]!r})")
+        # The schedule's gains before an estimate, and the guarded approach,
+        # assume no environment is stiffer than max_expected_stiffness.
+        if (cc.gain_schedule == "estimate" or cc.guarded_approach) and \
+                truth["k"] > cc.max_expected_stiffness:
+            raise StiffnessLimitError(
+                f"controller.max_expected_stiffness: must be at least the "
+                f"{u.environment_model} model's k = {truth['k']:.4g} N/m "
+                f"(got {cc.max_expected_stiffness!r})")
 
         wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
             plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))

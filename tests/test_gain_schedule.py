@@ -230,3 +230,13 @@ def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert summary["contact_losses_after_detection"] == [0]
     assert summary["force_overshoot"][0] <= overshoot
+
+
+def test_a_ur10_environment_stiffer_than_the_schedule_expects_is_refused():
+    from diagrams.run import build_station
+    from diagrams.ur10_station import StiffnessLimitError
+    scenario = load_scenario("ur10_aluminium_plate", "{controller: {gain_schedule: estimate, "
+                             "max_expected_stiffness: 1.0e3}}")
+    with pytest.raises(StiffnessLimitError, match=r"^controller\.max_expected_stiffness: must "
+                       r"be at least the aluminium_plate model's k = 9425 N/m"):
+        build_station(scenario)
