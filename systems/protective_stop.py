@@ -28,8 +28,7 @@ DETECTION, TRIP_COMMAND, STOP_COMMAND = (
 _TRIPPED, _TRIP_TIME, _LIMIT, _VALUE, _DETECTED = (
     MonitorState.get_fields().index(name) for name in _SCALARS)
 MonitorParameters = namedview("MonitorParameters", [
-    "max_force", "max_tip_speed", "max_penetration", "deceleration",
-    "axis_x", "axis_y", "axis_z"])
+    "max_force", "max_tip_speed", "max_penetration", "deceleration"])
 _LIMIT_INDICES = tuple(MonitorParameters.get_fields().index(name) for name in LIMITS)
 _DECELERATION = MonitorParameters.get_fields().index("deceleration")
 
@@ -96,12 +95,10 @@ class ProtectiveStopMonitor(LeafSystem):
         super().__init__()
         if not period > 0:
             raise ValueError("period must be > 0")
-        mask = [1.0 if i in axes else 0.0 for i in range(3)]
-        # The task axes are the diagram's structure, fixed here (the mask in
-        # the parameters records them).
-        self._axes = [i for i in range(3) if mask[i]]
+        # The task axes are the diagram's structure, fixed at construction.
+        self._axes = sorted(set(axes))
         self.DeclareNumericParameter(BasicVector(
-            [max_force, max_tip_speed, max_penetration, deceleration] + mask))
+            [max_force, max_tip_speed, max_penetration, deceleration]))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
         self._contact = self.DeclareVectorInputPort("contact", 1)
