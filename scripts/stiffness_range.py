@@ -1,83 +1,134 @@
 #!/usr/bin/env python3
-"""Over which environment stiffness does the experiments' 0.01 s speed loop settle?
+"""Over which environment stiffness does the experiments' 0.01 s speed loop settle,
+with the paper's fixed gains and with the gain schedule on the estimate?
 
-  python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 8]
-                                    [--out DIR]
+  python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 10]
+                                    [--out DIR] [--doc PAGE]
 
 Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
-k = E A / H) swept from about 6e3 to 1e5 N/m (the plate's 50 mm deep layer
-carries k H, 314 N and more, far above F_d), and prints per stiffness the worst force error over
-the last second and the contact losses after detection; writes
-DIR/stiffness_range.png (default out/stiffness_range).
+k = E A / H) swept from about 6e3 to 3e5 N/m (the plate's 50 mm deep layer
+carries k H, 314 N and more, far above F_d), with the paper's fixed gains,
+with the gain schedule on the estimate (told the stiffest swept k as
+max_expected_stiffness), and with the schedule and the guarded approach; prints
+per stiffness the worst force error over the last second, the overshoot, the
+contact losses after detection and the run's verdict; writes
+DIR/stiffness_range.png (default out/stiffness_range) and with --doc a page.
 """
 
 import argparse
 import os
 import sys
+import time
 from pathlib import Path
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 import numpy as np  # noqa: E402
 
-from diagrams.run import simulate  # noqa: E402
+from diagrams.provenance import page_header  # noqa: E402
+from diagrams.results import summarize  # noqa: E402
+from diagrams.run import SimulationError, simulate  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
+STIFFNESS = (6.2832e3, 3.0e5)  # N/m, the swept range
+# The compared controllers: label -> controller overrides.
+SERIES = {
+    "paper": "",
+    "estimate": "gain_schedule: estimate, max_expected_stiffness: {k_max:.6g}",
+    "estimate, guarded": "gain_schedule: estimate, max_expected_stiffness: {k_max:.6g}, "
+                         "guarded_approach: true",
+}
+
+
+def measure(scenario):
+    """(worst relative force error over the last second, overshoot, contact
+    losses, verdict) of one run."""
+    try:
+        station, logs, wall = simulate(scenario)
+    except SimulationError as e:
+        return float("nan"), float("nan"), 0, e.verdict
+    summary = summarize(scenario, "stiffness_range", logs, wall, station.axes, station.truth)
+    fd = scenario.controller.desired_force[2]
+    t, f = logs["time"], logs["true_force"][:, 2]
+    last = t >= t[-1] - 1.0
+    worst = float(np.abs(f[last] - fd).max() / fd)
+    return (worst, summary["force_overshoot"][0],
+            summary["contact_losses_after_detection"][0], summary["verdict"])
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="ur10_aluminium_plate")
-    parser.add_argument("--points", type=int, default=8)
+    parser.add_argument("--points", type=int, default=10)
     parser.add_argument("--out", default="out/stiffness_range")
+    parser.add_argument("--doc", help="write the page here (e.g. docs/stiffness_range.md)")
     args = parser.parse_args()
     if not 2 <= args.points <= 50:
         parser.error("--points: must be in [2, 50]")
-    rows = []
-    for stiffness in np.geomspace(6.2832e3, 1.0053e5, args.points):
-        try:
-            scenario = load_scenario(args.scenario,
-                                     f"{{ur10: {{environment_stiffness: {stiffness:.6g}}}}}")
-        except ScenarioError as e:
-            print(f"error: {e}", file=sys.stderr)
-            return 2
-        station, logs, wall = simulate(scenario)
-        k = station.truth["k"][0]
-        fd = scenario.controller.desired_force[2]
-        t, f = logs["time"], logs["true_force"][:, 2]
-        last = t >= t[-1] - 1.0
-        worst = float(np.abs(f[last] - fd).max() / fd)
-        touching = logs["measured_force"][:, 2] != 0.0
-        first = np.argmax(touching) if touching.any() else len(touching)
-        losses = int(np.count_nonzero(touching[first:-1] & ~touching[first + 1:]))
-        settled = worst < SETTLED and losses == 0
-        rows.append((k, worst, losses, settled))
-        print(f"k = {k:9.0f} N/m  worst force error over the last second "
-              f"{100 * worst:7.1f} %  contact losses {losses:4d}  "
-              f"{'settles' if settled else 'does not settle'}", flush=True)
-    ok = [r[0] for r in rows if r[3]]
-    print(f"settles for k in [{min(ok):.0f}, {max(ok):.0f}] N/m" if ok else "settles nowhere")
+    started = time.perf_counter()
+    stiffnesses = np.geomspace(*STIFFNESS, args.points)
+    rows = {label: [] for label in SERIES}
+    for label, controller in SERIES.items():
+        controller = controller.format(k_max=STIFFNESS[1])
+        for k in stiffnesses:
+            text = (f"{{controller: {{{controller}}}, " if controller else "{") + \
+                f"ur10: {{environment_stiffness: {k:.6g}}}}}"
+            try:
+                scenario = load_scenario(args.scenario, text)
+            except ScenarioError as e:
+                print(f"error: {e}", file=sys.stderr)
+                return 2
+            worst, overshoot, losses, verdict = measure(scenario)
+            rows[label].append((k, worst, overshoot, losses, verdict))
+            print(f"{label:18s} k = {k:9.0f} N/m  worst force error over the last second "
+                  f"{100 * worst:7.1f} %  overshoot {100 * overshoot:6.1f} %  contact losses "
+                  f"{losses:4d}  verdict {verdict}", flush=True)
+        ok = [r[0] for r in rows[label] if r[4] == "settled"]
+        print(f"{label}: settles for k in [{min(ok):.0f}, {max(ok):.0f}] N/m" if ok
+              else f"{label}: settles nowhere")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    ks = np.array([r[0] for r in rows])
-    worst = np.array([r[1] for r in rows])
     fig, ax = plt.subplots(figsize=(6.5, 4))
-    ax.loglog(ks, 100 * np.maximum(worst, 1e-4), "o-")
-    for r in rows:
-        if not r[3]:
-            ax.plot(r[0], 100 * max(r[1], 1e-4), "rx", ms=10)
-    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 % (settled below)")
+    for label, data in rows.items():
+        ks = np.array([r[0] for r in data])
+        worst = np.nan_to_num(np.array([r[1] for r in data]), nan=10.0)
+        ax.loglog(ks, 100 * np.maximum(worst, 1e-4), "o-", label=label)
+        for r, w in zip(data, worst):
+            if r[4] != "settled":
+                ax.plot(r[0], 100 * max(w, 1e-4), "rx", ms=10)
+    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 %")
     ax.set_xlabel("environment stiffness k = E A / H [N/m]")
     ax.set_ylabel("worst |F - F_d| / F_d over the last second [%]")
-    ax.set_title(f"{args.scenario}: where the 0.01 s speed loop settles (x: not)")
-    ax.legend()
+    ax.set_title(f"{args.scenario}: where the 0.01 s speed loop settles (x: not)", fontsize=10)
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(out / "stiffness_range.png", dpi=110)
     print(f"figure: {out / 'stiffness_range.png'}")
+    if args.doc:
+        command = " ".join(["scripts/stiffness_range.py", *sys.argv[1:]])
+        lines = page_header("Where the UR10's speed loop settles", command,
+                            time.perf_counter() - started) + [
+            f"`{args.scenario}` with the plate's stiffness swept (`ur10.environment_stiffness`), "
+            "F_d = 50 N at the scenario's 0.03 m/s approach, 0.01 s speed loop. Three "
+            "controllers: the paper's fixed gains; `controller.gain_schedule: estimate` "
+            f"(`max_expected_stiffness` {STIFFNESS[1]:g} N/m, the stiffest swept); and the "
+            "schedule with `guarded_approach: true` (the approach slowed so that the impact "
+            "bound beta + k v (T + latency) stays below F_d; docs/controller.md). Worst error: "
+            "the true force's largest deviation from F_d over the last second.", "",
+            "| k [N/m] | " + " | ".join(f"{label}: worst, overshoot, losses, verdict"
+                                       for label in SERIES) + " |",
+            "|---|" + "---|" * len(SERIES)]
+        for i, k in enumerate(stiffnesses):
+            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[4]}"
+                     for r in (rows[label][i] for label in SERIES)]
+            lines.append(f"| {k:.3g} | " + " | ".join(cells) + " |")
+        lines += ["", "![stiffness range](figures/ur10_stiffness_range.png)", ""]
+        Path(args.doc).write_text("\n".join(lines))
+        print(f"wrote {args.doc}", file=sys.stderr)
     return 0
 
 
