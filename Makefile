@@ -35,7 +35,7 @@ docs: $(STAMP)
 	$(PY) scripts/scenario_schema.py
 	$(PY) scripts/paper_table.py --figures docs/figures --doc docs/paper_simulations.md
 	$(PY) scripts/experiments_table.py --figures docs/figures --doc docs/experiments.md
-	$(PY) scripts/stiffness_range.py --out out/stiffness_range
+	$(PY) scripts/stiffness_range.py --out out/stiffness_range --doc docs/stiffness_range.md
 	cp out/stiffness_range/stiffness_range.png docs/figures/ur10_stiffness_range.png
 	$(PY) scripts/gain_schedule_study.py
 	$(PY) scripts/benchmark.py --doc docs/speed.md
