@@ -190,7 +190,7 @@ class ControllerConfig:
     damping_ratio: float = field(1.0, "zeta of the scheduled contact loop", "",
                                  Allowed(0.1, 10.0))
     target_bandwidth: float = field(0.0, "w of the scheduled loop; 0: half the largest "
-                                    "stable one at the period (a quarter in the speed "
+                                    "stable one at the period (0.35 of it in the speed "
                                     "mode), at most 0.8 of it", "rad/s",
                                     NONNEGATIVE)
     max_expected_stiffness: float = field(1e6, "the stiffest environment allowed (the "

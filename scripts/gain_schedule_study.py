@@ -294,12 +294,12 @@ surface stiffer than `M w^2`, `k_p2` lies in (-1, 0): the controller softens the
   `k_max` is taken as `k_max`.
 * **Default bandwidth**: half the largest stable one at the sampling period (below), e.g.
   `w = 0.5 / T` = {w:.0f} rad/s at the point mass's `T` = {T:g} s with `zeta` = {c.damping_ratio:g};
-  a quarter in the speed mode, whose command passes through the robot's own servo (speedl and
-  the joint control), which the discrete model leaves out: on the UR10 at 0.01 s, 50 rad/s. At
-  half (100 rad/s) the switch to the first accepted estimate's gains overshot the plate's
-  150 N by 30 % at 1e4 N/m; at a quarter the overshoot stays within 2 % for F_d from 10 to
-  150 N at 1e4 N/m and from 50 to 150 N at 1e5 N/m (at 10 N there the impact bound, 42 N at
-  0.03 m/s, exceeds F_d; docs/stiffness_range.md sweeps the stiffness).
+  0.35 of it in the speed mode, whose command passes through the robot's own servo (speedl
+  and the joint control), which the discrete model leaves out: on the UR10 at 0.01 s, 70 rad/s.
+  At half (100 rad/s) the switch to the first accepted estimate's gains overshot the plate's
+  150 N by 30 % at 1e4 N/m (2.8 % at 0.35); at a quarter the loop before the first fit crept
+  too slowly to settle a 6e3 N/m plate within the run (docs/stiffness_range.md sweeps the
+  stiffness).
 
 ## Sampled-data stability conditions
 

@@ -63,13 +63,13 @@ from scipy.linalg import expm
 MODES = ("force", "speed")
 # The default target bandwidth is this fraction of the largest bandwidth the
 # small-step stability conditions allow, per mode: a factor 2 margin for a
-# force command; a factor 4 for the speed mode, whose velocity command passes
+# force command; about 3 for the speed mode, whose velocity command passes
 # through the robot's own servo (differential IK and joint control), which the
 # discrete model leaves out. (On the UR10 plate at half the largest bandwidth,
 # w T = 1, the first accepted estimate's gain switch overshot 150 N by 30 % at
-# 1e4 N/m; at a quarter the overshoot stays within 2 % for F_d 10-150 N at 1e4
-# N/m and 50-150 N at 1e5 N/m, where at 10 N the impact alone exceeds F_d.)
-BANDWIDTH_MARGIN = {"force": 0.5, "speed": 0.25}
+# 1e4 N/m; at 0.35, 2.8 %; at 0.25 the loop before the first fit creeps too
+# slowly to settle a 6e3 N/m plate within the run.)
+BANDWIDTH_MARGIN = {"force": 0.5, "speed": 0.35}
 # limit_gains keeps the stiffness and damping terms this far inside their
 # stability bounds.
 STABILITY_MARGIN = 0.8
@@ -169,8 +169,8 @@ def _largest_stable(polynomial, hi, iterations=60):
 
 def default_bandwidth(period, damping_ratio, mode="force", latency=0, implicit=False):
     """The target bandwidth when none is given: BANDWIDTH_MARGIN[mode] of
-    max_bandwidth (half the largest stable one for a force command, a quarter
-    in the speed mode)."""
+    max_bandwidth (half the largest stable one for a force command, 0.35 of
+    it in the speed mode)."""
     return BANDWIDTH_MARGIN[mode] * max_bandwidth(period, damping_ratio, mode, latency,
                                                   implicit)
 
