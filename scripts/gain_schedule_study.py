@@ -44,21 +44,10 @@ STIFF = "{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}}"
 # -- (a) linearisation -------------------------------------------------------
 
 def linearized_radius(k, b, mass, period, kp2, b_sem, fd=10.0, pe=0.0):
-    """The largest |eigenvalue| of Drake's Linearize of the one-axis loop:
-    the plant's exact step in contact (systems.point_mass_plant.exact_step)
-    under the force branch (hybrid_controller.force_control) on F = k x + b x',
-    at the equilibrium x = F_d / k."""
-    from pydrake.symbolic import Variable
-    from pydrake.systems.primitives import Linearize, SymbolicVectorSystem
-    from systems.hybrid_controller import force_control
-    from systems.point_mass_plant import exact_step
-    p, v = Variable("p"), Variable("v")
-    fc = force_control(fd, k * (p - pe) + b * v, kp2, b_sem, v)
-    d1, v1 = exact_step(p - pe, v, fc, k, b, mass, period)
-    loop = SymbolicVectorSystem(state=[p, v], dynamics=[pe + d1, v1], time_period=period)
-    context = loop.CreateDefaultContext()
-    context.SetDiscreteState([pe + fd / k, 0.0])
-    A = Linearize(loop, context, equilibrium_check_tolerance=1e-6).A()
+    """The largest |eigenvalue| of Drake's Linearize of the one-axis loop
+    (diagrams.contact_linearization)."""
+    from diagrams.contact_linearization import contact_loop_matrix
+    A = contact_loop_matrix(k, b, mass, period, kp2, b_sem, fd, pe)
     return float(np.max(np.abs(np.linalg.eigvals(A))))
 
 

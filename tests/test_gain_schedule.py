@@ -34,19 +34,10 @@ def test_stiff_surface_gets_a_force_gain_below_one():
 
 
 def test_drake_linearize_agrees_with_the_closed_loop_eigenvalues():
-    from pydrake.symbolic import Variable
-    from pydrake.systems.primitives import Linearize, SymbolicVectorSystem
-    from systems.hybrid_controller import force_control
-    from systems.point_mass_plant import exact_step
+    from diagrams.contact_linearization import contact_loop_matrix
     k, b, pe, fd = 2e4, 10.0, 0.01, 20.0
     kp2, b_sem = gs.design_gains(k, b, M, 2000.0, 1.0)
-    p, v = Variable("p"), Variable("v")
-    fc = force_control(fd, k * (p - pe) + b * v, kp2, b_sem, v)
-    d1, v1 = exact_step(p - pe, v, fc, k, b, M, T)
-    loop = SymbolicVectorSystem(state=[p, v], dynamics=[pe + d1, v1], time_period=T)
-    context = loop.CreateDefaultContext()
-    context.SetDiscreteState([pe + fd / k, 0.0])
-    A = Linearize(loop, context, equilibrium_check_tolerance=1e-9).A()
+    A = contact_loop_matrix(k, b, M, T, kp2, b_sem, fd, pe, tolerance=1e-9)
     np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(A)),
                                np.sort_complex(gs.closed_loop_eigenvalues(k, b, M, T, kp2,
                                                                           b_sem)),
