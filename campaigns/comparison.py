@@ -65,8 +65,9 @@ from typing import Any, Iterable, Mapping, TextIO
 
 import numpy as np
 
-from campaigns.runner import (code_version, count_verdicts, one_line_error, read_json,
-                              run_jobs, write_json_atomic, write_text_atomic)
+from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
+                              one_line_error, read_json, run_jobs, write_json_atomic,
+                              write_text_atomic)
 
 SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
              "ur10_aluminium_plate_lagged")
@@ -336,7 +337,7 @@ def _run(scenario, task):
         raise VerdictError(e.verdict, str(e)) from None
     s = summarize(scenario, task["scenario"], logs, wall, station.axes, station.truth)
     det = s["detection_time_s"][0]
-    finite = all(np.all(np.isfinite(v)) for key, v in logs.items() if key != "measured_force")
+    finite = not non_finite_signals(logs, ["measured_force"])  # NaN readings: dropouts
     out = {
         "status": "ok" if finite else "non-finite",
         "verdict": s["verdict"],

@@ -192,10 +192,13 @@ def final_errors(summary: Mapping) -> dict[str, np.ndarray]:
 
 def non_finite_signals(logs: Mapping[str, np.ndarray], allowed: Iterable[str] = ()
                        ) -> list[str]:
-    """The logged signals (except `allowed`) holding a NaN or infinity."""
+    """The logged signals (except `allowed`) holding a NaN or infinity. The
+    estimate's standard errors (*_std) are NaN where the estimator has none:
+    never counted."""
     allowed = tuple(allowed)
     return sorted(key for key, value in logs.items()
-                  if key not in allowed and not np.all(np.isfinite(value)))
+                  if key not in allowed and not key.endswith("_std")
+                  and not np.all(np.isfinite(value)))
 
 
 def judge(errors: Mapping[str, np.ndarray], limits: Mapping[str, np.ndarray],

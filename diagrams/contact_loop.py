@@ -23,13 +23,14 @@ from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
+from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.hybrid_controller import HybridController
 from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
 from systems.thresholded_force_sensor import make_force_sensor
 
-# The estimator's "estimate" port, [k, b, p_e, p_fd, has] per axis, split.
-ESTIMATE_LAYOUT = ("stiffness", "damping", "surface_position",
-                   "virtual_desired_position", "has_estimate")
+# The estimator's "estimate" port, [k, b, p_e, p_fd, has, k_std, b_std,
+# p_e_std] per axis, split under its ports' names.
+ESTIMATE_LAYOUT = ESTIMATE_PORTS
 
 
 @dc.dataclass
@@ -78,7 +79,7 @@ def schedule_options(scenario) -> dict:
                 target_bandwidth=cc.target_bandwidth,
                 max_expected_stiffness=cc.max_expected_stiffness, schedule_period=period,
                 schedule_mode=mode, max_approach_speed=guarded_approach_speeds(scenario)
-                if guarded else [float("inf")] * 3, prior_stiffness=scenario.estimator.z0[0])
+                if guarded else [float("inf")] * 3)
 
 
 def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
@@ -114,7 +115,8 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
             builder.Connect(port, consumer.GetInputPort(name))
         builder.Connect(desired_force.get_output_port(), consumer.GetInputPort("desired_force"))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
-    for name in ("virtual_desired_position", "has_estimate", "stiffness", "damping"):
+    for name in ("virtual_desired_position", "has_estimate", "estimate_started", "stiffness",
+                 "damping"):
         builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
     safety = scenario.safety
     command = "velocity_command" if station.HasInputPort("velocity_command") \

@@ -201,7 +201,8 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
     sim_time = max(float(t[-1]), stop["time_s"]) if stop else float(
         scenario.simulation_duration)
     final = {key: logs[key][-1, axes].tolist() for key in
-             ("stiffness", "damping", "surface_position", "virtual_desired_position")}
+             ("stiffness", "damping", "surface_position", "virtual_desired_position",
+              "stiffness_std", "damping_std", "surface_position_std")}
     return {
         "scenario": name,
         "scenario_source": name if source is None else source,
@@ -220,7 +221,8 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
         "estimate": {"k": final["stiffness"], "b": final["damping"],
                      "p_e": final["surface_position"],
                      "p_fd": final["virtual_desired_position"],
-                     "has_estimate": has[-1].tolist()},
+                     "has_estimate": has[-1].tolist(), "k_std": final["stiffness_std"],
+                     "b_std": final["damping_std"], "p_e_std": final["surface_position_std"]},
         "truth": {"k": k_true.tolist(), "b": b_true.tolist(), "p_e": pe_true.tolist(),
                   "p_fd": (pe_true + fd / k_true).tolist(),
                   **{key: value for key, value in truth.items()
@@ -282,10 +284,7 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
     columns = [AXES.index(a) for a in names]
     n = len(names)
     has = logs["has_estimate"] > 0.5
-    # p_fd = p_e + F_d / k means something once k is fitted: the estimators
-    # hold their prior k (the first logged one) until their first accepted fit.
-    k_all = logs["stiffness"]
-    fitted = has & (np.cumsum(has & (k_all != k_all[:1]), axis=0) > 0)
+    # p_fd = p_e + F_d / k means something once an estimate is accepted (has).
     if det is not None:
         t0 = max(float(t[0]), det - zoom_s / 6)
         zoom = (t >= t0) & (t <= t0 + zoom_s)
@@ -395,7 +394,7 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
             plot(ax, t[sel], position(ax_name, p[sel]), color="0.6", label="p, the tool")
             plot(ax, t[sel], position(ax_name, pe[sel]), where=has[sel, i],
                  label="p_e estimated")
-            plot(ax, t[sel], position(ax_name, pfd[sel]), where=fitted[sel, i],
+            plot(ax, t[sel], position(ax_name, pfd[sel]), where=has[sel, i],
                  label="p_fd (once k is fitted)")
             ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls="--", lw=0.8,
                        label="true p_e")
@@ -417,7 +416,7 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
         ax = axes[0, j]
         plot(ax, t, position(ax_name, logs["state"][:, i]), label="p, the tool")
         plot(ax, t, position(ax_name, logs["virtual_desired_position"][:, i]), "--",
-             where=fitted[:, i], label="p_fd (once k is fitted)")
+             where=has[:, i], label="p_fd (once k is fitted)")
         ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls=":", lw=0.8,
                    label="surface")
         ax.set_ylabel(position_label(ax_name))

@@ -275,8 +275,8 @@ surface stiffer than `M w^2`, `k_p2` lies in (-1, 0): the controller softens the
 * **The force's zero.** `F = k x + b x'` has a zero at `s = -k / b`; the critically damped loop's
   force step response is `1 - e^(-w t) (1 + w t (1 - w b / k))`, which overshoots iff `w > k / b`.
   The schedule uses `w = min(w_target, k / b)`.
-* **Before an estimate** (an axis's `has_estimate` is 0, or its `k` is still the estimator's
-  prior `z0[0]`: the estimators hold their prior until their first accepted fit) the gains
+* **Before an estimate** (an axis's `has_estimate` is 0: the estimators raise it at their first
+  accepted fit, never for their prior) the gains
   assume the stiffest environment allowed, `controller.max_expected_stiffness` (default 1e6 N/m),
   with `b = 0`, at `w_0 = min(w, sqrt(k_max / M))`: `1 + k_p2 <= 1` (the unknown damping, which
   enters as `(1 + k_p2) b`, is not amplified) and `b_sem = 2 zeta w_0 M`. An estimate above

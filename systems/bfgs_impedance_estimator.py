@@ -8,7 +8,8 @@ from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
 from systems.bfgs import bfgs_minimize, is_positive_definite
-from systems.impedance_estimator_base import B_X, HAS_X, K_X, PE_X, ImpedanceEstimatorBase
+from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
+                                              PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 
 # The estimator's modes and the windowed mode's anchors (see the class).
@@ -42,6 +43,25 @@ _F_ROW, _P_ROW, _V_ROW = 0, 3, 6
 def surface_from_force(p, v, force, k, b):
     """Eq. (9): p_e = p - (F - b p') / k."""
     return p - (force - b * v) / k
+
+
+def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
+    """Least-squares standard errors of (k, b, p_e) for the fit of
+    F = k p + b p' + c with residual variance sigma2, where n A, A = [[a11,
+    a12], [a12, a22]], is the sum of the outer products of the position and
+    velocity differences to the anchor, and the anchor (depth p - p_e,
+    velocity v) is the mean of anchor_samples samples. (k, b) have
+    covariance sigma2 (n A)^-1; p_e = p - (F - b p') / k (eq. 9) at the anchor
+    moves with its F (sigma2 / anchor_samples; about the means uncorrelated
+    with the slopes), with k (by depth / k) and with b (by v / k)."""
+    det = a11 * a22 - a12 * a12
+    if not (n > 0 and det > 0 and k > 0):
+        return math.nan, math.nan, math.nan
+    s = sigma2 / (n * det)
+    vk, vkb, vb = s * a22, -s * a12, s * a11
+    gk, gb = depth / k, v / k
+    vpe = sigma2 / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb + gb * gb * vb
+    return math.sqrt(vk), math.sqrt(vb), math.sqrt(max(vpe, 0.0))
 
 
 class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
@@ -207,11 +227,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # accept samples until the estimate explains them again.
         else:
             cnt[_OUTLIERS_IN_A_ROW] = 0.0
+        started = discrete_state.value(self._started).tolist()
         for i in range(3):
-            if touching[i] and est[HAS_X + i] == 0.0:  # first contact: eq. (9) from z0
+            if touching[i] and started[i] == 0.0:  # first contact: eq. (9) from z0
                 est[PE_X + i] = surface_from_force(p[i], v[i], f[i], est[K_X + i],
                                                    est[B_X + i])
-                est[HAS_X + i] = 1.0
+                started[i] = 1.0
+        discrete_state.set_value(self._started, np.array(started))
         if self.mode == "windowed":
             iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
                                                f, p, v, touching)
@@ -265,6 +287,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[_REJECTED] += 1.0
                 continue
             est[K_X + i], est[B_X + i], est[PE_X + i] = z[0], z[1], pe[0]
+            est[HAS_X + i] = 1.0
             h[_H_AXIS[i]] = hi
         return total
 
@@ -350,10 +373,15 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # (with n - 2 degrees of freedom), at least force_noise_std.
             j_min = max(c + cost(z)[0], 0.0)
             sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
-            if sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
+            var_k = sigma2 / (n * a11 * (1.0 - rho * rho))
+            if var_k > (max_k_err * z[0]) ** 2:
                 continue
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
+            est[HAS_X + i] = 1.0
+            est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
+                sigma2, n, a11, a12, a22, z[0], pa[i] - est[PE_X + i], va[i],
+                n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0)
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0
         return total

@@ -7,8 +7,8 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X,
-                                              ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X,
+                                              PE_STD_X, PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
 from systems.rls_impedance_estimator import (SYM3_ENTRIES, check_positive,
                                              check_positive_vector,
@@ -145,6 +145,7 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
         est = discrete_state.value(self._estimate).tolist()
         cov = discrete_state.value(self._covariance).tolist()
         last = discrete_state.value(self._last_used).tolist()
+        started = discrete_state.value(self._started).tolist()
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -152,9 +153,9 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
                 continue
             pi, vi = p[i], v[i]
             q = _COV_AXIS[i]
-            if est[HAS_X + i] == 0.0:  # first contact: x0 with eq. (9), P0
+            if started[i] == 0.0:  # first contact: x0 with eq. (9), P0
                 est[PE_X + i] = pi - (fi - est[B_X + i] * vi) / est[K_X + i]
-                est[HAS_X + i] = 1.0
+                started[i] = 1.0
                 cov[q] = p01, 0.0, 0.0, p02, 0.0, p03
                 last[_P_X + i], last[_V_X + i] = pi, vi
                 continue
@@ -207,9 +208,14 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[_DISCARDED] += 1.0  # discarded: x and P hold
                 continue
             est[K_X + i], est[B_X + i], est[PE_X + i] = k, b, pe
+            est[HAS_X + i] = 1.0
+            # P is x's covariance (R the force noise's variance).
+            est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = (
+                math.sqrt(new[0]), math.sqrt(new[3]), math.sqrt(new[5]))
             cov[q] = new
             last[_P_X + i], last[_V_X + i] = pi, vi
             cnt[_UPDATES] += 1.0
+        discrete_state.set_value(self._started, np.array(started))
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._covariance, np.array(cov))
         discrete_state.set_value(self._last_used, np.array(last))

@@ -198,6 +198,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         w = self._w
         win = discrete_state.value(self._window).reshape(3, 3, w)
         newest = win[:, _P_ROW, -1].tolist()  # the newest window entry's position
+        started = discrete_state.value(self._started).tolist()
         p, v = x[:3], x[3:]
         max_depth, min_step = prm[self.MAX_DEPTH], prm[self.MIN_STEP]
         fit, appended = [False] * 3, []
@@ -209,7 +210,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                 continue  # not moved: nothing new for the window (hold)
             appended.append(i)
             ax[_SAMPLES_X + i] = float(min(int(ax[_SAMPLES_X + i]) + 1, w))
-            if est[HAS_X + i] == 0.0:  # first contact: theta0 with eq. (9)
+            if started[i] == 0.0:  # first contact: theta0 with eq. (9)
                 s = 1.0 if f[i] > 0.0 else -1.0
                 k0, b0, n0 = est[K_X + i], est[B_X + i], prm[self.N0]
                 x0 = s * (f[i] - b0 * v[i]) / k0  # the depth eq. (9) implies
@@ -221,7 +222,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                 else:
                     th[_MODEL_AXIS[i]] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
                 ax[_SIGMA_X + i], ax[_MU_X + i], ax[_P_FIRST_X + i] = s, _MU0, p[i]
-                est[PE_X + i], est[HAS_X + i] = p[i] - s * x0, 1.0
+                est[PE_X + i], started[i] = p[i] - s * x0, 1.0
                 continue
             fit[i] = ax[_SAMPLES_X + i] >= prm[self.MIN_SAMPLES]
         if appended:  # shift the window in place, newest last
@@ -231,9 +232,14 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                 win[i, :, :-1] = win[i, :, 1:]
                 win[i, :, -1] = f[i], p[i], v[i]  # the rows' order: F, p, p'
         if any(fit):
+            before = list(th)
             self._fit(win, prm, th, ax, cnt, fit)
+            for i in range(3):  # a fit stored: the axis has an estimate
+                if th[_MODEL_AXIS[i]] != before[_MODEL_AXIS[i]]:
+                    est[HAS_X + i] = 1.0
+        discrete_state.set_value(self._started, np.array(started))
         for i in range(3):
-            if f[i] == 0.0 or est[HAS_X + i] == 0.0:
+            if f[i] == 0.0 or started[i] == 0.0:
                 continue
             k, n, lam, b, pe = th[_MODEL_AXIS[i]]
             xi = max(ax[_SIGMA_X + i] * (p[i] - pe), _TINY_X)
@@ -245,7 +251,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         # p_fd where the static force k x^n equals F_d (see docstring).
         out = discrete_state.get_mutable_vector(self._estimate)
         for i in range(3):
-            if est[HAS_X + i] != 0.0:
+            if started[i] != 0.0:
                 k, n, _, _, pe = th[_MODEL_AXIS[i]]
                 s = ax[_SIGMA_X + i]
                 out.SetAtIndex(PFD_X + i, pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n))

@@ -20,7 +20,7 @@ ControllerParameters = namedview("ControllerParameters", ["mass"] + axis_fields(
 # Parameter vector 1: the gain schedule and the guarded approach.
 ScheduleParameters = namedview("ScheduleParameters", [
     "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"]
-    + axis_fields("max_approach_speed", "prior_stiffness"))
+    + axis_fields("max_approach_speed"))
 # The discrete state (period > 0): the sample's outputs.
 ControllerState = namedview("ControllerState", axis_fields("control_force") + ["mode"]
                             + axis_fields("velocity_command"))
@@ -35,7 +35,6 @@ _KP1_X, _KD_X, _KP2_X, _BF_X, _LAM_X, _BV_MAX_X = (
 _ZETA, _BANDWIDTH, _K_MAX, _T = (
     field_index(ScheduleParameters, name) for name in (
         "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"))
-_PRIOR_X = field_index(ScheduleParameters, "prior_stiffness_x")
 _V_MAX = axis_slice(ScheduleParameters, "max_approach_speed")
 _FC, _VELOCITY = (axis_slice(ControllerState, name)
                   for name in ("control_force", "velocity_command"))
@@ -97,6 +96,7 @@ class HybridController(LeafSystem):
         - desired_force
         - virtual_desired_position
         - has_estimate
+        - estimate_started
         - stiffness
         - damping
         output_ports:
@@ -106,15 +106,18 @@ class HybridController(LeafSystem):
 
     measured_state (6) is [p, p'], measured_force (3) the sensor's reading,
     contact (1) its flag, desired_state (9) [p_d, p'_d, p''_d],
-    desired_force (3) F_d, virtual_desired_position (3) p_fd and
-    has_estimate (3) the estimator's; stiffness (3) and damping (3), the
+    desired_force (3) F_d, virtual_desired_position (3) p_fd,
+    has_estimate (3) and estimate_started (3) the estimator's; stiffness (3)
+    and damping (3), the
     estimate (k, b), are read only with gain_schedule "estimate".
     control_force (3) is F_c, mode (1) 0 in motion control and 1 in force
     control; velocity_command (3) exists with period > 0 only.
 
     Fallbacks, so that the command stays finite and bounded whatever the
-    sensor and the estimator report: while an axis has no estimate yet, or
-    its p_fd is not finite, its virtual damping is b_v_max (the damping eq.
+    sensor and the estimator report: while an axis's estimate has not
+    started (estimate_started 0: p_fd means nothing yet; once started, p_fd
+    is the estimator's starting point or its estimate, which eq. (6) uses),
+    or its p_fd is not finite, its virtual damping is b_v_max (the damping eq.
     (6) gives at the moment of contact is its largest); p_fd enters only
     through b_v, so an implausible one changes b_v within [0, b_v_max] and
     nothing else; a reading that is not finite (a sensor dropout) carries no
@@ -140,11 +143,9 @@ class HybridController(LeafSystem):
     With "estimate" it uses, per axis, systems.gain_schedule.scheduled_gains
     of the estimator's (k, b) (the stiffness and damping inputs): k_p2 and
     b_sem (replacing b_f + b_v) placing the sampled contact loop at
-    target_bandwidth with damping_ratio. Until an axis's estimate is
-    accepted the gains assume max_expected_stiffness: accepted means
-    has_estimate is 1 and k differs from prior_stiffness (the estimators
-    start from their prior z0 and hold it until their first fit is
-    accepted; None: has_estimate alone). The loop is modelled as
+    target_bandwidth with damping_ratio. Until an axis's has_estimate is 1
+    (the estimator has accepted an estimate from its contact data) the gains
+    assume max_expected_stiffness. The loop is modelled as
     schedule_mode (one of SCHEDULE_MODES) "force" (the command is a force;
     latency 0 with period 0, else one period) or "speed" (the velocity
     command of the speed-control mode, one period of latency), sampled
@@ -158,8 +159,7 @@ class HybridController(LeafSystem):
     b_f, lam (lambda) and b_v_max per axis; implicit_damping, 0 or 1);
     vector 1 is ScheduleParameters (damping ratio, target bandwidth in rad/s with the
     default resolved, max expected stiffness in N/m, schedule period in s,
-    max approach speed per axis in m/s, prior stiffness per axis in N/m,
-    NaN: none). Discrete state (period > 0): ControllerState, [F_c (3),
+    max approach speed per axis in m/s). Discrete state (period > 0): ControllerState, [F_c (3),
     mode (1), velocity command (3)].
     """
 
@@ -167,7 +167,7 @@ class HybridController(LeafSystem):
                  implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0,
                  gain_schedule="paper", damping_ratio=1.0, target_bandwidth=0.0,
                  max_expected_stiffness=1e6, schedule_period=None, schedule_mode=None,
-                 max_approach_speed=(math.inf, math.inf, math.inf), prior_stiffness=None):
+                 max_approach_speed=(math.inf, math.inf, math.inf)):
         super().__init__()
         if not mass > 0:
             raise ValueError("mass must be > 0")
@@ -206,8 +206,7 @@ class HybridController(LeafSystem):
         self._schedule = self.DeclareNumericParameter(BasicVector(vector(
             ScheduleParameters, damping_ratio=damping_ratio, target_bandwidth=target_bandwidth,
             max_expected_stiffness=max_expected_stiffness, schedule_period=T,
-            max_approach_speed=v_max,
-            prior_stiffness=math.nan if prior_stiffness is None else prior_stiffness)))
+            max_approach_speed=v_max)))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
         self._contact = self.DeclareVectorInputPort("contact", 1)
@@ -215,6 +214,7 @@ class HybridController(LeafSystem):
         self._fd = self.DeclareVectorInputPort("desired_force", 3)
         self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
         self._has = self.DeclareVectorInputPort("has_estimate", 3)
+        self._started = self.DeclareVectorInputPort("estimate_started", 3)
         self._k = self.DeclareVectorInputPort("stiffness", 3)
         self._b = self.DeclareVectorInputPort("damping", 3)
         self.period = float(period)
@@ -277,9 +277,9 @@ class HybridController(LeafSystem):
         if self.gain_schedule == "estimate":
             return self._scheduled_force(context, x, f, fd, mass, prm[_IMPLICIT] > 0.5)
         pfd = self._pfd.Eval(context).tolist()
-        has = self._has.Eval(context).tolist()
+        started = self._started.Eval(context).tolist()
         b_sem = [semi_active_damping(prm[_BF_X + i], prm[_LAM_X + i], prm[_BV_MAX_X + i],
-                                     x[i], pfd[i] if has[i] > 0.5 and math.isfinite(pfd[i])
+                                     x[i], pfd[i] if started[i] > 0.5 and math.isfinite(pfd[i])
                                      else None) for i in range(3)]
         return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i],
                               prm[_KP2_X + i], b_sem[i], x[3 + i]) for i in range(3)], \
@@ -292,8 +292,7 @@ class HybridController(LeafSystem):
         zeta, w, k_max, T = prm[_ZETA], prm[_BANDWIDTH], prm[_K_MAX], prm[_T]
         k, b = self._k.Eval(context).tolist(), self._b.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
-        accepted = [has[i] > 0.5 and k[i] != prm[_PRIOR_X + i] for i in range(3)]
-        gains = [_scheduled(float(k[i]), float(b[i]), accepted[i], k_max, mass, T,
+        gains = [_scheduled(float(k[i]), float(b[i]), has[i] > 0.5, k_max, mass, T,
                             zeta, w, self.schedule_mode, self.schedule_latency, implicit)
                  for i in range(3)]
         return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], gains[i][0],

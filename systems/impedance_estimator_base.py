@@ -11,11 +11,15 @@ from systems.named_vectors import axis_fields, axis_slice, field_index
 
 # Discrete state group 0 of every estimator: the published estimate.
 EstimateState = namedview("EstimateState", axis_fields(
-    "k", "b", "p_e", "p_fd", "has_estimate"))
+    "k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
 # The index of each quantity's x entry (axis i's is that + i), for the
 # per-sample loops, which work on the estimate as a list.
-K_X, B_X, PE_X, PFD_X, HAS_X = (field_index(EstimateState, f"{name}_x") for name in
-                                ("k", "b", "p_e", "p_fd", "has_estimate"))
+K_X, B_X, PE_X, PFD_X, HAS_X, K_STD_X, B_STD_X, PE_STD_X = (
+    field_index(EstimateState, f"{name}_x") for name in
+    ("k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
+# The output ports that publish slices of the estimate, in EstimateState's order.
+ESTIMATE_PORTS = ("stiffness", "damping", "surface_position", "virtual_desired_position",
+                  "has_estimate", "stiffness_std", "damping_std", "surface_position_std")
 
 
 class ImpedanceEstimatorBase(LeafSystem):
@@ -37,6 +41,11 @@ class ImpedanceEstimatorBase(LeafSystem):
         - surface_position
         - virtual_desired_position
         - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - estimate_started
 
     Input ports: measured_force (3), the thresholded sensor's reading;
     contact (1), the sensor's contact flag (1.0 while ||F|| > beta);
@@ -46,21 +55,35 @@ class ImpedanceEstimatorBase(LeafSystem):
     Output ports (from the discrete state, so they change once a period):
     stiffness (3), damping (3), surface_position (3),
     virtual_desired_position (3): p_fd = p_e + F_d / k (Section 2), with F_d
-    sampled with the estimate; has_estimate (3): 1.0 on an axis once it has
-    an estimate. Before that, surface_position and virtual_desired_position
-    are 0 and carry no information; stiffness and damping hold the prior.
-    estimate (15): all of the above, [k, b, p_e, p_fd, has] (for logging).
+    sampled with the estimate; has_estimate (3): 1.0 on an axis once an
+    estimate drawn from its contact data has been accepted, never for the
+    prior. Before that, stiffness and damping hold the prior and
+    surface_position and virtual_desired_position carry no information (0,
+    or the estimator's starting point).
+    stiffness_std, damping_std, surface_position_std (3 each): the standard
+    errors of k, b and p_e, from the fit's own residuals (NaN where the
+    estimator has none); estimate_std (9): the three together.
+    estimate (24): all of the above, EstimateState (for logging).
+    estimate_started (3): 1.0 on an axis once its first contact sample has
+    started the estimator (from then on surface_position and
+    virtual_desired_position hold at least the estimator's starting point,
+    e.g. eq. (9) with the prior z0, which the paper's eq. (6) uses before
+    any fit; has_estimate says when they are drawn from the data).
 
     Discrete state group 0 is the estimate, EstimateState: [k (3), b (3),
-    p_e (3), p_fd (3), has_estimate (3)]; subclasses declare further groups
-    and implement `_update(context, discrete_state)`, called every period,
-    which ends with `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a
-    smaller k is no stiffness: F_d / k overflows p_fd).
+    p_e (3), p_fd (3), has_estimate (3), k_std (3), b_std (3), p_e_std (3)];
+    group 1 (3) marks the axes whose contact has started (the estimator's
+    own, e.g. the prior's p_e taken at first contact; `_started`).
+    Subclasses declare further groups and implement `_update(context,
+    discrete_state)`, called every period, which ends with
+    `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a smaller k is no
+    stiffness: F_d / k overflows p_fd).
     """
 
     MIN_STIFFNESS = 1e-6  # N/m
-    K, B, PE, PFD, HAS = (axis_slice(EstimateState, name) for name in
-                          ("k", "b", "p_e", "p_fd", "has_estimate"))
+    K, B, PE, PFD, HAS, K_STD, B_STD, PE_STD = (
+        axis_slice(EstimateState, name) for name in
+        ("k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
 
     def __init__(self, period, initial_stiffness, initial_damping, offset=0.0):
         super().__init__()
@@ -75,18 +98,24 @@ class ImpedanceEstimatorBase(LeafSystem):
         self._contact = self.DeclareVectorInputPort("contact", 1)
         self._measured_state = self.DeclareVectorInputPort("measured_state", 6)
         self._desired_force = self.DeclareVectorInputPort("desired_force", 3)
-        estimate = self.DeclareDiscreteState(np.concatenate([k0, b0, np.zeros(9)]))
+        estimate = self.DeclareDiscreteState(np.concatenate(
+            [k0, b0, np.zeros(9), np.full(9, np.nan)]))
         self.DeclareStateOutputPort("estimate", estimate)
         self._estimate = int(estimate)  # as an int, which pybind passes fastest
-        xd = {self.xd_ticket()}
-        for name, sl in (("stiffness", self.K), ("damping", self.B),
-                         ("surface_position", self.PE),
-                         ("virtual_desired_position", self.PFD),
-                         ("has_estimate", self.HAS)):
+        started = self.DeclareDiscreteState(np.zeros(3))
+        self._started = int(started)
+        self.DeclareStateOutputPort("estimate_started", started)
+        xd = {self.discrete_state_ticket(estimate)}
+        for name, sl in zip(ESTIMATE_PORTS, (self.K, self.B, self.PE, self.PFD, self.HAS,
+                                             self.K_STD, self.B_STD, self.PE_STD)):
             self.DeclareVectorOutputPort(
                 name, 3, lambda c, o, sl=sl: o.set_value(
                     c.get_discrete_state(self._estimate).value()[sl]),
                 prerequisites_of_calc=xd)
+        self.DeclareVectorOutputPort(
+            "estimate_std", 9, lambda c, o: o.set_value(
+                c.get_discrete_state(self._estimate).value()[self.K_STD.start:]),
+            prerequisites_of_calc=xd)
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
 
     def _finite_sample(self, context, discrete_state, counters, rejected):
@@ -109,6 +138,12 @@ class ImpedanceEstimatorBase(LeafSystem):
         for i in range(3):
             est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]  # p_fd = p_e + F_d / k
         discrete_state.set_value(self._estimate, np.array(est))
+
+    def _start(self, discrete_state, axes):
+        """Mark `axes` (a list of indices) as started."""
+        started = discrete_state.value(self._started).copy()
+        started[axes] = 1.0
+        discrete_state.set_value(self._started, started)
 
     def _update(self, context, discrete_state):
         raise NotImplementedError

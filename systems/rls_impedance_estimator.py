@@ -10,8 +10,8 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X,
-                                              ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X,
+                                              PE_STD_X, PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
 
 # A symmetric 3x3 per axis stored as its upper triangle (the covariances).
@@ -186,6 +186,7 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
         th = discrete_state.value(self._theta).tolist()
         cov = discrete_state.value(self._covariance).tolist()
         ref = discrete_state.value(self._reference).tolist()
+        started = discrete_state.value(self._started).tolist()
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -193,13 +194,13 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                 continue
             pi, vi = p[i], v[i]
             j, q = _THETA_AXIS[i], _COV_AXIS[i]
-            if est[HAS_X + i] == 0.0:  # first contact: theta0, P0 (see docstring)
+            if started[i] == 0.0:  # first contact: theta0, P0 (see docstring)
                 c0 = fi - est[B_X + i] * vi
                 th[j] = est[K_X + i], est[B_X + i], c0
                 cov[q] = p0k, 0.0, 0.0, p0b, 0.0, p0c
                 ref[_P0_X + i], ref[_P_X + i], ref[_V_X + i] = pi, pi, vi
                 est[PE_X + i] = pi - c0 / est[K_X + i]
-                est[HAS_X + i] = 1.0
+                started[i] = 1.0
                 continue
             if abs(pi - ref[_P_X + i]) < min_dp and abs(vi - ref[_V_X + i]) < min_dv:
                 cnt[_SKIPPED] += 1.0  # no motion since the last sample used: hold
@@ -235,8 +236,17 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
             p0 = ref[_P0_X + i]
             if k >= self.MIN_STIFFNESS and math.isfinite(p0 - c / k):
                 est[K_X + i], est[B_X + i], est[PE_X + i] = k, b, p0 - c / k
+                est[HAS_X + i] = 1.0
+                # P is theta's covariance (R the force noise's variance); p_e =
+                # p0 - c / k moves by -dc / k and by c dk / k^2.
+                p11, p12, p13, p22, _, p33 = new
+                gk, gc = c / (k * k), -1.0 / k
+                est[K_STD_X + i], est[B_STD_X + i] = math.sqrt(p11), math.sqrt(p22)
+                est[PE_STD_X + i] = math.sqrt(max(
+                    gk * gk * p11 + 2.0 * gk * gc * p13 + gc * gc * p33, 0.0))
             else:
                 cnt[_DISCARDED] += 1.0  # k <= 0 is not published: the estimate holds
+        discrete_state.set_value(self._started, np.array(started))
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._theta, np.array(th))
         discrete_state.set_value(self._covariance, np.array(cov))

@@ -3,6 +3,8 @@ estimator tests)."""
 
 import numpy as np
 
+from systems.impedance_estimator_base import ImpedanceEstimatorBase
+
 FD = np.array([10.0, 20.0, 50.0])
 
 
@@ -26,3 +28,13 @@ class EstimatorHarness:
 
     def out(self, name):
         return self.est.GetOutputPort(name).Eval(self.context).copy()
+
+
+def state_is_healthy(states):
+    """Every discrete state group finite (`states` in group order), but the
+    estimate's standard errors, which are NaN where there are none (and
+    otherwise finite and >= 0)."""
+    std = states[0][ImpedanceEstimatorBase.K_STD.start:]
+    return (all(np.all(np.isfinite(s)) for s in states[1:])
+            and np.all(np.isfinite(states[0][:ImpedanceEstimatorBase.K_STD.start]))
+            and np.all(np.isnan(std) | (std >= 0.0)))

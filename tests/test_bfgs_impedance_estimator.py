@@ -29,12 +29,13 @@ class Harness(EstimatorHarness):
         super().__init__(BfgsImpedanceEstimator, **kwargs)
 
     def inverse_hessians(self):
-        h = InverseHessian(self.context.get_discrete_state(1).value())
+        h = InverseHessian(
+            self.context.get_discrete_state(self.est._inverse_hessian).value())
         return [np.array([[getattr(h, f"h11_{a}"), getattr(h, f"h12_{a}")],
                           [getattr(h, f"h12_{a}"), getattr(h, f"h22_{a}")]]) for a in "xyz"]
 
     def counters(self):
-        return BfgsCounters(self.context.get_discrete_state(3).value().copy())
+        return BfgsCounters(self.context.get_discrete_state(self.est._counters).value().copy())
 
 
 def test_no_estimate_before_contact():
@@ -49,7 +50,11 @@ def test_windowed_recovers_truth_exactly_two_samples_after_detection():
     f, p, v = kv_samples(3, depth=1e-4)  # detected past the surface
     for n in range(3):
         h.step(f[n], p[n], v[n])
-        assert np.all(h.out("has_estimate") == 1.0)
+        # No estimate (the prior) until a fit is accepted at the third sample.
+        assert np.all(h.out("has_estimate") == float(n == 2))
+        if n < 2:
+            np.testing.assert_array_equal(h.out("stiffness"), [1000.0] * 3)
+            assert np.all(np.isnan(h.out("estimate_std")))
     np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
     np.testing.assert_allclose(h.out("damping"), B, rtol=1e-3)
     np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
@@ -129,12 +134,15 @@ def test_non_finite_sample_changes_nothing_but_a_counter():
     f, p, v = kv_samples(5, depth=1e-4)
     for n in range(5):
         h.step(f[n], p[n], v[n])
-    before = [h.context.get_discrete_state(i).value().copy() for i in range(4)]
+    groups = h.context.num_discrete_state_groups()
+    before = [h.context.get_discrete_state(i).value().copy() for i in range(groups)]
     h.step([np.nan, 1.0, 1.0], p[-1], v[-1])
-    after = [h.context.get_discrete_state(i).value() for i in range(4)]
-    for i in range(3):
-        np.testing.assert_array_equal(before[i], after[i])
-    a, b = BfgsCounters(after[3]), BfgsCounters(before[3])
+    after = [h.context.get_discrete_state(i).value() for i in range(groups)]
+    counters = h.est._counters
+    for i in range(groups):
+        if i != counters:
+            np.testing.assert_array_equal(before[i], after[i])
+    a, b = BfgsCounters(after[counters]), BfgsCounters(before[counters])
     assert a.rejected == b.rejected + 1
     for name in BfgsCounters.get_fields():
         if name != "rejected":
@@ -206,15 +214,15 @@ def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
     f, p, v = kv_samples(12, depth=1e-4)
     for n in range(6):
         h.step(f[n], p[n], v[n])
-    window = h.context.get_discrete_state(2).value().copy()
+    window = h.context.get_discrete_state(h.est._window).value().copy()
     h.step(f[5], p[6], v[6])  # the sensor repeats its last sample; the motion is new
     counters = h.counters()
     if reject:
         assert counters.rejected == 1.0
-        np.testing.assert_array_equal(h.context.get_discrete_state(2).value(), window)
+        np.testing.assert_array_equal(h.context.get_discrete_state(h.est._window).value(), window)
     else:
         assert counters.rejected == 0.0
-        assert not np.array_equal(h.context.get_discrete_state(2).value(), window)
+        assert not np.array_equal(h.context.get_discrete_state(h.est._window).value(), window)
     for n in range(7, 12):
         h.step(f[n], p[n], v[n])
     if reject:  # the stale pair never entered the fit

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from diagrams.estimators import ESTIMATORS
 from diagrams.scenario import EstimatorConfig
+from estimator_harness import state_is_healthy
 
 FINITE = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
 SMALL = st.floats(min_value=-0.1, max_value=0.1, allow_nan=False, allow_infinity=False)
@@ -45,8 +46,7 @@ def state(context):
 
 
 def assert_healthy(est, context):
-    for group in state(context):
-        assert np.all(np.isfinite(group))
+    assert state_is_healthy(state(context))
     assert np.all(est.GetOutputPort("stiffness").Eval(context) > 0)
     assert np.all(np.isfinite(est.GetOutputPort("virtual_desired_position").Eval(context)))
 
@@ -62,7 +62,7 @@ def test_bfgs_state_stays_finite_and_inverse_hessian_spd(samples, variant):
     for force, p, v, contact in samples:
         step(est, context, force, p, v, contact)
         assert_healthy(est, context)
-        for h11, h12, h22 in context.get_discrete_state(1).value().reshape(3, 3):
+        for h11, h12, h22 in context.get_discrete_state(est._inverse_hessian).value().reshape(3, 3):
             assert h11 > 0 and h11 * h22 - h12 * h12 > 0  # symmetric positive definite
 
 
@@ -94,7 +94,7 @@ def test_a_non_finite_sample_changes_nothing_but_a_counter(samples, where, bad, 
     step(est, context, values[:3], values[3:6], values[6:], True)
     after = state(context)
     changed = [i for i, (a, b) in enumerate(zip(before, after))
-               if not np.array_equal(a, b)]
+               if not np.array_equal(a, b, equal_nan=True)]
     assert len(changed) <= 1
     for i in changed:  # the counters group: exactly one entry, up by one
         diff = np.flatnonzero(after[i] != before[i])

@@ -18,7 +18,8 @@ def control(state, force, desired=np.zeros(9), fd=(10.0, 10.0, 10.0),
     for name, value in (("measured_state", state), ("measured_force", force),
                         ("contact", contact),
                         ("desired_state", desired), ("desired_force", fd),
-                        ("virtual_desired_position", pfd), ("has_estimate", has)):
+                        ("virtual_desired_position", pfd), ("has_estimate", has),
+                        ("estimate_started", has)):
         ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
     if period > 0:
         c.SetDiscreteState(ctrl.EvalUniquePeriodicDiscreteUpdate(c))
@@ -50,7 +51,7 @@ def test_force_branch_with_virtual_semi_active_damping():
     assert mode == 1.0
 
 
-def test_no_estimate_means_maximum_virtual_damping():
+def test_an_estimate_not_started_means_maximum_virtual_damping():
     v = np.array([0.1, 0.1, 0.1])
     fc, _ = control(np.r_[0.0, 0.0, 0.0, v], [6.0, 0.0, 0.0], pfd=[0.0, 0.0, 0.0],
                     has=[0.0, 1.0, 1.0])
@@ -90,7 +91,7 @@ def test_a_dropout_in_free_motion_reads_no_force_in_the_speed_command():
                         ("measured_force", [np.nan] * 3), ("contact", [0.0]),
                         ("desired_state", desired), ("desired_force", [10.0, 10.0, 50.0]),
                         ("virtual_desired_position", np.zeros(3)),
-                        ("has_estimate", np.zeros(3))):
+                        ("has_estimate", np.zeros(3)), ("estimate_started", np.zeros(3))):
         ctrl.GetInputPort(name).FixValue(c, np.asarray(value, float))
     c.SetDiscreteState(ctrl.EvalUniquePeriodicDiscreteUpdate(c))
     fc = ctrl.GetOutputPort("control_force").Eval(c)
@@ -105,8 +106,7 @@ def test_a_dropout_in_free_motion_reads_no_force_in_the_speed_command():
 from systems import gain_schedule as gs  # noqa: E402
 from systems.hybrid_controller import force_control, motion_control  # noqa: E402
 
-SCHEDULE = dict(damping_ratio=1.0, max_expected_stiffness=1e6, schedule_period=2e-4,
-                prior_stiffness=1000.0)
+SCHEDULE = dict(damping_ratio=1.0, max_expected_stiffness=1e6, schedule_period=2e-4)
 
 
 def control_with(options, state, force, k=(2e4, 2e4, 2e4), b=(10.0, 10.0, 10.0),
@@ -116,7 +116,8 @@ def control_with(options, state, force, k=(2e4, 2e4, 2e4), b=(10.0, 10.0, 10.0),
     contact = [1.0 if np.any(np.asarray(force) != 0) else 0.0]
     values = [("measured_state", state), ("measured_force", force), ("contact", contact),
               ("desired_state", desired), ("desired_force", (10.0, 10.0, 10.0)),
-              ("virtual_desired_position", (0.011, 0.02, 0.0)), ("has_estimate", has)]
+              ("virtual_desired_position", (0.011, 0.02, 0.0)), ("has_estimate", has),
+              ("estimate_started", (1.0, 1.0, 1.0))]
     if connect_estimate:
         values += [("stiffness", k), ("damping", b)]
     for name, value in values:
@@ -152,8 +153,8 @@ def test_estimate_schedule_uses_the_estimate_once_accepted():
     options = dict(gain_schedule="estimate", **SCHEDULE)
     state = np.array([0.0101, 0.02, 0.03, 0.1, -0.1, 0.02])
     f = np.array([4.0, 2.0, 1.0])
-    k, b = (2e4, 1e9, 1000.0), (10.0, 10.0, 10.0)  # y: too stiff; z: still the prior
-    ctrl, c = control_with(options, state, f, k=k, b=b, has=(1.0, 1.0, 1.0))
+    k, b = (2e4, 1e9, 1000.0), (10.0, 10.0, 10.0)  # y: too stiff; z: not yet accepted
+    ctrl, c = control_with(options, state, f, k=k, b=b, has=(1.0, 1.0, 0.0))
     fc = ctrl.GetOutputPort("control_force").Eval(c)
     w = gs.default_bandwidth(2e-4, 1.0)
     for i, (ki, accepted) in enumerate(((2e4, True), (1e9, True), (1000.0, False))):

@@ -8,7 +8,7 @@ from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
 from systems.naive_impedance_estimator import NaiveImpedanceEstimator
 from systems.rls_impedance_estimator import RlsImpedanceEstimator
-from estimator_harness import FD, EstimatorHarness  # noqa: E402
+from estimator_harness import FD, EstimatorHarness, state_is_healthy  # noqa: E402
 
 K = np.array([1e4, 2e4, 5e4])
 B = np.array([10.0, 10.0, 20.0])
@@ -22,8 +22,9 @@ LH = 1.0 * KH
 ALL = [RlsImpedanceEstimator, EkfImpedanceEstimator, HuntCrossleyEstimator,
        NaiveImpedanceEstimator]
 # Per class: (counters group, index of the rejected-sample counter).
-REJECTED = {RlsImpedanceEstimator: (4, 3), EkfImpedanceEstimator: (3, 3),
-            HuntCrossleyEstimator: (4, 3), NaiveImpedanceEstimator: (1, 2)}
+# Each estimator's count of rejected samples: the entry of its counters group.
+REJECTED = {RlsImpedanceEstimator: 3, EkfImpedanceEstimator: 3,
+            HuntCrossleyEstimator: 3, NaiveImpedanceEstimator: 2}
 
 
 def approach(n, dt=1e-3, depth=0.0, wobble=0.0):
@@ -72,9 +73,16 @@ def test_no_estimate_before_contact(cls):
     h.step([0, 0, 0], [0, 0, 0], [0.1, 0.1, 0.1], contact=0.0)
     np.testing.assert_array_equal(h.out("has_estimate"), [0, 0, 0])
     np.testing.assert_array_equal(h.out("stiffness"), [1000.0] * 3)
-    # The first contact sample starts the estimate on every touching axis.
-    f, p, v = kv_run(1, depth=1e-4)
+    # The first contact sample starts the estimate on every touching axis, but
+    # the prior is no estimate: has_estimate rises with the first one drawn
+    # from the data, and k has moved from the prior by then.
+    f, p, v = kv_run(30, depth=1e-4)
     h.step(f[0], p[0], v[0])
+    np.testing.assert_array_equal(h.out("has_estimate"), [0, 0, 0])
+    for n in range(1, 30):
+        h.step(f[n], p[n], v[n])
+        has = h.out("has_estimate")
+        assert np.all(h.out("stiffness")[has > 0.5] != 1000.0)
     np.testing.assert_array_equal(h.out("has_estimate"), [1, 1, 1])
 
 
@@ -94,14 +102,14 @@ def test_non_finite_sample_changes_nothing_but_a_counter(cls):
     h = Harness(cls)
     f, p, v = kv_run(15, depth=1e-4)
     h.run(f, p, v)
-    group, index = REJECTED[cls]
+    group, index = h.est._counters, REJECTED[cls]
     for bad in ([np.nan, 1.0, 1.0], [1.0, np.inf, 1.0]):
         before = h.state()
         h.step(bad, p[-1], v[-1])
         after = h.state()
         for i, (b, a) in enumerate(zip(before, after)):
             if i != group:
-                np.testing.assert_array_equal(a, b)
+                np.testing.assert_array_equal(a, b)  # (NaN where b is NaN)
         assert after[group][index] == before[group][index] + 1
         np.testing.assert_array_equal(np.delete(after[group], index),
                                       np.delete(before[group], index))
@@ -118,7 +126,7 @@ def test_state_stays_finite_and_covariances_positive_definite_when_noisy(cls):
     f = f + rng.normal(scale=0.2, size=f.shape)  # 0.2 N force noise
     for n in range(len(f)):
         h.step(f[n], p[n], v[n])
-        assert all(np.all(np.isfinite(s)) for s in h.state())
+        assert state_is_healthy(h.state())
         assert np.all(h.out("stiffness") > 0)
         if hasattr(h.est, "covariances"):
             for m in h.est.covariances(h.context):
@@ -330,4 +338,4 @@ def test_naive_holds_below_the_minimum_penetration():
     h.run(f, p, v)
     assert np.all(np.abs(p[-1] - p[0]) < 1e-4)
     np.testing.assert_array_equal(h.out("stiffness"), [1000.0] * 3)
-    np.testing.assert_array_equal(h.out("has_estimate"), [1.0] * 3)
+    np.testing.assert_array_equal(h.out("has_estimate"), [0.0] * 3)

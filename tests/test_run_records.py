@@ -70,7 +70,7 @@ def test_scenario_yaml_holds_every_field_exactly(tmp_path):
 
 
 def test_a_failed_run_records_its_scenario(tmp_path):
-    text = "{safety: {max_penetration: 0.002}}"
+    text = "{safety: {max_penetration: 0.001}}"
     summary = run(load_scenario("paper_sim1", text), "paper_sim1", tmp_path, progress=None,
                   source="paper_sim1", scenario_text=text)
     assert summary["verdict"] == "protective_stop"
@@ -81,7 +81,7 @@ def test_a_failed_run_records_its_scenario(tmp_path):
 
 RUNS = {  # key: (scenario, overrides)
     "sim1": ("paper_sim1", "{simulation_duration: 1.6}"),
-    "stop": ("paper_sim1", "{safety: {max_penetration: 0.002}}"),
+    "stop": ("paper_sim1", "{safety: {max_penetration: 0.001}}"),
     "plate": ("ur10_aluminium_plate", "{simulation_duration: 1.5}"),
 }
 

@@ -168,8 +168,8 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
      "no_contact", 4, "never read a force above beta = 5 N"),
     ("{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}, simulation_duration: 1.5, "
      + WIDE + "}", "bounced", 4, "contact was lost after detection"),
-    ("{safety: {max_penetration: 0.002}}", "protective_stop", 3,
-     "past safety.max_penetration = 0.002 m"),
+    ("{safety: {max_penetration: 0.001}}", "protective_stop", 3,
+     "past safety.max_penetration = 0.001 m"),
     ("{controller: {kd: [1.0e5, 1.0e5, 1.0e5]}, " + WIDE + "}", "diverged", 1,
      "the loop diverged"),
 ])
