@@ -77,6 +77,8 @@ ESTIMATORS = {
     "bfgs_windowed": ("BFGS windowed (paper, default)", {"type": "bfgs", "mode": "windowed"}),
     "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
                            {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
+    "bfgs_cumulative": ("BFGS cumulative (whole contact, change test; every reading)",
+                        {"type": "bfgs", "mode": "cumulative"}),
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
                            {"type": "bfgs", "mode": "paper_literal"}),
     "rls": ("RLS with forgetting", {"type": "rls"}),
@@ -87,6 +89,9 @@ ESTIMATORS = {
 }
 OFFLINE = "offline_lbfgsb"
 OFFLINE_SOURCE = "bfgs_windowed"  # whose run's log the offline reference fits
+# The summary's "online / offline" rows: these estimators' median final k
+# error over the offline fit's.
+RATIO_ROWS = ("bfgs_windowed", "bfgs_cumulative")
 
 # Peer parameters per (estimator, station) where the defaults do not suit.
 PEER_PARAMETERS = {
@@ -131,6 +136,9 @@ def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
     """The `estimator:` overrides of one entry on one scenario and level."""
     del noise  # no estimator is retuned per noise level (see the module docstring)
     section = dict(ESTIMATORS[estimator][1])
+    if section.get("mode") == "cumulative":
+        # Its O(1) update affords every reading: it samples at the sensor's period.
+        section["period"] = float(_base(scenario_name).sensor.period)
     if section["type"] != "bfgs":
         section["parameters"] = dict(PEER_PARAMETERS.get(
             (estimator, _base(scenario_name).station), {}))
@@ -561,6 +569,19 @@ def summary_markdown(rows: Mapping, config: Mapping, noise: str = "sigma") -> li
             cells.append("-" if row is None else
                          f"{_pair(row['k_relative'], 100, 2)} ; {_pair(row['p_e_m'], 1e3, 2)}")
         lines.append(f"| {ESTIMATORS[est][0]} | " + " | ".join(cells) + " |")
+    for est in (e for e in RATIO_ROWS if e in config["estimators"]):
+        if OFFLINE not in config["estimators"]:
+            break
+        cells = []
+        for sc in scenarios:
+            online, offline = rows.get((sc, est, noise)), rows.get((sc, OFFLINE, noise))
+            ratio = None
+            if online and offline and online["k_relative"] and offline["k_relative"]:
+                a, b = online["k_relative"]["median"], offline["k_relative"]["median"]
+                ratio = a / b if a is not None and b else None
+            cells.append("-" if ratio is None else f"{ratio:.2g}")
+        lines.append(f"| online / offline, k: {ESTIMATORS[est][0]} | " + " | ".join(cells)
+                     + " |")
     return lines + [""]
 
 

@@ -24,7 +24,9 @@ def _bfgs(config, offset):
         max_stiffness_error=config.max_stiffness_error, offset=offset,
         outlier_threshold=config.outlier_threshold,
         max_consecutive_outliers=config.max_consecutive_outliers,
-        anchor=config.anchor, reject_repeated_readings=config.reject_repeated_readings)
+        anchor=config.anchor, reject_repeated_readings=config.reject_repeated_readings,
+        lowpass_cutoff_hz=config.lowpass_cutoff_hz, change_samples=config.change_samples,
+        change_false_alarm=config.change_false_alarm)
 
 
 def _peer(cls):

@@ -131,7 +131,9 @@ class EstimatorConfig:
     """The environment-impedance estimator (Section 3)."""
     type: str = field("bfgs", "the estimator (diagrams/estimators.py)", "",
                       Allowed(choices=tuple(ESTIMATORS)))
-    mode: str = field("windowed", "windowed, or Algorithm 1 as printed (docs/design.md)",
+    mode: str = field("windowed", "windowed (the last `window` contact samples), cumulative "
+                      "(every contact sample since contact began, restarted by a change "
+                      "test), or Algorithm 1 as printed (docs/design.md)",
                       "", Allowed(choices=BFGS_MODES))
     period: float = field(1e-3, "the sampling period", "s", PERIOD)
     z0: list[float] = field([1000.0, 0.0], "the initial guess [k0, b0]: k0 in (0, 1e8] N/m, "
@@ -162,6 +164,17 @@ class EstimatorConfig:
                                      "off)", "N", NONNEGATIVE)
     max_consecutive_outliers: int = field(5, "then accept: the environment changed", "",
                                           Allowed(0, 10000, integer=True))
+    lowpass_cutoff_hz: float = field(0.0, "the first-order low-pass the force reading went "
+                                     "through, if known (the sensor's "
+                                     "lowpass_cutoff_hz): the windowed and cumulative "
+                                     "modes pass position and velocity through the same "
+                                     "filter (0: off)", "Hz", Allowed(0.0, 1e6))
+    change_samples: int = field(10, "the cumulative mode's change test: samples per test",
+                                "", Allowed(1, 10000, integer=True))
+    change_false_alarm: float = field(1e-6, "the cumulative mode's change test: the "
+                                      "probability that a test restarts the statistics "
+                                      "while the model holds", "",
+                                      Allowed(0.0, 1.0, lo_open=True, hi_open=True))
     parameters: dict[str, float] = field({}, "the peer estimators' (type != bfgs) keyword "
                                          "arguments, by name")
 

@@ -113,6 +113,10 @@ ur10_aluminium_plate:
     # A real sensor's stale sample repeats the last reading exactly (the
     # noisy, quantised readings never do otherwise): reject it.
     reject_repeated_readings: true
+    # The reading went through the sensor's 50 Hz low-pass: the regressors
+    # pass through the same filter (a delayed force paired with undelayed
+    # kinematics biases b low: docs/design.md).
+    lowpass_cutoff_hz: 50.0
   controller:
     period: 0.01
     mass: 10.0

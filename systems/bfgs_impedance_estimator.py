@@ -5,37 +5,57 @@ import math
 
 import numpy as np
 from pydrake.common.containers import namedview
+from scipy.stats import chi2
 from pydrake.systems.framework import BasicVector
 
 from systems.bfgs import bfgs_minimize, is_positive_definite
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
                                               PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
+from systems.thresholded_force_sensor import lowpass_coefficient
 
 # The estimator's modes and the windowed mode's anchors (see the class).
-MODES = ("windowed", "paper_literal")
+MODES = ("windowed", "paper_literal", "cumulative")
 ANCHORS = ("newest", "mean")
 
 BfgsParameters = namedview("BfgsParameters", [
     "delta1", "delta2", "epsilon", "max_iterations", "min_position_excitation",
     "min_velocity_excitation", "min_decorrelation", "force_noise_std",
     "max_stiffness_error", "outlier_threshold", "max_consecutive_outliers",
-    "anchor_mean", "reject_repeated_readings"])
+    "anchor_mean", "reject_repeated_readings", "regressor_lowpass", "change_samples",
+    "change_threshold"])
 # State group 1: B^-1 per axis, (h11, h12, h22).
 InverseHessian, _H_AXIS = per_axis_view("InverseHessian", ("h11", "h12", "h22"))
 # State group 3.
 BfgsCounters = namedview("BfgsCounters", axis_fields("contact_samples") + [
-    "fits", "iterations", "rejected", "outliers_in_a_row"])
+    "fits", "iterations", "rejected", "outliers_in_a_row", "restarts"])
+# The cumulative mode's sufficient statistics per axis (state group 5): the
+# number of contact samples, the means of F, p, p' and the sums of products
+# of their deviations from the means (Welford), the change test's running
+# sum of squared standardised residuals and its count, and the residual
+# variance of the last accepted fit.
+ContactStatistics, _STATS_AXIS = per_axis_view("ContactStatistics", (
+    "n", "mean_f", "mean_p", "mean_v", "s_ff", "s_fp", "s_fv", "s_pp", "s_pv", "s_vv",
+    "test_sum", "test_count", "residual_variance"))
+_STATS_SIZE = len(ContactStatistics.get_fields()) // 3
+# The change test waits for this many degrees of freedom of the residual
+# variance (its relative standard error sqrt(2 / dof), 26 %, is then small
+# next to the chi-square threshold's margin).
+_MIN_TEST_DOF = 30
+# The regressors' low-pass state (group 6): [p (3), p' (3)] filtered.
+_FILTERED_P, _FILTERED_V = 0, 3
 
 # Indices and slices for the per-sample code (systems.named_vectors).
 (_DELTA1, _DELTA2, _EPSILON, _MAX_ITERATIONS, _MIN_DP, _MIN_DV, _MIN_DECORRELATION,
  _NOISE_STD, _MAX_K_ERROR, _OUTLIER_THRESHOLD, _MAX_OUTLIERS, _ANCHOR_MEAN,
- _REJECT_REPEATED) = (field_index(BfgsParameters, name)
-                      for name in BfgsParameters.get_fields())
+ _REJECT_REPEATED, _LOWPASS, _CHANGE_SAMPLES, _CHANGE_THRESHOLD) = (
+    field_index(BfgsParameters, name) for name in BfgsParameters.get_fields())
 _CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
-_FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW = (
+_FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW, _RESTARTS = (
     field_index(BfgsCounters, name)
-    for name in ("fits", "iterations", "rejected", "outliers_in_a_row"))
+    for name in ("fits", "iterations", "rejected", "outliers_in_a_row", "restarts"))
+(_N, _MEAN_F, _MEAN_P, _MEAN_V, _S_FF, _S_FP, _S_FV, _S_PP, _S_PV, _S_VV, _TEST_SUM,
+ _TEST_COUNT, _RESIDUAL_VARIANCE) = range(_STATS_SIZE)  # within an axis's statistics
 # The window's rows: the x row of F, p and p' (axis i's is that + i).
 _F_ROW, _P_ROW, _V_ROW = 0, 3, 6
 
@@ -151,7 +171,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                  min_position_excitation=1e-7, min_velocity_excitation=1e-5,
                  min_decorrelation=1e-6, force_noise_std=0.0, max_stiffness_error=0.05,
                  offset=0.0, outlier_threshold=0.0, max_consecutive_outliers=5,
-                 anchor="newest", reject_repeated_readings=False):
+                 anchor="newest", reject_repeated_readings=False, lowpass_cutoff_hz=0.0,
+                 change_samples=10, change_false_alarm=1e-6):
         super().__init__(period, z0[0], z0[1], offset)
         if mode not in MODES:
             raise ValueError(f"mode must be one of {MODES}")
@@ -163,6 +184,10 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             raise ValueError("window must be >= 3")
         if anchor not in ANCHORS:
             raise ValueError(f"anchor must be one of {ANCHORS}")
+        if not lowpass_cutoff_hz >= 0:
+            raise ValueError("lowpass_cutoff_hz must be >= 0 (0: off)")
+        if not (int(change_samples) >= 1 and 0 < change_false_alarm < 1):
+            raise ValueError("need change_samples >= 1 and 0 < change_false_alarm < 1")
         self.DeclareNumericParameter(BasicVector(vector(
             BfgsParameters, delta1=delta1, delta2=delta2, epsilon=epsilon,
             max_iterations=max_iterations, min_position_excitation=min_position_excitation,
@@ -171,12 +196,22 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             max_stiffness_error=max_stiffness_error, outlier_threshold=outlier_threshold,
             max_consecutive_outliers=max_consecutive_outliers,
             anchor_mean=float(anchor == "mean"),
-            reject_repeated_readings=float(bool(reject_repeated_readings)))))
+            reject_repeated_readings=float(bool(reject_repeated_readings)),
+            regressor_lowpass=lowpass_coefficient(lowpass_cutoff_hz, self.period),
+            change_samples=int(change_samples),
+            # The change test's threshold: the sum of change_samples squared
+            # standardised residuals exceeds it with probability
+            # change_false_alarm while the model holds (chi-square).
+            change_threshold=chi2.isf(change_false_alarm, int(change_samples)))))
         self._inverse_hessian = int(self.DeclareDiscreteState(  # B^0 = I
             np.tile([1.0, 0.0, 1.0], 3)))
         self._window = int(self.DeclareDiscreteState(np.zeros(9 * self._w)))
         self._counters = int(self.DeclareDiscreteState(
             np.zeros(len(BfgsCounters.get_fields()))))
+        self._statistics = int(self.DeclareDiscreteState(
+            np.zeros(len(ContactStatistics.get_fields()))))
+        # The filtered regressors [p (3), p' (3)] and 1.0 once started.
+        self._filtered = int(self.DeclareDiscreteState(np.zeros(7)))
         # _valid[c]: which differences to the newest sample belong to the last
         # c samples (a constant table, not state).
         self._valid = np.arange(1 - self._w, 0)[None, :] >= 1 - np.arange(self._w + 1)[:, None]
@@ -190,17 +225,26 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         contact = self._contact.Eval(context)[0] > 0.5
         # discrete_state arrives holding the current state (Drake's contract).
         counters = discrete_state.value(self._counters)
+        prm = context.get_numeric_parameter(0).value().tolist()
         if not contact:
             if counters[_CONTACT_SAMPLES].any():  # contact lost: the windows start afresh
                 cnt = counters.copy()
                 cnt[_CONTACT_SAMPLES] = 0.0
                 discrete_state.set_value(self._counters, cnt)
+                discrete_state.set_value(self._statistics, np.zeros(3 * _STATS_SIZE))
+            if prm[_LOWPASS] > 0.0:
+                x = self._measured_state.Eval(context).tolist()
+                if all(map(math.isfinite, x)):
+                    self._lowpass(discrete_state, prm[_LOWPASS], x)
             return
         sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, _ = sample
-        prm = context.get_numeric_parameter(0).value().tolist()
+        if prm[_LOWPASS] > 0.0 and self.mode != "paper_literal":
+            # The reading went through the sensor's low-pass: so do its
+            # regressors, F = k H(p) + b H(p') + c for a linear H.
+            x = self._lowpass(discrete_state, prm[_LOWPASS], x)
         est = discrete_state.value(self._estimate).tolist()
         h = discrete_state.value(self._inverse_hessian).tolist()
         cnt = counters.tolist()
@@ -237,12 +281,27 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         if self.mode == "windowed":
             iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
                                                f, p, v, touching)
+        elif self.mode == "cumulative":
+            iterations = self._update_cumulative(discrete_state, prm, est, h, cnt, f, p, v,
+                                                 touching)
         else:
             iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
         cnt[_ITERATIONS] = iterations
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._inverse_hessian, np.array(h))
         discrete_state.set_value(self._counters, np.array(cnt))
+
+    def _lowpass(self, discrete_state, alpha, x):
+        """The regressors [p, p'] through the sensor's first-order low-pass,
+        y[n] = alpha y[n-1] + (1 - alpha) x[n] (started at the first sample);
+        updates the filter's state and returns y[n] as a list."""
+        y = discrete_state.value(self._filtered).tolist()
+        if y[6] == 0.0:
+            y = list(x) + [1.0]
+        else:
+            y = [alpha * y[j] + (1.0 - alpha) * x[j] for j in range(6)] + [1.0]
+        discrete_state.set_value(self._filtered, np.array(y))
+        return y[:6]
 
     @staticmethod
     def _is_outlier(prm, est, cnt, f, p, v, touching):
@@ -384,4 +443,121 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0)
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0
+        return total
+
+    def _update_cumulative(self, discrete_state, prm, est, h, cnt, f, p, v, touching):
+        """Eq. (8) over every contact sample since contact began (or since the
+        last restart): the least-squares cost of F = k p + b p' + c,
+            J(z) = mean_i (F_i - F_m - k (p_i - p_m) - b (p'_i - p'_m))^2,
+        (means m over the samples), built from running sufficient statistics
+        (ContactStatistics, Welford's update: O(1) per sample), minimised by
+        BFGS with the Wolfe search from the last estimate; p_e from eq. (9)
+        at the means. Before a sample enters, the change test standardises
+        its residual under the current estimate by its predictive standard
+        deviation (the last fit's residual variance, at least
+        force_noise_std^2, times 1 + the sample's leverage), and sums the
+        squares over change_samples samples: a sum above change_threshold
+        (chi-square) means the environment changed, and the statistics
+        restart from that sample. The test starts once the residual variance
+        has _MIN_TEST_DOF degrees of freedom."""
+        stats = discrete_state.value(self._statistics).tolist()
+        delta1, delta2, eps = prm[_DELTA1], prm[_DELTA2], prm[_EPSILON]
+        max_it = int(prm[_MAX_ITERATIONS])
+        min_dp, min_dv, min_decorr = prm[_MIN_DP] ** 2, prm[_MIN_DV] ** 2, \
+            prm[_MIN_DECORRELATION]
+        noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
+        total = 0
+        for i in range(3):
+            o = _STATS_SIZE * i
+            if not touching[i]:
+                if stats[o + _N] > 0.0:
+                    stats[o:o + _STATS_SIZE] = [0.0] * _STATS_SIZE
+                cnt[_CONTACT_SAMPLES.start + i] = 0.0
+                continue
+            fi, pi, vi = f[i], p[i], v[i]
+            n = stats[o + _N]
+            if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
+                # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
+                # d the sample's distance from the means (its leverage).
+                d1, d2 = pi - stats[o + _MEAN_P], vi - stats[o + _MEAN_V]
+                s11, s12, s22 = stats[o + _S_PP], stats[o + _S_PV], stats[o + _S_VV]
+                det = s11 * s22 - s12 * s12
+                var = max(stats[o + _RESIDUAL_VARIANCE], noise2) * (
+                    1.0 + 1.0 / n + (s22 * d1 * d1 - 2.0 * s12 * d1 * d2 + s11 * d2 * d2)
+                    / det) if det > 0.0 else 0.0
+                e = fi - est[K_X + i] * (pi - est[PE_X + i]) - est[B_X + i] * vi
+                if var > 0.0:
+                    stats[o + _TEST_SUM] += e * e / var
+                    stats[o + _TEST_COUNT] += 1.0
+                if stats[o + _TEST_COUNT] >= prm[_CHANGE_SAMPLES]:
+                    if stats[o + _TEST_SUM] > prm[_CHANGE_THRESHOLD]:
+                        stats[o:o + _STATS_SIZE] = [0.0] * _STATS_SIZE  # restart
+                        cnt[_RESTARTS] += 1.0
+                    stats[o + _TEST_SUM] = stats[o + _TEST_COUNT] = 0.0
+            # Welford: the means and the sums of products of deviations.
+            n = stats[o + _N] + 1.0  # (after a restart, 1)
+            df, dp, dv = (fi - stats[o + _MEAN_F], pi - stats[o + _MEAN_P],
+                          vi - stats[o + _MEAN_V])
+            mf, mp, mv = (stats[o + _MEAN_F] + df / n, stats[o + _MEAN_P] + dp / n,
+                          stats[o + _MEAN_V] + dv / n)
+            ef, ep, ev = fi - mf, pi - mp, vi - mv
+            stats[o + _N], stats[o + _MEAN_F], stats[o + _MEAN_P], stats[o + _MEAN_V] = \
+                n, mf, mp, mv
+            stats[o + _S_FF] += df * ef
+            stats[o + _S_FP] += df * ep
+            stats[o + _S_FV] += df * ev
+            stats[o + _S_PP] += dp * ep
+            stats[o + _S_PV] += dp * ev
+            stats[o + _S_VV] += dv * ev
+            cnt[_CONTACT_SAMPLES.start + i] = n
+            if n < 3.0:
+                continue  # fewer than three contact samples: nothing to fit yet
+            c, g1, g2 = stats[o + _S_FF] / n, stats[o + _S_FP] / n, stats[o + _S_FV] / n
+            a11, a12, a22 = stats[o + _S_PP] / n, stats[o + _S_PV] / n, stats[o + _S_VV] / n
+            if a11 < min_dp or a22 < min_dv:
+                continue  # too little motion to identify (k, b): hold
+            rho = a12 / math.sqrt(a11 * a22)
+            if 1.0 - rho * rho < min_decorr:
+                continue  # position and velocity nearly proportional: hold
+
+            def cost(z):  # mean r_i^2 up to a constant, and its gradient
+                k, b = z
+                ak = a11 * k + a12 * b
+                ab = a12 * k + a22 * b
+                return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
+                        (2.0 * (ak - g1), 2.0 * (ab - g2)))
+
+            s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
+            hi = tuple(h[_H_AXIS[i]])
+            hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
+            tr = hu[0] + hu[2]
+            if est[HAS_X + i] == 0.0 or not (is_positive_definite(hu) and tr < 1e3 and (
+                    hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+                hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
+            tol = 2.0 * eps * math.sqrt(c) * (1.0 - abs(rho))  # as the windowed mode's
+            z, hi, it = bfgs_minimize(cost, (est[K_X + i], est[B_X + i]), hi, delta1,
+                                      delta2, tol, max_it, scale=(s1, s2))
+            total += it
+            if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
+                cnt[_REJECTED] += 1.0
+                continue
+            # The residual variance with n - 3 degrees of freedom (k, b, c); with
+            # none left, only the stated noise (NaN: unknown).
+            j_min = max(c + cost(z)[0], 0.0)
+            residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
+            sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
+            if est[HAS_X + i] == 0.0 and \
+                    sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
+                continue  # the first fit waits until k is pinned down to max_stiffness_error
+            # Once accepted, every fit is published: it holds all the data the
+            # earlier ones held, and more.
+            est[K_X + i], est[B_X + i] = z
+            est[PE_X + i] = surface_from_force(mp, mv, mf, z[0], z[1])  # eq. (9)
+            est[HAS_X + i] = 1.0
+            est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
+                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n)
+            stats[o + _RESIDUAL_VARIANCE] = residual if n > 3.0 else 0.0
+            h[_H_AXIS[i]] = hi
+            cnt[_FITS] += 1.0
+        discrete_state.set_value(self._statistics, np.array(stats))
         return total

@@ -228,3 +228,87 @@ def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
     if reject:  # the stale pair never entered the fit
         np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
         np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+
+
+# -- the cumulative mode -------------------------------------------------------
+
+def noisy_press(n, rng, sigma=0.1, dt=1e-3, k=K, pe=PE):
+    """n contact samples of a probe pressing and oscillating into the
+    surfaces, F = k (p - p_e) + b p' plus white noise."""
+    t = np.arange(n) * dt
+    depth = 1e-3 * (1.0 - np.exp(-t / 0.05))[:, None] + 2e-4 * np.sin(40.0 * t)[:, None]
+    p = pe + depth * [1.0, 0.5, 0.3]
+    v = np.gradient(p, dt, axis=0)
+    f = k * (p - pe) + B * v + rng.normal(scale=sigma, size=p.shape)
+    return f, p, v
+
+
+def test_cumulative_recovers_truth_exactly_and_keeps_o1_state():
+    h = Harness(mode="cumulative")
+    f, p, v = kv_samples(300, depth=1e-4)
+    sizes = [h.context.get_discrete_state(i).size()
+             for i in range(h.context.num_discrete_state_groups())]
+    for n in range(300):
+        h.step(f[n], p[n], v[n])
+        if n == 2:  # three samples, noise-free: exact
+            np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+    # (BFGS stops at a relative tolerance epsilon = 1e-3.)
+    np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-4)
+    np.testing.assert_allclose(h.out("damping"), B, rtol=1e-3)
+    np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-6)
+    assert sizes == [h.context.get_discrete_state(i).size()
+                     for i in range(h.context.num_discrete_state_groups())]
+
+
+def test_cumulative_uses_the_whole_contact_and_beats_the_window():
+    """With noise, the whole contact's fit is several times closer than the
+    20-sample window's, and its standard error is honest: over seeds the
+    truth lies within 3 standard errors about as often as a Gaussian says."""
+    errors, inside = {"windowed": [], "cumulative": []}, []
+    for seed in range(20):
+        rng = np.random.default_rng(seed)
+        f, p, v = noisy_press(400, rng)
+        for mode in errors:
+            h = Harness(mode=mode, force_noise_std=0.1, max_stiffness_error=0.2)
+            h.run(f, p, v)
+            k = h.out("stiffness")
+            errors[mode].append(np.abs(k - K) / K)
+            if mode == "cumulative":
+                inside.append(np.abs(k - K) <= 3.0 * h.out("stiffness_std"))
+    med = {mode: np.median(e) for mode, e in errors.items()}
+    assert med["cumulative"] < 0.25 * med["windowed"], med
+    assert np.mean(inside) >= 0.95  # 60 axis-runs; 0.997 expected
+
+
+def test_cumulative_restarts_when_the_environment_changes():
+    rng = np.random.default_rng(1)
+    h = Harness(mode="cumulative", force_noise_std=0.1)
+    f, p, v = noisy_press(400, rng)
+    h.run(f, p, v)
+    assert h.counters().restarts == 0.0  # no false alarm while the model holds
+    f, p, v = noisy_press(400, rng, k=2.0 * K)  # twice as stiff, same surface
+    h.run(f, p, v)
+    assert h.counters().restarts >= 1.0
+    np.testing.assert_allclose(h.out("stiffness"), 2.0 * K, rtol=0.02)
+
+
+def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
+    """A force through a first-order low-pass, paired with unfiltered
+    kinematics, biases b; with the filter's cutoff the estimator passes p and
+    p' through the same filter and recovers k and b."""
+    from systems.thresholded_force_sensor import lowpass_coefficient
+    rng = np.random.default_rng(0)
+    f, p, v = noisy_press(400, rng, sigma=0.0)
+    alpha = lowpass_coefficient(50.0, 1e-3)
+    filtered = np.empty_like(f)
+    filtered[0] = f[0]
+    for n in range(1, len(f)):
+        filtered[n] = alpha * filtered[n - 1] + (1.0 - alpha) * f[n]
+    for mode in ("windowed", "cumulative"):
+        plain = Harness(mode=mode)
+        plain.run(filtered, p, v)
+        assert np.all(np.abs(plain.out("damping") - B) > 0.05 * B)  # biased
+        matched = Harness(mode=mode, lowpass_cutoff_hz=50.0)
+        matched.run(filtered, p, v)
+        np.testing.assert_allclose(matched.out("damping"), B, rtol=0.01)
+        np.testing.assert_allclose(matched.out("stiffness"), K, rtol=0.01)
