@@ -518,12 +518,28 @@ def aggregate(records: Iterable[Mapping]) -> dict[tuple, dict]:
                         "settling_after_detection_s"):
                 row[key] = _stats([x for r in ok for x in r[key]])
             row["contact_losses"] = sum(sum(r["contact_losses_after_detection"]) for r in ok)
+            row["k_within_3_std"] = _coverage(ok)
             cost = costs.get((sc, est))
             row["us_per_update"] = ({"median": cost["median_us"], "p90": cost["p90_us"],
                                      "noise": cost["task"]["noise"]}
                                     if cost and cost["status"] == "ok" else None)
         rows[(sc, est, noise)] = row
     return rows
+
+
+def _coverage(records: Iterable[Mapping]) -> dict:
+    """How often the truth lies within three of the estimator's own standard
+    errors of its final k: {"inside", "of"} over the records' axes that
+    report one (a Gaussian error puts 99.7 % inside)."""
+    inside = of = 0
+    for r in records:
+        stds = r["estimate"].get("k_std") or []
+        for k, kt, std in zip(r["estimate"]["k"], r["truth"]["k"], stds):
+            if std is None or not math.isfinite(std):
+                continue
+            of += 1
+            inside += abs(k - kt) <= 3.0 * std
+    return {"inside": inside, "of": of}
 
 
 # -- the table -------------------------------------------------------------------
@@ -634,7 +650,10 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         "0.1 mm of the truth and stays there; *t_conv*: the time after detection from "
         "which it stays there (`never` where the percentile falls on an axis that did not "
         "converge). *overshoot* (% of F_d) and *settling* (into the 2 % band, after "
-        "detection) are the closed loop's when that estimator feeds p_fd. *us/update*: one "
+        "detection) are the closed loop's when that estimator feeds p_fd. *k within 3 s.e.*: "
+        "the axes whose final k is within three of the estimator's own standard errors of "
+        "the truth, of those that report one (99.7 % for an honest Gaussian error). "
+        "*us/update*: one "
         "3-axis update of the estimator alone on a run's contact samples (median, p90; "
         "measured once per estimator and scenario, on the seed-0 run at the noise level "
         "named in parentheses; the machine is shared, so these vary by up to 50 %). "
@@ -656,9 +675,9 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
     for sc in config["scenarios"]:
         lines += [f"## {sc}", "",
                   "| noise | estimator | runs | converged | t_conv [ms] | k error [%] | "
-                  "b error [%] | p_e error [mm] | overshoot [%] | settling [ms] | "
-                  "us/update |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "b error [%] | p_e error [mm] | k within 3 s.e. | overshoot [%] | "
+                  "settling [ms] | us/update |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for noise in config["noise"]:
             for est in config["estimators"]:
                 row = rows.get((sc, est, noise))
@@ -674,12 +693,14 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
                     note = "" if not row["lbfgsb_not_converged"] else (
                         f" ({row['lbfgsb_not_converged']} of {row['lbfgsb_fits']} axis fits "
                         "ended on the line search's stop, not the convergence test)")
-                    cells = ["n/a", "n/a", *errs, "n/a", "n/a",
+                    cells = ["n/a", "n/a", *errs, "n/a", "n/a", "n/a",
                              f"n/a; fit {_pair(fit, 1e3)} ms{note}"]
                 else:
                     c = row["convergence_after_detection_s"]
                     us = row["us_per_update"]
+                    cover = row.get("k_within_3_std") or {"of": 0}
                     cells = [f"{c['n']}/{c['of']}", _pair(c, 1e3), *errs,
+                             f"{cover['inside']}/{cover['of']}" if cover["of"] else "-",
                              _pair(row["force_overshoot"], 100),
                              _pair(row["settling_after_detection_s"], 1e3),
                              f"{us['median']:.0f} / {us['p90']:.0f} "
@@ -805,3 +826,68 @@ def compare(out_dir: str | os.PathLike, doc_path: str | os.PathLike, command: st
               "seeds": seeds, "scenario_text": extra}
     report(records, config, info, doc_path, command)
     return records, info
+
+
+# -- k error against time after detection ------------------------------------------
+
+def k_error_trace(scenario_name: str, estimator: str, noise: str, seed: int) -> dict:
+    """One run of the comparison's settings: the time after detection (s)
+    and per task axis the relative k error |k - k_true| / k_true on the
+    estimator's samples, NaN while no estimate is accepted."""
+    from diagrams.scenario import load_scenario
+    from diagrams.run import simulate
+    scenario = load_scenario(scenario_name, run_overrides(scenario_name, estimator, noise,
+                                                          seed))
+    station, logs, _ = simulate(scenario)
+    axes, truth = station.axes, np.asarray(station.truth["k"], float)
+    reading = np.nan_to_num(logs["measured_force"])
+    detected = np.flatnonzero(np.linalg.norm(reading, axis=1) > 0.0)
+    if not len(detected):
+        return {"t": [], "k_relative": []}
+    det = int(detected[0])
+    k = logs["stiffness"][det:, axes]
+    has = logs["has_estimate"][det:, axes] > 0.5
+    error = np.where(has, np.abs(k - truth) / truth, np.nan)
+    return {"t": (logs["time"][det:] - logs["time"][det]).tolist(),
+            "k_relative": error.T.tolist()}
+
+
+def plot_k_error_traces(traces: Mapping[str, list[dict]], scenario_name: str, noise: str,
+                        path: str | os.PathLike) -> Path:
+    """Per estimator, the median over seeds and axes of the relative k error
+    against time after detection, the band between the 10th and 90th
+    percentiles shaded (log scale). `traces` maps an estimator to its runs'
+    k_error_trace dicts."""
+    import warnings
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    for (est, runs), color in zip(traces.items(), ("tab:red", "tab:blue", "tab:green")):
+        runs = [r for r in runs if r["t"]]
+        if not runs:
+            continue
+        n = min(len(r["t"]) for r in runs)
+        t = np.asarray(runs[0]["t"][:n])
+        errors = np.array([axis[:n] for r in runs for axis in r["k_relative"]], float)
+        with warnings.catch_warnings():  # all-NaN slices: the times before any estimate
+            warnings.simplefilter("ignore", RuntimeWarning)
+            lo, med, hi = np.nanpercentile(100.0 * errors, [10, 50, 90], axis=0)
+        ax.plot(1e3 * t, med, color=color, label=f"{ESTIMATORS[est][0]} (median)")
+        ax.fill_between(1e3 * t, lo, hi, color=color, alpha=0.2, lw=0)
+    ax.set_yscale("log")
+    ax.set_xscale("symlog", linthresh=10.0)
+    ax.set_xlabel("time after detection [ms]")
+    ax.set_ylabel("|k - k_true| / k_true [%]")
+    ax.set_title(f"{scenario_name}, noise {NOISE_LABELS[noise]}: {len(runs)} seeds x axes "
+                 "(band: 10th-90th percentile)", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+

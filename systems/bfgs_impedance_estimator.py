@@ -350,6 +350,52 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             h[_H_AXIS[i]] = hi
         return total
 
+    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt):
+        """BFGS with the Wolfe search on the least-squares cost of the
+        differences (eq. 8),
+            J(z) = c - 2 g'z + z'A z,   A = [[a11, a12], [a12, a22]],
+        the mean squared residual of r_i = dF_i - k dp_i - b dp'_i (c: the mean
+        dF_i^2; g: the means of dF_i dp_i and dF_i dp'_i; A: those of the
+        position and velocity differences), from z0 and B^-1 = h0 (B^0 = I in
+        the scaled variables when `fresh` or when h0 is no longer a sensible
+        start). Returns (fit, BFGS iterations): fit is None when the data cannot
+        identify z (min_position_excitation, min_velocity_excitation,
+        min_decorrelation) or the fit is rejected (k below MIN_STIFFNESS or not
+        finite: counted in cnt), else (z, B^-1, rho, J(z)), rho the
+        correlation of the position and velocity differences."""
+        a11, a12, a22 = a
+        g1, g2 = g
+        if a11 < prm[_MIN_DP] ** 2 or a22 < prm[_MIN_DV] ** 2:
+            return None, 0
+        rho = a12 / math.sqrt(a11 * a22)
+        if 1.0 - rho * rho < prm[_MIN_DECORRELATION]:
+            return None, 0
+
+        def cost(z):  # J(z) - c and its gradient
+            k, b = z
+            ak = a11 * k + a12 * b
+            ab = a12 * k + a22 * b
+            return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
+                    (2.0 * (ak - g1), 2.0 * (ab - g2)))
+
+        s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
+        hi = tuple(h0)
+        hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
+        tr = hu[0] + hu[2]
+        if fresh or not (is_positive_definite(hu) and tr < 1e3
+                         and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+            hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
+        # Stop when the scaled gradient is epsilon times its size at z = 0
+        # (about 2 RMS(dF_i)), times the scaled Hessian's smallest eigenvalue
+        # 1 - |rho|: then epsilon bounds the relative error of z.
+        tol = 2.0 * prm[_EPSILON] * math.sqrt(c) * (1.0 - abs(rho))
+        z, hi, it = bfgs_minimize(cost, z0, hi, prm[_DELTA1], prm[_DELTA2], tol,
+                                  int(prm[_MAX_ITERATIONS]), scale=(s1, s2))
+        if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
+            cnt[_REJECTED] += 1.0
+            return None, it
+        return (z, hi, rho, max(c + cost(z)[0], 0.0)), it
+
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
         w = self._w
@@ -384,10 +430,6 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             anchor[_V_ROW:_V_ROW + 3]
         # Gram matrix of the rows [dF_xyz, dp_xyz, dp'_xyz] (one BLAS call).
         gram = (d @ d.T).tolist()
-        delta1, delta2, eps = prm[_DELTA1], prm[_DELTA2], prm[_EPSILON]
-        max_it = int(prm[_MAX_ITERATIONS])
-        min_dp, min_dv, min_decorr = prm[_MIN_DP] ** 2, prm[_MIN_DV] ** 2, \
-            prm[_MIN_DECORRELATION]
         noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
         total = 0
         for i in range(3):
@@ -397,40 +439,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             fi, pi, vi = gram[_F_ROW + i], gram[_P_ROW + i], gram[_V_ROW + i]
             c, g1, g2 = fi[_F_ROW + i] / n, fi[_P_ROW + i] / n, fi[_V_ROW + i] / n
             a11, a12, a22 = pi[_P_ROW + i] / n, pi[_V_ROW + i] / n, vi[_V_ROW + i] / n
-            if a11 < min_dp or a22 < min_dv:
-                continue  # too little motion in the window to identify (k, b): hold
-            rho = a12 / math.sqrt(a11 * a22)
-            if 1.0 - rho * rho < min_decorr:
-                continue  # position and velocity changes nearly proportional: hold
-
-            def cost(z):  # mean r_i^2 up to a constant, and its gradient
-                k, b = z
-                ak = a11 * k + a12 * b
-                ab = a12 * k + a22 * b
-                return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
-                        (2.0 * (ak - g1), 2.0 * (ab - g2)))
-
-            s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
-            hi = tuple(h[_H_AXIS[i]])
-            hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
-            tr = hu[0] + hu[2]
-            if cnt[_FITS] == 0.0 or not (is_positive_definite(hu) and tr < 1e3
-                                         and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
-                hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
-            # Stop when the scaled gradient is epsilon times its size at z = 0
-            # (about 2 RMS(F_i - F_N)), times the scaled Hessian's smallest
-            # eigenvalue 1 - |rho|: then epsilon bounds the relative error of z.
-            tol = 2.0 * eps * math.sqrt(c) * (1.0 - abs(rho))
-            z, hi, it = bfgs_minimize(cost, (est[K_X + i], est[B_X + i]), hi, delta1,
-                                      delta2, tol, max_it, scale=(s1, s2))
+            fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                          (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
+                                          cnt[_FITS] == 0.0, cnt)
             total += it
-            if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
-                cnt[_REJECTED] += 1.0
-                continue
+            if fit is None:
+                continue  # nothing to identify z from, or a fit rejected: hold
+            z, hi, rho, j_min = fit
             # Least-squares standard error of k: hold unless the window pins k
             # down to max_stiffness_error. The residual noise is the fit's own
             # (with n - 2 degrees of freedom), at least force_noise_std.
-            j_min = max(c + cost(z)[0], 0.0)
             sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
             var_k = sigma2 / (n * a11 * (1.0 - rho * rho))
             if var_k > (max_k_err * z[0]) ** 2:
@@ -461,10 +479,6 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         restart from that sample. The test starts once the residual variance
         has _MIN_TEST_DOF degrees of freedom."""
         stats = discrete_state.value(self._statistics).tolist()
-        delta1, delta2, eps = prm[_DELTA1], prm[_DELTA2], prm[_EPSILON]
-        max_it = int(prm[_MAX_ITERATIONS])
-        min_dp, min_dv, min_decorr = prm[_MIN_DP] ** 2, prm[_MIN_DV] ** 2, \
-            prm[_MIN_DECORRELATION]
         noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
         total = 0
         for i in range(3):
@@ -514,36 +528,15 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 continue  # fewer than three contact samples: nothing to fit yet
             c, g1, g2 = stats[o + _S_FF] / n, stats[o + _S_FP] / n, stats[o + _S_FV] / n
             a11, a12, a22 = stats[o + _S_PP] / n, stats[o + _S_PV] / n, stats[o + _S_VV] / n
-            if a11 < min_dp or a22 < min_dv:
-                continue  # too little motion to identify (k, b): hold
-            rho = a12 / math.sqrt(a11 * a22)
-            if 1.0 - rho * rho < min_decorr:
-                continue  # position and velocity nearly proportional: hold
-
-            def cost(z):  # mean r_i^2 up to a constant, and its gradient
-                k, b = z
-                ak = a11 * k + a12 * b
-                ab = a12 * k + a22 * b
-                return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
-                        (2.0 * (ak - g1), 2.0 * (ab - g2)))
-
-            s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
-            hi = tuple(h[_H_AXIS[i]])
-            hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
-            tr = hu[0] + hu[2]
-            if est[HAS_X + i] == 0.0 or not (is_positive_definite(hu) and tr < 1e3 and (
-                    hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
-                hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
-            tol = 2.0 * eps * math.sqrt(c) * (1.0 - abs(rho))  # as the windowed mode's
-            z, hi, it = bfgs_minimize(cost, (est[K_X + i], est[B_X + i]), hi, delta1,
-                                      delta2, tol, max_it, scale=(s1, s2))
+            fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                          (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
+                                          est[HAS_X + i] == 0.0, cnt)
             total += it
-            if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
-                cnt[_REJECTED] += 1.0
-                continue
+            if fit is None:
+                continue  # nothing to identify z from, or a fit rejected: hold
+            z, hi, rho, j_min = fit
             # The residual variance with n - 3 degrees of freedom (k, b, c); with
             # none left, only the stated noise (NaN: unknown).
-            j_min = max(c + cost(z)[0], 0.0)
             residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
             sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
             if est[HAS_X + i] == 0.0 and \
