@@ -456,9 +456,10 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
             est[HAS_X + i] = 1.0
+            # (No residual degrees of freedom and no stated noise: unknown.)
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
-                sigma2, n, a11, a12, a22, z[0], pa[i] - est[PE_X + i], va[i],
-                n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0)
+                sigma2 if n > 2.0 or noise2 > 0.0 else math.nan, n, a11, a12, a22, z[0],
+                pa[i] - est[PE_X + i], va[i], n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0)
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0
         return total
@@ -539,9 +540,12 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # none left, only the stated noise (NaN: unknown).
             residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
             sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
+            # The first fit waits until k is pinned down to max_stiffness_error
+            # (three samples and no stated noise: nothing says it is not, as in
+            # the windowed mode; the next samples correct it).
             if est[HAS_X + i] == 0.0 and \
                     sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
-                continue  # the first fit waits until k is pinned down to max_stiffness_error
+                continue
             # Once accepted, every fit is published: it holds all the data the
             # earlier ones held, and more.
             est[K_X + i], est[B_X + i] = z
