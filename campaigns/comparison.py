@@ -25,7 +25,8 @@ seeds are the sensor's seed (scenario.sensor.seed = 0 .. seeds - 1).
 
 Estimator settings (ESTIMATORS, `estimator_section`): the scenario's own
 estimator section (its z0 and period, and for bfgs its named fields, e.g.
-the UR10's force_noise_std), the peers at their defaults, and nothing
+the UR10's force_noise_std; on the point mass every estimator but the
+cumulative BFGS samples every WINDOWED_PERIOD), the peers at their defaults, and nothing
 retuned per noise level (telling sim 1's windowed BFGS the noise,
 force_noise_std = 0.15 N, holds its z axis at the prior). Hunt-Crossley on
 the point-mass scenarios gets smaller excitation thresholds (its defaults
@@ -74,10 +75,11 @@ SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
 
 # name: (label, estimator section overrides common to every scenario)
 ESTIMATORS = {
-    "bfgs_windowed": ("BFGS windowed (paper, default)", {"type": "bfgs", "mode": "windowed"}),
+    "bfgs_windowed": ("BFGS windowed (the UR10 scenarios' default)",
+                      {"type": "bfgs", "mode": "windowed"}),
     "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
                            {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
-    "bfgs_cumulative": ("BFGS cumulative (whole contact, change test; every reading)",
+    "bfgs_cumulative": ("BFGS cumulative (whole contact; the paper simulations' default)",
                         {"type": "bfgs", "mode": "cumulative"}),
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
                            {"type": "bfgs", "mode": "paper_literal"}),
@@ -89,6 +91,8 @@ ESTIMATORS = {
 }
 OFFLINE = "offline_lbfgsb"
 OFFLINE_SOURCE = "bfgs_windowed"  # whose run's log the offline reference fits
+# The point-mass estimators' period, but the cumulative BFGS's (the scenario's).
+WINDOWED_PERIOD = 1e-3
 # The summary's "online / offline" rows: these estimators' median final k
 # error over the offline fit's.
 RATIO_ROWS = ("bfgs_windowed", "bfgs_cumulative")
@@ -136,9 +140,11 @@ def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
     """The `estimator:` overrides of one entry on one scenario and level."""
     del noise  # no estimator is retuned per noise level (see the module docstring)
     section = dict(ESTIMATORS[estimator][1])
-    if section.get("mode") == "cumulative":
-        # Its O(1) update affords every reading: it samples at the sensor's period.
-        section["period"] = float(_base(scenario_name).sensor.period)
+    if _base(scenario_name).station == "point_mass" and section.get("mode") != "cumulative":
+        # The paper scenarios' cumulative BFGS samples every reading (sim 1) or
+        # every fifth (sim 2); the others sample every WINDOWED_PERIOD (their
+        # per-update cost at sim 2's 20 us would set its run's length).
+        section["period"] = WINDOWED_PERIOD
     if section["type"] != "bfgs":
         section["parameters"] = dict(PEER_PARAMETERS.get(
             (estimator, _base(scenario_name).station), {}))

@@ -25,10 +25,14 @@ paper_sim1:
     noise_std: [0.0, 0.0, 0.0]
     period: 2.0e-4
     seed: 0
+  # The paper's BFGS on the whole contact's cost (docs/design.md), sampling
+  # every reading: on noisy data it ends within the offline fit's error,
+  # where the 20-sample window (mode: windowed, at 1 ms) ends several times
+  # farther (docs/estimator_comparison.md). Noise-free both are exact.
   estimator:
     type: bfgs
-    mode: windowed
-    period: 1.0e-3
+    mode: cumulative
+    period: 2.0e-4
     z0: [1000.0, 0.0]
     delta1: 0.1
     delta2: 0.5
@@ -63,7 +67,10 @@ paper_sim2:
   sensor:
     threshold: 1.0
     period: 2.0e-5
+  # Every fifth reading: every one would cost most of the run's time for
+  # sqrt(5) of the standard error.
   estimator:
+    period: 1.0e-4
     z0: [100.0, 0.0]
   controller:
     kp2: [1000.0, 500.0, 2000.0]

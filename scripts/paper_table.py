@@ -3,9 +3,9 @@
 
   python scripts/paper_table.py [--figures DIR] [--doc PAGE]
 
-Runs paper_sim1 and paper_sim2 in both estimator modes (about 20 s) and
-prints the tables; with --figures, also writes sim 1's figures (windowed
-mode) to DIR; with --doc, writes the page docs/paper_simulations.md is
+Runs paper_sim1 and paper_sim2 in three estimator modes (about a minute)
+and prints the tables; with --figures, also writes sim 1's figures (the
+default, cumulative mode) to DIR; with --doc, writes the page docs/paper_simulations.md is
 (`make paper-doc` writes both into docs/).
 """
 
@@ -21,6 +21,12 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.run import run  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
+
+# The estimator modes compared (the scenarios' default first) and their
+# overrides: the windowed and literal modes at 1 ms, each window 20 ms long.
+MODES = {"cumulative": "{}",
+         "windowed": "{estimator: {mode: windowed, period: 1.0e-3}}",
+         "paper_literal": "{estimator: {mode: paper_literal, period: 1.0e-3}}"}
 
 # What the paper reports (its Section 4), as text.
 PAPER = {
@@ -60,33 +66,40 @@ def rows(name, s):
 
 
 def tables(results):
-    """The Markdown tables, one per simulation, of the paper beside both modes."""
+    """The Markdown tables, one per simulation, of the paper beside the modes."""
     lines = []
     for name in ("paper_sim1", "paper_sim2"):
         lines += [f"**{name}** (x, y, z)", "",
-                  "| quantity | paper | windowed (default) | paper_literal |",
-                  "|---|---|---|---|"]
+                  "| quantity | paper | cumulative (default) | windowed | paper_literal |",
+                  "|---|---|---|---|---|"]
         paper = PAPER[name]
         keys = ["k", "b", "p_e", "p_fd", "detection", None, "force", None, None]
-        for key, (label, win), (_, lit) in zip(keys, rows(name, results[name, "windowed"]),
-                                               rows(name, results[name, "paper_literal"])):
-            lines.append(f"| {label} | {paper.get(key, '') if key else ''} | {win} | {lit} |")
+        columns = [rows(name, results[name, mode]) for mode in MODES]
+        for key, *cells in zip(keys, *columns):
+            lines.append(f"| {cells[0][0]} | {paper.get(key, '') if key else ''} | "
+                         + " | ".join(value for _, value in cells) + " |")
         lines.append("")
     return lines
 
 
 def page(results, command, wall, figures):
     """docs/paper_simulations.md."""
-    sim1 = results["paper_sim1", "windowed"]
+    sim1 = results["paper_sim1", "cumulative"]
     det = sim1["detection_time_s"][0]
     conv = [1e3 * (c - det) for c in sim1["convergence_time_s"] if c is not None]
+    window = results["paper_sim1", "windowed"]
+    conv_w = [1e3 * (c - det) for c in window["convergence_time_s"] if c is not None]
     lines = page_header("The paper's simulations, reproduced", command, wall) + [
-        "Both simulations of the paper (Section 4) on the point-mass loop, in both estimator "
-        "modes: `windowed` (the default: the paper's BFGS on a windowed cost, docs/design.md) "
-        "and `paper_literal` (Algorithm 1 as printed). The paper's column is what it "
+        "Both simulations of the paper (Section 4) on the point-mass loop, in three estimator "
+        "modes: `cumulative` (the default: the paper's BFGS on the whole contact's cost, "
+        "sampling every sensor reading on sim 1 and every fifth on sim 2), `windowed` (the "
+        "same on the last 20 samples, every 1 ms) and `paper_literal` (Algorithm 1 as "
+        "printed, every 1 ms); docs/design.md derives them. The paper's column is what it "
         "reports.", ""] + tables(results) + [
-        "What the tables show. The windowed estimator identifies k, b and p_e "
-        f"{min(conv):.1f}-{max(conv):.1f} ms after detection on sim 1, and p_fd is the "
+        "What the tables show. Noise-free, the cumulative estimator identifies k, b and p_e "
+        f"{min(conv):.1f}-{max(conv):.1f} ms after detection on sim 1 (the windowed one "
+        f"{min(conv_w):.1f}-{max(conv_w):.1f} ms: it samples five times less often), and "
+        "p_fd is the "
         "paper's; on sim 1 the sensor detects contact past the surface (the damping force at "
         "contact is below beta) and the estimated p_e is the surface, not the detection "
         "position; on sim 2 detection is at the surface. The force overshoot on sim 1's x and "
@@ -95,7 +108,10 @@ def page(results, command, wall, figures):
         "p_fd is within a millimetre of p, so b_v is small and the damping left on those axes "
         "is mostly b_f = 1 N s/m. `controller.gain_schedule: estimate` (docs/controller.md) "
         "removes it. The literal mode settles on (k, b, p_e) triples that explain the current "
-        "force but not the surface; the force still tracks F_d (docs/design.md).", ""]
+        "force but not the surface; the force still tracks F_d (docs/design.md). With the "
+        "experiments' sensor noise (0.15 N) on these runs, the cumulative estimate ends "
+        "within the error of an offline fit of the whole log, the windowed one several times "
+        "farther (docs/estimator_comparison.md).", ""]
     if figures:
         lines += [f"![sim 1 {f}](figures/paper_sim1_{f})" for f in figures] + [""]
     return "\n".join(lines)
@@ -110,8 +126,8 @@ def main():
     results = {}
     started = time.perf_counter()
     for name in ("paper_sim1", "paper_sim2"):
-        for mode in ("windowed", "paper_literal"):
-            scenario = load_scenario(name, f"{{estimator: {{mode: {mode}}}}}")
+        for mode, text in MODES.items():
+            scenario = load_scenario(name, text)
             out = os.path.join(tmp, f"{name}_{mode}")
             results[name, mode] = run(scenario, name, out, progress=None)
             print(f"ran {name} ({mode})", file=sys.stderr)
@@ -119,14 +135,14 @@ def main():
     if args.doc:
         command = "scripts/paper_table.py" + (f" --figures {args.figures}" if args.figures
                                               else "") + f" --doc {args.doc}"
-        figures = results["paper_sim1", "windowed"]["figures"] if args.figures else []
+        figures = results["paper_sim1", "cumulative"]["figures"] if args.figures else []
         with open(args.doc, "w") as f:
             f.write(page(results, command, time.perf_counter() - started, figures))
         print(f"wrote {args.doc}", file=sys.stderr)
     if args.figures:
         os.makedirs(args.figures, exist_ok=True)
-        src = os.path.join(tmp, "paper_sim1_windowed")
-        for f in results["paper_sim1", "windowed"]["figures"]:
+        src = os.path.join(tmp, "paper_sim1_cumulative")
+        for f in results["paper_sim1", "cumulative"]["figures"]:
             shutil.copy(os.path.join(src, f), os.path.join(args.figures, f"paper_sim1_{f}"))
     shutil.rmtree(tmp)
     return 0
