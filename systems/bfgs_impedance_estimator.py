@@ -225,18 +225,18 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         contact = self._contact.Eval(context)[0] > 0.5
         # discrete_state arrives holding the current state (Drake's contract).
         counters = discrete_state.value(self._counters)
-        prm = context.get_numeric_parameter(0).value().tolist()
-        if not contact:
+        if not contact:  # (the path most samples take: as little as it can)
             if counters[_CONTACT_SAMPLES].any():  # contact lost: the windows start afresh
                 cnt = counters.copy()
                 cnt[_CONTACT_SAMPLES] = 0.0
                 discrete_state.set_value(self._counters, cnt)
-                discrete_state.set_value(self._statistics, np.zeros(3 * _STATS_SIZE))
-            if prm[_LOWPASS] > 0.0:
+            alpha = context.get_numeric_parameter(0).GetAtIndex(_LOWPASS)
+            if alpha > 0.0:
                 x = self._measured_state.Eval(context).tolist()
                 if all(map(math.isfinite, x)):
-                    self._lowpass(discrete_state, prm[_LOWPASS], x)
+                    self._lowpass(discrete_state, alpha, x)
             return
+        prm = context.get_numeric_parameter(0).value().tolist()
         sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
@@ -465,8 +465,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         return total
 
     def _update_cumulative(self, discrete_state, prm, est, h, cnt, f, p, v, touching):
-        """Eq. (8) over every contact sample since contact began (or since the
-        last restart): the least-squares cost of F = k p + b p' + c,
+        """Eq. (8) over every contact sample since the first contact (or since
+        the last restart; a contact lost and found again keeps them): the
+        least-squares cost of F = k p + b p' + c,
             J(z) = mean_i (F_i - F_m - k (p_i - p_m) - b (p'_i - p'_m))^2,
         (means m over the samples), built from running sufficient statistics
         (ContactStatistics, Welford's update: O(1) per sample), minimised by
@@ -485,8 +486,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         for i in range(3):
             o = _STATS_SIZE * i
             if not touching[i]:
-                if stats[o + _N] > 0.0:
-                    stats[o:o + _STATS_SIZE] = [0.0] * _STATS_SIZE
+                # Contact lost: the statistics stay (the surface is the one they
+                # describe until the change test says otherwise).
                 cnt[_CONTACT_SAMPLES.start + i] = 0.0
                 continue
             fi, pi, vi = f[i], p[i], v[i]

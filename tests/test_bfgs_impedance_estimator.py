@@ -312,3 +312,20 @@ def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
         matched.run(filtered, p, v)
         np.testing.assert_allclose(matched.out("damping"), B, rtol=0.01)
         np.testing.assert_allclose(matched.out("stiffness"), K, rtol=0.01)
+
+
+def test_cumulative_keeps_its_statistics_across_a_lost_contact():
+    """Bouncing on a surface, two samples per touch: the whole contact's
+    statistics gather across the touches and fit at the third sample; a
+    window restarts at every touch and never fits."""
+    f, p, v = kv_samples(6, depth=1e-4)
+    for mode, fitted in (("cumulative", True), ("windowed", False)):
+        h = Harness(mode=mode)
+        for n in range(6):
+            if n in (2, 5):
+                h.step([0, 0, 0], p[n], v[n], contact=0.0)
+            else:
+                h.step(f[n], p[n], v[n])
+        assert np.all(h.out("has_estimate") == float(fitted)), mode
+        if fitted:
+            np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
