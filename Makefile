@@ -37,6 +37,7 @@ docs: $(STAMP)
 	$(PY) scripts/experiments_table.py --figures docs/figures --doc docs/experiments.md
 	$(PY) scripts/stiffness_range.py --out out/stiffness_range --doc docs/stiffness_range.md
 	cp out/stiffness_range/stiffness_range.png docs/figures/ur10_stiffness_range.png
+	cp out/stiffness_range/force_range.png docs/figures/ur10_force_range.png
 	$(PY) scripts/gain_schedule_study.py
 	$(PY) scripts/benchmark.py --doc docs/speed.md
 

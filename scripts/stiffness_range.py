@@ -3,7 +3,7 @@
 with the paper's fixed gains and with the gain schedule on the estimate?
 
   python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 10]
-                                    [--out DIR] [--doc PAGE]
+                                    [--forces 10 30 50 100 150] [--out DIR] [--doc PAGE]
 
 Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
 k = E A / H) swept from about 6e3 to 3e5 N/m (the plate's 50 mm deep layer
@@ -11,8 +11,10 @@ carries k H, 314 N and more, far above F_d), with the paper's fixed gains,
 with the gain schedule on the estimate (told the stiffest swept k as
 max_expected_stiffness), and with the schedule and the guarded approach; prints
 per stiffness the worst force error over the last second, the overshoot, the
-contact losses after detection and the run's verdict; writes
-DIR/stiffness_range.png (default out/stiffness_range) and with --doc a page.
+contact losses after detection and the run's verdict. Then the desired
+force swept (--forces, N) at FORCE_STIFFNESSES, with the paper's gains and
+with the schedule and the guarded approach. Writes DIR/stiffness_range.png
+and DIR/force_range.png (default out/stiffness_range) and with --doc a page.
 """
 
 import argparse
@@ -28,10 +30,13 @@ import numpy as np  # noqa: E402
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.results import summarize  # noqa: E402
 from diagrams.run import SimulationError, simulate  # noqa: E402
-from diagrams.scenario import ScenarioError, load_scenario  # noqa: E402
+from diagrams.scenario import ScenarioError, approach_speed, load_scenario  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
 STIFFNESS = (6.2832e3, 3.0e5)  # N/m, the swept range
+# The desired-force sweep's plate stiffnesses (N/m) and controllers.
+FORCE_STIFFNESSES = (1.0e4, 1.0e5, 3.0e5)
+FORCE_SERIES = ("paper", "estimate, guarded")
 # The compared controllers: label -> controller overrides.
 SERIES = {
     "paper": "",
@@ -57,36 +62,66 @@ def measure(scenario):
             summary["contact_losses_after_detection"][0], summary["verdict"])
 
 
+def run_one(scenario_name, label, k, fd=None):
+    """measure() of the scenario with controller `label` (SERIES) on a plate
+    of stiffness k (and desired force fd, N, if given); prints a line."""
+    controller = SERIES[label].format(k_max=STIFFNESS[1])
+    if fd is not None:
+        controller = ", ".join(c for c in (controller, f"desired_force: [0, 0, {fd:g}]") if c)
+    text = (f"{{controller: {{{controller}}}, " if controller else "{") + \
+        f"ur10: {{environment_stiffness: {k:.6g}}}}}"
+    try:
+        scenario = load_scenario(scenario_name, text)
+        # Long enough to reach the surface at the (guarded) approach speed
+        # and settle for the scenario's time after it.
+        reach = scenario.ur10.start_gap / approach_speed(scenario)
+        if fd is not None and reach > 0.5 * scenario.simulation_duration:
+            duration = reach + scenario.simulation_duration
+            scenario = load_scenario(scenario_name,
+                                     text[:-1] + f", simulation_duration: {duration:.6g}}}")
+    except ScenarioError:
+        if fd is None:
+            raise
+        # A force the plate model cannot hold (or the sensor cannot read) is
+        # refused by validation: recorded, not run.
+        print(f"{label:18s} k = {k:9.0f} N/m  F_d = {fd:5g} N  refused", flush=True)
+        return float("nan"), float("nan"), 0, "refused"
+    worst, overshoot, losses, verdict = measure(scenario)
+    print(f"{label:18s} k = {k:9.0f} N/m" + (f"  F_d = {fd:5g} N" if fd is not None else "")
+          + f"  worst force error over the last second {100 * worst:7.1f} %  overshoot "
+          f"{100 * overshoot:6.1f} %  contact losses {losses:4d}  verdict {verdict}", flush=True)
+    return worst, overshoot, losses, verdict
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="ur10_aluminium_plate")
     parser.add_argument("--points", type=int, default=10)
+    parser.add_argument("--forces", type=float, nargs="+", default=[10, 30, 50, 100, 150])
     parser.add_argument("--out", default="out/stiffness_range")
     parser.add_argument("--doc", help="write the page here (e.g. docs/stiffness_range.md)")
     args = parser.parse_args()
     if not 2 <= args.points <= 50:
         parser.error("--points: must be in [2, 50]")
+    if not all(0 < f <= 1e4 for f in args.forces):
+        parser.error("--forces: each must be in (0, 1e4] N")
     started = time.perf_counter()
     stiffnesses = np.geomspace(*STIFFNESS, args.points)
     rows = {label: [] for label in SERIES}
-    for label, controller in SERIES.items():
-        controller = controller.format(k_max=STIFFNESS[1])
-        for k in stiffnesses:
-            text = (f"{{controller: {{{controller}}}, " if controller else "{") + \
-                f"ur10: {{environment_stiffness: {k:.6g}}}}}"
-            try:
-                scenario = load_scenario(args.scenario, text)
-            except ScenarioError as e:
-                print(f"error: {e}", file=sys.stderr)
-                return 2
-            worst, overshoot, losses, verdict = measure(scenario)
-            rows[label].append((k, worst, overshoot, losses, verdict))
-            print(f"{label:18s} k = {k:9.0f} N/m  worst force error over the last second "
-                  f"{100 * worst:7.1f} %  overshoot {100 * overshoot:6.1f} %  contact losses "
-                  f"{losses:4d}  verdict {verdict}", flush=True)
-        ok = [r[0] for r in rows[label] if r[4] == "settled"]
-        print(f"{label}: settles for k in [{min(ok):.0f}, {max(ok):.0f}] N/m" if ok
-              else f"{label}: settles nowhere")
+    forces = {(label, k): [] for label in FORCE_SERIES for k in FORCE_STIFFNESSES}
+    try:
+        for label in SERIES:
+            for k in stiffnesses:
+                rows[label].append((k, *run_one(args.scenario, label, k)))
+            ok = [r[0] for r in rows[label] if r[4] == "settled"]
+            print(f"{label}: settles for k in [{min(ok):.0f}, {max(ok):.0f}] N/m" if ok
+                  else f"{label}: settles nowhere")
+        for (label, k), data in forces.items():
+            for fd in args.forces:
+                data.append((fd, *run_one(args.scenario, label, k, fd)))
+    except ScenarioError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -108,6 +143,23 @@ def main():
     fig.tight_layout()
     fig.savefig(out / "stiffness_range.png", dpi=110)
     print(f"figure: {out / 'stiffness_range.png'}")
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    for (label, k), data in forces.items():
+        fds = np.array([r[0] for r in data])
+        worst = np.nan_to_num(np.array([r[1] for r in data]), nan=10.0)
+        ax.loglog(fds, 100 * np.maximum(worst, 1e-4), "o-" if label == "paper" else "s--",
+                  label=f"{label}, k = {k:.0e} N/m")
+        for r, w in zip(data, worst):
+            if r[4] != "settled":
+                ax.plot(r[0], 100 * max(w, 1e-4), "rx", ms=10)
+    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 %")
+    ax.set_xlabel("desired force F_d [N]")
+    ax.set_ylabel("worst |F - F_d| / F_d over the last second [%]")
+    ax.set_title(f"{args.scenario}: the desired force swept (x: not settled)", fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "force_range.png", dpi=110)
+    print(f"figure: {out / 'force_range.png'}")
     if args.doc:
         command = " ".join(["scripts/stiffness_range.py", *sys.argv[1:]])
         lines = page_header("Where the UR10's speed loop settles", command,
@@ -126,7 +178,23 @@ def main():
             cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[4]}"
                      for r in (rows[label][i] for label in SERIES)]
             lines.append(f"| {k:.3g} | " + " | ".join(cells) + " |")
-        lines += ["", "![stiffness range](figures/ur10_stiffness_range.png)", ""]
+        lines += ["", "![stiffness range](figures/ur10_stiffness_range.png)", "",
+                  "## The desired force swept", "",
+                  f"F_d from {min(args.forces):g} to {max(args.forces):g} N on plates of "
+                  + ", ".join(f"{k:.0e}" for k in FORCE_STIFFNESSES)
+                  + " N/m, with the paper's gains and with the schedule and the guarded "
+                  "approach (`max_expected_stiffness` as above). Where the guarded approach "
+                  "needs more than half the scenario's duration to cover `ur10.start_gap`, "
+                  "the run is that much longer.", "",
+                  "| F_d [N] | " + " | ".join(f"{label}, k = {k:.0e}"
+                                             for label, k in forces) + " |",
+                  "|---|" + "---|" * len(forces)]
+        for i, fd in enumerate(args.forces):
+            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[4]}"
+                     for r in (data[i] for data in forces.values())]
+            lines.append(f"| {fd:g} | " + " | ".join(cells) + " |")
+        lines += ["", "Each cell: worst error over the last second, overshoot, contact losses, "
+                  "verdict.", "", "![force range](figures/ur10_force_range.png)", ""]
         Path(args.doc).write_text("\n".join(lines))
         print(f"wrote {args.doc}", file=sys.stderr)
     return 0
