@@ -5,7 +5,8 @@
 # Also: make paper (the paper's two simulations), make docs (every results
 # page in docs/ but the comparison and the campaigns; about 10 min), make
 # benchmark, make compare
-# (the estimator comparison, docs/estimator_comparison.md; about 45 min),
+# (the estimator comparison, docs/estimator_comparison.md, and the k error
+# against time on sim 2; about 90 min),
 # make campaigns (the Monte Carlo campaigns' results pages in docs/; about
 # 7 min on 2 cores).
 PYTHON ?= python3
@@ -49,6 +50,7 @@ benchmark: $(STAMP)
 
 compare: $(STAMP)
 	$(PY) scripts/compare_estimators.py --seeds 20 --workers 2
+	$(PY) scripts/estimator_convergence.py --scenario paper_sim2 --seeds 5 --workers 2
 
 campaigns: $(STAMP)
 	$(PY) scripts/sweep.py --trials 500 --seed 1 --out out/campaign_point_mass \

@@ -491,45 +491,44 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[_CONTACT_SAMPLES.start + i] = 0.0
                 continue
             fi, pi, vi = f[i], p[i], v[i]
-            n = stats[o + _N]
+            # The axis's statistics as locals (ContactStatistics' order).
+            (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
+             res_var) = stats[o:o + _STATS_SIZE]
             if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
-                d1, d2 = pi - stats[o + _MEAN_P], vi - stats[o + _MEAN_V]
-                s11, s12, s22 = stats[o + _S_PP], stats[o + _S_PV], stats[o + _S_VV]
-                det = s11 * s22 - s12 * s12
-                var = max(stats[o + _RESIDUAL_VARIANCE], noise2) * (
-                    1.0 + 1.0 / n + (s22 * d1 * d1 - 2.0 * s12 * d1 * d2 + s11 * d2 * d2)
+                d1, d2 = pi - mp, vi - mv
+                det = spp * svv - spv * spv
+                var = max(res_var, noise2) * (
+                    1.0 + 1.0 / n + (svv * d1 * d1 - 2.0 * spv * d1 * d2 + spp * d2 * d2)
                     / det) if det > 0.0 else 0.0
                 e = fi - est[K_X + i] * (pi - est[PE_X + i]) - est[B_X + i] * vi
                 if var > 0.0:
-                    stats[o + _TEST_SUM] += e * e / var
-                    stats[o + _TEST_COUNT] += 1.0
-                if stats[o + _TEST_COUNT] >= prm[_CHANGE_SAMPLES]:
-                    if stats[o + _TEST_SUM] > prm[_CHANGE_THRESHOLD]:
-                        stats[o:o + _STATS_SIZE] = [0.0] * _STATS_SIZE  # restart
+                    test_sum += e * e / var
+                    test_count += 1.0
+                if test_count >= prm[_CHANGE_SAMPLES]:
+                    if test_sum > prm[_CHANGE_THRESHOLD]:  # restart
+                        n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
                         cnt[_RESTARTS] += 1.0
-                    stats[o + _TEST_SUM] = stats[o + _TEST_COUNT] = 0.0
+                    test_sum = test_count = 0.0
             # Welford: the means and the sums of products of deviations.
-            n = stats[o + _N] + 1.0  # (after a restart, 1)
-            df, dp, dv = (fi - stats[o + _MEAN_F], pi - stats[o + _MEAN_P],
-                          vi - stats[o + _MEAN_V])
-            mf, mp, mv = (stats[o + _MEAN_F] + df / n, stats[o + _MEAN_P] + dp / n,
-                          stats[o + _MEAN_V] + dv / n)
+            n += 1.0  # (after a restart, 1)
+            df, dp, dv = fi - mf, pi - mp, vi - mv
+            mf, mp, mv = mf + df / n, mp + dp / n, mv + dv / n
             ef, ep, ev = fi - mf, pi - mp, vi - mv
-            stats[o + _N], stats[o + _MEAN_F], stats[o + _MEAN_P], stats[o + _MEAN_V] = \
-                n, mf, mp, mv
-            stats[o + _S_FF] += df * ef
-            stats[o + _S_FP] += df * ep
-            stats[o + _S_FV] += df * ev
-            stats[o + _S_PP] += dp * ep
-            stats[o + _S_PV] += dp * ev
-            stats[o + _S_VV] += dv * ev
+            sff += df * ef
+            sfp += df * ep
+            sfv += df * ev
+            spp += dp * ep
+            spv += dp * ev
+            svv += dv * ev
+            stats[o:o + _STATS_SIZE] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
+                                        test_count, res_var)
             cnt[_CONTACT_SAMPLES.start + i] = n
             if n < 3.0:
                 continue  # fewer than three contact samples: nothing to fit yet
-            c, g1, g2 = stats[o + _S_FF] / n, stats[o + _S_FP] / n, stats[o + _S_FV] / n
-            a11, a12, a22 = stats[o + _S_PP] / n, stats[o + _S_PV] / n, stats[o + _S_VV] / n
+            c, g1, g2 = sff / n, sfp / n, sfv / n
+            a11, a12, a22 = spp / n, spv / n, svv / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
                                           est[HAS_X + i] == 0.0, cnt)
