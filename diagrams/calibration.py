@@ -1,8 +1,9 @@
 """Calibration of the experiments' contact: the probe on a vertical guide,
 pressed into an environment model with known forces and driven at known
-speeds, its contact force read from the plant's hydroelastic contact results,
-and k and b fitted. It confirms the truth that ur10_station.hydroelastic_truth
-derives from the force law."""
+speeds, its contact force read from the plant's hydroelastic contact results:
+the settled depths against the force law F(x) of diagrams/hydroelastic_law.py,
+the tangent stiffness at the largest force, and the damping fitted. It
+confirms the truth that ur10_station.hydroelastic_truth derives from the law."""
 
 import dataclasses as dc
 
@@ -14,10 +15,13 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from diagrams.ur10_station import hydroelastic_truth, set_environment_stiffness
+from diagrams.ur10_station import (hydroelastic_truth, set_environment_stiffness,
+                                   set_probe_face_side)
 from models import model_file, offline_parser
 
-ENVIRONMENT_BODY = {"aluminium_plate": "plate", "balloon": "balloon"}
+ENVIRONMENT_BODY = {"aluminium_plate": "plate", "balloon": "balloon", "balloon_box": "balloon"}
+# The tangent stiffness: presses this fraction above and below the force.
+TANGENT_STEP = 0.05
 
 
 @dc.dataclass
@@ -33,12 +37,14 @@ class ProbeRig:
 
 
 def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass=0.0,
-              drive=None, stiffness=None):
+              drive=None, stiffness=None, face_side=0.0, press_force=0.0):
     """A ProbeRig. `drive`: None (the guide is free: gravity presses), a force
-    (N, along the depth, applied by the guide's actuator), or (depth0, speed,
-    stiffness, damping): a PD servo driving the depth along depth0 + speed t.
-    `stiffness` (N/m): set the environment's k as ur10.environment_stiffness
-    does."""
+    (N: the guide's actuator adds to the tool's weight what makes the
+    settled contact force this), or (depth0, speed, stiffness, damping): a
+    PD servo driving the depth along depth0 + speed t. `stiffness` (N/m):
+    set the environment's (secant) k at `press_force` as
+    ur10.environment_stiffness does; `face_side` (m): the probe's face, as
+    ur10.probe_face_side sets it (0: the tool model's)."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
         time_step=time_step, contact_model="hydroelastic",
@@ -66,12 +72,19 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
                          weight.body_frame(), RigidTransform([0, 0, -0.015]))
     if isinstance(drive, tuple):
         actuator.set_controller_gains(PdControllerGains(p=drive[2], d=drive[3]))
+    probe = plant.GetBodyByName("probe", tool)
+    if face_side:
+        set_probe_face_side(plant, scene_graph, probe, face_side)
     if stiffness:
         set_environment_stiffness(
             plant, scene_graph, plant.GetBodyByName(ENVIRONMENT_BODY[environment_model], env),
-            plant.GetBodyByName("probe", tool), stiffness)
+            probe, stiffness, press_force)
     plant.Finalize()
-    force = drive if isinstance(drive, (int, float)) else 0.0
+    force = 0.0
+    if isinstance(drive, (int, float)):
+        weight = plant.CalcTotalMass(plant.CreateDefaultContext(), [tool]) * \
+            -plant.gravity_field().gravity_vector()[2]
+        force = drive - weight
     source = builder.AddSystem(ConstantVectorSource([float(force)]))
     builder.Connect(source.get_output_port(), plant.get_actuation_input_port(tool))
     if isinstance(drive, tuple):
@@ -126,33 +139,55 @@ def run_rig(rig, t_end, initial_depth=-1e-3, initial_rate=0.0):
     return np.array(rows).T
 
 
-def calibrate(environment_model, forces, speeds, approximation="sap", stiffness=None):
-    """Fit k from the settled depths under known forces, and b from the force
-    at known pressing speeds (F - k x = b v), the environment's k set to
-    `stiffness` if given. Returns a dict with the fits, the raw points and
-    the truth of the force law."""
-    depths = []
-    for force in forces:
-        rig = probe_rig(environment_model, approximation, drive=float(force),
-                        stiffness=stiffness)
-        _, x, v, f = run_rig(rig, 1.5)
-        depths.append((x[-1], f[-1]))
-    x_static, f_static = np.array(depths).T
-    k = float(np.linalg.lstsq(x_static[:, None], f_static, rcond=None)[0][0])
-    residual = []
-    for speed in speeds:
-        rig = probe_rig(environment_model, approximation,
-                        drive=(-1e-3, speed, 1e6, 2e3), stiffness=stiffness)
-        t, x, v, f = run_rig(rig, 1e-3 / speed + 0.004 / speed, initial_depth=-1e-3,
-                             initial_rate=speed)
-        pressing = (x > 5e-4) & (np.abs(v - speed) < 0.05 * speed)
-        residual.append(np.column_stack([v[pressing], f[pressing] - k * x[pressing]]))
-    vr = np.concatenate(residual)
-    b = float(np.linalg.lstsq(vr[:, :1], vr[:, 1], rcond=None)[0][0])
-    rig = probe_rig(environment_model, approximation, stiffness=stiffness)
+def calibrate(environment_model, forces, speeds, approximation="sap", stiffness=None,
+              face_side=0.0):
+    """Press with known forces (the settled depths x_i against the law:
+    `law_error`, the largest |F(x_i) / f_i - 1|; the secant k = F / x at
+    the largest force F), measure the tangent stiffness at F (presses at
+    F (1 -+ TANGENT_STEP): dF / dx, "tangent"), and fit the damping from
+    the force at known pressing speeds over the deeper 40 % of the press:
+    F - F(x) = tau F'(x) v (sap, b = tau F'(x_F)) or d F(x) v
+    (Hunt-Crossley, b = d F), beside a static c F(x). `stiffness`: the
+    environment's (secant) k at F; `face_side`: the probe's face (0: the
+    tool model's). Returns a dict with the fits, the raw points and the
+    truth of the law."""
+    press = max(forces)
+    options = {"stiffness": stiffness, "face_side": face_side, "press_force": press}
+    rig = probe_rig(environment_model, approximation, **options)
     truth = hydroelastic_truth(
         rig.plant, rig.scene_graph,
         rig.plant.GetBodyByName(ENVIRONMENT_BODY[environment_model], rig.environment),
-        rig.plant.GetBodyByName("probe", rig.tool), approximation, max(forces))
-    return {"k": k, "b": b, "truth": truth,
-            "static": {"force": f_static.tolist(), "depth": x_static.tolist()}}
+        rig.plant.GetBodyByName("probe", rig.tool), approximation, press)
+    law = truth["law"]
+
+    def settle(force):
+        rig = probe_rig(environment_model, approximation, drive=float(force), **options)
+        _, x, _, f = run_rig(rig, 1.5)
+        return x[-1], f[-1]
+
+    x_static, f_static = np.array([settle(force) for force in forces]).T
+    law_error = max(abs(law.force(x) / f - 1.0) for x, f in zip(x_static, f_static))
+    (x_lo, f_lo), (x_hi, f_hi) = (settle(press * (1.0 + s * TANGENT_STEP)) for s in (-1, 1))
+    tangent = float((f_hi - f_lo) / (x_hi - x_lo))
+    k = float(f_static[np.argmax(f_static)] / x_static[np.argmax(f_static)])
+    x_press = law.depth_at(press)
+    rows = []
+    for speed in speeds:
+        start = 0.6 * x_press - 1e-3
+        rig = probe_rig(environment_model, approximation,
+                        drive=(start, speed, 1e6, 2e3), **options)
+        t, x, v, f = run_rig(rig, (x_press - start) / speed, initial_depth=start,
+                             initial_rate=speed)
+        pressing = (x > start + 1e-3) & (np.abs(v - speed) < 0.05 * speed)
+        shape = [law.stiffness(xi) if approximation == "sap" else law.force(xi)
+                 for xi in x[pressing]]
+        elastic = np.array([law.force(xi) for xi in x[pressing]])
+        rows.append(np.column_stack([v[pressing] * shape, f[pressing] - elastic, elastic]))
+    rows = np.concatenate(rows)
+    # F - F(x) = dissipation x (the speed term) + scale x F(x): the second
+    # column takes the mesh's small departure from the law (static, so it
+    # does not grow with the speed), which the speeds tell apart.
+    dissipation = float(np.linalg.lstsq(rows[:, [0, 2]], rows[:, 1], rcond=None)[0][0])
+    b = dissipation * (truth["tangent"] if approximation == "sap" else press)
+    return {"k": k, "tangent": tangent, "b": b, "law_error": law_error, "dissipation": dissipation,
+            "truth": truth, "static": {"force": f_static.tolist(), "depth": x_static.tolist()}}

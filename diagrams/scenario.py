@@ -71,7 +71,7 @@ def field(default, doc, unit="", allowed=CUSTOM, size=None):
 
 
 STATIONS = ("point_mass", "ur10")
-ENVIRONMENT_MODELS = ("aluminium_plate", "balloon")
+ENVIRONMENT_MODELS = ("aluminium_plate", "balloon", "balloon_box")
 MODEL_FILE_SUFFIXES = (".sdf", ".urdf", ".xml")  # ur10.environment_model as a file
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")  # Drake's discrete ones with hydroelastic
 
@@ -242,8 +242,8 @@ class Ur10Config:
     against an environment model, in a MultibodyPlant with hydroelastic
     contact. The controller works along the task frame's z axis (world -z,
     down); it is never told where the surface is."""
-    environment_model: str = field("aluminium_plate", "one of `aluminium_plate`, `balloon`, "
-                                   "or a model file's path")
+    environment_model: str = field("aluminium_plate", "one of `aluminium_plate`, `balloon` "
+                                   "(a sphere), `balloon_box`, or a model file's path")
     surface_position: list[float] = field([-0.688, -0.164, 0.49], "the surface, world "
                                           "(the truth)", "m", Allowed(-3.0, 3.0), 3)
     start_gap: float = field(0.01, "the tip starts this far above the surface", "m",
@@ -264,10 +264,14 @@ class Ur10Config:
     environment_modulus: float = field(0.0, "replaces the model's hydroelastic modulus (0: "
                                        "keep; on the plate at least 9.55e5)", "Pa",
                                        Allowed(0.0, 1e12))
-    environment_stiffness: float = field(0.0, "sets the environment's k = E A / H through "
-                                         "E = k H / A (0: keep; on the plate at least "
-                                         "6000); exclusive with environment_modulus",
+    environment_stiffness: float = field(0.0, "sets the environment's tangent stiffness at "
+                                         "the press F_d through its modulus (a box's k = "
+                                         "E A / H; 0: keep; on the plate at least 6000); "
+                                         "exclusive with environment_modulus",
                                          "N/m", Allowed(0.0, 1e7))
+    probe_face_side: float = field(0.0, "the side of the probe's square pressing face "
+                                   "(0: the tool model's, sqrt(pi) x 10 mm)", "m",
+                                   Allowed(0.0, 1.0))
 
 
 @dc.dataclass

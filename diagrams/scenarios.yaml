@@ -133,13 +133,17 @@ ur10_aluminium_plate:
     max_tip_speed: 0.5
     max_penetration: 0.1
 
-# Experiment 2: a balloon (soft, damping-dominated first contact), F_d = 10 N,
-# beta = 0.5 N, b_f = 50, lambda = 20000, epsilon = 0.01, z0 = [50, 0].
+# Experiment 2: a balloon, F_d = 10 N, beta = 0.5 N, b_f = 50, lambda = 20000,
+# epsilon = 0.01, z0 = [50, 0]. The balloon is a compliant sphere pressed with
+# a 0.25 m flat face (2 R, wider than its contact patch): F = pi E x^2 (1 -
+# 2 x / (3 R)) with no damping at first touch, 0.5 N at 10 mm, 10 N at 51 mm
+# (models/balloon.sdf, docs/balloon.md).
 ur10_balloon:
   base: ur10_aluminium_plate
   simulation_duration: 6.0
   ur10:
     environment_model: balloon
+    probe_face_side: 0.25
   sensor:
     threshold: 0.5
   estimator:
@@ -150,6 +154,15 @@ ur10_balloon:
     bf: [50.0, 50.0, 50.0]
     virtual_damping_gain: [20000.0, 20000.0, 20000.0]
     desired_force: [0.0, 0.0, 10.0]
+
+# Experiment 2 on a linear balloon: a compliant box (k = 314 N/m, b = 20.7 N
+# s/m, Kelvin-Voigt), whose damping force at first touch (0.62 N) is above
+# beta, so it is detected at its surface.
+ur10_balloon_linear:
+  base: ur10_balloon
+  ur10:
+    environment_model: balloon_box
+    probe_face_side: 0.0
 
 # The plate under Drake's lagged approximation: Hunt-Crossley contact,
 # F = k x (1 + d x'), which the Kelvin-Voigt estimators do not model (a

@@ -16,14 +16,14 @@ for it with the same ports; the loop would not change. `true_force`,
 `contact_results` and `query_object` are the simulation's own."""
 
 import numpy as np
-from pydrake.geometry import (Box, Mesh, ProximityProperties, ReadObjToTriangleSurfaceMesh,
-                              RoleAssign)
+from pydrake.geometry import Box, Mesh, ProximityProperties, RoleAssign
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.contact_loop import scenario_force_sensor
+from diagrams.hydroelastic_law import face_side, press_law
 from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
@@ -104,63 +104,58 @@ def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
         "the base and below the shoulder")
 
 
-def flat_punch_law(plant, scene_graph, environment_body, tip_body):
-    """The geometry of the hydroelastic force law between the probe's flat
+def press_law_of(plant, scene_graph, environment_body, tip_body):
+    """The PressLaw (diagrams/hydroelastic_law.py) between the probe's flat
     pressing face (its only collision geometry: an open mesh of that face)
-    and the environment's compliant box, pressed along the box's z at its
-    "surface" frame: the modulus E, the box's smallest half-dimension H, the
-    face's area A, and the depth to which the pressure under the face rises
-    linearly (H, or less where the face is nearer a side of the box than H:
-    the pressure field is based on the distance to the nearest face)."""
+    and the environment's compliant body, pressed along z at its "surface"
+    frame."""
     inspector = scene_graph.model_inspector()
-
-    def proximity(body):
-        (gid,) = [g for g in plant.GetCollisionGeometriesForBody(body)]
-        return gid, inspector.GetProximityProperties(gid)
-
-    env_id, env = proximity(environment_body)
-    tip_id, tip = proximity(tip_body)
-    box, face = inspector.GetShape(env_id), inspector.GetShape(tip_id)
-    if not (isinstance(box, Box) and isinstance(face, Mesh)):
-        raise ValueError("the truth needs a compliant box and a probe whose collision "
-                         "geometry is its flat pressing face, a mesh")
-    mesh = ReadObjToTriangleSurfaceMesh(face.source().path(), face.scale3())
-    A = mesh.total_area()
-    centre = np.mean([mesh.vertex(i) for i in range(mesh.num_vertices())], axis=0)
-    radius = max(np.linalg.norm(mesh.vertex(i) - centre) for i in range(mesh.num_vertices()))
-    H = min(box.size()) / 2
+    (env_id,) = plant.GetCollisionGeometriesForBody(environment_body)
+    (tip_id,) = plant.GetCollisionGeometriesForBody(tip_body)
+    face = inspector.GetShape(tip_id)
+    if not isinstance(face, Mesh):
+        raise ValueError("the truth needs a probe whose collision geometry is its flat "
+                         "pressing face, a mesh")
     surface = plant.GetFrameByName("surface", environment_body.model_instance())
-    X_BG = inspector.GetPoseInFrame(env_id)
-    p_GS = X_BG.inverse() @ surface.GetFixedPoseInBodyFrame().translation()
-    side = min(box.width() / 2 - abs(p_GS[0]), box.depth() / 2 - abs(p_GS[1])) - radius
-    E = env.GetProperty("hydroelastic", "hydroelastic_modulus")
-    return {"E": E, "H": H, "A": A, "depth": max(0.0, min(H, side)), "env": env, "tip": tip}
+    p_GS = inspector.GetPoseInFrame(env_id).inverse() @ \
+        surface.GetFixedPoseInBodyFrame().translation()
+    E = inspector.GetProximityProperties(env_id).GetProperty("hydroelastic",
+                                                             "hydroelastic_modulus")
+    return press_law(inspector.GetShape(env_id), p_GS, E, face)
 
 
 def hydroelastic_truth(plant, scene_graph, environment_body, tip_body, approximation,
                        press_force):
-    """The environment's stiffness and damping along the probe's axis, from
-    Drake's hydroelastic force law (the compliant box's pressure rises as
-    E d / H with the depth d below its surface): a rigid flat face of
-    area A pressed into a compliant box of modulus E and smallest
-    half-dimension H gives k = E A / H; sap adds b = tau k (tau: the sum of
-    both relaxation times); lagged/similar give Hunt-Crossley damping
-    F = k x (1 + d x'), reported as its effective value d k x at the
-    steady press F = press_force. The capacity is the most the box pushes
-    back, k times the depth the law holds to (E A at H): pressed harder,
-    the probe goes through."""
-    law = flat_punch_law(plant, scene_graph, environment_body, tip_body)
-    env, tip = law["env"], law["tip"]
-    k = law["E"] * law["A"] / law["H"]
+    """The environment's Kelvin-Voigt law along the probe's axis at the
+    steady press F = press_force, from Drake's hydroelastic force law F(x)
+    (diagrams/hydroelastic_law.py), x_F its depth: k is the secant F / x_F,
+    so that k and the true surface give the press where it is (x_F = F / k
+    past the surface; the box's E A / H at every depth); the damping is the
+    local one at the press: sap's tau F'(x_F) (each contact polygon's is tau
+    times its stiffness; tau: the sum of both relaxation times), lagged's
+    and similar's Hunt-Crossley F(x) (1 + d x') gives d press_force. Also
+    the tangent stiffness F'(x_F) ("tangent") and the depth of the surface
+    a Kelvin-Voigt law with that tangent through the press puts below the
+    true one, x_F - F / F'(x_F) ("tangent_surface_depth"). The capacity is
+    the most the body pushes back, F at the depth the law holds to: pressed
+    harder, the probe goes through."""
+    law = press_law_of(plant, scene_graph, environment_body, tip_body)
+    inspector = scene_graph.model_inspector()
+    env, tip = (inspector.GetProximityProperties(plant.GetCollisionGeometriesForBody(b)[0])
+                for b in (environment_body, tip_body))
+    capacity = law.capacity()
+    x_F = law.depth_at(min(press_force, capacity))
+    tangent = law.stiffness(x_F)
     if approximation == "sap":
         tau = sum(p.GetPropertyOrDefault("material", "relaxation_time", 0.1)
                   for p in (env, tip))
-        b = tau * k
+        b = tau * tangent
     else:
         d = env.GetPropertyOrDefault("material", "hunt_crossley_dissipation", 0.0)
         b = d * press_force
-    return {"k": k, "b": b, "E": law["E"], "H": law["H"], "A": law["A"],
-            "depth": law["depth"], "capacity": k * law["depth"]}
+    return {"k": press_force / x_F if x_F > 0 else tangent, "b": b, "capacity": capacity,
+            "law": law, "press_depth": x_F, "tangent": tangent,
+            "tangent_surface_depth": x_F - press_force / tangent if tangent > 0 else 0.0}
 
 
 def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
@@ -172,12 +167,31 @@ def set_hydroelastic_modulus(plant, scene_graph, body, modulus):
         scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
 
 
-def set_environment_stiffness(plant, scene_graph, environment_body, tip_body, stiffness):
-    """Give the environment the stiffness k against the probe's face: its
-    modulus becomes E = k H / A (before Finalize)."""
-    law = flat_punch_law(plant, scene_graph, environment_body, tip_body)
+def set_environment_stiffness(plant, scene_graph, environment_body, tip_body, stiffness,
+                              press_force):
+    """Give the environment the (secant) stiffness k against the probe's
+    face at the press F = press_force, the truth's k (before Finalize): the
+    box's modulus becomes E = k H / A at any press."""
+    law = press_law_of(plant, scene_graph, environment_body, tip_body)
     set_hydroelastic_modulus(plant, scene_graph, environment_body,
-                             stiffness * law["H"] / law["A"])
+                             law.modulus_for_secant(stiffness, press_force))
+
+
+def set_probe_face_side(plant, scene_graph, tip_body, side):
+    """Scale the probe's square pressing face (its collision mesh, and the
+    visual marking it, "tip_face_marker") to the side `side` (m), in its
+    plane (before Finalize)."""
+    inspector = scene_graph.model_inspector()
+    (gid,) = plant.GetCollisionGeometriesForBody(tip_body)
+    face = inspector.GetShape(gid)
+    scale = side / face_side(face)[1]
+    scene_graph.ChangeShape(plant.get_source_id(), gid, Mesh(
+        face.source().path(), face.scale3() * [scale, scale, 1.0]))
+    for vid in plant.GetVisualGeometriesForBody(tip_body):
+        if inspector.GetName(vid).endswith("tip_face_marker"):
+            marker = inspector.GetShape(vid)
+            scene_graph.ChangeShape(plant.get_source_id(), vid,
+                                    Box(side, side, marker.height()))
 
 
 class Ur10Station(Diagram):
@@ -236,8 +250,12 @@ class Ur10Station(Diagram):
     start configuration: the tip start_gap above the surface), qdot0 (the
     start joint velocities: the approach speed, as speedl gives once it
     runs); start_tool_position (the tip's start position in A); axes ([2]:
-    the task's z); truth (along z: "k", "b", "p_e", "capacity" as
-    one-element lists, and "law": the force law's E, H, A, depth);
+    the task's z); truth (along z, as one-element lists: "k", "b" (the
+    secant stiffness F_d / x_F and the damping at the press F_d, see
+    hydroelastic_truth), "p_e" (the true surface, where the force
+    vanishes), "capacity"; and "law": the force law's shape, E, A, the
+    face's side, depth, H (box) or R (sphere), the press depth x_F, the
+    tangent stiffness there and the tangent law's surface depth);
     camera_target (world point to frame: the surface under the tip).
     """
 
@@ -272,11 +290,13 @@ class Ur10Station(Diagram):
                 PdControllerGains(p=u.joint_stiffness[i], d=u.joint_damping[i]))
         env_body = plant.GetFrameByName("surface", env).body()
         probe = plant.GetBodyByName("probe", tool)
+        if u.probe_face_side > 0:
+            set_probe_face_side(plant, scene_graph, probe, u.probe_face_side)
         if u.environment_modulus > 0:
             set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
         elif u.environment_stiffness > 0:  # (validation excludes both)
             set_environment_stiffness(plant, scene_graph, env_body, probe,
-                                      u.environment_stiffness)
+                                      u.environment_stiffness, cc.desired_force[2])
         plant.Finalize()
 
         tip = plant.GetFrameByName("tip", tool)
@@ -297,16 +317,16 @@ class Ur10Station(Diagram):
         if not cc.desired_force[2] <= limit:
             raise ForceCapacityError(
                 f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
-                f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (k = "
-                f"{truth['k']:.4g} N/m to {1e3 * truth['depth']:.3g} mm deep; pressed "
-                f"harder the probe goes through) (got {cc.desired_force[2]!r})")
+                f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (at "
+                f"{1e3 * truth['law'].depth:.3g} mm deep; pressed harder the probe goes "
+                f"through) (got {cc.desired_force[2]!r})")
         # The schedule's gains before an estimate, and the guarded approach,
         # assume no environment is stiffer than max_expected_stiffness.
         if (cc.gain_schedule == "estimate" or cc.guarded_approach) and \
-                truth["k"] > cc.max_expected_stiffness:
+                truth["tangent"] > cc.max_expected_stiffness:
             raise StiffnessLimitError(
                 f"controller.max_expected_stiffness: must be at least the "
-                f"{u.environment_model} model's k = {truth['k']:.4g} N/m "
+                f"{u.environment_model} model's k = {truth['tangent']:.4g} N/m "
                 f"(got {cc.max_expected_stiffness!r})")
 
         wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
@@ -361,10 +381,15 @@ class Ur10Station(Diagram):
         self.q0, self.qdot0 = q0, qdot0
         self.start_tool_position = R_AW @ tip.CalcPoseInWorld(context).translation()
         self.axes = [2]
+        law = truth["law"]
         self.truth = {"k": [truth["k"]], "b": [truth["b"]],
                       "p_e": [float((R_AW @ surface)[2])],
                       "capacity": [truth["capacity"]],
-                      "law": {key: truth[key] for key in ("E", "H", "A", "depth")}}
+                      "law": {"shape": law.shape, "E": law.E, "A": law.A, "side": law.side,
+                              "depth": law.depth,
+                              ("H" if law.shape == "box" else "R"): law.size,
+                              **{key: truth[key] for key in (
+                                  "press_depth", "tangent", "tangent_surface_depth")}}}
         self.camera_target = surface.tolist()
 
     def initialize(self, root_context: Context) -> None:

@@ -48,11 +48,16 @@ SENSOR_MASS, PROBE_MASS = 0.25, 0.12
 ENVIRONMENTS = {
     # model file: (body, collision, E [Pa], relaxation time [s], k, b)
     "aluminium_plate": ("plate", "plate_collision", 1.5e6, 0.002, 9.42e3, 18.8),
-    "balloon": ("balloon", "balloon_collision", 1.0e5, 0.066, 314.0, 20.7),
+    "balloon_box": ("balloon", "balloon_collision", 1.0e5, 0.066, 314.0, 20.7),
 }
 # Where "surface" sits on the top face: (x, y) off its centre [m], and how deep
 # the tip may go with the law intact, kept clear of every edge [m]: H.
-SURFACE_OFFSET = {"aluminium_plate": ((-0.08, -0.02), 0.05), "balloon": ((-0.03, 0.0), 0.1)}
+SURFACE_OFFSET = {"aluminium_plate": ((-0.08, -0.02), 0.05),
+                  "balloon_box": ((-0.03, 0.0), 0.1)}
+# The balloon: a compliant sphere (radius [m], E [Pa], relaxation time [s],
+# Hunt-Crossley dissipation [s/m]), pressed at its top with a face this wide.
+BALLOON = {"radius": 0.125, "E": 1.7e3, "tau": 0.066, "d": 2.0}
+BALLOON_FACE_SIDE = 0.25
 # The plate carries k H before the probe punches through: at least this much
 # at every stiffness it can be given (diagrams/scenario.py's lower bound).
 PLATE_MIN_CAPACITY = 300.0  # N
@@ -102,6 +107,7 @@ def ur10():
     ("tool", ["sensor_frame", "tip"]),
     ("aluminium_plate", ["surface"]),
     ("balloon", ["surface"]),
+    ("balloon_box", ["surface"]),
 ])
 def test_each_model_parses_and_is_left_free(name, frames):
     _, plant, _, (instance,) = make_plant(name)
@@ -116,7 +122,8 @@ def test_each_model_parses_and_is_left_free(name, frames):
     assert len(floating) == 1
 
 
-@pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon"])
+@pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon",
+                                  "balloon_box"])
 def test_model_files_need_nothing_from_outside(name):
     text = (MODELS / f"{name}.sdf").read_text()
     for forbidden in ("package://", "model://", "http", "<include", "file://"):
@@ -129,7 +136,8 @@ def test_model_files_need_nothing_from_outside(name):
         assert (MODELS / uri).is_file()
 
 
-@pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon"])
+@pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon",
+                                  "balloon_box"])
 def test_every_link_has_a_primitive_visual_and_valid_inertia(name):
     _, plant, scene_graph, (instance,) = make_plant(name)
     plant.Finalize()
@@ -337,11 +345,42 @@ def test_environment_is_compliant_with_the_chosen_modulus(name):
     assert np.all(np.abs(offset[:2]) + half_width + depth < box.size()[:2] / 2)
 
 
+def test_balloon_is_a_compliant_sphere_pressed_at_its_top():
+    """The balloon's one collision geometry is the documented compliant
+    sphere, "surface" its top point, z up; under the 0.25 m face its law
+    puts 0.5 N about a centimetre deep and 10 N within half its capacity."""
+    from diagrams.calibration import probe_rig
+    from diagrams.ur10_station import hydroelastic_truth
+    rig = probe_rig("balloon", face_side=BALLOON_FACE_SIDE)
+    plant, inspector = rig.plant, rig.scene_graph.model_inspector()
+    body = plant.GetBodyByName("balloon", rig.environment)
+    geometry = only_proximity_geometry(plant, rig.scene_graph, body)
+    sphere = inspector.GetShape(geometry)
+    assert isinstance(sphere, Sphere) and sphere.radius() == BALLOON["radius"]
+    props = inspector.GetProximityProperties(geometry)
+    assert props.GetProperty("hydroelastic", "hydroelastic_modulus") == BALLOON["E"]
+    assert props.GetProperty("material", "relaxation_time") == BALLOON["tau"]
+    assert props.GetProperty("material", "hunt_crossley_dissipation") == BALLOON["d"]
+    X_BS = plant.GetFrameByName("surface", rig.environment).GetFixedPoseInBodyFrame()
+    np.testing.assert_allclose(
+        inspector.GetPoseInFrame(geometry).inverse() @ X_BS.translation(),
+        [0, 0, BALLOON["radius"]], atol=1e-12)
+    np.testing.assert_allclose(X_BS.rotation().matrix(), np.eye(3), atol=1e-12)
+    truth = hydroelastic_truth(plant, rig.scene_graph, body,
+                               plant.GetBodyByName("probe", rig.tool), "sap", 10.0)
+    law = truth["law"]
+    assert law.depth_at(0.5) == pytest.approx(0.010, abs=5e-4)
+    assert law.depth_at(10.0) == pytest.approx(0.0506, abs=5e-4)
+    assert 10.0 <= 0.5 * truth["capacity"]
+    # The face covers the contact patch (radius sqrt(2 R x - x^2)) at any depth.
+    assert BALLOON_FACE_SIDE / 2 >= BALLOON["radius"]
+
+
 def test_documented_truth_is_in_the_intended_ranges():
     # (The files are tied to these numbers by the test above.)
     k_plate = ENVIRONMENTS["aluminium_plate"][4]
     assert 5e3 <= k_plate <= 1e4  # where the 0.01 s loop settles (scripts/stiffness_range.py)
-    _, _, _, _, k_balloon, b_balloon = ENVIRONMENTS["balloon"]
+    _, _, _, _, k_balloon, b_balloon = ENVIRONMENTS["balloon_box"]
     assert 100 <= k_balloon <= 1000
     assert 0.03 * b_balloon == pytest.approx(0.621, rel=0.01)  # experiment 2's first force
 
@@ -422,7 +461,7 @@ def press_free_probe(name, added_mass, t_end=1.5):
     return depth, rate, force, weight
 
 
-@pytest.mark.parametrize("name, added_mass", [("aluminium_plate", 2.0), ("balloon", 0.0)])
+@pytest.mark.parametrize("name, added_mass", [("aluminium_plate", 2.0), ("balloon_box", 0.0)])
 def test_flat_tip_feels_kelvin_voigt_with_k_equal_EA_over_H(name, added_mass):
     _, _, E, tau, _, _ = ENVIRONMENTS[name]
     H = 0.05 if name == "aluminium_plate" else 0.1
@@ -448,18 +487,18 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
     300 N, and the scenario's bounds on the modulus and the stiffness are
     the same k."""
     from diagrams.scenario import ScenarioError, load_scenario
-    from diagrams.ur10_station import flat_punch_law
+    from diagrams.ur10_station import press_law_of
     _, plant, scene_graph, (tool, plate) = make_plant("tool", "aluminium_plate")
     plant.Finalize()
-    law = flat_punch_law(plant, scene_graph, plant.GetBodyByName("plate", plate),
-                         plant.GetBodyByName("probe", tool))
-    assert law["H"] == pytest.approx(0.05) and law["depth"] == pytest.approx(law["H"])
-    assert law["A"] == pytest.approx(TIP_AREA, rel=1e-9)
-    assert PLATE_MIN_STIFFNESS * law["depth"] >= PLATE_MIN_CAPACITY
+    law = press_law_of(plant, scene_graph, plant.GetBodyByName("plate", plate),
+                       plant.GetBodyByName("probe", tool))
+    assert law.size == pytest.approx(0.05) and law.depth == pytest.approx(law.size)
+    assert law.A == pytest.approx(TIP_AREA, rel=1e-9)
+    assert PLATE_MIN_STIFFNESS * law.depth >= PLATE_MIN_CAPACITY
     # The probe's 100 mm rod is longer than the deepest press: nothing but the
     # face reaches the plate.
-    assert law["depth"] < 0.1
-    modulus_bound = PLATE_MIN_STIFFNESS * law["H"] / law["A"]
+    assert law.depth < 0.1
+    modulus_bound = PLATE_MIN_STIFFNESS * law.size / law.A
     for field, bound in (("environment_stiffness", PLATE_MIN_STIFFNESS),
                          ("environment_modulus", modulus_bound)):
         load_scenario("ur10_aluminium_plate", f"{{ur10: {{{field}: {bound * 1.0001}}}}}")
@@ -468,16 +507,16 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
 
 
 def test_plate_holds_300_newtons_and_gives_way_past_its_capacity():
-    """Pressed with 300 N (plus the tool's weight) the probe settles at F / k,
-    inside the 50 mm layer; pressed with more than k H it goes through."""
+    """Pressed with 300 N (the guide's drive, with the tool's weight) the
+    probe settles at F / k, inside the 50 mm layer; pressed with more than
+    k H it goes through."""
     from diagrams.calibration import probe_rig, run_rig
     k, H = ENVIRONMENTS["aluminium_plate"][2] * TIP_AREA / 0.05, 0.05
     rig = probe_rig("aluminium_plate", "sap", drive=300.0)
-    weight = rig.plant.CalcTotalMass(rig.plant.CreateDefaultContext(), [rig.tool]) * GRAVITY
     _, depth, rate, force = run_rig(rig, 1.0, initial_depth=0.0)
     assert abs(rate[-1]) < 1e-4
-    assert force[-1] == pytest.approx(300.0 + weight, rel=1e-3)
-    assert depth[-1] == pytest.approx((300.0 + weight) / k, rel=1e-3)
+    assert force[-1] == pytest.approx(300.0, rel=1e-3)
+    assert depth[-1] == pytest.approx(300.0 / k, rel=1e-3)
     assert depth.max() < H
     rig = probe_rig("aluminium_plate", "sap", drive=1.2 * k * H)
     _, depth, _, force = run_rig(rig, 0.3, initial_depth=0.0)

@@ -28,8 +28,15 @@ def plate(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def balloon():
-    return run(load_scenario("ur10_balloon"), "ur10_balloon", progress=None)
+def balloon(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ur10_balloon")
+    summary = run(load_scenario("ur10_balloon"), "ur10_balloon", out, progress=None)
+    return summary, np.load(out / "log.npz")
+
+
+@pytest.fixture(scope="module")
+def balloon_linear():
+    return run(load_scenario("ur10_balloon_linear"), "ur10_balloon_linear", progress=None)
 
 
 def test_plate_truth_is_the_hydroelastic_law(plate):
@@ -70,13 +77,32 @@ def test_plate_force_within_5_percent_2_s_after_detection_and_no_bounce(plate):
     assert s["contact_losses_after_detection"] == [0]
 
 
-def test_balloon_settles_at_10_newtons(balloon):
-    assert balloon["force_final"][0] == pytest.approx(10.0, rel=0.10)
-    assert balloon["contact_losses_after_detection"] == [0]
+def test_linear_balloon_is_detected_at_its_surface_and_settles(balloon_linear):
+    s = balloon_linear
+    assert s["force_final"][0] == pytest.approx(10.0, rel=0.05)
+    assert s["contact_losses_after_detection"] == [0]
+    assert s["verdict"] == "settled", s["verdict_reason"]
     # The damping force at first touch (20.7 N s/m x 0.03 m/s = 0.62 N) is
     # above beta = 0.5 N: detection is within a millimetre of the surface.
-    assert balloon["detection_position"][0] == pytest.approx(balloon["truth"]["p_e"][0],
-                                                             abs=1e-3)
+    assert s["detection_position"][0] == pytest.approx(s["truth"]["p_e"][0], abs=1e-3)
+
+
+def test_balloon_is_detected_past_its_surface_and_settles_at_10_newtons(balloon):
+    s, log = balloon
+    assert s["truth"]["law"]["shape"] == "sphere"
+    assert s["force_final"][0] == pytest.approx(10.0, rel=0.05)
+    # No force and no damping at first touch: the noisy sensor crosses beta
+    # millimetres past the surface (task z is down), before the law's 0.5 N
+    # at 10 mm.
+    past = s["detection_position"][0] - s["truth"]["p_e"][0]
+    assert 1e-3 < past < 0.012
+    # The contact flag drops only while the true force is still about beta
+    # (noise around the threshold), never once the press has built up.
+    det = int(np.argmax(log["measured_force"][:, 2] != 0.0))
+    touching = log["measured_force"][det:, 2] != 0.0
+    lost = np.flatnonzero(touching[:-1] & ~touching[1:]) + det + 1
+    assert len(lost) == s["contact_losses_after_detection"][0]
+    assert np.all(log["true_force"][lost, 2] < 1.0)
 
 
 def test_desired_force_beyond_half_the_capacity_is_refused():
@@ -98,21 +124,28 @@ def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
     assert r.returncode == 2
     assert r.stdout == ""
     (line,) = r.stderr.strip().splitlines()
-    assert line.startswith("error: controller.desired_force[2]: must be at most 15.71 N")
+    assert line.startswith("error: controller.desired_force[2]: must be at most 13.91 N")
 
 
 @pytest.mark.parametrize("name, stiffness", [("ur10_aluminium_plate", 1.2e4),
-                                             ("ur10_balloon", 500.0)])
+                                             ("ur10_balloon_linear", 500.0),
+                                             ("ur10_balloon", 300.0)])
 def test_environment_stiffness_sets_k(name, stiffness):
     station = Ur10Station(load_scenario(
         name, f"{{ur10: {{environment_stiffness: {stiffness}}}}}"))
     truth = station.truth
     law = truth["law"]
     # The modulus is derived from the geometry (tests/test_calibration.py
-    # measures the k it gives by pressing).
+    # measures the k it gives by pressing): the secant F_d / x_F.
     assert truth["k"][0] == pytest.approx(stiffness, rel=1e-9)
-    assert law["E"] == pytest.approx(stiffness * law["H"] / law["A"], rel=1e-12)
-    assert truth["capacity"][0] == pytest.approx(stiffness * law["H"])
+    assert law["press_depth"] == pytest.approx(10.0 / stiffness if "balloon" in name
+                                               else 50.0 / stiffness, rel=1e-9)
+    if law["shape"] == "box":
+        assert law["E"] == pytest.approx(stiffness * law["H"] / law["A"], rel=1e-12)
+        assert truth["capacity"][0] == pytest.approx(stiffness * law["H"])
+    else:  # F(R) = pi E R^2 / 3 under a face covering the sphere
+        assert truth["capacity"][0] == pytest.approx(np.pi * law["E"] * law["R"]**2 / 3,
+                                                     rel=1e-4)
 
 
 @pytest.mark.parametrize("text, message", [
@@ -199,4 +232,6 @@ def test_meshcat_prompt_ends_quietly_at_end_of_input(tmp_path):
 
 def test_both_experiments_settle(plate, balloon):
     assert plate[0]["verdict"] == "settled", plate[0]["verdict_reason"]
-    assert balloon["verdict"] == "settled", balloon["verdict_reason"]
+    # The balloon's force settles; its verdict counts the flag's drops
+    # around beta just after detection (above).
+    assert balloon[0]["force_settling_time_s"][0] is not None
