@@ -22,6 +22,10 @@ from models import model_file, offline_parser
 ENVIRONMENT_BODY = {"aluminium_plate": "plate", "balloon": "balloon", "balloon_box": "balloon"}
 # The tangent stiffness: presses this fraction above and below the force.
 TANGENT_STEP = 0.05
+# A press has settled when the depth rate is below this (m/s); it is run
+# for the first of these times (s) after which it has.
+SETTLED_SPEED = 1e-5
+SETTLE_TIMES = (1.5, 6.0)
 
 
 @dc.dataclass
@@ -161,8 +165,12 @@ def calibrate(environment_model, forces, speeds, approximation="sap", stiffness=
     law = truth["law"]
 
     def settle(force):
-        rig = probe_rig(environment_model, approximation, drive=float(force), **options)
-        _, x, _, f = run_rig(rig, 1.5)
+        # Hunt-Crossley damping is light at light presses (d F): let it ring down.
+        for t_end in SETTLE_TIMES:
+            rig = probe_rig(environment_model, approximation, drive=float(force), **options)
+            _, x, v, f = run_rig(rig, t_end)
+            if abs(v[-1]) < SETTLED_SPEED:
+                break
         return x[-1], f[-1]
 
     x_static, f_static = np.array([settle(force) for force in forces]).T

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """The paper's two experiments, simulated on the UR10 station: truth beside
-estimate, detection, force, verdict; the balloon's surface estimate over
-sensor seeds; the lateral force; a frame of the replay.
+estimate, detection, force, verdict; the lateral force (and the plate's over
+time); a frame of the replay. The balloon's own study: scripts/balloon_study.py.
 
   python scripts/experiments_table.py [--doc docs/experiments.md] [--figures docs/figures]
 
 About a minute. Prints the tables; with --doc writes the page, with --figures
-the plate's figures and a frame of its replay (needs headless Chromium).
+the plate's figures, its lateral force and a frame of its replay (needs
+headless Chromium).
 """
 
 import argparse
@@ -26,8 +27,9 @@ from diagrams.replay_image import chromium, screenshot  # noqa: E402
 from diagrams.run import run  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
 
-SCENARIOS = ("ur10_aluminium_plate", "ur10_balloon", "ur10_aluminium_plate_lagged")
-BALLOON_SEEDS = range(6)
+SCENARIOS = ("ur10_aluminium_plate", "ur10_balloon", "ur10_balloon_linear",
+             "ur10_aluminium_plate_lagged")
+LATERAL_WINDOW = 2.0  # s: the lateral force's standard deviation over the run's last
 
 
 def row(name, s, lateral):
@@ -45,8 +47,27 @@ def row(name, s, lateral):
 def lateral_std(out):
     """The true task x, y force's largest standard deviation over the last 2 s."""
     with np.load(Path(out) / "log.npz") as log:
-        last = log["time"] >= log["time"][-1] - 2.0
+        last = log["time"] >= log["time"][-1] - LATERAL_WINDOW
         return float(log["true_force"][last][:, :2].std(axis=0).max())
+
+
+def lateral_figure(out, path):
+    """The plate run's true task x, y force over time, its last 2 s marked."""
+    import matplotlib.pyplot as plt
+    with np.load(Path(out) / "log.npz") as log:
+        t, f = log["time"], log["true_force"]
+    fig, ax = plt.subplots(figsize=(7, 3))
+    for i, name in enumerate("xy"):
+        ax.plot(t, f[:, i], lw=0.8, label=f"task {name}")
+    ax.axvspan(t[-1] - LATERAL_WINDOW, t[-1], color="0.9", label="std window")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("true lateral force [N]")
+    ax.set_title("ur10_aluminium_plate: the probe's face alone touches")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def main():
@@ -61,18 +82,13 @@ def main():
         summaries[name] = run(load_scenario(name), name, tmp / name, progress=None)
         lateral[name] = lateral_std(tmp / name)
         print(f"ran {name}", file=sys.stderr)
-    seeds = []
-    for seed in BALLOON_SEEDS:
-        s = run(load_scenario("ur10_balloon", f"{{sensor: {{seed: {seed}}}}}"),
-                progress=None)
-        seeds.append(1e3 * (s["estimate"]["p_e"][0] - s["truth"]["p_e"][0]))
     table = ["| scenario | truth | estimate | detection | final force | overshoot | "
              "contact losses | lateral force std | verdict |",
              "|---|---|---|---|---|---|---|---|---|"]
     table += [row(name, summaries[name], lateral[name]) for name in SCENARIOS]
-    spread = (f"The balloon's p_e over sensor seeds {BALLOON_SEEDS[0]}-{BALLOON_SEEDS[-1]}: "
-              f"{min(seeds):+.1f} to {max(seeds):+.1f} mm from the truth "
-              f"(the scenario's seed is 1).")
+    spread = ("`ur10_balloon` is a compliant sphere under a 0.25 m face, its truth k the "
+              "secant at F_d (its law, detection and estimated surface over sensor seeds: "
+              "docs/balloon.md); `ur10_balloon_linear` the linear box balloon.")
     print("\n".join(table + ["", spread]))
     figures = []
     if args.figures:
@@ -82,6 +98,8 @@ def main():
         for f in summaries["ur10_aluminium_plate"]["figures"]:
             shutil.copy(plate / f, fig_dir / f"ur10_plate_{f}")
             figures.append(f"ur10_plate_{f}")
+        lateral_figure(plate, fig_dir / "ur10_plate_lateral_force.png")
+        figures.append("ur10_plate_lateral_force.png")
         if chromium():
             screenshot(plate / "replay.html", fig_dir / "ur10_replay.png", size=(800, 500))
             figures.insert(0, "ur10_replay.png")
@@ -93,7 +111,8 @@ def main():
         lines = page_header("The paper's experiments, simulated on a UR10", command,
                             time.perf_counter() - started) + [
             "Experiment 1 (`ur10_aluminium_plate`: an effective aluminium plate, F_d = 50 N) and "
-            "experiment 2 (`ur10_balloon`: F_d = 10 N, beta = 0.5 N), and the plate under "
+            "experiment 2 (`ur10_balloon`: F_d = 10 N, beta = 0.5 N; `ur10_balloon_linear` "
+            "on the linear box balloon), and the plate under "
             "Drake's Hunt-Crossley contact (`ur10_aluminium_plate_lagged`, a model-mismatch "
             "case), each a UR10 in a `MultibodyPlant` with hydroelastic contact, 1-D along the "
             "task z axis (world down: -420 mm is the surface 0.42 m above the floor), 0.01 s "
@@ -102,7 +121,7 @@ def main():
             "", spread, "",
             "Where the speed loop settles, against the plate's stiffness: "
             "`scripts/stiffness_range.py` (figure `figures/ur10_stiffness_range.png`). The "
-            "deviations from the paper (the balloon's detection, the effective plate, the "
+            "deviations from the paper (the effective plate, the "
             "sensor's filter) are in docs/design.md.", ""]
         lines += [f"![{f}](figures/{f})" for f in figures] + [""]
         Path(args.doc).write_text("\n".join(lines))

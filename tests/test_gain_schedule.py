@@ -211,8 +211,8 @@ def test_scheduled_point_mass_settles_without_losing_contact(text):
     # leave it near their stability edge), the schedule told it may meet 2e4.
     ("ur10_aluminium_plate", "{ur10: {environment_stiffness: 1.5e4}, controller: "
      "{gain_schedule: estimate, max_expected_stiffness: 2.0e4}}", 0.05),
-    # Soft: the balloon (314 N/m) with a prior of 1e3 N/m.
-    ("ur10_balloon", "{controller: {gain_schedule: estimate, max_expected_stiffness: 1.0e3}}",
+    # Soft: the linear balloon (314 N/m) with a prior of 1e3 N/m.
+    ("ur10_balloon_linear", "{controller: {gain_schedule: estimate, max_expected_stiffness: 1.0e3}}",
      0.05),
 ])
 def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):

@@ -372,6 +372,11 @@ def test_balloon_is_a_compliant_sphere_pressed_at_its_top():
     assert law.depth_at(0.5) == pytest.approx(0.010, abs=5e-4)
     assert law.depth_at(10.0) == pytest.approx(0.0506, abs=5e-4)
     assert 10.0 <= 0.5 * truth["capacity"]
+    assert truth["capacity"] == pytest.approx(27.8, abs=0.05)
+    assert truth["k"] == pytest.approx(197.4, abs=0.05)  # the secant at 10 N
+    assert truth["tangent"] == pytest.approx(321.8, abs=0.05)
+    assert truth["b"] == pytest.approx(21.2, abs=0.05)  # sap: tau F'(x_F)
+    assert truth["tangent_surface_depth"] == pytest.approx(0.0196, abs=5e-5)
     # The face covers the contact patch (radius sqrt(2 R x - x^2)) at any depth.
     assert BALLOON_FACE_SIDE / 2 >= BALLOON["radius"]
 
