@@ -63,6 +63,12 @@ def measure(name, text=""):
     }
 
 
+def span(values, fmt):
+    """"a" for one value (or equal ones), else "min to max", formatted."""
+    lo, hi = format(min(values), fmt), format(max(values), fmt)
+    return lo if lo == hi else f"{lo} to {hi}"
+
+
 def run_row(label, s, m):
     e = s["estimate"]
     estimate = (f"k {e['k'][0]:.4g}, b {e['b'][0]:.3g}" if m["has_estimate"]
@@ -137,8 +143,13 @@ def figures(fig_dir, law, truth, cal, runs, logs):
     return ["balloon_force_depth.png", "balloon_first_touch.png"]
 
 
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, like every other input error here
+        self.exit(2, f"error: {message}\n")
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = _Parser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=6,
                         help="sensor seeds 0..N-1 of the sphere's runs (1 to 50; default 6)")
     parser.add_argument("--doc", help="write the page here (e.g. docs/balloon.md)")
@@ -194,17 +205,15 @@ def main():
            "deviation) on a force still below beta." if det_force.max() < beta else "."),
         f"* **The estimated surface.** {len(prior)} of {args.seeds} runs hold the prior "
         "(the windowed BFGS keeps it while its standard error of k is above "
-        "`max_stiffness_error`, 3 %), whose surface is eq. 6's starting point, the detection "
+        f"`max_stiffness_error`, {100 * scenario.estimator.max_stiffness_error:g} %), whose surface is eq. 6's starting point, the detection "
         f"less F / k0 with k0 = {k0:g} N/m: "
-        + (f"{1e3 * min(est[i] for i in prior):+.1f} to {1e3 * max(est[i] for i in prior):+.1f}"
-           f" mm from the true surface, {1e3 * min(det[i] - est[i] for i in prior):.1f} to "
-           f"{1e3 * max(det[i] - est[i] for i in prior):.1f} mm before the detection (beta / "
+        + (f"{span([1e3 * est[i] for i in prior], '+.1f')} mm from the true surface, "
+           f"{span([1e3 * (det[i] - est[i]) for i in prior], '.1f')} mm before the detection "
+           "(beta / "
            f"k0 = {1e3 * beta / k0:.0f} mm)." if prior else "none.")
         + (f" {len(drawn)} drew an estimate from the data: k "
-           f"{min(runs[i][0]['estimate']['k'][0] for i in drawn):.4g} to "
-           f"{max(runs[i][0]['estimate']['k'][0] for i in drawn):.4g} N/m, the surface "
-           f"{1e3 * min(est[i] for i in drawn):+.1f} to {1e3 * max(est[i] for i in drawn):+.1f}"
-           " mm from the true one, "
+           f"{span([runs[i][0]['estimate']['k'][0] for i in drawn], '.4g')} N/m, the surface "
+           f"{span([1e3 * est[i] for i in drawn], '+.1f')} mm from the true one, "
            + ("past" if all(est[i] > det[i] for i in drawn) else "about")
            + " the detection." if drawn else ""),
         f"* **The force** ends at {forces.min():.2f} to {forces.max():.2f} N (F_d = 10 N) at "
