@@ -54,6 +54,7 @@ def measure(name, text=""):
     return s, logs, {
         "detection_depth": s["detection_position"][0] - surface,
         "detection_force": float(np.interp(det, t, f)),
+        "detection_speed": float(np.interp(det, t, logs["state"][:, 5])),
         "estimated_surface": s["estimate"]["p_e"][0] - surface,
         "has_estimate": bool(s["estimate"]["has_estimate"][0]),
         "losses": s["contact_losses_after_detection"][0],
@@ -192,6 +193,10 @@ def main():
     forces = np.array([s["force_final"][0] for s, _ in runs])
     losses = [m["losses"] for _, m in runs]
     det_force = np.array([m["detection_force"] for _, m in runs])
+    tau = cal["dissipation"]  # sap: the damping tau F'(x), measured
+    excess = np.array([m["detection_force"] - law.force(m["detection_depth"]) for _, m in runs])
+    damping = np.array([tau * law.stiffness(m["detection_depth"]) * m["detection_speed"]
+                        for _, m in runs])
     drawn = [i for i, (_, m) in enumerate(runs) if m["has_estimate"]]
     prior = [i for i in range(len(runs)) if i not in drawn]
     scenario = load_scenario(SCENARIO)
@@ -202,7 +207,11 @@ def main():
         f"{args.seeds - 1}, where the true force is {det_force.min():.2f} to "
         f"{det_force.max():.2f} N (the law's 0.5 N is {1e3 * law.depth_at(0.5):.1f} mm deep)"
         + (": each first reading above beta is the sensor's noise (0.15 N standard "
-           "deviation) on a force still below beta." if det_force.max() < beta else "."),
+           "deviation) on a force still below beta." if det_force.max() < beta else ".")
+        + f" The true force there is {span(excess, '.3f')} N above the static law's; the "
+        f"damping tau F'(x) v at the tip's speed then is {span(damping, '.3f')} N (tau = "
+        f"{tau:.3f} s as calibrated). After detection the controller presses faster, and "
+        "the run's force lies above the static law (figures).",
         f"* **The estimated surface.** {len(prior)} of {args.seeds} runs hold the prior "
         "(the windowed BFGS keeps it while its standard error of k is above "
         f"`max_stiffness_error`, {100 * scenario.estimator.max_stiffness_error:g} %), whose surface is eq. 6's starting point, the detection "
