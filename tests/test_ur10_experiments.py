@@ -28,10 +28,12 @@ def plate(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def balloon(tmp_path_factory):
-    out = tmp_path_factory.mktemp("ur10_balloon")
-    summary = run(load_scenario("ur10_balloon"), "ur10_balloon", out, progress=None)
-    return summary, np.load(out / "log.npz")
+def balloon():
+    from diagrams.results import summarize
+    from diagrams.run import simulate
+    scenario = load_scenario("ur10_balloon")
+    station, logs, wall = simulate(scenario)  # (no files, no replay)
+    return summarize(scenario, "ur10_balloon", logs, wall, station.axes, station.truth), logs
 
 
 @pytest.fixture(scope="module")
