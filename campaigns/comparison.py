@@ -71,7 +71,7 @@ from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
                               write_text_atomic)
 
 SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
-             "ur10_aluminium_plate_lagged")
+             "ur10_balloon_linear", "ur10_aluminium_plate_lagged")
 
 # name: (label, estimator section overrides common to every scenario)
 ESTIMATORS = {

@@ -51,9 +51,16 @@ def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
     assert abs(relative(matched, "k")[0]) < 0.005
 
 
-@pytest.mark.parametrize("mode", ["windowed", "cumulative"])
-def test_hunt_crossley_plate_accepts_fits_within_15_percent(mode):
-    s, _ = final("ur10_aluminium_plate_lagged", "{estimator: {mode: %s}}" % mode)
+@pytest.mark.parametrize("name, mode", [("ur10_aluminium_plate_lagged", "windowed"),
+                                        ("ur10_aluminium_plate_lagged", "cumulative"),
+                                        ("ur10_balloon_linear", "cumulative")])
+def test_hunt_crossley_contact_accepts_fits_within_15_percent(name, mode):
+    """Under the lagged approximation (F = k x (1 + d x')) the Kelvin-Voigt
+    fit is accepted and ends within 15 % on k; on the balloon the 20-sample
+    window never passes its gate (it holds the prior), the whole contact
+    does."""
+    s, _ = final(name, "{estimator: {mode: %s}, ur10: {contact_approximation: lagged}}"
+                 % mode)
     assert s["estimate"]["has_estimate"] == [True]
     assert abs(relative(s, "k")[0]) < 0.15
 
