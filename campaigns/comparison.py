@@ -884,6 +884,7 @@ def plot_k_error_traces(traces: Mapping[str, list[dict]], scenario_name: str, no
         ax.fill_between(1e3 * t, lo, hi, color=color, alpha=0.2, lw=0)
     ax.set_yscale("log")
     ax.set_xscale("symlog", linthresh=10.0)
+    ax.set_xlim(left=0.0)
     ax.set_xlabel("time after detection [ms]")
     ax.set_ylabel("|k - k_true| / k_true [%]")
     ax.set_title(f"{scenario_name}, noise {NOISE_LABELS[noise]}: {len(runs)} seeds x axes "

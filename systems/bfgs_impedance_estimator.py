@@ -42,6 +42,9 @@ _STATS_SIZE = len(ContactStatistics.get_fields()) // 3
 # variance (its relative standard error sqrt(2 / dof), 26 %, is then small
 # next to the chi-square threshold's margin).
 _MIN_TEST_DOF = 30
+# The cumulative mode's first fit, without a stated noise, waits for this
+# many degrees of freedom of its residual variance.
+_MIN_GATE_DOF = 10
 # The regressors' low-pass state (group 6): [p (3), p' (3)] filtered.
 _FILTERED_P, _FILTERED_V = 0, 3
 
@@ -540,11 +543,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # none left, only the stated noise (NaN: unknown).
             residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
             sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
-            # The first fit waits until k is pinned down to max_stiffness_error
-            # (three samples and no stated noise: nothing says it is not, as in
-            # the windowed mode; the next samples correct it).
-            if est[HAS_X + i] == 0.0 and \
-                    sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2:
+            # The first fit waits until k is pinned down to max_stiffness_error,
+            # judged with the stated noise or else with a residual variance of
+            # _MIN_GATE_DOF degrees of freedom at least (from fewer, three noisy
+            # samples fit exactly and look certain).
+            if est[HAS_X + i] == 0.0 and (
+                    (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
+                    or sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2):
                 continue
             # Once accepted, every fit is published: it holds all the data the
             # earlier ones held, and more.

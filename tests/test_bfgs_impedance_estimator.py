@@ -250,7 +250,10 @@ def test_cumulative_recovers_truth_exactly_and_keeps_o1_state():
              for i in range(h.context.num_discrete_state_groups())]
     for n in range(300):
         h.step(f[n], p[n], v[n])
-        if n == 2:  # three samples, noise-free: exact
+        # The first fit, no noise stated, waits for 10 degrees of freedom of
+        # its residual variance: 13 samples; noise-free, it is exact.
+        assert np.all(h.out("has_estimate") == float(n >= 12)), n
+        if n == 12:
             np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
     # (BFGS stops at a relative tolerance epsilon = 1e-3.)
     np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-4)
@@ -316,13 +319,13 @@ def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
 
 def test_cumulative_keeps_its_statistics_across_a_lost_contact():
     """Bouncing on a surface, two samples per touch: the whole contact's
-    statistics gather across the touches and fit at the third sample; a
-    window restarts at every touch and never fits."""
-    f, p, v = kv_samples(6, depth=1e-4)
+    statistics gather across the touches and fit (at the 13th contact
+    sample); a window restarts at every touch and never fits."""
+    f, p, v = kv_samples(21, depth=1e-4)
     for mode, fitted in (("cumulative", True), ("windowed", False)):
         h = Harness(mode=mode)
-        for n in range(6):
-            if n in (2, 5):
+        for n in range(21):
+            if n % 3 == 2:
                 h.step([0, 0, 0], p[n], v[n], contact=0.0)
             else:
                 h.step(f[n], p[n], v[n])
