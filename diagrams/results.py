@@ -19,6 +19,10 @@ PE_TOLERANCE = 1e-4  # m
 FORCE_BAND = 0.02  # relative band of force_settling_time_s and of the verdict
 FORCE_FLOOR = 0.01  # N, the band's floor (an axis whose F_d is 0)
 SETTLE_WINDOW = 1.0  # s: a settled run holds the band over the run's last second
+# A contact is established once the reading's norm exceeds this many times
+# beta: before that a noisy reading at a force still near beta falls back
+# under it (first-touch chatter, reported), which is no bounce.
+ESTABLISHED = 2.0
 # Every measured sample of that second lies within the band plus this many
 # standard deviations of the sensor's noise (and half its quantum).
 NOISE_SIGMAS = 5.0
@@ -70,11 +74,13 @@ def collect_logs(station: ClosedLoop, context: Context) -> dict[str, np.ndarray]
     return logs
 
 
-def judge(scenario, logs, axes, detection, losses, failure=None):
+def judge(scenario, logs, axes, detection, losses, failure=None, chatter=None):
     """(verdict, verdict_reason): how the run ended, one of VERDICTS, and a
     sentence with the numbers. `detection` is the index of the first contact
     sample (None: none), `losses` the contact losses per axis after it,
+    `chatter` those of them before the contact was established (ESTABLISHED),
     `failure` (verdict, message) when the run could not go on."""
+    chatter = chatter or [0] * len(losses)
     if failure is not None:
         return failure
     tripped, when, limit, value = logs["protective_stop"]
@@ -91,9 +97,13 @@ def judge(scenario, logs, axes, detection, losses, failure=None):
             f"the sensor never read a force above beta = {scenario.sensor.threshold:g} N "
             f"in {t[-1]:.4g} s")
     names = [AXES[i] for i in axes]
-    if any(losses):
-        return "bounced", "contact was lost after detection (" + ", ".join(
-            f"{n} times on {a}" for n, a in zip(losses, names) if n) + ")"
+    bounces = [n - c for n, c in zip(losses, chatter)]
+    if any(bounces):
+        return "bounced", "contact was lost after it was established (" + ", ".join(
+            f"{n} times on {a}" for n, a in zip(bounces, names) if n) + ")"
+    chatter_note = "" if not any(chatter) else (
+        f" (at first touch the reading fell back under beta {sum(chatter)} times before it "
+        f"exceeded {ESTABLISHED:g} beta)")
     if t[-1] - t[detection] < SETTLE_WINDOW:
         return "not_settled", (
             f"contact began at t = {t[detection]:.4g} s, less than {SETTLE_WINDOW:g} s "
@@ -137,7 +147,8 @@ def judge(scenario, logs, axes, detection, losses, failure=None):
         f"over the last {SETTLE_WINDOW:g} s the measured force averaged within "
         f"{100 * FORCE_BAND:g} % of F_d on every axis (worst {names[worst]}: "
         f"{mean_error[worst]:.3g} N, {pct(mean_error, worst)}) and stayed within the band "
-        f"plus the sensor's noise, no contact loss after detection; {true_note}")
+        f"plus the sensor's noise, no contact loss once established{chatter_note}; "
+        f"{true_note}")
 
 
 def _first_time_after_which(time, ok):
@@ -189,10 +200,16 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
         band = np.abs(f_true[:, i] - fd[i]) <= FORCE_BAND * abs(fd[i])
         settle.append(_first_time_after_which(t, band) if det is not None else None)
     losses = [0] * len(axes)  # per axis: a nonzero reading followed by a zero one
+    chatter = [0] * len(axes)  # those before the contact was established
     if det is not None:
         touching = measured[det:][:, axes] != 0.0
-        losses = np.count_nonzero(touching[:-1] & ~touching[1:], axis=0).tolist()
-    verdict, reason = judge(scenario, logs, axes, det, losses, failure)
+        lost = touching[:-1] & ~touching[1:]
+        losses = np.count_nonzero(lost, axis=0).tolist()
+        strong = np.linalg.norm(np.nan_to_num(measured[det:]), axis=1) > (
+            ESTABLISHED * scenario.sensor.threshold)
+        established = int(np.argmax(strong)) if strong.any() else len(strong)
+        chatter = np.count_nonzero(lost[:established], axis=0).tolist()
+    verdict, reason = judge(scenario, logs, axes, det, losses, failure, chatter)
     tripped, when, limit, value = logs["protective_stop"]
     stop = None
     if tripped > 0.5:

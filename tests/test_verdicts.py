@@ -94,6 +94,17 @@ def test_judge_order_failure_stop_no_contact_bounce(plate):
     assert verdict == "bounced" and "3 times on z" in reason
 
 
+def test_first_touch_chatter_is_no_bounce(plate):
+    """Readings that fall back under beta before the contact is established
+    (the reading above ESTABLISHED beta) are reported, not judged a bounce;
+    a loss after it is."""
+    force = np.r_[np.zeros(100), np.full(1500, 50.0)]
+    logs = synthetic_logs(force)
+    verdict, reason = judge(plate, logs, [2], 100, [2], chatter=[2])
+    assert verdict == "settled" and "fell back under beta 2 times" in reason
+    assert judge(plate, logs, [2], 100, [3], chatter=[2])[0] == "bounced"
+
+
 def test_every_verdict_has_an_exit_code():
     assert set(VERDICTS) == {"settled", "not_settled", "bounced", "no_contact",
                              "protective_stop", "diverged", "solver_failure"}
@@ -167,7 +178,7 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
     ("{desired_trajectory: {polynomial: [[0.0], [0.0], [0.0]]}, simulation_duration: 0.5}",
      "no_contact", 4, "never read a force above beta = 5 N"),
     ("{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}, simulation_duration: 1.5, "
-     + WIDE + "}", "bounced", 4, "contact was lost after detection"),
+     + WIDE + "}", "bounced", 4, "contact was lost after it was established"),
     ("{safety: {max_penetration: 0.001}}", "protective_stop", 3,
      "past safety.max_penetration = 0.001 m"),
     ("{controller: {kd: [1.0e5, 1.0e5, 1.0e5]}, " + WIDE + "}", "diverged", 1,
