@@ -40,6 +40,7 @@ docs: $(STAMP)
 	cp out/stiffness_range/stiffness_range.png docs/figures/ur10_stiffness_range.png
 	cp out/stiffness_range/force_range.png docs/figures/ur10_force_range.png
 	$(PY) scripts/gain_schedule_study.py
+	$(PY) scripts/balloon_study.py --figures docs/figures --doc docs/balloon.md
 	$(PY) scripts/benchmark.py --doc docs/speed.md
 
 test: $(STAMP)
