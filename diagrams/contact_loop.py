@@ -24,8 +24,8 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
 from systems.impedance_estimator_base import ESTIMATE_PORTS
-from systems.hybrid_controller import HybridController
 from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
+from systems.symbolic_hybrid_controller import make_hybrid_controller
 from systems.thresholded_force_sensor import make_force_sensor
 
 # The estimator's "estimate" port, [k, b, p_e, p_fd, has, k_std, b_std,
@@ -37,7 +37,7 @@ ESTIMATE_LAYOUT = ESTIMATE_PORTS
 class ContactLoop:
     """The loop's systems outside the station, added to a builder."""
     estimator: System
-    controller: HybridController
+    controller: System
     trajectory: TrajectorySource
     desired_force: ConstantVectorSource
     protective_stop: Diagram
@@ -67,7 +67,7 @@ def desired_trajectory(polynomial: Sequence[Sequence[float]],
 
 
 def schedule_options(scenario) -> dict:
-    """HybridController's gain-schedule and guarded-approach keywords from the
+    """The hybrid controller's gain-schedule and guarded-approach keywords from the
     scenario's controller section (the schedule's sampled loop from
     scenario.schedule_model; the guarded approach limits the motion branch's
     speed on the point mass; the UR10's approach speed is its own field)."""
@@ -97,7 +97,7 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
     cc = scenario.controller
     estimator = builder.AddNamedSystem("estimator",
                                        make_estimator(scenario.estimator, offset))
-    controller = builder.AddNamedSystem("controller", HybridController(
+    controller = builder.AddNamedSystem("controller", make_hybrid_controller(
         mass=cc.mass, kp1=cc.kp1, kd=cc.kd, kp2=cc.kp2, bf=cc.bf,
         lam=cc.virtual_damping_gain, bv_max=cc.max_virtual_damping, period=cc.period,
         implicit_damping=cc.implicit_damping, offset=offset,

@@ -289,12 +289,17 @@ class HybridController(LeafSystem):
         """The force branch with gain_schedule "estimate": eq. (4) with k_p2 and
         b_sem from scheduled_gains of the estimate (k, b); x is [p, p']."""
         prm = context.get_numeric_parameter(self._schedule).value().tolist()
-        zeta, w, k_max, T = prm[_ZETA], prm[_BANDWIDTH], prm[_K_MAX], prm[_T]
         k, b = self._k.Eval(context).tolist(), self._b.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
-        gains = [_scheduled(float(k[i]), float(b[i]), has[i] > 0.5, k_max, mass, T,
-                            zeta, w, self.schedule_mode, self.schedule_latency, implicit)
-                 for i in range(3)]
+        gains = [self.axis_gains(prm, mass, implicit, k[i], b[i], has[i]) for i in range(3)]
         return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], gains[i][0],
                               gains[i][1], x[3 + i]) for i in range(3)], 1.0, \
             [g[1] for g in gains]
+
+    def axis_gains(self, schedule, mass, implicit, k, b, has):
+        """One axis's (k_p2, b_sem) with gain_schedule "estimate": scheduled_gains
+        of the estimate (k, b), has_estimate `has`, under the ScheduleParameters
+        `schedule` (a list), the mass and implicit_damping (a bool)."""
+        return _scheduled(float(k), float(b), has > 0.5, schedule[_K_MAX], mass, schedule[_T],
+                          schedule[_ZETA], schedule[_BANDWIDTH], self.schedule_mode,
+                          self.schedule_latency, implicit)
