@@ -11,7 +11,8 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import (ConstantVectorSource, Demultiplexer, Multiplexer,
                                         SymbolicVectorSystem)
 
-from systems.hybrid_controller import (_IMPLICIT, _MASS, _V_MAX, HybridController,
+from systems.hybrid_controller import (_BF_X, _BV_MAX_X, _IMPLICIT, _KD_X, _KP1_X, _KP2_X,
+                                       _LAM_X, _MASS, _V_MAX, HybridController,
                                        force_control, motion_control)
 from systems.named_vectors import AXES
 from systems.scheduled_gains import ScheduledGains
@@ -21,6 +22,9 @@ INPUTS = (("measured_state", 6), ("measured_force", 3), ("contact", 1),
           ("desired_state", 9), ("desired_force", 3), ("virtual_desired_position", 3),
           ("has_estimate", 3), ("estimate_started", 3), ("stiffness", 3), ("damping", 3))
 OUTPUTS = (("control_force", 3), ("mode", 1), ("velocity_command", 3))
+# The per-axis gains' slices in ControllerParameters.
+_KP1, _KD, _KP2, _BF, _LAM, _BV_MAX = (slice(x, x + 3) for x in (
+    _KP1_X, _KD_X, _KP2_X, _BF_X, _LAM_X, _BV_MAX_X))
 
 
 def is_finite(x):
@@ -111,17 +115,18 @@ class SymbolicHybridController(Diagram):
         mass = Variable("mass")
         kp1, kd, kp2, bf, lam, bv_max = (_axes(n) for n in (
             "kp1", "kd", "kp2", "bf", "lam", "bv_max"))
-        implicit = Variable("implicit_damping")
         v_max = _axes("max_approach_speed")
-        gain_vars = [mass, *kp1, *kd, *kp2, *bf, *lam, *bv_max, implicit, *v_max]
-        gain_values = np.concatenate([prm, schedule[_V_MAX]])
         scheduled_kp2, scheduled_b = _axes("scheduled_kp2"), _axes("scheduled_b_sem")
         p, v = _axes("p"), _axes("v")
         f, contact = _axes("F"), Variable("contact")
         pd, vd, ad = _axes("p_d"), _axes("v_d"), _axes("a_d")
-        fd, pfd, has, started, k, b = (_axes(n) for n in (
-            "F_d", "p_fd", "has", "started", "k", "b"))
-        input_vars = [*p, *v, *f, contact, *pd, *vd, *ad, *fd, *pfd, *has, *started, *k, *b]
+        fd, pfd, started = _axes("F_d"), _axes("p_fd"), _axes("started")
+        # The law's inputs by port; the schedule's own (has_estimate,
+        # stiffness, damping) feed ScheduledGains.
+        port_vars = {"measured_state": p + v, "measured_force": f, "contact": [contact],
+                     "desired_state": pd + vd + ad, "desired_force": fd}
+        if not estimate:
+            port_vars.update(virtual_desired_position=pfd, estimate_started=started)
 
         in_contact = contact > 0.5
         fc, b_sem = [], []
@@ -139,52 +144,60 @@ class SymbolicHybridController(Diagram):
             fc.append(if_then_else(in_contact, force_control(fd[i], reading, gain, damping,
                                                              v[i]), motion))
             b_sem.append(if_then_else(in_contact, damping, 0.0))
-        law_inputs = gain_vars + (scheduled_kp2 + scheduled_b if estimate else []) + input_vars
+        gain_vars, gain_values = [mass, *kp1, *kd], [prm[_MASS], *prm[_KP1], *prm[_KD]]
+        if not estimate:
+            gain_vars += kp2 + bf + lam + bv_max
+            gain_values += [*prm[_KP2], *prm[_BF], *prm[_LAM], *prm[_BV_MAX]]
+        gain_vars, gain_values = gain_vars + v_max, gain_values + list(schedule[_V_MAX])
         builder = DiagramBuilder()
         law = builder.AddNamedSystem("law", SymbolicVectorSystem(
-            input=law_inputs, output=fc + [if_then_else(in_contact, 1.0, 0.0)] + b_sem))
-        gains = builder.AddNamedSystem("gains", ConstantVectorSource(gain_values))
+            input=gain_vars + (scheduled_kp2 + scheduled_b if estimate else [])
+            + [x for xs in port_vars.values() for x in xs],
+            output=fc + [if_then_else(in_contact, 1.0, 0.0)]
+            + (b_sem if self.period > 0 else [])))
+        gains = builder.AddNamedSystem("gains", ConstantVectorSource(np.array(gain_values)))
         sources = [gains.get_output_port()]
         if estimate:
             scheduler = builder.AddNamedSystem("scheduled_gains", ScheduledGains(
                 lambda k, b, has: reference.axis_gains(
                     schedule.tolist(), prm[_MASS], bool(prm[_IMPLICIT] > 0.5), k, b, has)))
             sources.append(scheduler.GetOutputPort("gains"))
-        sizes = [port.size() for port in sources] + [n for _, n in INPUTS]
-        mux = builder.AddNamedSystem("inputs", Multiplexer(sizes))
+        mux = builder.AddNamedSystem("inputs", Multiplexer(
+            [port.size() for port in sources] + [len(xs) for xs in port_vars.values()]))
         for j, port in enumerate(sources):
             builder.Connect(port, mux.get_input_port(j))
-        for j, (name, _) in enumerate(INPUTS):
+        for j, name in enumerate(port_vars):
             builder.ExportInput(mux.get_input_port(len(sources) + j), name)
-        if estimate:
-            for name in ("stiffness", "damping", "has_estimate"):
-                builder.ConnectInput(name, scheduler.GetInputPort(name))
         builder.Connect(mux.get_output_port(), law.get_input_port())
-        if self.period > 0:
-            held = self._add_speedl(builder, law, gains, reference, options)
-            outputs = OUTPUTS
-        else:
-            held = law
-            outputs = OUTPUTS[:2] + (("b_sem", 3),)
+        # The ports the law does not read go to the schedule or, unread, to
+        # a multiplexer nothing evaluates.
+        rest = [(name, n) for name, n in INPUTS if name not in port_vars]
+        unread = builder.AddNamedSystem("unread_inputs", Multiplexer([n for _, n in rest]))
+        for j, (name, _) in enumerate(rest):
+            builder.ExportInput(unread.get_input_port(j), name)
+            if estimate and name in ("stiffness", "damping", "has_estimate"):
+                builder.ConnectInput(name, scheduler.GetInputPort(name))
+        outputs = OUTPUTS if self.period > 0 else OUTPUTS[:2]
+        held = self._add_speedl(builder, law, prm, options) if self.period > 0 else law
         split = builder.AddNamedSystem("split", Demultiplexer([n for _, n in outputs]))
         builder.Connect(held.get_output_port(), split.get_input_port())
-        for j, (name, _) in enumerate(outputs[:3 if self.period > 0 else 2]):
+        for j, (name, _) in enumerate(outputs):
             builder.ExportOutput(split.get_output_port(j), name)
         builder.BuildInto(self)
 
-    def _add_speedl(self, builder, law, gains, reference, options):
+    def _add_speedl(self, builder, law, prm, options):
         """The speed mode: the sampled state [F_c, mode, v, started] and the
         velocity command's integration p'' = (F_c - F) / M (HybridController's
-        _sample), from the law's output, the gains and the measurements."""
+        _sample), from the law's output [F_c, mode, b_sem], the mass and
+        implicit_damping (a ConstantVectorSource, `speedl_gains`) and the
+        measurements."""
         v0 = np.broadcast_to(np.asarray(options.get("initial_velocity", (0.0,) * 3), float),
                              (3,))
-        dt = reference.period
-        # The gains' entries, ControllerParameters' then the max approach speeds.
-        gain_vars = [Variable(f"gain_{j}") for j in range(gains.get_output_port().size())]
-        mass, implicit = gain_vars[_MASS], gain_vars[_IMPLICIT]
+        dt = self.period
+        mass, implicit = Variable("mass"), Variable("implicit_damping")
         fc_in, b_in = _axes("F_c"), _axes("b_sem")
         mode_in = Variable("mode")
-        p, v, f, fd = _axes("p"), _axes("v"), _axes("F"), _axes("F_d")
+        v, f, fd = _axes("v"), _axes("F"), _axes("F_d")
         held_fc, held_v = _axes("held_F_c"), _axes("held_v")
         held_mode, started = Variable("held_mode"), Variable("started")
         in_contact = mode_in > 0.5
@@ -200,19 +213,23 @@ class SymbolicHybridController(Diagram):
                 / (1.0 + dt * b_in[i] / mass)
             v_new.append(if_then_else(logical_and(in_contact, implicit > 0.5), implied,
                                       explicit))
-        state = held_fc + [held_mode] + held_v + [started]
         speedl = builder.AddNamedSystem("speedl", SymbolicVectorSystem(
-            state=state, input=gain_vars + fc_in + [mode_in] + b_in + p + v + f + fd,
+            state=held_fc + [held_mode] + held_v + [started],
+            input=[mass, implicit] + fc_in + [mode_in] + b_in + v + f + fd,
             dynamics=fc_in + [mode_in] + v_new + [1.0],
             output=held_fc + [held_mode] + [if_then_else(started > 0.5, held_v[i], v0[i])
                                             for i in range(3)],
             time_period=dt))
-        mux = builder.AddNamedSystem("speedl_inputs", Multiplexer(
-            [gains.get_output_port().size(), 7, 6, 3, 3]))
+        gains = builder.AddNamedSystem("speedl_gains", ConstantVectorSource(
+            np.array([prm[_MASS], prm[_IMPLICIT]])))
+        velocity = builder.AddNamedSystem("measured_velocity", Demultiplexer([3, 3]))
+        builder.ConnectInput("measured_state", velocity.get_input_port())
+        mux = builder.AddNamedSystem("speedl_inputs", Multiplexer([2, 7, 3, 3, 3]))
         builder.Connect(gains.get_output_port(), mux.get_input_port(0))
         builder.Connect(law.get_output_port(), mux.get_input_port(1))
-        for j, name in enumerate(("measured_state", "measured_force", "desired_force")):
-            builder.ConnectInput(name, mux.get_input_port(2 + j))
+        builder.Connect(velocity.get_output_port(1), mux.get_input_port(2))
+        for j, name in enumerate(("measured_force", "desired_force")):
+            builder.ConnectInput(name, mux.get_input_port(3 + j))
         builder.Connect(mux.get_output_port(), speedl.get_input_port())
         return speedl
 
