@@ -45,13 +45,14 @@ class ContactLoop:
 
 def scenario_force_sensor(scenario, offset: float = 0.0) -> System:
     """The thresholded force sensor the scenario's `sensor` section
-    describes (make_force_sensor: the noise-free C++ one when every stage
-    but a constant bias is off), sampling from `offset`: the robot's sensor,
-    which a station holds. Input port `force`; outputs `measured_force`,
+    describes (make_force_sensor: evaluated in C++, its noise drawn for
+    the whole run, unless `offset` is nonzero), sampling from `offset`: the
+    robot's sensor, which a station holds. Input port `force`; outputs `measured_force`,
     `contact`."""
     sc = scenario.sensor
     return make_force_sensor(
-        threshold=sc.threshold, noise_std=sc.noise_std, period=sc.period,
+        threshold=sc.threshold, duration=scenario.simulation_duration,
+        noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
         bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
         seed=sc.seed, offset=offset, spike_probability=sc.spike_probability,

@@ -42,6 +42,76 @@ def sample_draws(seed, index):
     return rng.standard_normal(6).tolist() + rng.random(3).tolist()
 
 
+# numpy's SeedSequence (pool of 4 uint32 words) and its hash constants, for
+# block_draws: the seeding of sample_draws' generators done for many
+# indices at once.
+_POOL_SIZE = 4
+_INIT_A, _MULT_A, _INIT_B, _MULT_B = 0x43b0d7e5, 0x931e8875, 0x8b51f9dd, 0x58f38ded
+_MIX_MULT_L, _MIX_MULT_R, _XSHIFT = 0xca01f9dd, 0x4973f715, np.uint32(16)
+
+
+def _seed_states(seed, indices):
+    """SeedSequence((seed, n)).generate_state(4, uint64) for each n of
+    `indices` (uint32 values, seed too), as rows: numpy's SeedSequence
+    algorithm (mix_entropy, then generate_state) on uint32 arrays, one entry
+    per index."""
+    u32 = np.uint32
+    hash_const = [u32(_INIT_A)]
+
+    def hashmix(value):
+        value = value ^ hash_const[0]
+        hash_const[0] = hash_const[0] * u32(_MULT_A)
+        value = value * hash_const[0]
+        return value ^ (value >> _XSHIFT)
+
+    def mix(x, y):
+        result = u32(_MIX_MULT_L) * x - u32(_MIX_MULT_R) * y
+        return result ^ (result >> _XSHIFT)
+
+    entropy = [np.full(len(indices), seed, u32), np.asarray(indices, u32)]
+    with np.errstate(over="ignore"):  # uint32 arithmetic wraps, as in SeedSequence
+        mixer = [hashmix(entropy[i] if i < len(entropy) else np.zeros(len(indices), u32))
+                 for i in range(_POOL_SIZE)]
+        for src in range(_POOL_SIZE):
+            for dst in range(_POOL_SIZE):
+                if src != dst:
+                    mixer[dst] = mix(mixer[dst], hashmix(mixer[src]))
+        words = np.empty((len(indices), 2 * _POOL_SIZE), u32)
+        hash_const_b = u32(_INIT_B)
+        for i in range(2 * _POOL_SIZE):
+            value = mixer[i % _POOL_SIZE] ^ hash_const_b
+            hash_const_b = hash_const_b * u32(_MULT_B)
+            value = value * hash_const_b
+            words[:, i] = value ^ (value >> _XSHIFT)
+    return words.view(np.uint64)
+
+
+class _SeedWords(np.random.bit_generator.ISeedSequence):
+    """A seed sequence whose state words are already computed."""
+
+    def __init__(self, words):
+        self.words = words
+
+    def generate_state(self, n_words, dtype=np.uint32):
+        return self.words
+
+
+def block_draws(seed, start, count):
+    """sample_draws(seed, n) for n in [start, start + count), as the rows of a
+    (count, 9) array, equal bit for bit: the generators' seeding computed
+    for the whole block at once (seed and indices below 2**32; otherwise
+    sample_draws one by one)."""
+    seed, start, count = int(seed), int(start), int(count)
+    if not (0 <= seed < 2 ** 32 and 0 <= start and start + count <= 2 ** 32):
+        return np.array([sample_draws(seed, n) for n in range(start, start + count)])
+    out = np.empty((count, 9))
+    for row, words in zip(out, _seed_states(seed, np.arange(start, start + count))):
+        rng = np.random.Generator(np.random.PCG64(_SeedWords(words)))
+        row[:6] = rng.standard_normal(6)
+        row[6:] = rng.random(3)
+    return out
+
+
 DROPOUT_MODES = ("stale", "nan")
 
 SensorParameters = namedview("SensorParameters", ["threshold"] + axis_fields(
@@ -292,11 +362,18 @@ class IdealThresholdedForceSensor(Diagram):
             + [if_then_else(above, 1.0, 0.0)]), "force", [("measured_force", 3), ("contact", 1)])
 
 
-def make_force_sensor(threshold, **settings):
+def make_force_sensor(threshold, duration=None, **settings):
     """The sensor these settings describe (ThresholdedForceSensor's keyword
     arguments, validated by its constructor): IdealThresholdedForceSensor
-    when every stage but a constant bias is off, else ThresholdedForceSensor."""
+    when every stage but a constant bias is off; with a stateful stage and
+    the run's `duration` (s) given, SymbolicForceSensor (the same readings,
+    evaluated in C++; not for a nonzero offset); else ThresholdedForceSensor."""
     sensor = ThresholdedForceSensor(threshold, **settings)
-    if sensor.stateful or settings.get("quantum", 0.0) > 0 or settings.get("range", 0.0) > 0:
+    if sensor.stateful:
+        if duration is not None and settings.get("offset", 0.0) == 0.0:
+            from systems.symbolic_force_sensor import SymbolicForceSensor
+            return SymbolicForceSensor(threshold, duration, **settings)
+        return sensor
+    if settings.get("quantum", 0.0) > 0 or settings.get("range", 0.0) > 0:
         return sensor
     return IdealThresholdedForceSensor(threshold, settings.get("bias", (0.0, 0.0, 0.0)))
