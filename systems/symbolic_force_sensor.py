@@ -97,7 +97,7 @@ class SymbolicForceSensor(Diagram):
               "spike": prm.spike_probability > 0, "dropout": prm.dropout_probability > 0}
         nan_dropouts = reference._nan_dropouts
         samples = int(math.floor(duration / period)) + 2
-        draws = block_draws(prm.seed, 0, samples)
+        draws = block_draws(prm.seed, 0, samples)  # sample_draws' nine columns
         builder = DiagramBuilder()
 
         def constants(name, values):
@@ -106,15 +106,18 @@ class SymbolicForceSensor(Diagram):
                 np.array([v for _, v in values], float)))
             return [Variable(n) for n, _ in values], source.get_output_port()
 
-        def table(name, columns):
+        def table(name, columns, needed):
             """The draws `columns` as a TrajectorySource whose row k is
-            [k, columns of sample k, columns of sample k + 1]; its variables."""
+            [k, columns of sample k, columns of sample k + 1] (none when not
+            `needed`); its variables."""
+            names = [f"{name}_row"] + [f"{name}_{c}_{k}" for k in ("k", "k+1") for c in columns]
+            if not needed:
+                return [Variable(n) for n in names], None
             rows = np.hstack([np.arange(samples - 1)[:, None], draws[:-1, columns],
                               draws[1:, columns]])
             breaks = (np.arange(samples) - 0.5) * period
             source = builder.AddNamedSystem(name, TrajectorySource(
                 PiecewisePolynomial.ZeroOrderHold(breaks, np.vstack([rows, rows[-1:]]).T)))
-            names = [f"{name}_row"] + [f"{name}_{c}_{k}" for k in ("k", "k+1") for c in columns]
             return [Variable(n) for n in names], source.get_output_port()
 
         def current(variables, index):
@@ -125,28 +128,35 @@ class SymbolicForceSensor(Diagram):
 
         # Variables in creation order (a sum's evaluation order depends on
         # it): constants, draws, the input, the state, the stages' outputs.
-        raw_consts = ([("alpha", alpha)] if on["lowpass"] else []) + [
-            (f"{n}_{a}", getattr(prm, f"{n}_{a}")) for n in ("noise_std", "bias") for a in AXES] + [
-            (n, getattr(prm, n)) for n in ("quantum", "range", "spike_probability",
-                                           "spike_magnitude")]
-        c_raw, raw_consts_port = constants("raw_parameters", raw_consts)
-        c = dict(zip([n for n, _ in raw_consts], c_raw))
+        # The raw stage's parameters, a source per stage (the unused ones unread).
+        c, raw_feeds = {}, []
+        for group, values in (
+                ("alpha", [("alpha", alpha)]),
+                ("noise_std", [(f"noise_std_{a}", getattr(prm, f"noise_std_{a}")) for a in AXES]),
+                ("bias", [(f"bias_{a}", getattr(prm, f"bias_{a}")) for a in AXES]),
+                ("quantum", [("quantum", prm.quantum)]), ("range", [("range", prm.range)]),
+                ("spike", [("spike_probability", prm.spike_probability),
+                           ("spike_magnitude", prm.spike_magnitude)])):
+            variables, port = constants(f"{group}_parameter", values)
+            c.update(zip([n for n, _ in values], variables))
+            raw_feeds.append((port, variables))
         c_read, read_consts_port = constants("read_parameters", [
             ("threshold", prm.threshold), ("dropout_probability", prm.dropout_probability),
             ("nan", math.nan)])
         c_sample, sample_consts_port = constants("sample_parameters", [
             (f"bias_walk_std_{a}", getattr(prm, f"bias_walk_std_{a}")) for a in AXES]
             + [("sqrt_period", math.sqrt(period))])
-        noise_table, noise_port = table("noise_draws", [0, 1, 2, 7, 8])
-        dropout_table, dropout_port = table("dropout_draws", [6])
-        walk_table, walk_port = table("walk_draws", [3, 4, 5])
+        noise_table, noise_port = table("noise_draws", [0, 1, 2, 7, 8],
+                                        on["noise"] or on["spike"])
+        dropout_table, dropout_port = table("dropout_draws", [6], on["dropout"])
+        walk_table, walk_port = table("walk_draws", [3, 4, 5], on["walk"])
         u = _axes("force")
         filtered, walk, last = _axes("filter"), _axes("walk"), _axes("last")
         last_contact, started, index = (Variable(n) for n in (
             "last_contact", "started", "index"))
         line = [Variable(f"line_{k}_{axis}") for k in range(delay) for axis in AXES]
         state = filtered + walk + last + [last_contact, started, index] + line
-        lowpassed_in, raw_in, last_in = _axes("lowpassed"), _axes("raw"), _axes("last_next")
+        lowpassed_in, raw_in, reading_in = _axes("lowpassed"), _axes("raw"), _axes("reading")
         contact_in = Variable("sampled_contact")
         is_started = started > 0.5
 
@@ -195,20 +205,20 @@ class SymbolicForceSensor(Diagram):
                     last[0] != 0.0, last[1] != 0.0), last[2] != 0.0), 1.0, 0.0), in_contact)
         else:
             reading, sampled_contact, contact = thresholded, in_contact, in_contact
-        finite = logical_and(logical_and(is_finite(reading[0]), is_finite(reading[1])),
-                             is_finite(reading[2]))
-        # (A NaN dropout keeps the last output.)
-        last_next = [if_then_else(finite, reading[i], last[i]) for i in range(3)]
 
         # Stage 3, the state's update (_sample).
         walk_std, root = c_sample[:3], c_sample[3]
         walk_draw = current(walk_table, index)
+        finite = logical_and(logical_and(is_finite(reading_in[0]), is_finite(reading_in[1])),
+                             is_finite(reading_in[2]))
+        # (A NaN dropout keeps the last output.)
+        last_next = [if_then_else(finite, reading_in[i], last[i]) for i in range(3)]
         line_next = [if_then_else(is_started, x, u[k % 3])
                      for k, x in enumerate(line[3:])] + raw_in if delay else []
         dynamics = ((lowpassed_in if on["lowpass"] else filtered)
                     + ([walk[i] + walk_std[i] * root * walk_draw[i] for i in range(3)]
                        if on["walk"] else walk)
-                    + last_in + [contact_in, 1.0, index + 1.0] + line_next)
+                    + last_next + [contact_in, 1.0, index + 1.0] + line_next)
         # The state as the other stages read it (the delay line's oldest).
         shown = filtered + walk + last + [last_contact, started, index] + line[:3]
 
@@ -234,23 +244,26 @@ class SymbolicForceSensor(Diagram):
         force = builder.AddNamedSystem("force", Multiplexer([3]))
         builder.ExportInput(force.get_input_port(0), "force")
         force_port = force.get_output_port()
-        state_out = builder.AddNamedSystem("state", Demultiplexer([len(shown)]))
+        groups = [filtered, walk, last, [last_contact], [started], [index], line[:3]]
+        state_out = builder.AddNamedSystem("state", Demultiplexer([len(g) for g in groups if g]))
+        state_feeds = [(state_out.get_output_port(j), g) for j, g in enumerate(
+            g for g in groups if g)]
         raw_system = stage("raw", lowpassed + raw, [
-            (raw_consts_port, c_raw), (noise_port, noise_table), (force_port, u),
-            (state_out.get_output_port(0), shown)], output=lowpassed + raw)
+            *raw_feeds, (noise_port, noise_table), (force_port, u), *state_feeds],
+            output=lowpassed + raw)
         raw_split = builder.AddNamedSystem("raw_outputs", Demultiplexer([3, 3]))
         builder.Connect(raw_system.get_output_port(), raw_split.get_input_port())
-        read_system = stage("read", reading + [contact] + last_next + [sampled_contact], [
+        read_system = stage("read", reading + [contact, sampled_contact], [
             (read_consts_port, c_read), (dropout_port, dropout_table), (force_port, u),
-            (state_out.get_output_port(0), shown), (raw_split.get_output_port(1), raw_in)],
-            output=reading + [contact] + last_next + [sampled_contact])
-        read_split = builder.AddNamedSystem("read_outputs", Demultiplexer([3, 1, 3, 1]))
+            *state_feeds, (raw_split.get_output_port(1), raw_in)],
+            output=reading + [contact, sampled_contact])
+        read_split = builder.AddNamedSystem("read_outputs", Demultiplexer([3, 1, 1]))
         builder.Connect(read_system.get_output_port(), read_split.get_input_port())
         sample_system = stage("sample", dynamics + shown, [
             (sample_consts_port, c_sample), (walk_port, walk_table), (force_port, u),
             (raw_split.get_output_port(0), lowpassed_in), (raw_split.get_output_port(1), raw_in),
-            (read_split.get_output_port(2), last_in), (read_split.get_output_port(3),
-                                                       [contact_in])],
+            (read_split.get_output_port(0), reading_in),
+            (read_split.get_output_port(2), [contact_in])],
             state=state, dynamics=dynamics, output=shown, time_period=period)
         builder.Connect(sample_system.get_output_port(), state_out.get_input_port())
         builder.ExportOutput(read_split.get_output_port(0), "measured_force")
