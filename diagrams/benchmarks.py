@@ -80,9 +80,12 @@ def time_by_file(scenario):
 
 def numpy_reference_loop(scenario):
     """Wall time of the same point-mass loop (plant, thresholded sensor,
-    controller with the true p_fd, no estimator) written as a plain numpy
-    loop over 3-vectors: the reference the Drake diagram is measured against
-    in the same run (the machines are shared and their speed varies)."""
+    controller with the true p_fd, no estimator) written as a tight numpy
+    loop over 3-vectors: one vectorised contact force per step, the desired
+    trajectory's p_d, p'_d, p''_d evaluated inline from their coefficients
+    (Horner, all axes at once), the plant integrated semi-implicitly. The
+    reference the Drake diagrams are measured against in the same run (the
+    machines are shared and their speed varies)."""
     env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
                        scenario.sensor)
     k, b, pe = (np.asarray(x, float) for x in (env.stiffness, env.damping,
@@ -90,20 +93,33 @@ def numpy_reference_loop(scenario):
     kp1, kd, kp2, bf, lam, bvmax, fd = (np.asarray(x, float) for x in (
         cc.kp1, cc.kd, cc.kp2, cc.bf, cc.virtual_damping_gain, cc.max_virtual_damping,
         cc.desired_force))
-    coeffs = [np.asarray(c, float) for c in scenario.desired_trajectory.polynomial]
+    degree = max([3] + [len(c) for c in scenario.desired_trajectory.polynomial])
+    # Coefficients per axis, highest power first, of p_d and its derivatives.
+    c = np.zeros((3, degree))
+    for i, row in enumerate(scenario.desired_trajectory.polynomial):
+        c[i, degree - len(row):] = np.asarray(row, float)[::-1]
+    powers = np.arange(degree - 1, -1, -1.0)
+    c1 = (c * powers)[:, :-1]
+    c2 = (c1 * powers[1:])[:, :-1]
     dt, mass = pm.time_step, pm.mass
     p = np.asarray(pm.initial_position, float)
     v = np.asarray(pm.initial_velocity, float)
     pfd = pe + fd / k
+    beta2 = sc.threshold ** 2
     steps = int(round(scenario.simulation_duration / dt))
     started = time.perf_counter()
     for n in range(steps):
         t = n * dt
         f = np.where(p > pe, np.maximum(k * (p - pe) + b * v, 0.0), 0.0)
-        if np.linalg.norm(f) <= sc.threshold:
-            pd = np.array([np.polyval(c[::-1], t) for c in coeffs])
-            vd = np.array([np.polyval(np.polyder(c[::-1]), t) for c in coeffs])
-            fc = -kp1 * (p - pd) - kd * (v - vd)
+        if f @ f <= beta2:
+            pd, vd, ad = c[:, 0].copy(), c1[:, 0].copy(), c2[:, 0].copy()
+            for j in range(1, degree):
+                pd = pd * t + c[:, j]
+                if j < degree - 1:
+                    vd = vd * t + c1[:, j]
+                if j < degree - 2:
+                    ad = ad * t + c2[:, j]
+            fc = mass * ad - kp1 * (p - pd) - kd * (v - vd)
         else:
             fc = fd + kp2 * (fd - f) - (bf + np.minimum(lam * np.abs(p - pfd), bvmax)) * v
         v = v + dt * (fc - f) / mass

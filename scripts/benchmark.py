@@ -22,6 +22,21 @@ from diagrams.benchmarks import (estimator_update_cost, numpy_reference_loop,  #
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
+# The noisy point-mass loop the Monte Carlo campaign runs: paper_sim1 with
+# sensor noise (benchmarked as "paper_sim1 noisy").
+NOISY = "{sensor: {noise_std: [0.1, 0.1, 0.1], seed: 1}}"
+# The figures the loop is held to (docs/speed.md): real-time factor over the
+# numpy loop's, per scenario, and the UR10 plate run's Python share.
+TARGETS = {"paper_sim1": 0.8, "paper_sim1 noisy": 0.6, "paper_sim2": 0.1}
+PYTHON_SHARE_TARGET = 0.15
+PROFILED = ("paper_sim1", "paper_sim1 noisy", "ur10_aluminium_plate")
+NATIVE = "drake C++, pybind and the rest"
+
+
+def python_share(shares):
+    """The share of a profiled run's own time in the project's Python files."""
+    return sum(v for k, v in shares.items() if k != NATIVE)
+
 
 def page(results, scenarios, command, wall):
     """docs/speed.md from the benchmark's results."""
@@ -44,15 +59,23 @@ def page(results, scenarios, command, wall):
         ref, floor = results["numpy_reference"], results["python_loop_floor"]
         name = ref["scenario"]
         lines += [
-            f"References, same run: a plain numpy loop of {name} (plant, sensor and "
-            "controller on 3-vectors, no estimator) ran in "
-            f"{ref['median_wall_time_s']:.3f} s; the Drake diagram runs "
-            f"{ref['diagram_speed_over_numpy']:.2f} times as fast as it. The same loop with "
-            "a do-nothing Python controller (the C++ plant and sensor, the logger) ran at "
-            f"{floor['realtime_factor']:.2f}x real time ({floor['us_per_step']:.1f} us per "
-            "step): the most a loop with a Python controller reaches.", ""]
+            f"The reference, same run: a tight numpy loop of {name} (plant, sensor and "
+            "controller on 3-vectors, one vectorised contact force per step, the desired "
+            "trajectory evaluated inline, no estimator; diagrams/benchmarks.py "
+            f"numpy_reference_loop) ran at {ref['realtime_factor']:.2f}x real time "
+            f"(median {ref['median_wall_time_s']:.3f} s). Each loop's real-time factor over "
+            "it:", "", "| loop | x the numpy loop | target |", "|---|---|---|"]
+        for loop, ratio in ref["ratios"].items():
+            lines.append(f"| {loop} | {ratio:.2f} | {TARGETS[loop]:g} |")
+        lines += [
+            "", "The same point-mass loop with a do-nothing Python controller (the C++ plant "
+            f"and noise-free sensor, a logger) ran at {floor['realtime_factor']:.2f}x real "
+            f"time ({floor['us_per_step']:.1f} us per step).", ""]
     for name, shares in results["time_by_file"].items():
-        lines += [f"Where the time goes in {name} (own time):", "",
+        lines += [f"Where the time goes in {name} (own time; the project's Python files "
+                  f"{100 * python_share(shares):.1f} %"
+                  + (f", target at most {100 * PYTHON_SHARE_TARGET:.0f} %"
+                     if name == "ur10_aluminium_plate" else "") + "):", "",
                   "| share | where |", "|---|---|"]
         lines += [f"| {100 * share:.1f} % | {key} |" for key, share in shares.items()]
         lines.append("")
@@ -70,6 +93,8 @@ def main():
         parser.error("--repeats: must be >= 1")
     try:
         scenarios = {n: load_scenario(n) for n in args.scenarios or scenario_names()}
+        if "paper_sim1" in scenarios:
+            scenarios["paper_sim1 noisy"] = load_scenario("paper_sim1", NOISY)
     except ScenarioError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -89,26 +114,28 @@ def main():
         name = points[0]
         walls = [numpy_reference_loop(scenarios[name]) for _ in range(args.repeats)]
         reference = statistics.median(walls)
-        ratio = reference / results[name]["median_wall_time_s"]
+        rtf = scenarios[name].simulation_duration / reference
+        ratios = {loop: results[loop]["realtime_factor"] / rtf for loop in TARGETS
+                  if loop in results}
         results["numpy_reference"] = {"scenario": name, "median_wall_time_s": reference,
-                                      "diagram_speed_over_numpy": ratio}
-        print(f"\nplain numpy loop of {name} (no estimator), same run: median "
-              f"{reference:.3f} s, {scenarios[name].simulation_duration / reference:.2f}x "
-              f"real time; the Drake diagram runs {ratio:.2f} times as fast")
+                                      "realtime_factor": rtf, "ratios": ratios}
+        print(f"\ntight numpy loop of {name} (no estimator), same run: median "
+              f"{reference:.3f} s, {rtf:.2f}x real time; real-time factor over it:")
+        for loop, ratio in ratios.items():
+            print(f"  {loop:<20} {ratio:6.2f}  (target {TARGETS[loop]:g})")
         pm = scenarios[name].plant
         floor = python_loop_floor(pm.time_step, scenarios[name].simulation_duration,
                                   args.repeats)
         results["python_loop_floor"] = {"scenario": name, **floor}
         print(f"the same loop with a do-nothing Python controller (the C++ plant and sensor, "
               f"the logger), same run: {floor['realtime_factor']:.2f}x "
-              f"real time, {floor['us_per_step']:.1f} us per {pm.time_step * 1e3:g} ms step; "
-              f"{name} runs at {results[name]['realtime_factor'] / floor['realtime_factor']:.2f}"
-              " of that ceiling")
+              f"real time, {floor['us_per_step']:.1f} us per {pm.time_step * 1e3:g} ms step")
     results["time_by_file"] = {}
-    for name in list(scenarios)[:1] + [n for n in scenarios if n.startswith("ur10")][:1]:
+    for name in [n for n in PROFILED if n in scenarios] or list(scenarios)[:1]:
         shares = time_by_file(scenarios[name])
         results["time_by_file"][name] = shares
-        print(f"\nwhere the time goes in {name} (profiled run, own time):")
+        print(f"\nwhere the time goes in {name} (profiled run, own time; project Python "
+              f"{100 * python_share(shares):.1f} %):")
         for key, share in shares.items():
             print(f"  {100 * share:5.1f} %  {key}")
     if args.json:

@@ -155,6 +155,10 @@ class HybridController(LeafSystem):
     Guarded approach: max_approach_speed (per axis, inf = off) limits the
     motion branch's speed (guarded_motion_control).
 
+    The loop runs this law evaluated in C++ (systems/symbolic_hybrid_controller.py,
+    SymbolicHybridController: the same arguments and ports), tested against
+    this class bit for bit.
+
     Parameters: vector 0 is ControllerParameters (mass M; k_p1, k_d, k_p2,
     b_f, lam (lambda) and b_v_max per axis; implicit_damping, 0 or 1);
     vector 1 is ScheduleParameters (damping ratio, target bandwidth in rad/s with the

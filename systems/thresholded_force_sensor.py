@@ -172,7 +172,9 @@ class ThresholdedForceSensor(LeafSystem):
     with no latency; consumers must sample it at its period. With every
     stateful stage off the sensor has no state and declares no event (in
     the point-mass simulations the plant, which samples it every step, sets
-    the rate).
+    the rate). The loop runs this sensor evaluated in C++
+    (systems/symbolic_force_sensor.py, SymbolicForceSensor, via
+    make_force_sensor), tested against this class bit for bit.
 
     force (3) is the true force; measured_force (3) the reading, contact
     (1) 1.0 while the norm is above beta.
