@@ -3,7 +3,7 @@ it replaces in the loop: the same readings bit for bit, every stage."""
 
 import numpy as np
 import pytest
-from pydrake.symbolic import Environment, Variable
+from pydrake.symbolic import Variable
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer, TrajectorySource
@@ -30,7 +30,7 @@ def test_round_half_even_is_pythons_round():
     y = Variable("y")
     e = round_half_even(y)
     for value in (0.5, 1.5, 2.5, -0.5, -1.5, -2.5, 0.49999999999999994, 2.4, -2.6, 7.0, 1e6 + 0.5):
-        assert e.Evaluate(Environment({y: value})) == round(value), value
+        assert e.Evaluate({y: value}) == round(value), value
 
 
 def readings(sensor, period, log_period):
