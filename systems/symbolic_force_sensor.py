@@ -126,9 +126,10 @@ class SymbolicForceSensor(Diagram):
             return [if_then_else(index == variables[0], variables[1 + j], variables[1 + n + j])
                     for j in range(n)]
 
-        # Variables in creation order (a sum's evaluation order depends on
-        # it): constants, draws, the input, the state, the stages' outputs.
-        # The raw stage's parameters, a source per stage (the unused ones unread).
+        # Variables in creation order (a product's evaluation order depends
+        # on it): constants, draws, the input, the state, the stages'
+        # outputs. The raw stage's parameters: a source per stage of it (the
+        # stages off unread).
         c, raw_feeds = {}, []
         for group, values in (
                 ("alpha", [("alpha", alpha)]),
@@ -227,7 +228,8 @@ class SymbolicForceSensor(Diagram):
             variables) pairs, multiplexed), those its expressions use."""
             used = set()
             for e in expressions:
-                used |= {v.get_id() for v in (e if isinstance(e, Expression) else Expression(e)).GetVariables()}
+                e = e if isinstance(e, Expression) else Expression(e)
+                used |= {v.get_id() for v in e.GetVariables()}
             if "state" in kwargs:
                 used -= {v.get_id() for v in kwargs["state"]}
             feeds = [(port, xs) for port, xs in feeds if any(x.get_id() in used for x in xs)]
