@@ -31,6 +31,9 @@ from systems.thresholded_force_sensor import make_force_sensor
 # The estimator's "estimate" port, [k, b, p_e, p_fd, has, k_std, b_std,
 # p_e_std] per axis, split under its ports' names.
 ESTIMATE_LAYOUT = ESTIMATE_PORTS
+# The loop's time-tabled sources (the desired trajectory, the sensor's
+# draws) are valid this long past the scenario's duration (s).
+VALID_PAST_END = 1.0
 
 
 @dc.dataclass
@@ -46,12 +49,12 @@ class ContactLoop:
 def scenario_force_sensor(scenario, offset: float = 0.0) -> System:
     """The thresholded force sensor the scenario's `sensor` section
     describes (make_force_sensor: evaluated in C++, its noise drawn for
-    the whole run, unless `offset` is nonzero), sampling from `offset`: the
-    robot's sensor, which a station holds. Input port `force`; outputs `measured_force`,
-    `contact`."""
+    the whole run and a second more, VALID_PAST_END, unless `offset` is
+    nonzero), sampling from `offset`: the robot's sensor, which a station
+    holds. Input port `force`; outputs `measured_force`, `contact`."""
     sc = scenario.sensor
     return make_force_sensor(
-        threshold=sc.threshold, duration=scenario.simulation_duration,
+        threshold=sc.threshold, duration=scenario.simulation_duration + VALID_PAST_END,
         noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,
         bias_walk_std=sc.bias_walk_std, quantum=sc.quantum, range=sc.range,
@@ -105,7 +108,8 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
         **{**schedule_options(scenario), **(controller_options or {})}))
     trajectory = builder.AddNamedSystem("desired_trajectory", TrajectorySource(
         desired_trajectory(polynomial or scenario.desired_trajectory.polynomial,
-                           scenario.simulation_duration + 1.0), output_derivative_order=2))
+                           scenario.simulation_duration + VALID_PAST_END),
+        output_derivative_order=2))
     desired_force = builder.AddNamedSystem(
         "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
 
