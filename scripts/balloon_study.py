@@ -233,8 +233,10 @@ def main():
             f", all while the true force is below "
             f"{max((m['loss_force'] or 0.0) for _, m in runs):.2f} N, within "
             f"{max((m['last_loss'] or 0.0) for _, m in runs):.2f} s of detection: the "
-            "reading falls back under beta after a detection on a force still near it, and "
-            "the summary's verdict counts those drops." if max(losses) else "."),
+            "reading falls back under beta after a detection on a force still near it: "
+            "first-touch chatter, before the reading first exceeds twice beta, which the "
+            "verdict reports and does not count as a bounce (docs/design.md)."
+            if max(losses) else "."),
         "* **A Kelvin-Voigt fit near F_d** finds the tangent, and a Kelvin-Voigt law with "
         f"the tangent {truth['law']['tangent']:.1f} N/m through the press puts the surface "
         f"{1e3 * truth['law']['tangent_surface_depth']:.1f} mm past the true one: with a law "

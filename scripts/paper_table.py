@@ -82,6 +82,12 @@ def tables(results):
     return lines
 
 
+def _span(values):
+    """'a' or 'a-b' (one decimal) for the smallest and largest of values."""
+    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
+    return lo if lo == hi else f"{lo}-{hi}"
+
+
 def page(results, command, wall, figures):
     """docs/paper_simulations.md."""
     sim1 = results["paper_sim1", "cumulative"]
@@ -97,9 +103,9 @@ def page(results, command, wall, figures):
         "printed, every 1 ms); docs/design.md derives them. The paper's column is what it "
         "reports.", ""] + tables(results) + [
         "What the tables show. Noise-free, the cumulative estimator identifies k, b and p_e "
-        f"{min(conv):.1f}-{max(conv):.1f} ms after detection on sim 1 (the windowed one "
-        f"{min(conv_w):.1f}-{max(conv_w):.1f} ms: it samples five times less often), and "
-        "p_fd is the "
+        f"{_span(conv)} ms after detection on sim 1 (its first fit, with no noise stated, "
+        "waits for 13 samples, ten degrees of freedom of its residual; the windowed one "
+        f"{_span(conv_w)} ms), and p_fd is the "
         "paper's; on sim 1 the sensor detects contact past the surface (the damping force at "
         "contact is below beta) and the estimated p_e is the surface, not the detection "
         "position; on sim 2 detection is at the surface. The force overshoot on sim 1's x and "
