@@ -75,11 +75,12 @@ SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
 
 # name: (label, estimator section overrides common to every scenario)
 ESTIMATORS = {
-    "bfgs_windowed": ("BFGS windowed (the UR10 scenarios' default)",
+    "bfgs_windowed": ("BFGS windowed (the plates' default)",
                       {"type": "bfgs", "mode": "windowed"}),
     "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
                            {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
-    "bfgs_cumulative": ("BFGS cumulative (whole contact; the paper simulations' default)",
+    "bfgs_cumulative": ("BFGS cumulative (whole contact; the simulations' and balloons' "
+                        "default)",
                         {"type": "bfgs", "mode": "cumulative"}),
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
                            {"type": "bfgs", "mode": "paper_literal"}),

@@ -157,7 +157,10 @@ ur10_balloon:
     probe_face_side: 0.25
   sensor:
     threshold: 0.5
+  # The whole contact's cost: a 20-sample window of this slow, soft press
+  # rarely passes the fit gate and holds the prior (docs/estimator_comparison.md).
   estimator:
+    mode: cumulative
     z0: [50.0, 0.0]
     epsilon: 0.01
     max_stiffness_error: 0.03

@@ -212,14 +212,16 @@ def main():
         f"damping tau F'(x) v at the tip's speed then is {span(damping, '.3f')} N (tau = "
         f"{tau:.3f} s as calibrated). After detection the controller presses faster, and "
         "the run's force lies above the static law (figures).",
-        f"* **The estimated surface.** {len(prior)} of {args.seeds} runs hold the prior "
-        "(the windowed BFGS keeps it while its standard error of k is above "
-        f"`max_stiffness_error`, {100 * scenario.estimator.max_stiffness_error:g} %), whose surface is eq. 6's starting point, the detection "
-        f"less F / k0 with k0 = {k0:g} N/m: "
-        + (f"{span([1e3 * est[i] for i in prior], '+.1f')} mm from the true surface, "
+        "* **The estimated surface.** "
+        + (f"{len(prior)} of {args.seeds} runs hold the prior (the estimator keeps it "
+           "while its standard error of k is above `max_stiffness_error`, "
+           f"{100 * scenario.estimator.max_stiffness_error:g} %), whose surface is eq. 6's "
+           f"starting point, the detection less F / k0 with k0 = {k0:g} N/m: "
+           f"{span([1e3 * est[i] for i in prior], '+.1f')} mm from the true surface, "
            f"{span([1e3 * (det[i] - est[i]) for i in prior], '.1f')} mm before the detection "
-           "(beta / "
-           f"k0 = {1e3 * beta / k0:.0f} mm)." if prior else "none.")
+           f"(beta / k0 = {1e3 * beta / k0:.0f} mm)." if prior else
+           f"No run holds the prior (its surface, eq. 6's starting point, would lie beta / "
+           f"k0 = {1e3 * beta / k0:.0f} mm before the detection).")
         + (f" {len(drawn)} drew an estimate from the data: k "
            f"{span([runs[i][0]['estimate']['k'][0] for i in drawn], '.4g')} N/m, the surface "
            f"{span([1e3 * est[i] for i in drawn], '+.1f')} mm from the true one, "
@@ -294,7 +296,8 @@ def main():
             "## The first touch, measured", "",
             f"Runs of `{SCENARIO}` with the scenario's own sensor (0.15 N white noise, bias "
             "walk, 50 Hz low-pass, 0.01 N counts) over sensor seeds, the scenario's "
-            "estimator (windowed BFGS, Kelvin-Voigt, z0 = [50, 0]) and controller; depths "
+            f"estimator (BFGS {scenario.estimator.mode}, Kelvin-Voigt, z0 = "
+            f"{scenario.estimator.z0}) and controller; depths "
             "past the true surface along the task z (down).", ""] + table + [""] + findings + [
             "", "The paper's reading (detection about a centimetre past the surface, the "
             "estimated surface before the detection) needs a force that stays under beta for "
@@ -302,7 +305,10 @@ def main():
             f"the runs detect at a median {1e3 * np.median(det):.1f} mm past the surface. An "
             "estimated surface before the detection is here the prior's, beta / k0 before it "
             f"({1e3 * beta / k0:.0f} mm with the paper's own z0 and beta), the gap the paper "
-            "reports; one drawn from the pressing is the tangent's, past it.", ""]
+            "reports; one drawn from the pressing lies past the detection: a Kelvin-Voigt "
+            "slope between the secant and the tangent through the press (the window's, fitted "
+            "near F_d, is the tangent's; the whole contact's, which holds the "
+            "softer first millimetres too, lies between).", ""]
         lines += [f"![{f}](figures/{f})" for f in figs] + [""]
         Path(args.doc).write_text("\n".join(lines))
         print(f"wrote {args.doc}", file=sys.stderr)

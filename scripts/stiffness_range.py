@@ -62,6 +62,29 @@ def measure(scenario):
             summary["contact_losses_after_detection"][0], summary["verdict"])
 
 
+def plot_worst(plt, path, series, xlabel, title):
+    """A log-log figure at `path` of each series' worst force error against
+    its swept value: series maps a label to (rows, style), rows of (x,
+    worst, overshoot, losses, verdict); runs not settled get a red x."""
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    for label, (data, style) in series.items():
+        xs = np.array([r[0] for r in data])
+        worst = np.nan_to_num(np.array([r[1] for r in data]), nan=10.0)
+        ax.loglog(xs, 100 * np.maximum(worst, 1e-4), style, label=label)
+        for r, w in zip(data, worst):
+            if r[4] != "settled":
+                ax.plot(r[0], 100 * max(w, 1e-4), "rx", ms=10)
+    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 %")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("worst |F - F_d| / F_d over the last second [%]")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"figure: {path}")
+
+
 def run_one(scenario_name, label, k, fd=None):
     """measure() of the scenario with controller `label` (SERIES) on a plate
     of stiffness k (and desired force fd, N, if given); prints a line."""
@@ -127,39 +150,14 @@ def main():
     import matplotlib.pyplot as plt
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    for label, data in rows.items():
-        ks = np.array([r[0] for r in data])
-        worst = np.nan_to_num(np.array([r[1] for r in data]), nan=10.0)
-        ax.loglog(ks, 100 * np.maximum(worst, 1e-4), "o-", label=label)
-        for r, w in zip(data, worst):
-            if r[4] != "settled":
-                ax.plot(r[0], 100 * max(w, 1e-4), "rx", ms=10)
-    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 %")
-    ax.set_xlabel("environment stiffness k = E A / H [N/m]")
-    ax.set_ylabel("worst |F - F_d| / F_d over the last second [%]")
-    ax.set_title(f"{args.scenario}: where the 0.01 s speed loop settles (x: not)", fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "stiffness_range.png", dpi=110)
-    print(f"figure: {out / 'stiffness_range.png'}")
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    for (label, k), data in forces.items():
-        fds = np.array([r[0] for r in data])
-        worst = np.nan_to_num(np.array([r[1] for r in data]), nan=10.0)
-        ax.loglog(fds, 100 * np.maximum(worst, 1e-4), "o-" if label == "paper" else "s--",
-                  label=f"{label}, k = {k:.0e} N/m")
-        for r, w in zip(data, worst):
-            if r[4] != "settled":
-                ax.plot(r[0], 100 * max(w, 1e-4), "rx", ms=10)
-    ax.axhline(100 * SETTLED, color="k", ls="--", lw=0.8, label="5 %")
-    ax.set_xlabel("desired force F_d [N]")
-    ax.set_ylabel("worst |F - F_d| / F_d over the last second [%]")
-    ax.set_title(f"{args.scenario}: the desired force swept (x: not settled)", fontsize=10)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out / "force_range.png", dpi=110)
-    print(f"figure: {out / 'force_range.png'}")
+    series = {label: (data, "o-") for label, data in rows.items()}
+    plot_worst(plt, out / "stiffness_range.png", series,
+               "environment stiffness k = E A / H [N/m]",
+               f"{args.scenario}: where the 0.01 s speed loop settles (x: not)")
+    series = {f"{label}, k = {k:.0e} N/m": (data, "o-" if label == "paper" else "s--")
+              for (label, k), data in forces.items()}
+    plot_worst(plt, out / "force_range.png", series, "desired force F_d [N]",
+               f"{args.scenario}: the desired force swept (x: not settled)")
     if args.doc:
         command = " ".join(["scripts/stiffness_range.py", *sys.argv[1:]])
         lines = page_header("Where the UR10's speed loop settles", command,
