@@ -106,6 +106,11 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         - surface_position
         - virtual_desired_position
         - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - estimate_started
 
     Ports as ImpedanceEstimatorBase's.
 

@@ -57,6 +57,11 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         - surface_position
         - virtual_desired_position
         - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - estimate_started
 
     Ports as ImpedanceEstimatorBase's; the outputs are the fit's Kelvin-Voigt
     equivalents (below).

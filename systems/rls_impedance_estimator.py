@@ -91,6 +91,11 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
         - surface_position
         - virtual_desired_position
         - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - estimate_started
 
     Ports as ImpedanceEstimatorBase's.
 
