@@ -280,12 +280,15 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         else:
             cnt[_OUTLIERS_IN_A_ROW] = 0.0
         started = discrete_state.value(self._started).tolist()
+        newly_started = False  # an axis starts at this sample: the state changes
         for i in range(3):
             if touching[i] and started[i] == 0.0:  # first contact: eq. (9) from z0
                 est[PE_X + i] = surface_from_force(p[i], v[i], f[i], est[K_X + i],
                                                    est[B_X + i])
                 started[i] = 1.0
-        discrete_state.set_value(self._started, np.array(started))
+                newly_started = True
+        if newly_started:
+            discrete_state.set_value(self._started, np.array(started))
         if self.mode == "windowed":
             iterations = self._update_windowed(context, discrete_state, prm, est, h, cnt,
                                                f, p, v, touching)

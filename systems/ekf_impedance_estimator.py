@@ -151,6 +151,7 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
         cov = discrete_state.value(self._covariance).tolist()
         last = discrete_state.value(self._last_used).tolist()
         started = discrete_state.value(self._started).tolist()
+        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -161,6 +162,7 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
             if started[i] == 0.0:  # first contact: x0 with eq. (9), P0
                 est[PE_X + i] = pi - (fi - est[B_X + i] * vi) / est[K_X + i]
                 started[i] = 1.0
+                newly_started = True
                 cov[q] = p01, 0.0, 0.0, p02, 0.0, p03
                 last[_P_X + i], last[_V_X + i] = pi, vi
                 continue
@@ -220,7 +222,8 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
             cov[q] = new
             last[_P_X + i], last[_V_X + i] = pi, vi
             cnt[_UPDATES] += 1.0
-        discrete_state.set_value(self._started, np.array(started))
+        if newly_started:
+            discrete_state.set_value(self._started, np.array(started))
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._covariance, np.array(cov))
         discrete_state.set_value(self._last_used, np.array(last))

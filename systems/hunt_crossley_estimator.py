@@ -204,6 +204,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
         win = discrete_state.value(self._window).reshape(3, 3, w)
         newest = win[:, _P_ROW, -1].tolist()  # the newest window entry's position
         started = discrete_state.value(self._started).tolist()
+        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         max_depth, min_step = prm[self.MAX_DEPTH], prm[self.MIN_STEP]
         fit, appended = [False] * 3, []
@@ -228,6 +229,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                     th[_MODEL_AXIS[i]] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
                 ax[_SIGMA_X + i], ax[_MU_X + i], ax[_P_FIRST_X + i] = s, _MU0, p[i]
                 est[PE_X + i], started[i] = p[i] - s * x0, 1.0
+                newly_started = True
                 continue
             fit[i] = ax[_SAMPLES_X + i] >= prm[self.MIN_SAMPLES]
         if appended:  # shift the window in place, newest last
@@ -242,7 +244,8 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             for i in range(3):  # a fit stored: the axis has an estimate
                 if th[_MODEL_AXIS[i]] != before[_MODEL_AXIS[i]]:
                     est[HAS_X + i] = 1.0
-        discrete_state.set_value(self._started, np.array(started))
+        if newly_started:
+            discrete_state.set_value(self._started, np.array(started))
         for i in range(3):
             if f[i] == 0.0 or started[i] == 0.0:
                 continue

@@ -139,11 +139,5 @@ class ImpedanceEstimatorBase(LeafSystem):
             est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]  # p_fd = p_e + F_d / k
         discrete_state.set_value(self._estimate, np.array(est))
 
-    def _start(self, discrete_state, axes):
-        """Mark `axes` (a list of indices) as started."""
-        started = discrete_state.value(self._started).copy()
-        started[axes] = 1.0
-        discrete_state.set_value(self._started, started)
-
     def _update(self, context, discrete_state):
         raise NotImplementedError

@@ -80,12 +80,14 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
         min_pen = context.get_numeric_parameter(0).GetAtIndex(_MIN_PENETRATION)
         est = discrete_state.value(self._estimate).tolist()
         started = discrete_state.value(self._started).tolist()
+        newly_started = False  # an axis starts at this sample: the state changes
         p = x[:3]
         for i in range(3):
             if f[i] == 0.0:  # this axis is not touching its surface
                 continue
             if started[i] == 0.0:  # first detection: the surface is here
                 est[PE_X + i], started[i] = p[i], 1.0
+                newly_started = True
                 continue
             d = p[i] - est[PE_X + i]
             k = f[i] / d if abs(d) >= min_pen else 0.0  # k = F / (p - p_e)
@@ -94,6 +96,7 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[_UPDATES] += 1.0
             else:
                 cnt[_HELD] += 1.0
-        discrete_state.set_value(self._started, np.array(started))
+        if newly_started:
+            discrete_state.set_value(self._started, np.array(started))
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._counters, np.array(cnt))

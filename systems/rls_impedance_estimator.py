@@ -192,6 +192,7 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
         cov = discrete_state.value(self._covariance).tolist()
         ref = discrete_state.value(self._reference).tolist()
         started = discrete_state.value(self._started).tolist()
+        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -206,6 +207,7 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                 ref[_P0_X + i], ref[_P_X + i], ref[_V_X + i] = pi, pi, vi
                 est[PE_X + i] = pi - c0 / est[K_X + i]
                 started[i] = 1.0
+                newly_started = True
                 continue
             if abs(pi - ref[_P_X + i]) < min_dp and abs(vi - ref[_V_X + i]) < min_dv:
                 cnt[_SKIPPED] += 1.0  # no motion since the last sample used: hold
@@ -251,7 +253,8 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                     gk * gk * p11 + 2.0 * gk * gc * p13 + gc * gc * p33, 0.0))
             else:
                 cnt[_DISCARDED] += 1.0  # k <= 0 is not published: the estimate holds
-        discrete_state.set_value(self._started, np.array(started))
+        if newly_started:
+            discrete_state.set_value(self._started, np.array(started))
         self._store_estimate(context, discrete_state, est)
         discrete_state.set_value(self._theta, np.array(th))
         discrete_state.set_value(self._covariance, np.array(cov))
