@@ -23,6 +23,7 @@ from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
 from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.estimators import make_estimator
+from systems.contact_latch import ContactLatch
 from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
 from systems.symbolic_hybrid_controller import make_hybrid_controller
@@ -83,7 +84,8 @@ def schedule_options(scenario) -> dict:
                 target_bandwidth=cc.target_bandwidth,
                 max_expected_stiffness=cc.max_expected_stiffness, schedule_period=period,
                 schedule_mode=mode, max_approach_speed=guarded_approach_speeds(scenario)
-                if guarded else [float("inf")] * 3)
+                if guarded else [float("inf")] * 3, max_contact_speed=cc.max_contact_speed,
+                force_step=cc.desired_force)
 
 
 def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
@@ -97,7 +99,10 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
     command and the station's command input, and connect them. The station
     (already in `builder`) takes a velocity_command (the controller's speed
     mode: the stop ramps the command down) or else a control_force.
-    Samplers start at `offset`."""
+    Samplers start at `offset`. With controller.contact_switch `hold` a
+    ContactLatch stands between the sensor's contact flag and the
+    controller."""
+    from diagrams.scenario import schedule_model
     cc = scenario.controller
     estimator = builder.AddNamedSystem("estimator",
                                        make_estimator(scenario.estimator, offset))
@@ -117,8 +122,18 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
                 for name in ("measured_state", "measured_force", "contact")}
     for consumer in (estimator, controller):
         for name, port in measured.items():
-            builder.Connect(port, consumer.GetInputPort(name))
+            if not (consumer is controller and name == "contact"):
+                builder.Connect(port, consumer.GetInputPort(name))
         builder.Connect(desired_force.get_output_port(), consumer.GetInputPort("desired_force"))
+    contact = measured["contact"]
+    if cc.contact_switch == "hold":  # the controller's switch held past the threshold
+        latch = builder.AddNamedSystem("contact_latch",
+                                       ContactLatch(schedule_model(scenario)[0]))
+        for name, port in (("contact", contact), ("measured_state", measured["measured_state"]),
+                           ("desired_force", desired_force.get_output_port())):
+            builder.Connect(port, latch.GetInputPort(name))
+        contact = latch.GetOutputPort("contact")
+    builder.Connect(contact, controller.GetInputPort("contact"))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
     for name in ("virtual_desired_position", "has_estimate", "estimate_started", "stiffness",
                  "damping"):

@@ -17,6 +17,8 @@ from diagrams.estimators import ESTIMATORS, make_estimator
 from systems.bfgs_impedance_estimator import ANCHORS as BFGS_ANCHORS
 from systems.bfgs_impedance_estimator import MODES as BFGS_MODES
 from systems.hybrid_controller import GAIN_SCHEDULES
+
+CONTACT_SWITCHES = ("flag", "hold")
 from systems.thresholded_force_sensor import DROPOUT_MODES
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
@@ -215,6 +217,15 @@ class ControllerConfig:
                                    "below (1 - margin) F_d")
     guarded_approach_margin: float = field(0.1, "fraction of F_d", "",
                                            Allowed(0.0, 1.0, hi_open=True))
+    max_contact_speed: float = field(0.25, "with gain_schedule estimate: the scheduled "
+                                     "loop's bandwidth limited so that a step of F_d "
+                                     "moves the probe at most this fast", "m/s",
+                                     Allowed(0.0, 100.0, lo_open=True))
+    contact_switch: str = field("flag", "flag: force control while the sensor reads "
+                                "contact (the paper's switch); hold: also, after a "
+                                "detection, while the probe stays at or past the "
+                                "detection point (docs/controller.md)", "",
+                                Allowed(choices=CONTACT_SWITCHES))
 
 
 @dc.dataclass

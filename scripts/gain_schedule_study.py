@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The hybrid controller's two gain schedules, "paper" and "estimate", compared.
 
-  python scripts/gain_schedule_study.py [--points 9] [--duration 1.5] [--jobs 2]
+  python scripts/gain_schedule_study.py [--points 9] [--duration 6] [--jobs 2]
                                         [--doc docs/controller.md] [--figures docs/figures]
 
 (a) Linearises (Drake's Linearize) a one-axis point-mass contact loop, the
@@ -11,11 +11,13 @@ stiffness k for both schedules; (b) sweeps the point mass of paper_sim1 (its
 approach, all three axes set to one surface) over k from 1e2 to 1e6 N/m
 (log-spaced, --points values) and b in {0, 25, 50} N s/m with both schedules,
 and reports per axis whether the force settled within 2 % of F_d, its
-overshoot and the contact losses after detection, marking where the impact
+overshoot, the contact losses after detection (the true force falling to
+zero: the probe left the surface) and the reading's drops under the
+sensor's threshold with the probe still in the surface, marking where the impact
 bound beta + k v T already exceeds F_d; (c) runs paper_sim1 and its stiff
 variant with both schedules and the guarded approach. Writes the figures and
 the page --doc (the derivation, the bound stated and measured, the tables,
-the command, commit and date). About 2 minutes on 2 cores at the defaults.
+the command, commit and date). About 6 minutes on 2 cores at the defaults.
 """
 
 import argparse
@@ -39,6 +41,8 @@ DAMPINGS = (0.0, 25.0, 50.0)
 SETTLED = 0.02  # |F - F_d| / F_d over the last SETTLE_WINDOW seconds
 SETTLE_WINDOW = 0.1
 STIFF = "{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}}"
+SOFT = ("{simulation_duration: 3.0, environment: {stiffness: [1.0e3, 1.0e3, 1.0e3], "
+        "damping: [25.0, 25.0, 25.0]}}")
 
 
 # -- (a) linearisation -------------------------------------------------------
@@ -85,7 +89,9 @@ def eigenvalue_figure(scenario, path):
 # -- (b) the sweep -----------------------------------------------------------
 
 def axis_metrics(scenario, logs):
-    """Per axis: settled, overshoot, losses, the first reading's force and the
+    """Per axis: settled, overshoot, contact losses (the true force to zero after
+    detection), reading drops (a nonzero reading followed by zero), the first
+    reading's force and the
     speed just before it, the peak force; and whether the run was stopped."""
     t, f = logs["time"], logs["true_force"]
     reading = np.nan_to_num(logs["measured_force"])
@@ -94,7 +100,7 @@ def axis_metrics(scenario, logs):
     complete = t[-1] >= scenario.simulation_duration - 1e-9
     out = []
     if not touching.any():
-        return [dict(settled=False, overshoot=None, losses=0, first=None, speed=None,
+        return [dict(settled=False, overshoot=None, losses=0, drops=0, first=None, speed=None,
                      peak=None, stopped=not complete, detected=False)] * 3
     det = int(np.argmax(touching))
     last = t >= t[-1] - SETTLE_WINDOW
@@ -103,7 +109,8 @@ def axis_metrics(scenario, logs):
         out.append(dict(
             settled=bool(complete and np.all(np.abs(f[last, i] - fd[i]) <= SETTLED * fd[i])),
             overshoot=float(max(0.0, f[det:, i].max() - fd[i]) / fd[i]),
-            losses=int(np.count_nonzero(on[:-1] & ~on[1:])),
+            losses=int(np.count_nonzero((f[det:-1, i] > 0.0) & (f[det + 1:, i] <= 0.0))),
+            drops=int(np.count_nonzero(on[:-1] & ~on[1:])),
             first=float(f[det, i]), speed=float(logs["state"][max(det - 1, 0), 3 + i]),
             peak=float(f[det:, i].max()), stopped=not complete, detected=True))
     return out
@@ -173,10 +180,18 @@ def named_runs():
         ("paper_sim1, k = 2e5, 6 s", "estimate, guarded (k_max = 2e5)",
          STIFF[:-1] + ", simulation_duration: 6.0, controller: {gain_schedule: estimate, "
          "guarded_approach: true, max_expected_stiffness: 2.0e5}}"),
+        ("paper_sim1, k = 1e3, b = 25", "estimate", SOFT[:-1] + ", controller: "
+         "{gain_schedule: estimate}}"),
+        ("paper_sim1, k = 1e3, b = 25", "estimate, contact_switch: hold", SOFT[:-1]
+         + ", controller: {gain_schedule: estimate, contact_switch: hold}}"),
+        ("paper_sim2", "paper", "{}"),
+        ("paper_sim2", "estimate", "{controller: {gain_schedule: estimate}}"),
+        ("paper_sim2", "estimate, contact_switch: hold",
+         "{controller: {gain_schedule: estimate, contact_switch: hold}}"),
     ]
     out = []
     for name, schedule, text in cases:
-        s = run(load_scenario("paper_sim1", text), name, progress=None)
+        s = run(load_scenario(name.split(",")[0], text), name, progress=None)
         out.append((name, schedule, text, s))
     return out
 
@@ -190,7 +205,8 @@ def fmt(values, scale=1.0, spec="{:.1f}"):
 def sweep_table(results, ks, scenario):
     c, T, beta = scenario.controller, scenario.plant.time_step, scenario.sensor.threshold
     lines = ["| k [N/m] | b | axis | impact bound beta + k v T [N] (F_d) | paper: settled, "
-             "overshoot, losses | estimate: settled, overshoot, losses |",
+             "overshoot, contact losses, reading drops | estimate: settled, overshoot, "
+             "contact losses, reading drops |",
              "|---|---|---|---|---|---|"]
     by = {(job[0], job[1], job[2]): m for job, m in results}
     for k in ks:
@@ -203,7 +219,7 @@ def sweep_table(results, ks, scenario):
                         cells.append("no contact")
                         continue
                     cells.append(f"{'yes' if m['settled'] else 'no'}, "
-                                 f"{100 * m['overshoot']:.1f} %, {m['losses']}"
+                                 f"{100 * m['overshoot']:.1f} %, {m['losses']}, {m['drops']}"
                                  + (" (protective stop)" if m["stopped"] else ""))
                 v = by[("paper", float(k), b)][i]["speed"] or 0.0
                 bound = gs.impact_force_bound(beta, k, v, T)
@@ -237,13 +253,14 @@ def write_page(path, argv, points, duration, wall, results, ks, named, scenario,
     c, T = scenario.controller, scenario.plant.time_step
     w = c.target_bandwidth or gs.default_bandwidth(T, c.damping_ratio)
     first_ratio, peak_ratio, braking = bound_check(results, scenario)
-    named_rows = ["| run | schedule | force overshoot (x, y, z) | contact losses | "
-                  "settled at [s] | converged at [s] | k estimate [N/m] | b estimate [N s/m] |",
-                  "|---|---|---|---|---|---|---|---|"]
+    named_rows = ["| run | schedule | verdict | force overshoot (x, y, z) | reading drops "
+                  "after detection | settled at [s] | converged at [s] | k estimate [N/m] | "
+                  "b estimate [N s/m] |",
+                  "|---|---|---|---|---|---|---|---|---|"]
     for name, schedule, text, s in named:
         stop = " (protective stop)" if s.get("verdict") == "protective_stop" else ""
         named_rows.append(
-            f"| {name} | {schedule} | {fmt(s['force_overshoot'], 100)} %{stop} | "
+            f"| {name} | {schedule} | {s['verdict']} | {fmt(s['force_overshoot'], 100)} %{stop} | "
             f"{fmt(s['contact_losses_after_detection'], 1, '{:.0f}')} | "
             f"{fmt(s['force_settling_time_s'], 1, '{:.4f}')} | "
             f"{fmt(s['convergence_time_s'], 1, '{:.4f}')} | "
@@ -378,17 +395,35 @@ until the protective stop ends the run; on z (`k_p2` = 200) `b` = 50 N s/m makes
 too much damping for the 0.2 ms step and it chatters. With `estimate` the force settles without
 overshoot on every stiff surface, except on x where the impact bound already exceeds `F_d`
 (`v` = 0.1 m/s: the overshoot is the impact, before any estimate; the guarded approach removes
-it, named runs above). On softer surfaces with `max_expected_stiffness` = 1e6 the gains before
-an estimate brake the approach to a crawl (`b_sem = 2 zeta sqrt(M k_max)`): where the contact
-force at detection is mostly damping (`b v` a large share of `beta`) the braking takes it back
-below `beta` and contact is lost a few times (more, the softer the surface) until the estimator
-accepts a fit: braking with time constant `M / b_sem`, the force changes at about
-`F' = k v + b v' = v (k - b b_sem / M)`, which is negative on every surface softer than
-`b b_sem / M` (5e4 N/m for b = 25 N s/m and the 1e6 N/m prior's 2000 N s/m), so no braking
-that is safe for the stiffest surface keeps a soft, damped one's reading above `beta`. Without
-damping on soft surfaces the crawl does not reach `F_d` within the run.
-Setting `max_expected_stiffness` to what the task can meet removes that (tests/test_gain_schedule.py:
-2000 N/m with `max_expected_stiffness` 1e4 settles without a loss).
+it, named runs above). Where it does not settle within the run, the surface is so soft that
+`F_d / k` lies decimetres deep and the contact speed limit below makes the press take seconds.
+
+**Contact losses and reading drops.** A contact loss is the probe leaving the surface (the true
+force falls to zero after detection). A reading drop is the thresholded sensor falling back to
+zero with the probe still inside: at detection the force is about `beta`, and on a damped
+surface part of it is `b v`, which vanishes as the loop brakes. Braking with time constant
+`M / b_sem`, the force changes at about `F' = v (k - b b_sem / M)`, negative on every surface
+softer than `b b_sem / M` (5e4 N/m for b = 25 N s/m under the 1e6 N/m prior's 2000 N s/m), so no
+braking that is safe for the stiffest surface keeps a soft, damped one's reading above `beta`.
+With the paper's switch (`controller.contact_switch: flag`, the default) each drop returns the
+controller to motion control, which presses again: the reading chatters a few times at first
+touch while the probe stays in the surface (the verdict reports it as first-touch chatter, not
+as a bounce), and that motion is what lets the estimator separate `k` from `b` early.
+`contact_switch: hold` (systems/contact_latch.py) keeps force control after a detection while
+the probe stays at or past the detection point (the surface lies at or before it): one drop
+instead of a dozen, but the loop then creeps into the surface before the first fit, with
+`p' = alpha - gamma p` (first order, `b_sem` much larger than the surface's own damping), on
+which `F = k p + b p' + c` fits any `(k, b)` with `k - b gamma` fixed. The estimators then fit `k`
+alone with `b` held at its prior (`b_std` reported as unknown) until the motion identifies both:
+`k` is off by `(b - b_0) gamma`, which is `b (1 + k_p2) / b_sem` relative, small while the
+creep is slow; the named runs above compare the two switches.
+
+**Contact speed.** Without damping the force's zero does not limit the bandwidth, and a loop
+set for stiff surfaces (here 2500 rad/s) would move a soft one's probe metres per second to
+close `F_d / k`: a step `dF` moves the probe `dF / k`, at a peak speed `(dF / k) w^2 t_b(w,
+zeta)` (`dF w / (e k)` at `zeta` = 1). With an estimate the schedule limits `w` so that a step of
+`F_d` peaks at `controller.max_contact_speed` (default 0.25 m/s;
+`gain_schedule.speed_limited_bandwidth`).
 """
     Path(path).write_text(page)
 
@@ -396,7 +431,7 @@ Setting `max_expected_stiffness` to what the task can meet removes that (tests/t
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=9)
-    parser.add_argument("--duration", type=float, default=1.5)
+    parser.add_argument("--duration", type=float, default=6.0)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--doc", default="docs/controller.md")
     parser.add_argument("--figures", default="docs/figures")

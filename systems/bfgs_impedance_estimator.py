@@ -45,6 +45,10 @@ _MIN_TEST_DOF = 30
 # The cumulative mode's first fit, without a stated noise, waits for this
 # many degrees of freedom of its residual variance.
 _MIN_GATE_DOF = 10
+# Before an axis's first accepted fit, a fit of k alone (b held) is taken
+# when adding b does not lower the cost significantly: n (J_k - J_kb) /
+# sigma^2 below the chi-square (1 dof) quantile at 1e-3 (_fit_k_alone).
+_NESTED_CHI2 = 10.83
 # The regressors' low-pass state (group 6): [p (3), p' (3)] filtered.
 _FILTERED_P, _FILTERED_V = 0, 3
 
@@ -85,6 +89,16 @@ def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
     gk, gb = depth / k, v / k
     vpe = sigma2 / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb + gb * gb * vb
     return math.sqrt(vk), math.sqrt(vb), math.sqrt(max(vpe, 0.0))
+
+
+def held_damping_standard_errors(sigma2, n, a11, k, depth, anchor_samples):
+    """standard_errors of a fit of k alone, b held (not identified: NaN):
+    k has variance sigma2 / (n a11), p_e (eq. 9) that of its F and of k."""
+    if not (n > 0 and a11 > 0 and k > 0):
+        return math.nan, math.nan, math.nan
+    vk = sigma2 / (n * a11)
+    gk = depth / k
+    return math.sqrt(vk), math.nan, math.sqrt(sigma2 / (anchor_samples * k * k) + gk * gk * vk)
 
 
 class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
@@ -361,7 +375,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             h[_H_AXIS[i]] = hi
         return total
 
-    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt):
+    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt, first=False):
         """BFGS with the Wolfe search on the least-squares cost of the
         differences (eq. 8),
             J(z) = c - 2 g'z + z'A z,   A = [[a11, a12], [a12, a22]],
@@ -373,14 +387,25 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         identify z (min_position_excitation, min_velocity_excitation,
         min_decorrelation) or the fit is rejected (k below MIN_STIFFNESS or not
         finite: counted in cnt), else (z, B^-1, rho, J(z)), rho the
-        correlation of the position and velocity differences."""
+        correlation of the position and velocity differences.
+
+        `first` (no fit accepted yet on the axis): where the positions vary
+        but the velocities do not vary apart from them, k alone is fitted
+        with b held at z0's, and rho is None. A loop creeping into a soft
+        surface moves as p' = alpha - gamma p, so F = k p + b p' + c fits any
+        (k, b) with k - b gamma fixed: b is not identifiable, but with b held
+        at b_0 the fit's k is off by (b - b_0) gamma only, small while the
+        creep is slow; the first fit unlocks the schedule's gains, whose
+        faster motion then identifies b."""
         a11, a12, a22 = a
         g1, g2 = g
-        if a11 < prm[_MIN_DP] ** 2 or a22 < prm[_MIN_DV] ** 2:
+        if a11 < prm[_MIN_DP] ** 2:
             return None, 0
-        rho = a12 / math.sqrt(a11 * a22)
-        if 1.0 - rho * rho < prm[_MIN_DECORRELATION]:
-            return None, 0
+        rho = a12 / math.sqrt(a11 * a22) if a22 > 0.0 else 1.0
+        if a22 < prm[_MIN_DV] ** 2 or 1.0 - rho * rho < prm[_MIN_DECORRELATION]:
+            if not first:
+                return None, 0
+            return self._fit_k_alone(a, g, c, z0[1], h0, cnt), 0
 
         def cost(z):  # J(z) - c and its gradient
             k, b = z
@@ -406,6 +431,34 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             cnt[_REJECTED] += 1.0
             return None, it
         return (z, hi, rho, max(c + cost(z)[0], 0.0)), it
+
+    def _fit_k_alone(self, a, g, c, b, h0, cnt):
+        """_fit_quadratic's fit with b held: the minimum of J(k, b) in k,
+        k = (g1 - a12 b) / a11 (a parabola: closed form), as the same tuple
+        with rho None, or None (rejected, counted in cnt)."""
+        (a11, a12, a22), (g1, g2) = a, g
+        k = (g1 - a12 * b) / a11
+        if not (k >= self.MIN_STIFFNESS and math.isfinite(k)):
+            cnt[_REJECTED] += 1.0
+            return None
+        j_min = c - 2.0 * (g1 * k + g2 * b) + a11 * k * k + 2.0 * a12 * k * b + a22 * b * b
+        return (k, b), tuple(h0), None, max(j_min, 0.0)
+
+    def _first_fit_alternative(self, a, g, c, b, h0, cnt, n, noise2):
+        """Before an axis's first accepted fit, when the fit of (k, b) fails
+        the gate: the fit of k alone with b held at the prior, if adding b
+        does not lower the cost significantly (n (J_k - J_kb) / sigma^2 below
+        _NESTED_CHI2; J_kb the cost's exact minimum, c - g'A^-1 g, sigma^2
+        its residual variance, at least the stated noise's): data that
+        determine k but not b (a slow creep) then give k. Else None."""
+        (a11, a12, a22), (g1, g2) = a, g
+        det = a11 * a22 - a12 * a12
+        alone = self._fit_k_alone(a, g, c, b, h0, cnt)
+        if alone is None or not (det > 0.0 and n > 3.0):
+            return None
+        j_kb = max(c - (a22 * g1 * g1 - 2.0 * a12 * g1 * g2 + a11 * g2 * g2) / det, 0.0)
+        sigma2 = max(j_kb * n / (n - 3.0), noise2)
+        return alone if n * (alone[3] - j_kb) <= _NESTED_CHI2 * sigma2 else None
 
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
@@ -452,7 +505,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             a11, a12, a22 = pi[_P_ROW + i] / n, pi[_V_ROW + i] / n, vi[_V_ROW + i] / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          cnt[_FITS] == 0.0, cnt)
+                                          cnt[_FITS] == 0.0, cnt, est[HAS_X + i] == 0.0)
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold
@@ -461,16 +514,27 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # down to max_stiffness_error. The residual noise is the fit's own
             # (with n - 2 degrees of freedom), at least force_noise_std.
             sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
-            var_k = sigma2 / (n * a11 * (1.0 - rho * rho))
+            var_k = sigma2 / (n * a11 * (1.0 if rho is None else 1.0 - rho * rho))
+            if var_k > (max_k_err * z[0]) ** 2 and rho is not None \
+                    and est[HAS_X + i] == 0.0:
+                fit = self._first_fit_alternative((a11, a12, a22), (g1, g2), c,
+                                                  est[B_X + i], h[_H_AXIS[i]], cnt, n, noise2)
+                if fit is not None:
+                    z, hi, rho, j_min = fit
+                    sigma2 = max(j_min * n / (n - 1.0), noise2)
+                    var_k = sigma2 / (n * a11)
             if var_k > (max_k_err * z[0]) ** 2:
                 continue
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(pa[i], va[i], fa[i], z[0], z[1])  # eq. (9)
             est[HAS_X + i] = 1.0
             # (No residual degrees of freedom and no stated noise: unknown.)
+            anchored = n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0
+            sigma2 = sigma2 if n > 2.0 or noise2 > 0.0 else math.nan
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
-                sigma2 if n > 2.0 or noise2 > 0.0 else math.nan, n, a11, a12, a22, z[0],
-                pa[i] - est[PE_X + i], va[i], n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0)
+                sigma2, n, a11, a12, a22, z[0], pa[i] - est[PE_X + i], va[i], anchored) \
+                if rho is not None else held_damping_standard_errors(
+                    sigma2, n, a11, z[0], pa[i] - est[PE_X + i], anchored)
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0
         return total
@@ -542,7 +606,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             a11, a12, a22 = spp / n, spv / n, svv / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          est[HAS_X + i] == 0.0, cnt)
+                                          est[HAS_X + i] == 0.0, cnt, est[HAS_X + i] == 0.0)
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold
@@ -557,15 +621,28 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # samples fit exactly and look certain).
             if est[HAS_X + i] == 0.0 and (
                     (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
-                    or sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2):
-                continue
+                    or sigma2 / (n * a11 * (1.0 if rho is None else 1.0 - rho * rho))
+                    > (max_k_err * z[0]) ** 2):
+                if rho is None or (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF):
+                    continue
+                fit = self._first_fit_alternative((a11, a12, a22), (g1, g2), c,
+                                                  est[B_X + i], h[_H_AXIS[i]], cnt, n, noise2)
+                if fit is None:
+                    continue
+                z, hi, rho, j_min = fit
+                residual = j_min * n / (n - 2.0)
+                sigma2 = max(residual, noise2)
+                if sigma2 / (n * a11) > (max_k_err * z[0]) ** 2:
+                    continue
             # Once accepted, every fit is published: it holds all the data the
             # earlier ones held, and more.
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(mp, mv, mf, z[0], z[1])  # eq. (9)
             est[HAS_X + i] = 1.0
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
-                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n)
+                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n) \
+                if rho is not None else held_damping_standard_errors(
+                    sigma2, n, a11, z[0], mp - est[PE_X + i], n)
             stats[o + _RESIDUAL_VARIANCE] = residual if n > 3.0 else 0.0
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0

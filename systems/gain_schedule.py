@@ -205,8 +205,21 @@ def force_bandwidth(bandwidth, k, b):
     return min(bandwidth, k / b) if b > 0 else bandwidth
 
 
+def speed_limited_bandwidth(bandwidth, k, force_step, max_speed, damping_ratio):
+    """min(w, v_max k / (|dF| w t_b(w, zeta))): the loop moves the probe by
+    dx = dF / k for a force step dF, and its step response's peak speed is
+    dx w^2 t_b(w, zeta) (the speed is w^2 dx times the impulse response,
+    whose peak is braking_time), = dx w / e at zeta = 1. A bandwidth set for
+    stiff surfaces would move a soft one metres per second; this keeps the
+    peak at most max_speed. Off (w) when force_step is 0 or max_speed inf."""
+    if not (force_step > 0 and math.isfinite(max_speed)):
+        return bandwidth
+    return min(bandwidth, max_speed * k / (abs(force_step) * braking_time(1.0, damping_ratio)))
+
+
 def scheduled_gains(k_hat, b_hat, has_estimate, max_stiffness, mass, period,
-                    damping_ratio, bandwidth, mode="force", latency=0, implicit=False):
+                    damping_ratio, bandwidth, mode="force", latency=0, implicit=False,
+                    force_step=0.0, max_speed=math.inf):
     """The force branch's (k_p2, b_sem) on one axis: designed for the estimate
     (k, b) once it is accepted (has_estimate, k finite and > 0), for the
     stiffest expected environment (max_stiffness, b = 0) before that, so that
@@ -215,13 +228,17 @@ def scheduled_gains(k_hat, b_hat, has_estimate, max_stiffness, mass, period,
     damping, which enters the loop as (1 + k_p2) b, is not amplified, and
     b_sem = 2 zeta sqrt(M k_max) at most, the least damping that holds the
     stiffest surface; k above max_stiffness is taken as
-    max_stiffness; at the bandwidth force_bandwidth (no force overshoot from
-    the environment's damping); then limited by the stability conditions."""
+    max_stiffness; with an estimate, at most speed_limited_bandwidth (a step
+    of force_step moves the probe at most max_speed), then at the bandwidth
+    force_bandwidth (no force overshoot from the environment's damping);
+    then limited by the stability conditions."""
     ok = has_estimate and math.isfinite(k_hat) and k_hat > 0
     k = min(k_hat, max_stiffness) if ok else max_stiffness
     b = b_hat if ok and math.isfinite(b_hat) and b_hat > 0 else 0.0
     if not ok:  # the stiffest surface at its own frequency: 1 + k_p2 <= 1
         bandwidth = pre_estimate_bandwidth(bandwidth, max_stiffness, mass)
+    else:
+        bandwidth = speed_limited_bandwidth(bandwidth, k, force_step, max_speed, damping_ratio)
     kp2, b_sem = design_gains(k, b, mass, force_bandwidth(bandwidth, k, b), damping_ratio)
     return limit_gains(k, b, mass, period, kp2, b_sem, mode, latency, implicit)
 

@@ -20,7 +20,7 @@ ControllerParameters = namedview("ControllerParameters", ["mass"] + axis_fields(
 # Parameter vector 1: the gain schedule and the guarded approach.
 ScheduleParameters = namedview("ScheduleParameters", [
     "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"]
-    + axis_fields("max_approach_speed"))
+    + axis_fields("max_approach_speed") + ["max_contact_speed"] + axis_fields("force_step"))
 # The discrete state (period > 0): the sample's outputs.
 ControllerState = namedview("ControllerState", axis_fields("control_force") + ["mode"]
                             + axis_fields("velocity_command"))
@@ -36,6 +36,8 @@ _ZETA, _BANDWIDTH, _K_MAX, _T = (
     field_index(ScheduleParameters, name) for name in (
         "damping_ratio", "target_bandwidth", "max_expected_stiffness", "schedule_period"))
 _V_MAX = axis_slice(ScheduleParameters, "max_approach_speed")
+_V_CONTACT = field_index(ScheduleParameters, "max_contact_speed")
+_FORCE_STEP_X = field_index(ScheduleParameters, "force_step_x")
 _FC, _VELOCITY = (axis_slice(ControllerState, name)
                   for name in ("control_force", "velocity_command"))
 _MODE = field_index(ControllerState, "mode")
@@ -145,7 +147,10 @@ class HybridController(LeafSystem):
     b_sem (replacing b_f + b_v) placing the sampled contact loop at
     target_bandwidth with damping_ratio. Until an axis's has_estimate is 1
     (the estimator has accepted an estimate from its contact data) the gains
-    assume max_expected_stiffness. The loop is modelled as
+    assume max_expected_stiffness. With an estimate the bandwidth is also
+    limited so that a step of force_step (per axis, N; typically |F_d|)
+    moves the probe at most max_contact_speed (m/s; inf: off;
+    gain_schedule.speed_limited_bandwidth). The loop is modelled as
     schedule_mode (one of SCHEDULE_MODES) "force" (the command is a force;
     latency 0 with period 0, else one period) or "speed" (the velocity
     command of the speed-control mode, one period of latency), sampled
@@ -163,7 +168,8 @@ class HybridController(LeafSystem):
     b_f, lam (lambda) and b_v_max per axis; implicit_damping, 0 or 1);
     vector 1 is ScheduleParameters (damping ratio, target bandwidth in rad/s with the
     default resolved, max expected stiffness in N/m, schedule period in s,
-    max approach speed per axis in m/s). Discrete state (period > 0): ControllerState, [F_c (3),
+    max approach speed per axis in m/s, max contact speed in m/s, force step
+    per axis in N). Discrete state (period > 0): ControllerState, [F_c (3),
     mode (1), velocity command (3)].
     """
 
@@ -171,7 +177,8 @@ class HybridController(LeafSystem):
                  implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0,
                  gain_schedule="paper", damping_ratio=1.0, target_bandwidth=0.0,
                  max_expected_stiffness=1e6, schedule_period=None, schedule_mode=None,
-                 max_approach_speed=(math.inf, math.inf, math.inf)):
+                 max_approach_speed=(math.inf, math.inf, math.inf),
+                 max_contact_speed=math.inf, force_step=(0.0, 0.0, 0.0)):
         super().__init__()
         if not mass > 0:
             raise ValueError("mass must be > 0")
@@ -204,13 +211,16 @@ class HybridController(LeafSystem):
             raise ValueError("max_approach_speed must be > 0 (inf: off)")
         if np.any(np.isfinite(v_max) & ~(np.broadcast_to(np.asarray(kd, float), (3,)) > 0)):
             raise ValueError("kd must be > 0 on an axis with a max_approach_speed")
+        if not max_contact_speed > 0:
+            raise ValueError("max_contact_speed must be > 0 (inf: off)")
         self._gains = self.DeclareNumericParameter(BasicVector(vector(
             ControllerParameters, mass=mass, kp1=kp1, kd=kd, kp2=kp2, bf=bf, lam=lam,
             bv_max=bv_max, implicit_damping=1.0 if implicit_damping else 0.0)))
         self._schedule = self.DeclareNumericParameter(BasicVector(vector(
             ScheduleParameters, damping_ratio=damping_ratio, target_bandwidth=target_bandwidth,
             max_expected_stiffness=max_expected_stiffness, schedule_period=T,
-            max_approach_speed=v_max)))
+            max_approach_speed=v_max, max_contact_speed=max_contact_speed,
+            force_step=np.abs(np.broadcast_to(np.asarray(force_step, float), (3,))))))
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._force = self.DeclareVectorInputPort("measured_force", 3)
         self._contact = self.DeclareVectorInputPort("contact", 1)
@@ -295,15 +305,17 @@ class HybridController(LeafSystem):
         prm = context.get_numeric_parameter(self._schedule).value().tolist()
         k, b = self._k.Eval(context).tolist(), self._b.Eval(context).tolist()
         has = self._has.Eval(context).tolist()
-        gains = [self.axis_gains(prm, mass, implicit, k[i], b[i], has[i]) for i in range(3)]
+        gains = [self.axis_gains(prm, mass, implicit, k[i], b[i], has[i], i) for i in range(3)]
         return [force_control(fd[i], f[i] if math.isfinite(f[i]) else fd[i], gains[i][0],
                               gains[i][1], x[3 + i]) for i in range(3)], 1.0, \
             [g[1] for g in gains]
 
-    def axis_gains(self, schedule, mass, implicit, k, b, has):
-        """One axis's (k_p2, b_sem) with gain_schedule "estimate": scheduled_gains
-        of the estimate (k, b), has_estimate `has`, under the ScheduleParameters
-        `schedule` (a list), the mass and implicit_damping (a bool)."""
+    def axis_gains(self, schedule, mass, implicit, k, b, has, axis):
+        """Axis `axis`'s (k_p2, b_sem) with gain_schedule "estimate":
+        scheduled_gains of the estimate (k, b), has_estimate `has`, under the
+        ScheduleParameters `schedule` (a list), the mass and implicit_damping
+        (a bool)."""
         return _scheduled(float(k), float(b), has > 0.5, schedule[_K_MAX], mass, schedule[_T],
                           schedule[_ZETA], schedule[_BANDWIDTH], self.schedule_mode,
-                          self.schedule_latency, implicit)
+                          self.schedule_latency, implicit, schedule[_FORCE_STEP_X + axis],
+                          schedule[_V_CONTACT])

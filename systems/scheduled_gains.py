@@ -24,9 +24,9 @@ class ScheduledGains(LeafSystem):
     gains (6) is [k_p2 (3), b_sem (3)]. The output depends on these inputs
     alone: the estimator holds them between its updates, so a consumer
     sampling every plant step reuses the cached gains and the schedule is
-    computed once per estimator period. `gains_of(k, b, has)` is the
-    per-axis schedule (k, b, has floats; returns (k_p2, b_sem)), e.g. a
-    HybridController's `scheduled_gains`.
+    computed once per estimator period. `gains_of(k, b, has, axis)` is the
+    per-axis schedule (k, b, has floats, axis 0-2; returns (k_p2, b_sem)),
+    e.g. a HybridController's `axis_gains`.
     """
 
     def __init__(self, gains_of):
@@ -42,5 +42,5 @@ class ScheduledGains(LeafSystem):
 
     def _calc(self, context, output):
         k, b, has = (p.Eval(context).tolist() for p in (self._k, self._b, self._has))
-        gains = [self._gains_of(k[i], b[i], has[i]) for i in range(3)]
+        gains = [self._gains_of(k[i], b[i], has[i], i) for i in range(3)]
         output.set_value(np.array([g[0] for g in gains] + [g[1] for g in gains]))

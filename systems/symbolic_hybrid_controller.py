@@ -159,8 +159,9 @@ class SymbolicHybridController(Diagram):
         sources = [gains.get_output_port()]
         if estimate:
             scheduler = builder.AddNamedSystem("scheduled_gains", ScheduledGains(
-                lambda k, b, has: reference.axis_gains(
-                    schedule.tolist(), prm[_MASS], bool(prm[_IMPLICIT] > 0.5), k, b, has)))
+                lambda k, b, has, axis: reference.axis_gains(
+                    schedule.tolist(), prm[_MASS], bool(prm[_IMPLICIT] > 0.5), k, b, has,
+                    axis)))
             sources.append(scheduler.GetOutputPort("gains"))
         mux = builder.AddNamedSystem("inputs", Multiplexer(
             [port.size() for port in sources] + [len(xs) for xs in port_vars.values()]))

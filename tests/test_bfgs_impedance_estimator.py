@@ -332,3 +332,55 @@ def test_cumulative_keeps_its_statistics_across_a_lost_contact():
         assert np.all(h.out("has_estimate") == float(fitted)), mode
         if fitted:
             np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+
+
+@pytest.mark.parametrize("mode", ["windowed", "cumulative"])
+def test_a_creep_fits_k_alone_until_the_motion_identifies_b(mode):
+    # A loop creeping into the surfaces moves as p' = alpha - gamma p: any
+    # (k, b) with k - b gamma fixed fits, so b is held at the prior (0).
+    h = Harness(mode=mode)
+    gamma, n = 2.0, 60
+    t = np.arange(n) * 1e-3
+    d = 1e-3 * (1.0 - np.exp(-gamma * t))[:, None] * np.array([1.0, 0.5, 0.3])
+    p, v = PE + 1e-4 + d, gamma * (1e-3 * np.array([1.0, 0.5, 0.3]) - d)
+    f = K * (p - PE) + B * v
+    for i in range(n):
+        h.step(f[i], p[i], v[i])
+    assert np.all(h.out("has_estimate") == 1.0)
+    np.testing.assert_array_equal(h.out("damping"), 0.0)
+    # k - b gamma is what the creep shows: k is off by b gamma / k.
+    np.testing.assert_allclose(h.out("stiffness"), K - B * gamma, rtol=1e-6)
+    assert np.all(np.isnan(h.out("damping_std")))
+    # Motion that separates them: a deceleration; then (k, b) are both fitted.
+    f2, p2, v2 = kv_samples(60, depth=2e-3)
+    for i in range(60):
+        h.step(f2[i], p2[i], v2[i])
+    if mode == "windowed":
+        np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-3)
+        np.testing.assert_allclose(h.out("damping"), B, rtol=1e-2)
+    else:  # both fits share the cumulative cost: the creep's samples stay in it
+        assert np.all(h.out("damping") > 0.5 * B)
+    assert np.all(np.isfinite(h.out("damping_std")))
+
+
+def test_a_noisy_creep_gives_k_with_b_held_when_b_explains_nothing():
+    # The UR10's case: a loop creeping at mm/s into a 1e4 N/m plate, read at
+    # 100 Hz with 0.15 N noise. The (k, b) fit cannot pin k down (p' follows p);
+    # adding b does not lower the cost significantly, so k alone is fitted.
+    rng = np.random.default_rng(7)
+    k, b, gamma, n = 1e4, 20.0, 1.2, 60
+    est = EstimatorHarness(BfgsImpedanceEstimator, force_noise_std=0.15,
+                           max_stiffness_error=0.02)
+    t = np.arange(n) * 1e-2
+    d = 4e-3 * (1.0 - np.exp(-gamma * t))[:, None] * np.ones(3)
+    p, v = PE + 5e-4 + d, gamma * (4e-3 - d)
+    f = k * (p - PE) + b * v + rng.normal(0.0, 0.15, (n, 3))
+    for i in range(n):
+        est.step(f[i], p[i], v[i])
+    assert np.all(est.out("has_estimate") == 1.0)
+    np.testing.assert_array_equal(est.out("damping"), 0.0)
+    # Within its standard error (the window's first passage of the gate).
+    error = np.abs(est.out("stiffness") - (k - b * gamma))
+    assert np.all(error <= 4.0 * est.out("stiffness_std")), (error, est.out("stiffness_std"))
+    np.testing.assert_allclose(est.out("stiffness"), k - b * gamma, rtol=0.1)
+    assert np.all(np.isnan(est.out("damping_std")))

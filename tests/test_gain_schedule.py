@@ -231,3 +231,67 @@ def test_a_ur10_environment_stiffer_than_the_schedule_expects_is_refused():
     with pytest.raises(StiffnessLimitError, match=r"^controller\.max_expected_stiffness: must "
                        r"be at least the aluminium_plate model's k = 9425 N/m"):
         build_station(scenario)
+
+
+@pytest.mark.parametrize("zeta", [0.7, 1.0, 1.5])
+def test_speed_limited_bandwidth_caps_the_step_response_peak_speed(zeta):
+    k, step, v_max = 1e3, 50.0, 0.25
+    w = gs.speed_limited_bandwidth(2500.0, k, step, v_max, zeta)
+    assert w < 2500.0
+    # The designed loop M x'' + 2 zeta w M x' + M w^2 x = M w^2 (step / k):
+    # its peak speed, integrated finely, is v_max.
+    lam = np.roots([1.0, 2 * zeta * w, w * w])
+    t = np.linspace(0, 20 / w, 200001)
+    if zeta == 1.0:
+        h = t * np.exp(-w * t)
+    else:
+        h = ((np.exp(lam[1] * t) - np.exp(lam[0] * t)) / (lam[1] - lam[0])).real
+    assert float(np.max(step / k * w * w * h)) == pytest.approx(v_max, rel=1e-6)
+    # Off without a step or a limit, and never raised.
+    assert gs.speed_limited_bandwidth(2500.0, k, 0.0, v_max, zeta) == 2500.0
+    assert gs.speed_limited_bandwidth(2500.0, k, step, math.inf, zeta) == 2500.0
+    assert gs.speed_limited_bandwidth(10.0, k, step, v_max, zeta) == 10.0
+
+
+def test_scheduled_gains_with_an_estimate_respect_the_contact_speed():
+    k, k_max, w = 1e3, 1e6, gs.default_bandwidth(T, 1.0)
+    free = gs.scheduled_gains(k, 0.0, True, k_max, M, T, 1.0, w)
+    limited = gs.scheduled_gains(k, 0.0, True, k_max, M, T, 1.0, w, force_step=50.0,
+                                 max_speed=0.25)
+    w_lim = gs.speed_limited_bandwidth(w, k, 50.0, 0.25, 1.0)
+    assert limited == pytest.approx(gs.design_gains(k, 0.0, M, w_lim, 1.0))
+    assert limited[0] < free[0]
+    # Before an estimate the limit does not apply (the k_max gains).
+    assert gs.scheduled_gains(k, 0.0, False, k_max, M, T, 1.0, w, force_step=50.0,
+                              max_speed=0.25) == gs.scheduled_gains(k, 0.0, False, k_max, M,
+                                                                    T, 1.0, w)
+
+
+def test_an_undamped_soft_surface_settles_at_the_contact_speed():
+    # 1e3 N/m, b = 0: at the force loop's full bandwidth the first fit's gains
+    # would drive the probe past the protective stop's 5 m/s.
+    fd, f, losses, logs = run_point_mass(
+        "{simulation_duration: 2.0, controller: {gain_schedule: estimate}, "
+        "environment: {stiffness: [1.0e3, 1.0e3, 1.0e3], damping: [0.0, 0.0, 0.0]}}")
+    assert logs["time"][-1] == pytest.approx(2.0)  # no protective stop
+    speed = np.abs(logs["state"][:, 3:])
+    contact = int(np.argmax(np.abs(logs["true_force"]).sum(axis=1) > 0))
+    assert speed[contact + 50:].max() <= 0.25 * 1.05
+    last = logs["time"] >= logs["time"][-1] - 0.05
+    assert np.all(np.abs(f[last] - fd) <= 0.02 * fd)
+    assert losses.tolist() == [0, 0, 0]
+
+
+@pytest.mark.parametrize("switch, drops", [("flag", 13), ("hold", 1)])
+def test_contact_switch_on_a_soft_damped_surface(switch, drops):
+    # 1e3 N/m, 25 N s/m: the damping part of the force at detection vanishes
+    # under braking and the reading falls under beta with the probe inside.
+    fd, f, losses, logs = run_point_mass(
+        "{simulation_duration: 1.5, controller: {gain_schedule: estimate, "
+        f"contact_switch: {switch}}}, "
+        "environment: {stiffness: [1.0e3, 1.0e3, 1.0e3], damping: [25.0, 25.0, 25.0]}}")
+    for i in range(3):  # the probe never leaves a surface it touched
+        assert np.all(f[int(np.argmax(f[:, i] > 0.0)):, i] > 0.0)
+    assert losses.tolist() == [drops] * 3
+    np.testing.assert_allclose(logs["stiffness"][-1], 1e3, rtol=1e-3)
+    np.testing.assert_allclose(f[-1, :2], fd[:2], rtol=0.02)

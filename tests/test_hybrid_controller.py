@@ -202,3 +202,43 @@ def test_bad_schedule_options_are_refused():
         HybridController(**GAINS, gain_schedule="estimate")
     with pytest.raises(ValueError, match="kd"):
         HybridController(**{**GAINS, "kd": [0.0, 1.0, 1.0]}, max_approach_speed=0.1)
+
+
+def test_contact_latch_holds_past_the_detection_point_and_matches_its_reference():
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+    from pydrake.systems.primitives import ConstantVectorSource, VectorLogSink
+
+    from systems.contact_latch import ContactLatch, contact_detected
+    rng = np.random.default_rng(4)
+    n, period = 400, 1e-3
+    flag = (rng.random(n) < 0.3).astype(float)
+    p = np.cumsum(rng.normal(0.0, 1e-4, (n, 3)), axis=0)
+    fd = np.array([10.0, 20.0, 50.0])
+    from pydrake.trajectories import PiecewisePolynomial
+    from pydrake.systems.primitives import TrajectorySource
+    times = np.arange(n) * period
+    inputs = np.vstack([flag, p.T, np.zeros((3, n))])
+    builder = DiagramBuilder()
+    source = builder.AddSystem(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
+        np.append(times, n * period), np.hstack([inputs, inputs[:, -1:]]))))
+    latch = builder.AddSystem(ContactLatch(period))
+    from pydrake.systems.primitives import Demultiplexer
+    split = builder.AddSystem(Demultiplexer([1, 6]))
+    builder.Connect(source.get_output_port(), split.get_input_port())
+    builder.Connect(split.get_output_port(0), latch.GetInputPort("contact"))
+    builder.Connect(split.get_output_port(1), latch.GetInputPort("measured_state"))
+    force = builder.AddSystem(ConstantVectorSource(fd))
+    builder.Connect(force.get_output_port(), latch.GetInputPort("desired_force"))
+    log = builder.AddSystem(VectorLogSink(1, period))
+    builder.Connect(latch.GetOutputPort("contact"), log.get_input_port())
+    diagram = builder.Build()
+    simulator = Simulator(diagram)
+    simulator.AdvanceTo((n - 1) * period + 1e-9)
+    got = log.FindLog(simulator.get_context()).data()[0]
+    want = contact_detected(flag, p, fd)
+    np.testing.assert_array_equal(got[:n], want[:len(got[:n])])
+    assert want.sum() > flag.sum()  # it held somewhere
+    # Held only past the detection point along F_d.
+    held = (want > 0.5) & (flag < 0.5)
+    assert held.any()
