@@ -47,7 +47,10 @@ def random_inputs(rng):
     {"period": 0.008, "implicit_damping": True},
     {"gain_schedule": "estimate", "schedule_period": 2e-4},
     {"period": 0.008, "implicit_damping": True, "gain_schedule": "estimate"},
-], ids=["force", "guarded", "speed", "speed-implicit", "estimate", "speed-estimate"])
+    {"gain_schedule": "estimate", "schedule_period": 2e-4, "max_contact_speed": 0.05,
+     "force_step": [10.0, 20.0, 50.0]},
+], ids=["force", "guarded", "speed", "speed-implicit", "estimate", "speed-estimate",
+        "estimate-contact-speed"])
 def test_every_output_equals_the_python_controllers_bit_for_bit(options):
     """Random inputs, sample after sample (the speed mode's state carried
     on): F_c, mode and the velocity command are the same doubles."""
