@@ -2,16 +2,17 @@
 """Over which environment stiffness does the experiments' 0.01 s speed loop settle,
 with the paper's fixed gains and with the gain schedule on the estimate?
 
-  python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 10]
+  python scripts/stiffness_range.py [--scenario ur10_aluminium_plate] [--points 11]
                                     [--forces 10 30 50 100 150] [--out DIR] [--doc PAGE]
 
 Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
-k = E A / H) swept from about 6e3 to 3e5 N/m (the plate's 50 mm deep layer
+k = E A / H) swept from about 6e3 to 1e6 N/m (the plate's 50 mm deep layer
 carries k H, 314 N and more, far above F_d), with the paper's fixed gains,
 with the gain schedule on the estimate (told the stiffest swept k as
 max_expected_stiffness), and with the schedule and the guarded approach; prints
 per stiffness the worst force error over the last second, the overshoot, the
-contact losses after detection and the run's verdict. Then the desired
+contact losses after detection (the true force falling to zero), the reading's
+drops under the threshold and the run's verdict. Then the desired
 force swept (--forces, N) at FORCE_STIFFNESSES, with the paper's gains and
 with the schedule and the guarded approach. Writes DIR/stiffness_range.png
 and DIR/force_range.png (default out/stiffness_range) and with --doc a page.
@@ -33,9 +34,9 @@ from diagrams.run import SimulationError, simulate  # noqa: E402
 from diagrams.scenario import ScenarioError, approach_speed, load_scenario  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
-STIFFNESS = (6.2832e3, 3.0e5)  # N/m, the swept range
+STIFFNESS = (6.2832e3, 1.0e6)  # N/m, the swept range
 # The desired-force sweep's plate stiffnesses (N/m) and controllers.
-FORCE_STIFFNESSES = (1.0e4, 1.0e5, 3.0e5)
+FORCE_STIFFNESSES = (1.0e4, 1.0e5, 1.0e6)
 FORCE_SERIES = ("paper", "estimate, guarded")
 # The compared controllers: label -> controller overrides.
 SERIES = {
@@ -48,18 +49,22 @@ SERIES = {
 
 def measure(scenario):
     """(worst relative force error over the last second, overshoot, contact
-    losses, verdict) of one run."""
+    losses (the true force falling to zero after detection), verdict,
+    reading drops after detection) of one run."""
     try:
         station, logs, wall = simulate(scenario)
     except SimulationError as e:
-        return float("nan"), float("nan"), 0, e.verdict
+        return float("nan"), float("nan"), 0, e.verdict, 0
     summary = summarize(scenario, "stiffness_range", logs, wall, station.axes, station.truth)
     fd = scenario.controller.desired_force[2]
     t, f = logs["time"], logs["true_force"][:, 2]
     last = t >= t[-1] - 1.0
     worst = float(np.abs(f[last] - fd).max() / fd)
-    return (worst, summary["force_overshoot"][0],
-            summary["contact_losses_after_detection"][0], summary["verdict"])
+    detected = np.nan_to_num(logs["measured_force"][:, 2]) != 0.0
+    det = int(np.argmax(detected)) if detected.any() else len(t)
+    losses = int(np.count_nonzero((f[det:-1] > 0.0) & (f[det + 1:] <= 0.0)))
+    return (worst, summary["force_overshoot"][0], losses, summary["verdict"],
+            summary["contact_losses_after_detection"][0])
 
 
 def plot_worst(plt, path, series, xlabel, title):
@@ -98,7 +103,7 @@ def run_one(scenario_name, label, k, fd=None):
         # Long enough to reach the surface at the (guarded) approach speed
         # and settle for the scenario's time after it.
         reach = scenario.ur10.start_gap / approach_speed(scenario)
-        if fd is not None and reach > 0.5 * scenario.simulation_duration:
+        if reach > 0.5 * scenario.simulation_duration:
             duration = reach + scenario.simulation_duration
             scenario = load_scenario(scenario_name,
                                      text[:-1] + f", simulation_duration: {duration:.6g}}}")
@@ -108,18 +113,19 @@ def run_one(scenario_name, label, k, fd=None):
         # A force the plate model cannot hold (or the sensor cannot read) is
         # refused by validation: recorded, not run.
         print(f"{label:18s} k = {k:9.0f} N/m  F_d = {fd:5g} N  refused", flush=True)
-        return float("nan"), float("nan"), 0, "refused"
-    worst, overshoot, losses, verdict = measure(scenario)
+        return float("nan"), float("nan"), 0, "refused", 0
+    worst, overshoot, losses, verdict, drops = measure(scenario)
     print(f"{label:18s} k = {k:9.0f} N/m" + (f"  F_d = {fd:5g} N" if fd is not None else "")
           + f"  worst force error over the last second {100 * worst:7.1f} %  overshoot "
-          f"{100 * overshoot:6.1f} %  contact losses {losses:4d}  verdict {verdict}", flush=True)
-    return worst, overshoot, losses, verdict
+          f"{100 * overshoot:6.1f} %  contact losses {losses:4d}  reading drops {drops:4d}  "
+          f"verdict {verdict}", flush=True)
+    return worst, overshoot, losses, verdict, drops
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="ur10_aluminium_plate")
-    parser.add_argument("--points", type=int, default=10)
+    parser.add_argument("--points", type=int, default=11)
     parser.add_argument("--forces", type=float, nargs="+", default=[10, 30, 50, 100, 150])
     parser.add_argument("--out", default="out/stiffness_range")
     parser.add_argument("--doc", help="write the page here (e.g. docs/stiffness_range.md)")
@@ -168,12 +174,19 @@ def main():
             f"(`max_expected_stiffness` {STIFFNESS[1]:g} N/m, the stiffest swept); and the "
             "schedule with `guarded_approach: true` (the approach slowed so that the impact "
             "bound beta + k v (T + latency) stays below F_d; docs/controller.md). Worst error: "
-            "the true force's largest deviation from F_d over the last second.", "",
-            "| k [N/m] | " + " | ".join(f"{label}: worst, overshoot, losses, verdict"
+            "the true force's largest deviation from F_d over the last second. Where the "
+            "guarded approach needs more than half the scenario's duration to cover "
+            "`ur10.start_gap`, the run is that much longer. Contact losses: the true force "
+            "falling to zero after detection (the probe leaving the plate); reading drops: the "
+            "thresholded reading falling back to zero with the probe still pressing. The sweep "
+            "starts at 6.28e3 N/m because the plate's 50 mm compliant layer must carry 300 N "
+            "(k H, models/README.md): softer plates are refused, and the balloons "
+            "(docs/balloon.md) are the soft surfaces.", "",
+            "| k [N/m] | " + " | ".join(f"{label}: worst, overshoot, losses, drops, verdict"
                                        for label in SERIES) + " |",
             "|---|" + "---|" * len(SERIES)]
         for i, k in enumerate(stiffnesses):
-            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[4]}"
+            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[5]}, {r[4]}"
                      for r in (rows[label][i] for label in SERIES)]
             lines.append(f"| {k:.3g} | " + " | ".join(cells) + " |")
         lines += ["", "![stiffness range](figures/ur10_stiffness_range.png)", "",
@@ -181,18 +194,16 @@ def main():
                   f"F_d from {min(args.forces):g} to {max(args.forces):g} N on plates of "
                   + ", ".join(f"{k:.0e}" for k in FORCE_STIFFNESSES)
                   + " N/m, with the paper's gains and with the schedule and the guarded "
-                  "approach (`max_expected_stiffness` as above). Where the guarded approach "
-                  "needs more than half the scenario's duration to cover `ur10.start_gap`, "
-                  "the run is that much longer.", "",
+                  "approach (`max_expected_stiffness` as above).", "",
                   "| F_d [N] | " + " | ".join(f"{label}, k = {k:.0e}"
                                              for label, k in forces) + " |",
                   "|---|" + "---|" * len(forces)]
         for i, fd in enumerate(args.forces):
-            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[4]}"
+            cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[5]}, {r[4]}"
                      for r in (data[i] for data in forces.values())]
             lines.append(f"| {fd:g} | " + " | ".join(cells) + " |")
         lines += ["", "Each cell: worst error over the last second, overshoot, contact losses, "
-                  "verdict.", "", "![force range](figures/ur10_force_range.png)", ""]
+                  "reading drops, verdict.", "", "![force range](figures/ur10_force_range.png)", ""]
         Path(args.doc).write_text("\n".join(lines))
         print(f"wrote {args.doc}", file=sys.stderr)
     return 0
