@@ -106,14 +106,19 @@ ur10_aluminium_plate:
     bias_walk_std: [0.1, 0.1, 0.1]
     quantum: 0.01
     range: 200.0
+  # The whole contact's cost: over sensor seeds 0-7 and 100-107 its k and b
+  # end nearer the truth than any window's, within their standard errors.
+  # epsilon bounds the published estimate's distance from the data's
+  # minimiser (relative); at 0.1 each fit stopped where the first one
+  # stood while its standard error shrank (docs/design.md).
   estimator:
     type: bfgs
-    mode: windowed
+    mode: cumulative
     period: 0.01
     z0: [1000.0, 0.0]
     delta1: 0.1
     delta2: 0.5
-    epsilon: 0.1
+    epsilon: 1.0e-3
     window: 20
     force_noise_std: 0.15
     max_stiffness_error: 0.02

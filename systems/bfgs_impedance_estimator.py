@@ -32,11 +32,15 @@ BfgsCounters = namedview("BfgsCounters", axis_fields("contact_samples") + [
 # The cumulative mode's sufficient statistics per axis (state group 5): the
 # number of contact samples, the means of F, p, p' and the sums of products
 # of their deviations from the means (Welford), the change test's running
-# sum of squared standardised residuals and its count, and the residual
-# variance of the last accepted fit.
+# sum of squared standardised residuals and its count, the residual
+# variance of the last accepted fit, the previous sample (F, p, p') and the
+# lag-one sums of products of deviations l_xy = sum_t (x_t - x_m)(y_{t-1} -
+# y_m) (x, y in F, p, p'), from which the residuals' and the regressors'
+# serial correlation follow (lag_one_inflation).
 ContactStatistics, _STATS_AXIS = per_axis_view("ContactStatistics", (
     "n", "mean_f", "mean_p", "mean_v", "s_ff", "s_fp", "s_fv", "s_pp", "s_pv", "s_vv",
-    "test_sum", "test_count", "residual_variance"))
+    "test_sum", "test_count", "residual_variance", "last_f", "last_p", "last_v",
+    "l_ff", "l_fp", "l_fv", "l_pf", "l_pp", "l_pv", "l_vf", "l_vp", "l_vv"))
 _STATS_SIZE = len(ContactStatistics.get_fields()) // 3
 # The change test waits for this many degrees of freedom of the residual
 # variance (its relative standard error sqrt(2 / dof), 26 %, is then small
@@ -58,7 +62,11 @@ _FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW, _RESTARTS = (
     field_index(BfgsCounters, name)
     for name in ("fits", "iterations", "rejected", "outliers_in_a_row", "restarts"))
 (_N, _MEAN_F, _MEAN_P, _MEAN_V, _S_FF, _S_FP, _S_FV, _S_PP, _S_PV, _S_VV, _TEST_SUM,
- _TEST_COUNT, _RESIDUAL_VARIANCE) = range(_STATS_SIZE)  # within an axis's statistics
+ _TEST_COUNT, _RESIDUAL_VARIANCE) = range(13)  # within an axis's statistics
+_LAST, _LAG = 13, 16  # the previous sample (3) and the lag-one sums (9)
+# The largest product of lag-one correlations the inflation uses: a factor
+# (1 + r) / (1 - r) of at most 99 on a variance.
+_MAX_LAG_PRODUCT = 0.98
 # The window's rows: the x row of F, p and p' (axis i's is that + i).
 _F_ROW, _P_ROW, _V_ROW = 0, 3, 6
 
@@ -68,7 +76,44 @@ def surface_from_force(p, v, force, k, b):
     return p - (force - b * v) / k
 
 
-def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
+def lag_one_inflation(k, b, s, lag):
+    """Factors on the least-squares variances of k, b and the mean force for
+    serially correlated residuals, from the data's own lag-one correlations.
+
+    s = (s_ff, s_fp, s_fv, s_pp, s_pv, s_vv) are the sums of products of the
+    deviations of F, p, p' from their means; lag = (l_ff, l_fp, l_fv, l_pf,
+    l_pp, l_pv, l_vf, l_vp, l_vv) the lag-one sums l_xy = sum_t (x_t -
+    x_m)(y_{t-1} - y_m). The residual r = F - k p - b p' - c has lag-one
+    correlation rho_r = w'L w / w'S w, w = (1, -k, -b); the regressor of k
+    with p' partialled out, p - (s_pv / s_vv) p', has rho_p, and that of b,
+    p' - (s_pv / s_pp) p, rho_v. For AR(1) residuals and regressors the
+    variance of a slope grows by (1 + rho_r rho_x) / (1 - rho_r rho_x) and
+    that of the mean by (1 + rho_r) / (1 - rho_r) (Bartlett's correction);
+    each factor is at least 1 (white residuals: the iid variances), with
+    the products of correlations capped at _MAX_LAG_PRODUCT."""
+    sff, sfp, sfv, spp, spv, svv = s
+    lff, lfp, lfv, lpf, lpp, lpv, lvf, lvp, lvv = lag
+    r0 = (sff - 2.0 * (k * sfp + b * sfv) + k * k * spp + 2.0 * k * b * spv + b * b * svv)
+    r1 = (lff - k * (lfp + lpf) - b * (lfv + lvf) + k * k * lpp + k * b * (lpv + lvp)
+          + b * b * lvv)
+    if not (r0 > 0.0 and spp > 0.0 and svv > 0.0):
+        return 1.0, 1.0, 1.0
+    rho_r = r1 / r0
+
+    def factor(rho):
+        product = min(max(rho, -1.0), 1.0) * rho_r
+        product = min(product, _MAX_LAG_PRODUCT)
+        return max((1.0 + product) / (1.0 - product), 1.0)
+
+    bp, bv = spv / svv, spv / spp
+    xp0, xv0 = spp - bp * spv, svv - bv * spv
+    rho_p = (lpp - bp * (lpv + lvp) + bp * bp * lvv) / xp0 if xp0 > 0.0 else 0.0
+    rho_v = (lvv - bv * (lvp + lpv) + bv * bv * lpp) / xv0 if xv0 > 0.0 else 0.0
+    return factor(rho_p), factor(rho_v), factor(1.0)
+
+
+def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples,
+                    inflation=(1.0, 1.0, 1.0)):
     """Least-squares standard errors of (k, b, p_e) for the fit of
     F = k p + b p' + c with residual variance sigma2, where n A, A = [[a11,
     a12], [a12, a22]], is the sum of the outer products of the position and
@@ -76,14 +121,18 @@ def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
     velocity v) is the mean of anchor_samples samples. (k, b) have
     covariance sigma2 (n A)^-1; p_e = p - (F - b p') / k (eq. 9) at the anchor
     moves with its F (sigma2 / anchor_samples; about the means uncorrelated
-    with the slopes), with k (by depth / k) and with b (by v / k)."""
+    with the slopes), with k (by depth / k) and with b (by v / k).
+    inflation = (f_k, f_b, f_m) multiplies the variances of k, b and the
+    anchor's F (lag_one_inflation; their covariance by sqrt(f_k f_b))."""
     det = a11 * a22 - a12 * a12
     if not (n > 0 and det > 0 and k > 0):
         return math.nan, math.nan, math.nan
     s = sigma2 / (n * det)
-    vk, vkb, vb = s * a22, -s * a12, s * a11
+    fk, fb, fm = inflation
+    vk, vkb, vb = s * a22 * fk, -s * a12 * math.sqrt(fk * fb), s * a11 * fb
     gk, gb = depth / k, v / k
-    vpe = sigma2 / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb + gb * gb * vb
+    vpe = (sigma2 * fm / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb
+           + gb * gb * vb)
     return math.sqrt(vk), math.sqrt(vb), math.sqrt(max(vpe, 0.0))
 
 
@@ -504,7 +553,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             fi, pi, vi = f[i], p[i], v[i]
             # The axis's statistics as locals (ContactStatistics' order).
             (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
-             res_var) = stats[o:o + _STATS_SIZE]
+             res_var) = stats[o:o + _LAST]
             if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
@@ -520,6 +569,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 if test_count >= prm[_CHANGE_SAMPLES]:
                     if test_sum > prm[_CHANGE_THRESHOLD]:  # restart
                         n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
+                        stats[o + _LAG:o + _STATS_SIZE] = [0.0] * 9
                         cnt[_RESTARTS] += 1.0
                     test_sum = test_count = 0.0
             # Welford: the means and the sums of products of deviations.
@@ -533,8 +583,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             spp += dp * ep
             spv += dp * ev
             svv += dv * ev
-            stats[o:o + _STATS_SIZE] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
-                                        test_count, res_var)
+            if n > 1.0:  # the lag-one sums, about the current means
+                lf, lp, lv = (stats[o + _LAST] - mf, stats[o + _LAST + 1] - mp,
+                              stats[o + _LAST + 2] - mv)
+                lag = stats[o + _LAG:o + _STATS_SIZE]
+                stats[o + _LAG:o + _STATS_SIZE] = (
+                    lag[0] + ef * lf, lag[1] + ef * lp, lag[2] + ef * lv,
+                    lag[3] + ep * lf, lag[4] + ep * lp, lag[5] + ep * lv,
+                    lag[6] + ev * lf, lag[7] + ev * lp, lag[8] + ev * lv)
+            stats[o:o + _LAG] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
+                                 test_count, res_var, fi, pi, vi)
             cnt[_CONTACT_SAMPLES.start + i] = n
             if n < 3.0:
                 continue  # fewer than three contact samples: nothing to fit yet
@@ -564,8 +622,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(mp, mv, mf, z[0], z[1])  # eq. (9)
             est[HAS_X + i] = 1.0
+            # Serially correlated residuals (the loop feeds the sensor's noise
+            # and bias walk back into the regressors) hold fewer independent
+            # samples than n: the variances grow by their lag-one factors.
+            inflation = lag_one_inflation(z[0], z[1], (sff, sfp, sfv, spp, spv, svv),
+                                          stats[o + _LAG:o + _STATS_SIZE])
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
-                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n)
+                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n, inflation)
             stats[o + _RESIDUAL_VARIANCE] = residual if n > 3.0 else 0.0
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0

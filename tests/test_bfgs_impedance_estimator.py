@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from estimator_harness import FD, EstimatorHarness
+from systems import bfgs_impedance_estimator
 from systems.bfgs_impedance_estimator import (BfgsCounters, BfgsImpedanceEstimator,
                                               InverseHessian)
 from systems.named_vectors import axis_slice
@@ -281,6 +282,68 @@ def test_cumulative_uses_the_whole_contact_and_beats_the_window():
     med = {mode: np.median(e) for mode, e in errors.items()}
     assert med["cumulative"] < 0.25 * med["windowed"], med
     assert np.mean(inside) >= 0.95  # 60 axis-runs; 0.997 expected
+
+
+def coloured_press(n, rng, sigma=0.1, rho=0.8):
+    """noisy_press's samples with AR(1) force noise of lag-one correlation
+    rho (stationary standard deviation sigma) in place of white noise."""
+    f, p, v = noisy_press(n, rng, sigma=0.0)
+    e = np.empty_like(f)
+    e[0] = rng.normal(scale=sigma, size=3)
+    for i in range(1, n):
+        e[i] = rho * e[i - 1] + rng.normal(scale=sigma * np.sqrt(1.0 - rho * rho), size=3)
+    return f + e, p, v
+
+
+@pytest.mark.parametrize("inflated", [True, False])
+def test_cumulative_standard_errors_are_honest_under_coloured_noise(inflated, monkeypatch):
+    """With serially correlated noise the least-squares (iid) standard errors
+    are too small: the truth lay within three of them in 41 to 50 of 60
+    axis-runs (k, b, p_e). Inflated by the residuals' and regressors' own
+    lag-one correlations (eq. 8's fit, Bartlett's AR(1) factor) it lies within
+    three in at least 57 of 60 (0.997 expected)."""
+    if not inflated:
+        monkeypatch.setattr(bfgs_impedance_estimator, "lag_one_inflation",
+                            lambda *args: (1.0, 1.0, 1.0))
+    inside = []
+    for seed in range(20):
+        f, p, v = coloured_press(400, np.random.default_rng(seed))
+        h = Harness(mode="cumulative", force_noise_std=0.1, max_stiffness_error=0.2)
+        h.run(f, p, v)
+        inside += [np.abs(h.out("stiffness") - K) <= 3.0 * h.out("stiffness_std"),
+                   np.abs(h.out("damping") - B) <= 3.0 * h.out("damping_std"),
+                   np.abs(h.out("surface_position") - PE)
+                   <= 3.0 * h.out("surface_position_std")]
+    coverage = np.mean(inside, axis=1).reshape(20, 3).mean(axis=0)  # k, b, p_e
+    if inflated:
+        assert np.all(coverage >= 0.95), coverage
+    else:
+        assert np.all(coverage < 0.9), coverage
+
+
+def test_lag_one_inflation_is_one_for_white_residuals_and_grows_with_correlation():
+    rng = np.random.default_rng(0)
+    n = 20000
+    p = np.cumsum(rng.normal(size=n)) * 1e-3  # a regressor correlated in time
+    v = rng.normal(size=n) * 1e-2
+
+    def factors(noise):
+        f = 1e3 * p + 5.0 * v + noise
+        d = [x - x.mean() for x in (f, p, v)]
+        s = [d[i] @ d[j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+        lag = [d[i][1:] @ d[j][:-1] for i in range(3) for j in range(3)]
+        return bfgs_impedance_estimator.lag_one_inflation(1e3, 5.0, s, lag)
+
+    white = factors(rng.normal(size=n))
+    np.testing.assert_allclose(white, 1.0, atol=0.05)
+    e = np.zeros(n)
+    w = rng.normal(size=n)
+    for i in range(1, n):
+        e[i] = 0.5 * e[i - 1] + w[i]
+    fk, fb, fm = factors(e)
+    # AR(1) residuals (0.5): the mean's variance grows by (1 + 0.5) / (1 - 0.5) = 3;
+    # k's regressor is a random walk (lag-one correlation near 1), b's white.
+    assert 2.5 < fm < 3.5 and 2.5 < fk < 3.5 and fb < 1.1
 
 
 def test_cumulative_restarts_when_the_environment_changes():

@@ -38,6 +38,22 @@ def test_plate_estimate_with_its_standard_errors():
     assert np.all(np.isnan(logs["stiffness_std"][~has, 2]))
 
 
+def test_plate_estimates_over_seeds_within_target_and_their_standard_errors():
+    """The plate's whole-contact fit over sensor seeds 0-3 at the scenario's
+    noise: b within 5 % (median), k within 2 %, the truth within three
+    standard errors on every run (docs/design.md measures 16 seeds)."""
+    k_err, b_err = [], []
+    for seed in range(4):
+        s, _ = final("ur10_aluminium_plate", "{sensor: {seed: %d}}" % seed)
+        est, truth = s["estimate"], s["truth"]
+        for key in ("k", "b", "p_e"):
+            assert abs(est[key][0] - truth[key][0]) <= 3.0 * est[key + "_std"][0], (seed, key)
+        k_err.append(abs(relative(s, "k")[0]))
+        b_err.append(abs(relative(s, "b")[0]))
+    assert np.median(b_err) < 0.05 and np.median(k_err) < 0.02, (b_err, k_err)
+    assert max(k_err) < 0.02
+
+
 def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
     """Noise-free with a 20 Hz sensor filter: b 164 % off with the regressors
     unfiltered, within 2 % with them through the same filter."""
