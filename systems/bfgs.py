@@ -101,3 +101,65 @@ def bfgs_minimize(cost, z, h, delta1, delta2, epsilon, max_iterations,
         z, g = z_new, g_new
         it += 1
     return z, h, it
+
+
+def bfgs_minimize_quadratic(a, g, z, h, delta1, delta2, epsilon, max_iterations,
+                            scale=(1.0, 1.0)):
+    """bfgs_minimize on J(z) = z'A z - 2 g'z, A = [[a11, a12], [a12, a22]],
+    with the cost, its gradient and the Wolfe search (eqs. 21-22) inlined:
+    the same arithmetic in the same order, so the same result to the bit,
+    without a Python call per evaluation (the estimators run it every sample,
+    per axis). Returns (z, h, iterations, J(z))."""
+    a11, a12, a22 = a
+    g1, g2 = g
+    s1, s2 = scale
+    k, b = z
+    ak = a11 * k + a12 * b
+    ab = a12 * k + a22 * b
+    value = k * ak + b * ab - 2.0 * (g1 * k + g2 * b)
+    r1, r2 = 2.0 * (ak - g1), 2.0 * (ab - g2)  # grad J
+    eps2 = epsilon * epsilon
+    inf = float("inf")
+    it = 0
+    while it < max_iterations:
+        if (r1 / s1) ** 2 + (r2 / s2) ** 2 <= eps2:
+            break
+        d1, d2 = -(h[0] * r1 + h[1] * r2), -(h[1] * r1 + h[2] * r2)  # eq. (19)
+        slope0 = d1 * r1 + d2 * r2
+        if not slope0 < 0.0:  # h lost its descent property: restart from I (scaled)
+            h = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))
+            d1, d2 = -h[0] * r1, -h[2] * r2
+            slope0 = d1 * r1 + d2 * r2
+        # The Wolfe line search (wolfe_line_search, 60 trials).
+        lo, hi, gamma = 0.0, inf, 1.0
+        for _ in range(60):
+            kn, bn = k + gamma * d1, b + gamma * d2
+            ak = a11 * kn + a12 * bn
+            ab = a12 * kn + a22 * bn
+            vn = kn * ak + bn * ab - 2.0 * (g1 * kn + g2 * bn)
+            n1, n2 = 2.0 * (ak - g1), 2.0 * (ab - g2)
+            if vn > value + delta1 * gamma * slope0:  # eq. (21) fails: too long
+                hi = gamma
+            elif d1 * n1 + d2 * n2 < delta2 * slope0:  # eq. (22) fails: too short
+                lo = gamma
+            else:
+                break
+            gamma = 0.5 * (lo + hi) if hi < inf else 2.0 * lo
+        else:
+            break  # no step accepted
+        sk, sb = kn - k, bn - b
+        y1, y2 = n1 - r1, n2 - r2
+        ys = y1 * sk + y2 * sb
+        if ys > 1e-12 * math.hypot(y1, y2) * math.hypot(sk, sb):
+            # eq. (20), bfgs_inverse_update's arithmetic
+            h11, h12, h22 = h
+            hy1 = h11 * y1 + h12 * y2
+            hy2 = h12 * y1 + h22 * y2
+            yhy = y1 * hy1 + y2 * hy2
+            c = (1.0 + yhy / ys) / ys
+            h = (h11 + c * sk * sk - 2.0 * hy1 * sk / ys,
+                 h12 + c * sk * sb - (hy1 * sb + sk * hy2) / ys,
+                 h22 + c * sb * sb - 2.0 * hy2 * sb / ys)
+        k, b, value, r1, r2 = kn, bn, vn, n1, n2
+        it += 1
+    return (k, b), h, it, value

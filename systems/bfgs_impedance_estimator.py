@@ -8,7 +8,7 @@ from pydrake.common.containers import namedview
 from scipy.stats import chi2
 from pydrake.systems.framework import BasicVector
 
-from systems.bfgs import bfgs_minimize, is_positive_definite
+from systems.bfgs import bfgs_minimize, bfgs_minimize_quadratic, is_positive_definite
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
                                               PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
@@ -297,7 +297,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
-        f, x, _ = sample
+        f, x, fd = sample
         if prm[_LOWPASS] > 0.0 and self.mode != "paper_literal":
             # The reading went through the sensor's low-pass: so do its
             # regressors, F = k H(p) + b H(p') + c for a linear H.
@@ -347,7 +347,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         else:
             iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
         cnt[_ITERATIONS] = iterations
-        self._store_estimate(context, discrete_state, est)
+        self._store_estimate(context, discrete_state, est, fd)
         discrete_state.set_value(self._inverse_hessian, np.array(h))
         discrete_state.set_value(self._counters, np.array(cnt))
 
@@ -410,7 +410,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             h[_H_AXIS[i]] = hi
         return total
 
-    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt):
+    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt, gate=None):
         """BFGS with the Wolfe search on the least-squares cost of the
         differences (eq. 8),
             J(z) = c - 2 g'z + z'A z,   A = [[a11, a12], [a12, a22]],
@@ -431,13 +431,23 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         if 1.0 - rho * rho < prm[_MIN_DECORRELATION]:
             return None, 0
 
-        def cost(z):  # J(z) - c and its gradient
-            k, b = z
-            ak = a11 * k + a12 * b
-            ab = a12 * k + a22 * b
-            return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
-                    (2.0 * (ak - g1), 2.0 * (ab - g2)))
-
+        if gate is not None:
+            # The caller keeps the fit only if sigma2 / (n a11 (1 - rho^2)) <=
+            # (max_k_err k)^2, sigma2 at least noise2 and J n / (n - dof). BFGS
+            # ends within epsilon (relative) of the least-squares solution z*
+            # (J* its cost): where z* fails that gate by a factor of 4 in
+            # variance, no BFGS iterate would pass it, and none is run.
+            n, dof, noise2, max_k_err = gate
+            det = a11 * a22 - a12 * a12
+            ks = (a22 * g1 - a12 * g2) / det
+            j_star = c - (g1 * ks + (a11 * g2 - a12 * g1) / det * g2)
+            sigma2 = max(noise2, j_star * n / (n - dof) if n > dof else 0.0)
+            if sigma2 / (n * a11 * (1.0 - rho * rho)) > 4.0 * (max_k_err * ks) ** 2:
+                if ks < 0.5 * self.MIN_STIFFNESS:
+                    cnt[_REJECTED] += 1.0  # as the fit, k below MIN_STIFFNESS, would be
+                    return None, 0
+                if ks > 2.0 * self.MIN_STIFFNESS:
+                    return None, 0
         s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
         hi = tuple(h0)
         hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
@@ -449,12 +459,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         # (about 2 RMS(dF_i)), times the scaled Hessian's smallest eigenvalue
         # 1 - |rho|: then epsilon bounds the relative error of z.
         tol = 2.0 * prm[_EPSILON] * math.sqrt(c) * (1.0 - abs(rho))
-        z, hi, it = bfgs_minimize(cost, z0, hi, prm[_DELTA1], prm[_DELTA2], tol,
-                                  int(prm[_MAX_ITERATIONS]), scale=(s1, s2))
+        # (J(z) - c and its gradient inlined: bfgs_minimize's arithmetic.)
+        z, hi, it, j = bfgs_minimize_quadratic(a, g, z0, hi, prm[_DELTA1], prm[_DELTA2], tol,
+                                               int(prm[_MAX_ITERATIONS]), scale=(s1, s2))
         if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
             cnt[_REJECTED] += 1.0
             return None, it
-        return (z, hi, rho, max(c + cost(z)[0], 0.0)), it
+        return (z, hi, rho, max(c + j, 0.0)), it
 
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
@@ -501,7 +512,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             a11, a12, a22 = pi[_P_ROW + i] / n, pi[_V_ROW + i] / n, vi[_V_ROW + i] / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          cnt[_FITS] == 0.0, cnt)
+                                          cnt[_FITS] == 0.0, cnt, (n, 2.0, noise2, max_k_err))
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold
@@ -600,7 +611,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             a11, a12, a22 = spp / n, spv / n, svv / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          est[HAS_X + i] == 0.0, cnt)
+                                          est[HAS_X + i] == 0.0, cnt,
+                                          None if est[HAS_X + i] > 0.0 or noise2 == 0.0
+                                          else (n, 3.0, noise2, max_k_err))
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold

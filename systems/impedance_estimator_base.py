@@ -132,9 +132,11 @@ class ImpedanceEstimatorBase(LeafSystem):
         discrete_state.set_value(counters, cnt)
         return None
 
-    def _store_estimate(self, context, discrete_state, est):
-        """Write est, EstimateState as a list, with its p_fd computed."""
-        fd = self._desired_force.Eval(context).tolist()
+    def _store_estimate(self, context, discrete_state, est, fd=None):
+        """Write est, EstimateState as a list, with its p_fd computed (fd:
+        the sample's F_d as a list, when already evaluated)."""
+        if fd is None:
+            fd = self._desired_force.Eval(context).tolist()
         for i in range(3):
             est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]  # p_fd = p_e + F_d / k
         discrete_state.set_value(self._estimate, np.array(est))

@@ -1,10 +1,12 @@
 """The BFGS pieces of Section 3.1: Wolfe line search and inverse update."""
 
+import math
+
 import numpy as np
 import pytest
 
-from systems.bfgs import (bfgs_inverse_update, bfgs_minimize, is_positive_definite,
-                          wolfe_line_search)
+from systems.bfgs import (bfgs_inverse_update, bfgs_minimize, bfgs_minimize_quadratic,
+                          is_positive_definite, wolfe_line_search)
 
 
 def quadratic(a, g):
@@ -85,3 +87,30 @@ def test_minimize_reaches_the_minimum_of_a_badly_scaled_quadratic(seed):
     np.testing.assert_allclose(z, z_star, rtol=1e-6)
     assert is_positive_definite(h)
     assert it <= 20
+
+
+def test_quadratic_minimizer_is_bfgs_minimize_to_the_bit():
+    """bfgs_minimize_quadratic inlines the cost, the Wolfe search and eq. (20):
+    on badly scaled, correlated quadratics from many starts it returns what
+    bfgs_minimize returns, bit for bit."""
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        s1, s2 = 10.0 ** rng.uniform(-4, 4), 10.0 ** rng.uniform(-4, 4)
+        rho = rng.uniform(-0.999, 0.999)
+        a = (s1 * s1, rho * s1 * s2, s2 * s2)
+        g = tuple(rng.normal(size=2) * (s1, s2) * 10.0 ** rng.uniform(-2, 2))
+        z0 = tuple(rng.normal(size=2) * 10.0 ** rng.uniform(-2, 2, size=2))
+        h0 = (rng.uniform(0.1, 2) / a[0], 0.0, rng.uniform(0.1, 2) / a[2])
+        tol = 10.0 ** rng.uniform(-8, -1)
+        max_it = int(rng.integers(1, 50))
+        scale = (math.sqrt(2 * a[0]), math.sqrt(2 * a[2]))
+
+        def cost(z):
+            ak, ab = a[0] * z[0] + a[1] * z[1], a[1] * z[0] + a[2] * z[1]
+            return (z[0] * ak + z[1] * ab - 2.0 * (g[0] * z[0] + g[1] * z[1]),
+                    (2.0 * (ak - g[0]), 2.0 * (ab - g[1])))
+
+        z, h, it = bfgs_minimize(cost, z0, h0, 0.1, 0.5, tol, max_it, scale=scale)
+        zq, hq, itq, jq = bfgs_minimize_quadratic(a, g, z0, h0, 0.1, 0.5, tol, max_it,
+                                                  scale=scale)
+        assert (tuple(z), tuple(h), it, cost(z)[0]) == (zq, tuple(hq), itq, jq)

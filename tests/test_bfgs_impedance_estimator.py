@@ -7,7 +7,7 @@ from estimator_harness import FD, EstimatorHarness
 from systems import bfgs_impedance_estimator
 from systems.bfgs_impedance_estimator import (BfgsCounters, BfgsImpedanceEstimator,
                                               InverseHessian)
-from systems.named_vectors import axis_slice
+from systems.named_vectors import axis_slice, field_index
 
 CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
 
@@ -344,6 +344,38 @@ def test_lag_one_inflation_is_one_for_white_residuals_and_grows_with_correlation
     # AR(1) residuals (0.5): the mean's variance grows by (1 + 0.5) / (1 - 0.5) = 3;
     # k's regressor is a random walk (lag-one correlation near 1), b's white.
     assert 2.5 < fm < 3.5 and 2.5 < fk < 3.5 and fb < 1.1
+
+
+@pytest.mark.parametrize("mode", ["windowed", "cumulative"])
+def test_fits_the_gate_must_reject_are_skipped_without_changing_anything(mode, monkeypatch):
+    """A fit whose least-squares solution fails the standard-error gate by a
+    factor of 4 in variance is not iterated: on axes the gate rejects (y: no
+    spring at all, pure noise) and passes (x, z) every output and state group
+    but the iteration count is what the iterated fits give."""
+    rng = np.random.default_rng(4)
+    f, p, v = noisy_press(300, rng)
+    f[:, 1] = rng.normal(scale=0.1, size=len(f)) + 1.0  # y: a force no spring explains
+
+    def run(skip):
+        if not skip:
+            original = BfgsImpedanceEstimator._fit_quadratic
+            monkeypatch.setattr(BfgsImpedanceEstimator, "_fit_quadratic",
+                                lambda self, *args: original(self, *args[:8]))
+        h = Harness(mode=mode, force_noise_std=0.1, max_stiffness_error=0.05)
+        h.run(f, p, v)
+        monkeypatch.undo()
+        states = [h.context.get_discrete_state(i).value().copy()
+                  for i in range(h.context.num_discrete_state_groups())]
+        return h, states
+
+    (h_skip, skipped), (h_full, full) = run(True), run(False)
+    assert h_skip.out("has_estimate")[1] == 0.0 and h_skip.out("has_estimate")[0] == 1.0
+    counters = h_skip.est._counters
+    iterations = field_index(BfgsCounters, "iterations")
+    for i, (a, b) in enumerate(zip(skipped, full)):
+        if i == counters:
+            a, b = np.delete(a, iterations), np.delete(b, iterations)
+        np.testing.assert_array_equal(a, b)
 
 
 def test_cumulative_restarts_when_the_environment_changes():
