@@ -188,8 +188,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       with the residual noise taken as the fit's own and at least
       force_noise_std) the estimate is held.
 
-    With reject_repeated_readings (windowed mode), a reading equal on every
-    axis to the last one the window took is rejected (counted) as stale: a
+    With reject_repeated_readings (windowed and cumulative modes), a reading
+    equal on every axis to the last one the window (the statistics) took is
+    rejected (counted) as stale: a
     sensor that repeats its last sample pairs an old force with new
     kinematics; a noisy sensor never repeats itself exactly, and at rest a
     repeat carries nothing new.
@@ -316,6 +317,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             if all(f[r] == window.GetAtIndex((_F_ROW + r) * w + w - 1) for r in range(3)):
                 # a stale sample: the last reading again
                 cnt[_REJECTED] += 1.0
+                discrete_state.set_value(self._counters, np.array(cnt))
+                return
+        elif (prm[_REJECT_REPEATED] > 0.5 and self.mode == "cumulative"
+              and any(cnt[_CONTACT_SAMPLES])):
+            stats = discrete_state.get_vector(self._statistics)  # the last F each axis took
+            if all(f[r] == stats.GetAtIndex(_STATS_SIZE * r + _LAST) for r in range(3)):
+                cnt[_REJECTED] += 1.0  # a stale sample: the last reading again
                 discrete_state.set_value(self._counters, np.array(cnt))
                 return
         if self._is_outlier(prm, est, cnt, f, p, v, touching):

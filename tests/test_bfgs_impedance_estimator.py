@@ -210,6 +210,26 @@ def test_a_lasting_change_is_accepted_after_max_consecutive_outliers():
 
 
 @pytest.mark.parametrize("reject", [True, False])
+def test_a_repeated_reading_is_rejected_as_stale_by_the_whole_contact_fit(reject):
+    h = Harness(mode="cumulative", reject_repeated_readings=reject)
+    f, p, v = kv_samples(40, depth=1e-4)
+    for n in range(20):
+        h.step(f[n], p[n], v[n])
+    statistics = h.context.get_discrete_state(h.est._statistics).value().copy()
+    h.step(f[19], p[20], v[20])  # the sensor repeats its last sample; the motion is new
+    after = h.context.get_discrete_state(h.est._statistics).value()
+    assert h.counters().rejected == float(reject)
+    assert np.array_equal(after, statistics) == reject
+    for n in range(21, 40):
+        h.step(f[n], p[n], v[n])
+    if reject:  # the stale pair never entered the fit: noise-free, it is exact
+        np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-4)
+        np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+    else:
+        assert np.abs(h.out("stiffness") / K - 1.0).max() > 1e-3
+
+
+@pytest.mark.parametrize("reject", [True, False])
 def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
     h = Harness(reject_repeated_readings=reject)
     f, p, v = kv_samples(12, depth=1e-4)
