@@ -34,13 +34,14 @@ BfgsCounters = namedview("BfgsCounters", axis_fields("contact_samples") + [
 # of their deviations from the means (Welford), the change test's running
 # sum of squared standardised residuals and its count, the residual
 # variance of the last accepted fit, the previous sample (F, p, p') and the
-# lag-one sums of products of deviations l_xy = sum_t (x_t - x_m)(y_{t-1} -
-# y_m) (x, y in F, p, p'), from which the residuals' and the regressors'
-# serial correlation follow (lag_one_inflation).
+# symmetrised lag-one sums of products of deviations l_xy = sum_t ((x_t -
+# x_m)(y_{t-1} - y_m) + (y_t - y_m)(x_{t-1} - x_m)) / 2 (x, y in F, p, p'),
+# from which the residuals' and the regressors' serial correlations follow
+# (lag_one_inflation).
 ContactStatistics, _STATS_AXIS = per_axis_view("ContactStatistics", (
     "n", "mean_f", "mean_p", "mean_v", "s_ff", "s_fp", "s_fv", "s_pp", "s_pv", "s_vv",
     "test_sum", "test_count", "residual_variance", "last_f", "last_p", "last_v",
-    "l_ff", "l_fp", "l_fv", "l_pf", "l_pp", "l_pv", "l_vf", "l_vp", "l_vv"))
+    "l_ff", "l_fp", "l_fv", "l_pp", "l_pv", "l_vv"))
 _STATS_SIZE = len(ContactStatistics.get_fields()) // 3
 # The change test waits for this many degrees of freedom of the residual
 # variance (its relative standard error sqrt(2 / dof), 26 %, is then small
@@ -63,7 +64,7 @@ _FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW, _RESTARTS = (
     for name in ("fits", "iterations", "rejected", "outliers_in_a_row", "restarts"))
 (_N, _MEAN_F, _MEAN_P, _MEAN_V, _S_FF, _S_FP, _S_FV, _S_PP, _S_PV, _S_VV, _TEST_SUM,
  _TEST_COUNT, _RESIDUAL_VARIANCE) = range(13)  # within an axis's statistics
-_LAST, _LAG = 13, 16  # the previous sample (3) and the lag-one sums (9)
+_LAST = 13  # within an axis's statistics: the previous sample (F, p, p')
 # The largest product of lag-one correlations the inflation uses: a factor
 # (1 + r) / (1 - r) of at most 99 on a variance.
 _MAX_LAG_PRODUCT = 0.98
@@ -81,10 +82,11 @@ def lag_one_inflation(k, b, s, lag):
     serially correlated residuals, from the data's own lag-one correlations.
 
     s = (s_ff, s_fp, s_fv, s_pp, s_pv, s_vv) are the sums of products of the
-    deviations of F, p, p' from their means; lag = (l_ff, l_fp, l_fv, l_pf,
-    l_pp, l_pv, l_vf, l_vp, l_vv) the lag-one sums l_xy = sum_t (x_t -
-    x_m)(y_{t-1} - y_m). The residual r = F - k p - b p' - c has lag-one
-    correlation rho_r = w'L w / w'S w, w = (1, -k, -b); the regressor of k
+    deviations of F, p, p' from their means; lag = (l_ff, l_fp, l_fv, l_pp,
+    l_pv, l_vv) the symmetrised lag-one sums l_xy = sum_t ((x_t - x_m)(y_{t-1}
+    - y_m) + (y_t - y_m)(x_{t-1} - x_m)) / 2. The residual r = F - k p - b p'
+    - c has lag-one correlation rho_r = w'L w / w'S w, w = (1, -k, -b); the
+    regressor of k
     with p' partialled out, p - (s_pv / s_vv) p', has rho_p, and that of b,
     p' - (s_pv / s_pp) p, rho_v. For AR(1) residuals and regressors the
     variance of a slope grows by (1 + rho_r rho_x) / (1 - rho_r rho_x) and
@@ -92,24 +94,24 @@ def lag_one_inflation(k, b, s, lag):
     each factor is at least 1 (white residuals: the iid variances), with
     the products of correlations capped at _MAX_LAG_PRODUCT."""
     sff, sfp, sfv, spp, spv, svv = s
-    lff, lfp, lfv, lpf, lpp, lpv, lvf, lvp, lvv = lag
-    r0 = (sff - 2.0 * (k * sfp + b * sfv) + k * k * spp + 2.0 * k * b * spv + b * b * svv)
-    r1 = (lff - k * (lfp + lpf) - b * (lfv + lvf) + k * k * lpp + k * b * (lpv + lvp)
-          + b * b * lvv)
+    lff, lfp, lfv, lpp, lpv, lvv = lag
+    r0 = sff - 2.0 * (k * sfp + b * sfv) + k * k * spp + 2.0 * k * b * spv + b * b * svv
     if not (r0 > 0.0 and spp > 0.0 and svv > 0.0):
         return 1.0, 1.0, 1.0
-    rho_r = r1 / r0
-
-    def factor(rho):
-        product = min(max(rho, -1.0), 1.0) * rho_r
-        product = min(product, _MAX_LAG_PRODUCT)
-        return max((1.0 + product) / (1.0 - product), 1.0)
-
+    rho_r = (lff - 2.0 * (k * lfp + b * lfv) + k * k * lpp + 2.0 * k * b * lpv
+             + b * b * lvv) / r0
     bp, bv = spv / svv, spv / spp
     xp0, xv0 = spp - bp * spv, svv - bv * spv
-    rho_p = (lpp - bp * (lpv + lvp) + bp * bp * lvv) / xp0 if xp0 > 0.0 else 0.0
-    rho_v = (lvv - bv * (lvp + lpv) + bv * bv * lpp) / xv0 if xv0 > 0.0 else 0.0
-    return factor(rho_p), factor(rho_v), factor(1.0)
+    rho_p = (lpp - 2.0 * bp * lpv + bp * bp * lvv) / xp0 if xp0 > 0.0 else 0.0
+    rho_v = (lvv - 2.0 * bv * lpv + bv * bv * lpp) / xv0 if xv0 > 0.0 else 0.0
+    # (Plain comparisons rather than min and max: this runs every sample.)
+    rho_p = -1.0 if rho_p < -1.0 else (1.0 if rho_p > 1.0 else rho_p)
+    rho_v = -1.0 if rho_v < -1.0 else (1.0 if rho_v > 1.0 else rho_v)
+    cap = _MAX_LAG_PRODUCT
+    pk, pb, pm = rho_p * rho_r, rho_v * rho_r, rho_r
+    pk, pb, pm = (cap if pk > cap else pk), (cap if pb > cap else pb), (cap if pm > cap else pm)
+    fk, fb, fm = (1.0 + pk) / (1.0 - pk), (1.0 + pb) / (1.0 - pb), (1.0 + pm) / (1.0 - pm)
+    return (fk if fk > 1.0 else 1.0), (fb if fb > 1.0 else 1.0), (fm if fm > 1.0 else 1.0)
 
 
 def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples,
@@ -572,7 +574,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             fi, pi, vi = f[i], p[i], v[i]
             # The axis's statistics as locals (ContactStatistics' order).
             (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
-             res_var) = stats[o:o + _LAST]
+             res_var, lf, lp, lv, lff, lfp, lfv, lpp, lpv, lvv) = stats[o:o + _STATS_SIZE]
             if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
@@ -588,7 +590,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 if test_count >= prm[_CHANGE_SAMPLES]:
                     if test_sum > prm[_CHANGE_THRESHOLD]:  # restart
                         n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
-                        stats[o + _LAG:o + _STATS_SIZE] = [0.0] * 9
+                        lff = lfp = lfv = lpp = lpv = lvv = 0.0
                         cnt[_RESTARTS] += 1.0
                     test_sum = test_count = 0.0
             # Welford: the means and the sums of products of deviations.
@@ -603,15 +605,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             spv += dp * ev
             svv += dv * ev
             if n > 1.0:  # the lag-one sums, about the current means
-                lf, lp, lv = (stats[o + _LAST] - mf, stats[o + _LAST + 1] - mp,
-                              stats[o + _LAST + 2] - mv)
-                lag = stats[o + _LAG:o + _STATS_SIZE]
-                stats[o + _LAG:o + _STATS_SIZE] = (
-                    lag[0] + ef * lf, lag[1] + ef * lp, lag[2] + ef * lv,
-                    lag[3] + ep * lf, lag[4] + ep * lp, lag[5] + ep * lv,
-                    lag[6] + ev * lf, lag[7] + ev * lp, lag[8] + ev * lv)
-            stats[o:o + _LAG] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
-                                 test_count, res_var, fi, pi, vi)
+                lf, lp, lv = lf - mf, lp - mp, lv - mv
+                lff += ef * lf
+                lfp += 0.5 * (ef * lp + ep * lf)
+                lfv += 0.5 * (ef * lv + ev * lf)
+                lpp += ep * lp
+                lpv += 0.5 * (ep * lv + ev * lp)
+                lvv += ev * lv
+            stats[o:o + _STATS_SIZE] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
+                                        test_count, res_var, fi, pi, vi, lff, lfp, lfv, lpp,
+                                        lpv, lvv)
             cnt[_CONTACT_SAMPLES.start + i] = n
             if n < 3.0:
                 continue  # fewer than three contact samples: nothing to fit yet
@@ -647,7 +650,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # and bias walk back into the regressors) hold fewer independent
             # samples than n: the variances grow by their lag-one factors.
             inflation = lag_one_inflation(z[0], z[1], (sff, sfp, sfv, spp, spv, svv),
-                                          stats[o + _LAG:o + _STATS_SIZE])
+                                          (lff, lfp, lfv, lpp, lpv, lvv))
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
                 sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n, inflation)
             stats[o + _RESIDUAL_VARIANCE] = residual if n > 3.0 else 0.0

@@ -351,7 +351,8 @@ def test_lag_one_inflation_is_one_for_white_residuals_and_grows_with_correlation
         f = 1e3 * p + 5.0 * v + noise
         d = [x - x.mean() for x in (f, p, v)]
         s = [d[i] @ d[j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-        lag = [d[i][1:] @ d[j][:-1] for i in range(3) for j in range(3)]
+        lag = [(d[i][1:] @ d[j][:-1] + d[j][1:] @ d[i][:-1]) / 2.0
+               for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
         return bfgs_impedance_estimator.lag_one_inflation(1e3, 5.0, s, lag)
 
     white = factors(rng.normal(size=n))
