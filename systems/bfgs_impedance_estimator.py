@@ -8,7 +8,7 @@ from pydrake.common.containers import namedview
 from scipy.stats import chi2
 from pydrake.systems.framework import BasicVector
 
-from systems.bfgs import bfgs_minimize, bfgs_minimize_quadratic, is_positive_definite
+from systems.bfgs import bfgs_minimize, bfgs_minimize_quadratic
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
                                               PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
@@ -432,7 +432,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         identify z (min_position_excitation, min_velocity_excitation,
         min_decorrelation) or the fit is rejected (k below MIN_STIFFNESS or not
         finite: counted in cnt), else (z, B^-1, rho, J(z)), rho the
-        correlation of the position and velocity differences."""
+        correlation of the position and velocity differences. gate = (n,
+        dof, noise2, max_k_err), when given, is the caller's standard-error
+        gate on the fit (below)."""
         a11, a12, a22 = a
         g1, g2 = g
         if a11 < prm[_MIN_DP] ** 2 or a22 < prm[_MIN_DV] ** 2:
@@ -462,8 +464,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         hi = tuple(h0)
         hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
         tr = hu[0] + hu[2]
-        if fresh or not (is_positive_definite(hu) and tr < 1e3
-                         and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+        if fresh or not (hu[0] > 0.0 and hu[0] * hu[2] - hu[1] * hu[1] > 0.0  # B^-1 > 0
+                         and tr < 1e3 and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
             hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
         # Stop when the scaled gradient is epsilon times its size at z = 0
         # (about 2 RMS(dF_i)), times the scaled Hessian's smallest eigenvalue
@@ -563,19 +565,22 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         has _MIN_TEST_DOF degrees of freedom."""
         stats = discrete_state.value(self._statistics).tolist()
         noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
+        change_samples, change_threshold = prm[_CHANGE_SAMPLES], prm[_CHANGE_THRESHOLD]
+        samples = _CONTACT_SAMPLES.start
         total = 0
         for i in range(3):
             o = _STATS_SIZE * i
             if not touching[i]:
                 # Contact lost: the statistics stay (the surface is the one they
                 # describe until the change test says otherwise).
-                cnt[_CONTACT_SAMPLES.start + i] = 0.0
+                cnt[samples + i] = 0.0
                 continue
+            has = est[HAS_X + i] > 0.0
             fi, pi, vi = f[i], p[i], v[i]
             # The axis's statistics as locals (ContactStatistics' order).
             (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
              res_var, lf, lp, lv, lff, lfp, lfv, lpp, lpv, lvv) = stats[o:o + _STATS_SIZE]
-            if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
+            if has and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
                 d1, d2 = pi - mp, vi - mv
@@ -587,8 +592,8 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 if var > 0.0:
                     test_sum += e * e / var
                     test_count += 1.0
-                if test_count >= prm[_CHANGE_SAMPLES]:
-                    if test_sum > prm[_CHANGE_THRESHOLD]:  # restart
+                if test_count >= change_samples:
+                    if test_sum > change_threshold:  # restart
                         n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
                         lff = lfp = lfv = lpp = lpv = lvv = 0.0
                         cnt[_RESTARTS] += 1.0
@@ -615,15 +620,15 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             stats[o:o + _STATS_SIZE] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
                                         test_count, res_var, fi, pi, vi, lff, lfp, lfv, lpp,
                                         lpv, lvv)
-            cnt[_CONTACT_SAMPLES.start + i] = n
+            cnt[samples + i] = n
             if n < 3.0:
                 continue  # fewer than three contact samples: nothing to fit yet
             c, g1, g2 = sff / n, sfp / n, sfv / n
             a11, a12, a22 = spp / n, spv / n, svv / n
             fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
                                           (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          est[HAS_X + i] == 0.0, cnt,
-                                          None if est[HAS_X + i] > 0.0 or noise2 == 0.0
+                                          not has, cnt,
+                                          None if has or noise2 == 0.0
                                           else (n, 3.0, noise2, max_k_err))
             total += it
             if fit is None:
@@ -637,7 +642,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # judged with the stated noise or else with a residual variance of
             # _MIN_GATE_DOF degrees of freedom at least (from fewer, three noisy
             # samples fit exactly and look certain).
-            if est[HAS_X + i] == 0.0 and (
+            if not has and (
                     (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
                     or sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2):
                 continue
