@@ -75,12 +75,11 @@ SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
 
 # name: (label, estimator section overrides common to every scenario)
 ESTIMATORS = {
-    "bfgs_windowed": ("BFGS windowed (the plates' default)",
+    "bfgs_windowed": ("BFGS windowed",
                       {"type": "bfgs", "mode": "windowed"}),
     "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
                            {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
-    "bfgs_cumulative": ("BFGS cumulative (whole contact; the simulations' and balloons' "
-                        "default)",
+    "bfgs_cumulative": ("BFGS cumulative (whole contact; every scenario's default)",
                         {"type": "bfgs", "mode": "cumulative"}),
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
                            {"type": "bfgs", "mode": "paper_literal"}),

@@ -8,7 +8,7 @@ from pydrake.common.containers import namedview
 from scipy.stats import chi2
 from pydrake.systems.framework import BasicVector
 
-from systems.bfgs import bfgs_minimize, is_positive_definite
+from systems.bfgs import bfgs_minimize, bfgs_minimize_quadratic
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
                                               PE_X, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
@@ -32,11 +32,16 @@ BfgsCounters = namedview("BfgsCounters", axis_fields("contact_samples") + [
 # The cumulative mode's sufficient statistics per axis (state group 5): the
 # number of contact samples, the means of F, p, p' and the sums of products
 # of their deviations from the means (Welford), the change test's running
-# sum of squared standardised residuals and its count, and the residual
-# variance of the last accepted fit.
+# sum of squared standardised residuals and its count, the residual
+# variance of the last accepted fit, the previous sample (F, p, p') and the
+# symmetrised lag-one sums of products of deviations l_xy = sum_t ((x_t -
+# x_m)(y_{t-1} - y_m) + (y_t - y_m)(x_{t-1} - x_m)) / 2 (x, y in F, p, p'),
+# from which the residuals' and the regressors' serial correlations follow
+# (lag_one_inflation).
 ContactStatistics, _STATS_AXIS = per_axis_view("ContactStatistics", (
     "n", "mean_f", "mean_p", "mean_v", "s_ff", "s_fp", "s_fv", "s_pp", "s_pv", "s_vv",
-    "test_sum", "test_count", "residual_variance"))
+    "test_sum", "test_count", "residual_variance", "last_f", "last_p", "last_v",
+    "l_ff", "l_fp", "l_fv", "l_pp", "l_pv", "l_vv"))
 _STATS_SIZE = len(ContactStatistics.get_fields()) // 3
 # The change test waits for this many degrees of freedom of the residual
 # variance (its relative standard error sqrt(2 / dof), 26 %, is then small
@@ -62,7 +67,11 @@ _FITS, _ITERATIONS, _REJECTED, _OUTLIERS_IN_A_ROW, _RESTARTS = (
     field_index(BfgsCounters, name)
     for name in ("fits", "iterations", "rejected", "outliers_in_a_row", "restarts"))
 (_N, _MEAN_F, _MEAN_P, _MEAN_V, _S_FF, _S_FP, _S_FV, _S_PP, _S_PV, _S_VV, _TEST_SUM,
- _TEST_COUNT, _RESIDUAL_VARIANCE) = range(_STATS_SIZE)  # within an axis's statistics
+ _TEST_COUNT, _RESIDUAL_VARIANCE) = range(13)  # within an axis's statistics
+_LAST = 13  # within an axis's statistics: the previous sample (F, p, p')
+# The largest product of lag-one correlations the inflation uses: a factor
+# (1 + r) / (1 - r) of at most 99 on a variance.
+_MAX_LAG_PRODUCT = 0.98
 # The window's rows: the x row of F, p and p' (axis i's is that + i).
 _F_ROW, _P_ROW, _V_ROW = 0, 3, 6
 
@@ -72,7 +81,45 @@ def surface_from_force(p, v, force, k, b):
     return p - (force - b * v) / k
 
 
-def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
+def lag_one_inflation(k, b, s, lag):
+    """Factors on the least-squares variances of k, b and the mean force for
+    serially correlated residuals, from the data's own lag-one correlations.
+
+    s = (s_ff, s_fp, s_fv, s_pp, s_pv, s_vv) are the sums of products of the
+    deviations of F, p, p' from their means; lag = (l_ff, l_fp, l_fv, l_pp,
+    l_pv, l_vv) the symmetrised lag-one sums l_xy = sum_t ((x_t - x_m)(y_{t-1}
+    - y_m) + (y_t - y_m)(x_{t-1} - x_m)) / 2. The residual r = F - k p - b p'
+    - c has lag-one correlation rho_r = w'L w / w'S w, w = (1, -k, -b); the
+    regressor of k
+    with p' partialled out, p - (s_pv / s_vv) p', has rho_p, and that of b,
+    p' - (s_pv / s_pp) p, rho_v. For AR(1) residuals and regressors the
+    variance of a slope grows by (1 + rho_r rho_x) / (1 - rho_r rho_x) and
+    that of the mean by (1 + rho_r) / (1 - rho_r) (Bartlett's correction);
+    each factor is at least 1 (white residuals: the iid variances), with
+    the products of correlations capped at _MAX_LAG_PRODUCT."""
+    sff, sfp, sfv, spp, spv, svv = s
+    lff, lfp, lfv, lpp, lpv, lvv = lag
+    r0 = sff - 2.0 * (k * sfp + b * sfv) + k * k * spp + 2.0 * k * b * spv + b * b * svv
+    if not (r0 > 0.0 and spp > 0.0 and svv > 0.0):
+        return 1.0, 1.0, 1.0
+    rho_r = (lff - 2.0 * (k * lfp + b * lfv) + k * k * lpp + 2.0 * k * b * lpv
+             + b * b * lvv) / r0
+    bp, bv = spv / svv, spv / spp
+    xp0, xv0 = spp - bp * spv, svv - bv * spv
+    rho_p = (lpp - 2.0 * bp * lpv + bp * bp * lvv) / xp0 if xp0 > 0.0 else 0.0
+    rho_v = (lvv - 2.0 * bv * lpv + bv * bv * lpp) / xv0 if xv0 > 0.0 else 0.0
+    # (Plain comparisons rather than min and max: this runs every sample.)
+    rho_p = -1.0 if rho_p < -1.0 else (1.0 if rho_p > 1.0 else rho_p)
+    rho_v = -1.0 if rho_v < -1.0 else (1.0 if rho_v > 1.0 else rho_v)
+    cap = _MAX_LAG_PRODUCT
+    pk, pb, pm = rho_p * rho_r, rho_v * rho_r, rho_r
+    pk, pb, pm = (cap if pk > cap else pk), (cap if pb > cap else pb), (cap if pm > cap else pm)
+    fk, fb, fm = (1.0 + pk) / (1.0 - pk), (1.0 + pb) / (1.0 - pb), (1.0 + pm) / (1.0 - pm)
+    return (fk if fk > 1.0 else 1.0), (fb if fb > 1.0 else 1.0), (fm if fm > 1.0 else 1.0)
+
+
+def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples,
+                    inflation=(1.0, 1.0, 1.0)):
     """Least-squares standard errors of (k, b, p_e) for the fit of
     F = k p + b p' + c with residual variance sigma2, where n A, A = [[a11,
     a12], [a12, a22]], is the sum of the outer products of the position and
@@ -80,25 +127,32 @@ def standard_errors(sigma2, n, a11, a12, a22, k, depth, v, anchor_samples):
     velocity v) is the mean of anchor_samples samples. (k, b) have
     covariance sigma2 (n A)^-1; p_e = p - (F - b p') / k (eq. 9) at the anchor
     moves with its F (sigma2 / anchor_samples; about the means uncorrelated
-    with the slopes), with k (by depth / k) and with b (by v / k)."""
+    with the slopes), with k (by depth / k) and with b (by v / k).
+    inflation = (f_k, f_b, f_m) multiplies the variances of k, b and the
+    anchor's F (lag_one_inflation; their covariance by sqrt(f_k f_b))."""
     det = a11 * a22 - a12 * a12
     if not (n > 0 and det > 0 and k > 0):
         return math.nan, math.nan, math.nan
     s = sigma2 / (n * det)
-    vk, vkb, vb = s * a22, -s * a12, s * a11
+    fk, fb, fm = inflation
+    vk, vkb, vb = s * a22 * fk, -s * a12 * math.sqrt(fk * fb), s * a11 * fb
     gk, gb = depth / k, v / k
-    vpe = sigma2 / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb + gb * gb * vb
+    vpe = (sigma2 * fm / (anchor_samples * k * k) + gk * gk * vk + 2.0 * gk * gb * vkb
+           + gb * gb * vb)
     return math.sqrt(vk), math.sqrt(vb), math.sqrt(max(vpe, 0.0))
 
 
-def held_damping_standard_errors(sigma2, n, a11, k, depth, anchor_samples):
+def held_damping_standard_errors(sigma2, n, a11, k, depth, anchor_samples,
+                                 inflation=(1.0, 1.0, 1.0)):
     """standard_errors of a fit of k alone, b held (not identified: NaN):
-    k has variance sigma2 / (n a11), p_e (eq. 9) that of its F and of k."""
+    k has variance sigma2 / (n a11), p_e (eq. 9) that of its F and of k;
+    inflation = (f_k, f_b, f_m) as in standard_errors (f_b unused)."""
     if not (n > 0 and a11 > 0 and k > 0):
         return math.nan, math.nan, math.nan
-    vk = sigma2 / (n * a11)
+    vk = sigma2 / (n * a11) * inflation[0]
     gk = depth / k
-    return math.sqrt(vk), math.nan, math.sqrt(sigma2 / (anchor_samples * k * k) + gk * gk * vk)
+    return math.sqrt(vk), math.nan, math.sqrt(
+        sigma2 * inflation[2] / (anchor_samples * k * k) + gk * gk * vk)
 
 
 class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
@@ -153,8 +207,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       with the residual noise taken as the fit's own and at least
       force_noise_std) the estimate is held.
 
-    With reject_repeated_readings (windowed mode), a reading equal on every
-    axis to the last one the window took is rejected (counted) as stale: a
+    With reject_repeated_readings (windowed and cumulative modes), a reading
+    equal on every axis to the last one the window (the statistics) took is
+    rejected (counted) as stale: a
     sensor that repeats its last sample pairs an old force with new
     kinematics; a noisy sensor never repeats itself exactly, and at rest a
     repeat carries nothing new.
@@ -262,7 +317,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
-        f, x, _ = sample
+        f, x, fd = sample
         if prm[_LOWPASS] > 0.0 and self.mode != "paper_literal":
             # The reading went through the sensor's low-pass: so do its
             # regressors, F = k H(p) + b H(p') + c for a linear H.
@@ -281,6 +336,13 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             if all(f[r] == window.GetAtIndex((_F_ROW + r) * w + w - 1) for r in range(3)):
                 # a stale sample: the last reading again
                 cnt[_REJECTED] += 1.0
+                discrete_state.set_value(self._counters, np.array(cnt))
+                return
+        elif (prm[_REJECT_REPEATED] > 0.5 and self.mode == "cumulative"
+              and any(cnt[_CONTACT_SAMPLES])):
+            stats = discrete_state.get_vector(self._statistics)  # the last F each axis took
+            if all(f[r] == stats.GetAtIndex(_STATS_SIZE * r + _LAST) for r in range(3)):
+                cnt[_REJECTED] += 1.0  # a stale sample: the last reading again
                 discrete_state.set_value(self._counters, np.array(cnt))
                 return
         if self._is_outlier(prm, est, cnt, f, p, v, touching):
@@ -312,7 +374,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         else:
             iterations = self._update_literal(prm, est, h, cnt, f, p, v, touching)
         cnt[_ITERATIONS] = iterations
-        self._store_estimate(context, discrete_state, est)
+        self._store_estimate(context, discrete_state, est, fd)
         discrete_state.set_value(self._inverse_hessian, np.array(h))
         discrete_state.set_value(self._counters, np.array(cnt))
 
@@ -375,7 +437,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             h[_H_AXIS[i]] = hi
         return total
 
-    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt, first=False):
+    def _fit_quadratic(self, prm, a, g, c, z0, h0, fresh, cnt, gate=None, first=False):
         """BFGS with the Wolfe search on the least-squares cost of the
         differences (eq. 8),
             J(z) = c - 2 g'z + z'A z,   A = [[a11, a12], [a12, a22]],
@@ -387,11 +449,14 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         identify z (min_position_excitation, min_velocity_excitation,
         min_decorrelation) or the fit is rejected (k below MIN_STIFFNESS or not
         finite: counted in cnt), else (z, B^-1, rho, J(z)), rho the
-        correlation of the position and velocity differences.
+        correlation of the position and velocity differences. gate = (n,
+        dof, noise2, max_k_err), when given, is the caller's standard-error
+        gate on the fit (below).
 
         `first` (no fit accepted yet on the axis): where the positions vary
         but the velocities do not vary apart from them, k alone is fitted
-        with b held at z0's, and rho is None. A loop creeping into a soft
+        with b held at z0's, and rho is None (_fit_held_damping: where they
+        vary apart only a little). A loop creeping into a soft
         surface moves as p' = alpha - gamma p, so F = k p + b p' + c fits any
         (k, b) with k - b gamma fixed: b is not identifiable, but with b held
         at b_0 the fit's k is off by (b - b_0) gamma only, small while the
@@ -407,30 +472,41 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 return None, 0
             return self._fit_k_alone(a, g, c, z0[1], h0, cnt), 0
 
-        def cost(z):  # J(z) - c and its gradient
-            k, b = z
-            ak = a11 * k + a12 * b
-            ab = a12 * k + a22 * b
-            return (k * ak + b * ab - 2.0 * (g1 * k + g2 * b),
-                    (2.0 * (ak - g1), 2.0 * (ab - g2)))
-
+        if gate is not None:
+            # The caller keeps the fit only if sigma2 / (n a11 (1 - rho^2)) <=
+            # (max_k_err k)^2, sigma2 at least noise2 and J n / (n - dof). BFGS
+            # ends within epsilon (relative) of the least-squares solution z*
+            # (J* its cost): where z* fails that gate by a factor of 4 in
+            # variance, no BFGS iterate would pass it, and none is run.
+            n, dof, noise2, max_k_err = gate
+            det = a11 * a22 - a12 * a12
+            ks = (a22 * g1 - a12 * g2) / det
+            j_star = c - (g1 * ks + (a11 * g2 - a12 * g1) / det * g2)
+            sigma2 = max(noise2, j_star * n / (n - dof) if n > dof else 0.0)
+            if sigma2 / (n * a11 * (1.0 - rho * rho)) > 4.0 * (max_k_err * ks) ** 2:
+                if ks < 0.5 * self.MIN_STIFFNESS:
+                    cnt[_REJECTED] += 1.0  # as the fit, k below MIN_STIFFNESS, would be
+                    return None, 0
+                if ks > 2.0 * self.MIN_STIFFNESS:
+                    return None, 0
         s1, s2 = math.sqrt(2.0 * a11), math.sqrt(2.0 * a22)  # unit-diagonal Hessian
         hi = tuple(h0)
         hu = (hi[0] * s1 * s1, hi[1] * s1 * s2, hi[2] * s2 * s2)
         tr = hu[0] + hu[2]
-        if fresh or not (is_positive_definite(hu) and tr < 1e3
-                         and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
+        if fresh or not (hu[0] > 0.0 and hu[0] * hu[2] - hu[1] * hu[1] > 0.0  # B^-1 > 0
+                         and tr < 1e3 and (hu[0] * hu[2] - hu[1] ** 2) > 1e-3 * tr):
             hi = (1.0 / (s1 * s1), 0.0, 1.0 / (s2 * s2))  # B^0 = I, scaled
         # Stop when the scaled gradient is epsilon times its size at z = 0
         # (about 2 RMS(dF_i)), times the scaled Hessian's smallest eigenvalue
         # 1 - |rho|: then epsilon bounds the relative error of z.
         tol = 2.0 * prm[_EPSILON] * math.sqrt(c) * (1.0 - abs(rho))
-        z, hi, it = bfgs_minimize(cost, z0, hi, prm[_DELTA1], prm[_DELTA2], tol,
-                                  int(prm[_MAX_ITERATIONS]), scale=(s1, s2))
+        # (J(z) - c and its gradient inlined: bfgs_minimize's arithmetic.)
+        z, hi, it, j = bfgs_minimize_quadratic(a, g, z0, hi, prm[_DELTA1], prm[_DELTA2], tol,
+                                               int(prm[_MAX_ITERATIONS]), scale=(s1, s2))
         if not (z[0] >= self.MIN_STIFFNESS and all(map(math.isfinite, z + hi))):
             cnt[_REJECTED] += 1.0
             return None, it
-        return (z, hi, rho, max(c + cost(z)[0], 0.0)), it
+        return (z, hi, rho, max(c + j, 0.0)), it
 
     def _fit_k_alone(self, a, g, c, b, h0, cnt):
         """_fit_quadratic's fit with b held: the minimum of J(k, b) in k,
@@ -444,21 +520,31 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         j_min = c - 2.0 * (g1 * k + g2 * b) + a11 * k * k + 2.0 * a12 * k * b + a22 * b * b
         return (k, b), tuple(h0), None, max(j_min, 0.0)
 
-    def _first_fit_alternative(self, a, g, c, b, h0, cnt, n, noise2):
-        """Before an axis's first accepted fit, when the fit of (k, b) fails
-        the gate: the fit of k alone with b held at the prior, if adding b
+    def _fit_held_damping(self, prm, a, g, c, b, h0, cnt, n, dof, noise2):
+        """Before an axis's first accepted fit: the fit of k alone with b held
+        at b (_fit_k_alone), where the data fix k but not b. That is, the
+        least-squares (k, b) fails the standard-error gate (the caller's:
+        sigma^2 / (n a11 (1 - rho^2)) <= (max_k_err k)^2, sigma^2 its residual
+        variance with n - dof degrees of freedom, at least noise2), adding b
         does not lower the cost significantly (n (J_k - J_kb) / sigma^2 below
-        _NESTED_CHI2; J_kb the cost's exact minimum, c - g'A^-1 g, sigma^2
-        its residual variance, at least the stated noise's): data that
-        determine k but not b (a slow creep) then give k. Else None."""
+        _NESTED_CHI2, J_kb the cost's exact minimum c - g'A^-1 g), and k alone
+        passes the gate (sigma_k^2 / (n a11), dof - 1). Decided on the exact
+        least-squares solutions, whatever BFGS would do; else None."""
         (a11, a12, a22), (g1, g2) = a, g
         det = a11 * a22 - a12 * a12
-        alone = self._fit_k_alone(a, g, c, b, h0, cnt)
-        if alone is None or not (det > 0.0 and n > 3.0):
+        if not (a11 >= prm[_MIN_DP] ** 2 and det > 0.0 and n > dof):
             return None
+        max_k_err = prm[_MAX_K_ERROR]
+        ks = (a22 * g1 - a12 * g2) / det
         j_kb = max(c - (a22 * g1 * g1 - 2.0 * a12 * g1 * g2 + a11 * g2 * g2) / det, 0.0)
-        sigma2 = max(j_kb * n / (n - 3.0), noise2)
-        return alone if n * (alone[3] - j_kb) <= _NESTED_CHI2 * sigma2 else None
+        sigma2 = max(j_kb * n / (n - dof), noise2)
+        if sigma2 * a22 / (n * det) <= (max_k_err * ks) ** 2:
+            return None  # the fit of (k, b) can pass: it is the one to make
+        alone = self._fit_k_alone(a, g, c, b, h0, cnt)
+        if alone is None or n * (alone[3] - j_kb) > _NESTED_CHI2 * sigma2:
+            return None
+        sigma2_k = max(alone[3] * n / (n - dof + 1.0), noise2)
+        return alone if sigma2_k / (n * a11) <= (max_k_err * alone[0][0]) ** 2 else None
 
     def _update_windowed(self, context, discrete_state, prm, est, h, cnt, fN, pN, vN,
                          touching):
@@ -503,26 +589,26 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             fi, pi, vi = gram[_F_ROW + i], gram[_P_ROW + i], gram[_V_ROW + i]
             c, g1, g2 = fi[_F_ROW + i] / n, fi[_P_ROW + i] / n, fi[_V_ROW + i] / n
             a11, a12, a22 = pi[_P_ROW + i] / n, pi[_V_ROW + i] / n, vi[_V_ROW + i] / n
-            fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
-                                          (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          cnt[_FITS] == 0.0, cnt, est[HAS_X + i] == 0.0)
+            first = est[HAS_X + i] == 0.0
+            fit, it = (self._fit_held_damping(prm, (a11, a12, a22), (g1, g2), c, est[B_X + i],
+                                              h[_H_AXIS[i]], cnt, n, 2.0, noise2)
+                       if first else None), 0
+            if fit is None:
+                fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                              (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
+                                              cnt[_FITS] == 0.0, cnt,
+                                              (n, 2.0, noise2, max_k_err), first)
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold
             z, hi, rho, j_min = fit
             # Least-squares standard error of k: hold unless the window pins k
             # down to max_stiffness_error. The residual noise is the fit's own
-            # (with n - 2 degrees of freedom), at least force_noise_std.
-            sigma2 = max(j_min * n / (n - 2.0) if n > 2.0 else 0.0, noise2)
+            # (with n - 2 degrees of freedom; n - 1 with b held), at least
+            # force_noise_std.
+            dof = 2.0 if rho is not None else 1.0
+            sigma2 = max(j_min * n / (n - dof) if n > dof else 0.0, noise2)
             var_k = sigma2 / (n * a11 * (1.0 if rho is None else 1.0 - rho * rho))
-            if var_k > (max_k_err * z[0]) ** 2 and rho is not None \
-                    and est[HAS_X + i] == 0.0:
-                fit = self._first_fit_alternative((a11, a12, a22), (g1, g2), c,
-                                                  est[B_X + i], h[_H_AXIS[i]], cnt, n, noise2)
-                if fit is not None:
-                    z, hi, rho, j_min = fit
-                    sigma2 = max(j_min * n / (n - 1.0), noise2)
-                    var_k = sigma2 / (n * a11)
             if var_k > (max_k_err * z[0]) ** 2:
                 continue
             est[K_X + i], est[B_X + i] = z
@@ -530,7 +616,7 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             est[HAS_X + i] = 1.0
             # (No residual degrees of freedom and no stated noise: unknown.)
             anchored = n + 1.0 if prm[_ANCHOR_MEAN] > 0.5 else 1.0
-            sigma2 = sigma2 if n > 2.0 or noise2 > 0.0 else math.nan
+            sigma2 = sigma2 if n > dof or noise2 > 0.0 else math.nan
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
                 sigma2, n, a11, a12, a22, z[0], pa[i] - est[PE_X + i], va[i], anchored) \
                 if rho is not None else held_damping_standard_errors(
@@ -557,19 +643,22 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         has _MIN_TEST_DOF degrees of freedom."""
         stats = discrete_state.value(self._statistics).tolist()
         noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
+        change_samples, change_threshold = prm[_CHANGE_SAMPLES], prm[_CHANGE_THRESHOLD]
+        samples = _CONTACT_SAMPLES.start
         total = 0
         for i in range(3):
             o = _STATS_SIZE * i
             if not touching[i]:
                 # Contact lost: the statistics stay (the surface is the one they
                 # describe until the change test says otherwise).
-                cnt[_CONTACT_SAMPLES.start + i] = 0.0
+                cnt[samples + i] = 0.0
                 continue
+            has = est[HAS_X + i] > 0.0
             fi, pi, vi = f[i], p[i], v[i]
             # The axis's statistics as locals (ContactStatistics' order).
             (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
-             res_var) = stats[o:o + _STATS_SIZE]
-            if est[HAS_X + i] > 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
+             res_var, lf, lp, lv, lff, lfp, lfv, lpp, lpv, lvv) = stats[o:o + _STATS_SIZE]
+            if has and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
                 d1, d2 = pi - mp, vi - mv
@@ -581,9 +670,10 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                 if var > 0.0:
                     test_sum += e * e / var
                     test_count += 1.0
-                if test_count >= prm[_CHANGE_SAMPLES]:
-                    if test_sum > prm[_CHANGE_THRESHOLD]:  # restart
+                if test_count >= change_samples:
+                    if test_sum > change_threshold:  # restart
                         n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
+                        lff = lfp = lfv = lpp = lpv = lvv = 0.0
                         cnt[_RESTARTS] += 1.0
                     test_sum = test_count = 0.0
             # Welford: the means and the sums of products of deviations.
@@ -597,53 +687,65 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             spp += dp * ep
             spv += dp * ev
             svv += dv * ev
+            if n > 1.0:  # the lag-one sums, about the current means
+                lf, lp, lv = lf - mf, lp - mp, lv - mv
+                lff += ef * lf
+                lfp += 0.5 * (ef * lp + ep * lf)
+                lfv += 0.5 * (ef * lv + ev * lf)
+                lpp += ep * lp
+                lpv += 0.5 * (ep * lv + ev * lp)
+                lvv += ev * lv
             stats[o:o + _STATS_SIZE] = (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum,
-                                        test_count, res_var)
-            cnt[_CONTACT_SAMPLES.start + i] = n
+                                        test_count, res_var, fi, pi, vi, lff, lfp, lfv, lpp,
+                                        lpv, lvv)
+            cnt[samples + i] = n
             if n < 3.0:
                 continue  # fewer than three contact samples: nothing to fit yet
             c, g1, g2 = sff / n, sfp / n, sfv / n
             a11, a12, a22 = spp / n, spv / n, svv / n
-            fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
-                                          (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
-                                          est[HAS_X + i] == 0.0, cnt, est[HAS_X + i] == 0.0)
+            fit, it = (self._fit_held_damping(prm, (a11, a12, a22), (g1, g2), c, est[B_X + i],
+                                              h[_H_AXIS[i]], cnt, n, 3.0, noise2)
+                       if not has and (noise2 > 0.0 or n >= 3.0 + _MIN_GATE_DOF)
+                       else None), 0
+            if fit is None:
+                fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                              (est[K_X + i], est[B_X + i]), h[_H_AXIS[i]],
+                                              not has, cnt,
+                                              None if has or noise2 == 0.0
+                                              else (n, 3.0, noise2, max_k_err), not has)
             total += it
             if fit is None:
                 continue  # nothing to identify z from, or a fit rejected: hold
             z, hi, rho, j_min = fit
-            # The residual variance with n - 3 degrees of freedom (k, b, c); with
-            # none left, only the stated noise (NaN: unknown).
-            residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
-            sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
+            # The residual variance with n - 3 degrees of freedom (k, b, c; n - 2
+            # with b held); with none left, only the stated noise (NaN: unknown).
+            dof = 3.0 if rho is not None else 2.0
+            residual = j_min * n / (n - dof) if n > dof else math.nan
+            sigma2 = max(residual, noise2) if n > dof else (noise2 or math.nan)
             # The first fit waits until k is pinned down to max_stiffness_error,
             # judged with the stated noise or else with a residual variance of
             # _MIN_GATE_DOF degrees of freedom at least (from fewer, three noisy
             # samples fit exactly and look certain).
-            if est[HAS_X + i] == 0.0 and (
+            if not has and (
                     (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
                     or sigma2 / (n * a11 * (1.0 if rho is None else 1.0 - rho * rho))
                     > (max_k_err * z[0]) ** 2):
-                if rho is None or (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF):
-                    continue
-                fit = self._first_fit_alternative((a11, a12, a22), (g1, g2), c,
-                                                  est[B_X + i], h[_H_AXIS[i]], cnt, n, noise2)
-                if fit is None:
-                    continue
-                z, hi, rho, j_min = fit
-                residual = j_min * n / (n - 2.0)
-                sigma2 = max(residual, noise2)
-                if sigma2 / (n * a11) > (max_k_err * z[0]) ** 2:
-                    continue
+                continue
             # Once accepted, every fit is published: it holds all the data the
             # earlier ones held, and more.
             est[K_X + i], est[B_X + i] = z
             est[PE_X + i] = surface_from_force(mp, mv, mf, z[0], z[1])  # eq. (9)
             est[HAS_X + i] = 1.0
+            # Serially correlated residuals (the loop feeds the sensor's noise
+            # and bias walk back into the regressors) hold fewer independent
+            # samples than n: the variances grow by their lag-one factors.
+            inflation = lag_one_inflation(z[0], z[1], (sff, sfp, sfv, spp, spv, svv),
+                                          (lff, lfp, lfv, lpp, lpv, lvv))
             est[K_STD_X + i], est[B_STD_X + i], est[PE_STD_X + i] = standard_errors(
-                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n) \
+                sigma2, n, a11, a12, a22, z[0], mp - est[PE_X + i], mv, n, inflation) \
                 if rho is not None else held_damping_standard_errors(
-                    sigma2, n, a11, z[0], mp - est[PE_X + i], n)
-            stats[o + _RESIDUAL_VARIANCE] = residual if n > 3.0 else 0.0
+                    sigma2, n, a11, z[0], mp - est[PE_X + i], n, inflation)
+            stats[o + _RESIDUAL_VARIANCE] = residual if n > dof else 0.0
             h[_H_AXIS[i]] = hi
             cnt[_FITS] += 1.0
         discrete_state.set_value(self._statistics, np.array(stats))

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from estimator_harness import FD, EstimatorHarness
+from systems import bfgs_impedance_estimator
 from systems.bfgs_impedance_estimator import (BfgsCounters, BfgsImpedanceEstimator,
                                               InverseHessian)
-from systems.named_vectors import axis_slice
+from systems.named_vectors import axis_slice, field_index
 
 CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
 
@@ -209,6 +210,26 @@ def test_a_lasting_change_is_accepted_after_max_consecutive_outliers():
 
 
 @pytest.mark.parametrize("reject", [True, False])
+def test_a_repeated_reading_is_rejected_as_stale_by_the_whole_contact_fit(reject):
+    h = Harness(mode="cumulative", reject_repeated_readings=reject)
+    f, p, v = kv_samples(40, depth=1e-4)
+    for n in range(20):
+        h.step(f[n], p[n], v[n])
+    statistics = h.context.get_discrete_state(h.est._statistics).value().copy()
+    h.step(f[19], p[20], v[20])  # the sensor repeats its last sample; the motion is new
+    after = h.context.get_discrete_state(h.est._statistics).value()
+    assert h.counters().rejected == float(reject)
+    assert np.array_equal(after, statistics) == reject
+    for n in range(21, 40):
+        h.step(f[n], p[n], v[n])
+    if reject:  # the stale pair never entered the fit: noise-free, it is exact
+        np.testing.assert_allclose(h.out("stiffness"), K, rtol=1e-4)
+        np.testing.assert_allclose(h.out("surface_position"), PE, atol=1e-7)
+    else:
+        assert np.abs(h.out("stiffness") / K - 1.0).max() > 1e-3
+
+
+@pytest.mark.parametrize("reject", [True, False])
 def test_a_repeated_reading_is_rejected_as_stale_when_asked(reject):
     h = Harness(reject_repeated_readings=reject)
     f, p, v = kv_samples(12, depth=1e-4)
@@ -281,6 +302,102 @@ def test_cumulative_uses_the_whole_contact_and_beats_the_window():
     med = {mode: np.median(e) for mode, e in errors.items()}
     assert med["cumulative"] < 0.25 * med["windowed"], med
     assert np.mean(inside) >= 0.95  # 60 axis-runs; 0.997 expected
+
+
+def coloured_press(n, rng, sigma=0.1, rho=0.8):
+    """noisy_press's samples with AR(1) force noise of lag-one correlation
+    rho (stationary standard deviation sigma) in place of white noise."""
+    f, p, v = noisy_press(n, rng, sigma=0.0)
+    e = np.empty_like(f)
+    e[0] = rng.normal(scale=sigma, size=3)
+    for i in range(1, n):
+        e[i] = rho * e[i - 1] + rng.normal(scale=sigma * np.sqrt(1.0 - rho * rho), size=3)
+    return f + e, p, v
+
+
+@pytest.mark.parametrize("inflated", [True, False])
+def test_cumulative_standard_errors_are_honest_under_coloured_noise(inflated, monkeypatch):
+    """With serially correlated noise the least-squares (iid) standard errors
+    are too small: the truth lay within three of them in 41 to 50 of 60
+    axis-runs (k, b, p_e). Inflated by the residuals' and regressors' own
+    lag-one correlations (eq. 8's fit, Bartlett's AR(1) factor) it lies within
+    three in at least 57 of 60 (0.997 expected)."""
+    if not inflated:
+        monkeypatch.setattr(bfgs_impedance_estimator, "lag_one_inflation",
+                            lambda *args: (1.0, 1.0, 1.0))
+    inside = []
+    for seed in range(20):
+        f, p, v = coloured_press(400, np.random.default_rng(seed))
+        h = Harness(mode="cumulative", force_noise_std=0.1, max_stiffness_error=0.2)
+        h.run(f, p, v)
+        inside += [np.abs(h.out("stiffness") - K) <= 3.0 * h.out("stiffness_std"),
+                   np.abs(h.out("damping") - B) <= 3.0 * h.out("damping_std"),
+                   np.abs(h.out("surface_position") - PE)
+                   <= 3.0 * h.out("surface_position_std")]
+    coverage = np.mean(inside, axis=1).reshape(20, 3).mean(axis=0)  # k, b, p_e
+    if inflated:
+        assert np.all(coverage >= 0.95), coverage
+    else:
+        assert np.all(coverage < 0.9), coverage
+
+
+def test_lag_one_inflation_is_one_for_white_residuals_and_grows_with_correlation():
+    rng = np.random.default_rng(0)
+    n = 20000
+    p = np.cumsum(rng.normal(size=n)) * 1e-3  # a regressor correlated in time
+    v = rng.normal(size=n) * 1e-2
+
+    def factors(noise):
+        f = 1e3 * p + 5.0 * v + noise
+        d = [x - x.mean() for x in (f, p, v)]
+        s = [d[i] @ d[j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+        lag = [(d[i][1:] @ d[j][:-1] + d[j][1:] @ d[i][:-1]) / 2.0
+               for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
+        return bfgs_impedance_estimator.lag_one_inflation(1e3, 5.0, s, lag)
+
+    white = factors(rng.normal(size=n))
+    np.testing.assert_allclose(white, 1.0, atol=0.05)
+    e = np.zeros(n)
+    w = rng.normal(size=n)
+    for i in range(1, n):
+        e[i] = 0.5 * e[i - 1] + w[i]
+    fk, fb, fm = factors(e)
+    # AR(1) residuals (0.5): the mean's variance grows by (1 + 0.5) / (1 - 0.5) = 3;
+    # k's regressor is a random walk (lag-one correlation near 1), b's white.
+    assert 2.5 < fm < 3.5 and 2.5 < fk < 3.5 and fb < 1.1
+
+
+@pytest.mark.parametrize("mode", ["windowed", "cumulative"])
+def test_fits_the_gate_must_reject_are_skipped_without_changing_anything(mode, monkeypatch):
+    """A fit whose least-squares solution fails the standard-error gate by a
+    factor of 4 in variance is not iterated: on axes the gate rejects (y: no
+    spring at all, pure noise) and passes (x, z) every output and state group
+    but the iteration count is what the iterated fits give."""
+    rng = np.random.default_rng(4)
+    f, p, v = noisy_press(300, rng)
+    f[:, 1] = rng.normal(scale=0.1, size=len(f)) + 1.0  # y: a force no spring explains
+
+    def run(skip):
+        if not skip:
+            original = BfgsImpedanceEstimator._fit_quadratic
+            monkeypatch.setattr(BfgsImpedanceEstimator, "_fit_quadratic",
+                                lambda self, *args: original(self, *args[:8], None,
+                                                             *args[9:]))
+        h = Harness(mode=mode, force_noise_std=0.1, max_stiffness_error=0.05)
+        h.run(f, p, v)
+        monkeypatch.undo()
+        states = [h.context.get_discrete_state(i).value().copy()
+                  for i in range(h.context.num_discrete_state_groups())]
+        return h, states
+
+    (h_skip, skipped), (h_full, full) = run(True), run(False)
+    assert h_skip.out("has_estimate")[1] == 0.0 and h_skip.out("has_estimate")[0] == 1.0
+    counters = h_skip.est._counters
+    iterations = field_index(BfgsCounters, "iterations")
+    for i, (a, b) in enumerate(zip(skipped, full)):
+        if i == counters:
+            a, b = np.delete(a, iterations), np.delete(b, iterations)
+        np.testing.assert_array_equal(a, b)
 
 
 def test_cumulative_restarts_when_the_environment_changes():
