@@ -77,7 +77,11 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
         log_period = cc.period
     else:
         station = builder.AddNamedSystem("station", PointMassStation(scenario))
-        loop = add_contact_loop(builder, scenario, station, axes=station.axes)
+        if scenario.tilted_plane.enabled:
+            from diagrams.tilted_plane import add_plane_loop
+            loop = add_plane_loop(builder, scenario, station)
+        else:
+            loop = add_contact_loop(builder, scenario, station, axes=station.axes)
         log_period = scenario.log_period
     logged = LOOP_LOGGED[scenario.station]
     loop_logger, estimate_logger = add_loggers(builder, logged, loop.estimator, log_period)

@@ -14,6 +14,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.contact_loop import scenario_force_sensor
 from systems.point_mass_plant import PointMassPlant
+from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
 
 
 class PointMassStation(Diagram):
@@ -43,17 +44,23 @@ class PointMassStation(Diagram):
       true_force (3): the environment's force F_e (what the sensor reads).
     Attributes: plant, force_sensor; axes (the task axes, all three);
       truth ({"k", "b", "p_e"}: lists over axes, the environment's).
+
+    With tilted_plane.enabled the plant is the TiltedPlanePlant instead
+    (`tilted_plane_plant`; its truth diagrams.tilted_plane.plane_truth's).
     """
 
     def __init__(self, scenario):
         Diagram.__init__(self)
         env, pm = scenario.environment, scenario.plant
         builder = DiagramBuilder()
-        self.plant = builder.AddNamedSystem("plant", PointMassPlant(
-            stiffness=env.stiffness, damping=env.damping,
-            surface_position=env.surface_position, mass=pm.mass,
-            viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
-            initial_velocity=pm.initial_velocity, time_step=pm.time_step))
+        if scenario.tilted_plane.enabled:
+            self.plant = builder.AddNamedSystem("plant", tilted_plane_plant(scenario))
+        else:
+            self.plant = builder.AddNamedSystem("plant", PointMassPlant(
+                stiffness=env.stiffness, damping=env.damping,
+                surface_position=env.surface_position, mass=pm.mass,
+                viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
+                initial_velocity=pm.initial_velocity, time_step=pm.time_step))
         self.force_sensor = builder.AddNamedSystem("force_sensor",
                                                    scenario_force_sensor(scenario))
         builder.Connect(self.plant.GetOutputPort("contact_force"),
@@ -67,8 +74,22 @@ class PointMassStation(Diagram):
         self.axes = [0, 1, 2]
         self.truth = {"k": list(env.stiffness), "b": list(env.damping),
                       "p_e": list(env.surface_position)}
+        if scenario.tilted_plane.enabled:
+            from diagrams.tilted_plane import plane_truth
+            self.truth = plane_truth(scenario)
 
     def initialize(self, root_context: Context) -> None:
         """Set the plant's initial [p, p'] in a Context of any diagram
         holding this station (its root Context)."""
         self.plant.initialize_context(self.plant.GetMyMutableContextFromRoot(root_context))
+
+
+def tilted_plane_plant(scenario) -> TiltedPlanePlant:
+    """The point mass against the scenario's tilted plane (its tilted_plane
+    and plant sections)."""
+    t, pm = scenario.tilted_plane, scenario.plant
+    return TiltedPlanePlant(
+        normal=plane_normal(t.roll, t.pitch, t.yaw), point=t.point, stiffness=t.stiffness,
+        damping=t.damping, friction=t.friction, stiction_speed=t.stiction_speed,
+        mass=pm.mass, initial_position=pm.initial_position,
+        initial_velocity=pm.initial_velocity, time_step=pm.time_step)

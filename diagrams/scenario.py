@@ -288,6 +288,53 @@ class Ur10Config:
 
 
 @dc.dataclass
+class TiltedPlaneConfig:
+    """The point mass against one tilted plane with friction
+    (systems/tilted_plane_plant.py) instead of the per-axis surfaces: the
+    plane estimator (systems/plane_impedance_estimator.py) and the
+    controller in its estimated frame (systems/plane_hybrid_controller.py),
+    neither told the tilt. The task: approach along world down at
+    approach_speed from plant.initial_position, press with the norm of
+    controller.desired_force along the estimated normal for settle_time,
+    then slide. The controller's motion and tangential gains are
+    controller.kp1[0], kd[0], its force branch's kp2[2], bf[2],
+    virtual_damping_gain[2], max_virtual_damping[2]; the estimator is
+    estimator's (bfgs, cumulative)."""
+    enabled: bool = field(False, "use the tilted plane on the point_mass station (the "
+                          "environment section is then unused)")
+    roll: float = field(0.0, "the plane's roll; the tilt, the normal's angle from world up, "
+                        "at most 30 deg", "deg", Allowed(-30.0, 30.0))
+    pitch: float = field(15.0, "the plane's pitch (RollPitchYaw: the normal is its z axis)",
+                         "deg", Allowed(-30.0, 30.0))
+    yaw: float = field(0.0, "the plane's yaw", "deg", Allowed(-180.0, 180.0))
+    point: list[float] = field([0.0, 0.0, 0.0], "a point of the plane (the truth)", "m",
+                               Allowed(-10.0, 10.0), 3)
+    stiffness: float = field(1e4, "k of k_e = k n n'", "N/m", Allowed(0.0, 1e8, lo_open=True))
+    damping: float = field(10.0, "b of b_e = b n n'", "N s/m", Allowed(0.0, 1e6))
+    friction: float = field(0.3, "Coulomb's mu", "", Allowed(0.0, 1.0))
+    stiction_speed: float = field(1e-4, "below it the friction is viscous, mu F_n / v_s "
+                                  "(regularised stiction)", "m/s",
+                                  Allowed(0.0, 1e-2, lo_open=True))
+    approach_speed: float = field(0.02, "along world down until contact", "m/s",
+                                  Allowed(0.0, 1.0, lo_open=True))
+    settle_time: float = field(0.5, "the press before the slide, from contact", "s",
+                               Allowed(0.0, 100.0))
+    slide_direction: list[float] = field([1.0, 0.0, 0.0], "world; the slide goes along its "
+                                         "projection on the estimated plane (within 60 deg "
+                                         "of the plane)", "", Allowed(-1.0, 1.0), 3)
+    slide_distance: float = field(0.03, "how far the slide goes", "m", Allowed(0.0, 1.0))
+    slide_speed: float = field(0.02, "the slide's speed", "m/s", Allowed(0.0, 1.0, lo_open=True))
+    min_slide_speed: float = field(1e-3, "the estimator's: the speed from which a contact "
+                                   "sample constrains the normal", "m/s",
+                                   Allowed(0.0, 1.0, lo_open=True))
+    min_slide: float = field(5e-4, "the estimator's: the contact points' spread from which "
+                             "their direction is a tangent", "m", Allowed(0.0, 1.0, lo_open=True))
+    max_normal_std: float = field(0.2, "the estimator's: the angular standard error at "
+                                  "which the geometric normal replaces the force's direction",
+                                  "deg", Allowed(0.0, 10.0, lo_open=True))
+
+
+@dc.dataclass
 class Scenario:
     """Everything one run needs; see diagrams/scenarios.yaml for examples."""
     station: str = field("point_mass", "point_mass (the simulations) or ur10 (the "
@@ -304,6 +351,7 @@ class Scenario:
     desired_trajectory: TrajectoryConfig = dc.field(default_factory=TrajectoryConfig)
     ur10: Ur10Config = dc.field(default_factory=Ur10Config)
     safety: SafetyConfig = dc.field(default_factory=SafetyConfig)
+    tilted_plane: TiltedPlaneConfig = dc.field(default_factory=TiltedPlaneConfig)
 
 
 def sections(s: Scenario):  # -> Iterator[tuple[str, object]]
@@ -669,6 +717,52 @@ def guarded_approach_speeds(s: Scenario) -> list[float]:
             if fd > 0 else math.inf for fd in c.desired_force]
 
 
+# The steepest plane the tilted-plane task takes (deg): the approach along
+# world down then meets it within the friction cone of mu = 0.58.
+MAX_TILT = 30.0
+
+
+def plane_tilt(t: "TiltedPlaneConfig") -> float:
+    """The tilted plane's tilt (deg): its normal's angle from world up."""
+    from systems.tilted_plane_plant import plane_normal
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    return math.degrees(math.acos(min(1.0, max(-1.0, float(n[2])))))
+
+
+def _check_tilted_plane(s):
+    """The tilted plane: its tilt, its slide direction, and the loop it
+    runs (the point mass, the paper's fixed gains at period 0, the
+    cumulative BFGS)."""
+    t = s.tilted_plane
+    if t == TiltedPlaneConfig():
+        return
+    if s.station != "point_mass":
+        raise ScenarioError("tilted_plane: has no effect on the ur10 station; remove it")
+    if not t.enabled:
+        return
+    tilt = plane_tilt(t)
+    if tilt > MAX_TILT:
+        raise ScenarioError(f"tilted_plane.roll, tilted_plane.pitch: the tilt must be in "
+                            f"[0, {MAX_TILT:g}] deg (got {tilt:.4g})")
+    import numpy as np
+    from systems.tilted_plane_plant import plane_normal
+    d = np.asarray(t.slide_direction, float)
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    if not np.linalg.norm(d - n * (n @ d)) >= 0.5 * np.linalg.norm(d) > 0:
+        raise ScenarioError("tilted_plane.slide_direction: must be within 60 deg of the plane "
+                            f"(got {t.slide_direction!r})")
+    c = s.controller
+    for path, ok, need in (
+            ("controller.period", c.period == 0.0, "0"),
+            ("controller.gain_schedule", c.gain_schedule == "paper", "paper"),
+            ("controller.guarded_approach", not c.guarded_approach, "false"),
+            ("estimator.type", s.estimator.type == "bfgs", "bfgs"),
+            ("estimator.mode", s.estimator.mode == "cumulative", "cumulative")):
+        if not ok:
+            raise ScenarioError(f"{path}: must be {need} with tilted_plane.enabled "
+                                f"(got {getattr(c if path.startswith('c') else s.estimator, path.split('.')[1])!r})")
+
+
 def validate(s: Scenario) -> None:
     """Raise ScenarioError naming the first field out of its range: each
     field against the `Allowed` of its schema entry, then the checks that
@@ -707,6 +801,7 @@ def validate(s: Scenario) -> None:
                       n=len(coeffs) if isinstance(coeffs, list) and coeffs else 1,
                       lo=-1e3, hi=1e3)
     _check_station_fields(s)
+    _check_tilted_plane(s)
     _check_reachable(s)
     u = s.ur10
     if u.environment_model.endswith(MODEL_FILE_SUFFIXES):

@@ -185,3 +185,40 @@ ur10_aluminium_plate_lagged:
   base: ur10_aluminium_plate
   ur10:
     contact_approximation: lagged
+
+# A plane tilted 15 deg with Coulomb friction (mu 0.3), its orientation
+# unknown to the loop: the point mass approaches along world down, presses
+# with 10 N along the estimated normal, then slides 30 mm in the estimated
+# plane (docs/design.md, "A tilted plane").
+point_mass_tilted_plane:
+  simulation_duration: 3.0
+  log_period: 1.0e-3
+  plant:
+    initial_position: [0.0, 0.0, 0.005]
+    initial_velocity: [0.0, 0.0, -0.02]
+  sensor:
+    threshold: 1.0
+  estimator:
+    type: bfgs
+    mode: cumulative
+    period: 1.0e-3
+    z0: [1000.0, 0.0]
+  controller:
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [100.0, 100.0, 100.0]
+    kp2: [10.0, 10.0, 10.0]
+    desired_force: [0.0, 0.0, 10.0]
+  tilted_plane:
+    enabled: true
+    roll: 0.0
+    pitch: 15.0
+    yaw: 0.0
+    point: [0.0, 0.0, 0.0]
+    stiffness: 1.0e4
+    damping: 10.0
+    friction: 0.3
+    approach_speed: 0.02
+    settle_time: 0.5
+    slide_direction: [1.0, 0.0, 0.0]
+    slide_distance: 0.03
+    slide_speed: 0.02

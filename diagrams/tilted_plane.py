@@ -1,0 +1,212 @@
+"""The tilted-plane task's loop around the point-mass station (a scenario
+with tilted_plane.enabled): the plane estimator, the controller in its
+estimated frame, the approach / press / slide reference, the desired force
+and the protective stop, connected to the station's ports by name; and the
+task's own measures (the normal's error, k's, the normal force while
+sliding)."""
+
+import math
+
+import numpy as np
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+
+from diagrams.contact_loop import ContactLoop
+from diagrams.estimators import make_estimator
+from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
+from systems.plane_impedance_estimator import PlaneImpedanceEstimator
+from systems.protective_stop import ProtectiveStopMonitor
+from systems.tilted_plane_plant import plane_normal
+
+# The loggers of the normal estimate (added by add_plane_loop).
+NORMAL_LOGGER = "log.surface_normal"
+
+
+def make_plane_estimator(scenario, offset=0.0):
+    """The plane estimator from the scenario's estimator and tilted_plane
+    sections (started from the normal opposite the approach: world up)."""
+    e, t = scenario.estimator, scenario.tilted_plane
+    return PlaneImpedanceEstimator(
+        period=e.period, z0=e.z0, initial_normal=(0.0, 0.0, 1.0),
+        min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
+        max_normal_std=math.radians(t.max_normal_std), delta1=e.delta1, delta2=e.delta2,
+        epsilon=e.epsilon, max_iterations=e.max_iterations,
+        min_position_excitation=e.min_position_excitation,
+        min_velocity_excitation=e.min_velocity_excitation,
+        min_decorrelation=e.min_decorrelation, force_noise_std=e.force_noise_std,
+        max_stiffness_error=e.max_stiffness_error, offset=offset)
+
+
+def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
+                   assumed_normal=None) -> ContactLoop:
+    """Add and connect the tilted-plane task's loop around `station` (already
+    in `builder`, a point-mass station with the tilted plane); the normal's
+    estimate and its standard error are logged once per estimator period
+    (NORMAL_LOGGER).
+
+    With `assumed_normal` (a unit 3-vector) the controller and the slide
+    reference work in that fixed frame instead of the estimated one, the
+    paper's axis-aligned assumption, and the paper's per-axis estimator
+    (the scenario's estimator section, diagrams.estimators) runs beside the
+    plane estimator on the same signals, its stiffness exported as
+    "axis_stiffness"."""
+    cc, t = scenario.controller, scenario.tilted_plane
+    estimator = builder.AddNamedSystem("estimator", make_plane_estimator(scenario, offset))
+    controller = builder.AddNamedSystem("controller", PlaneHybridController(
+        mass=cc.mass, kp1=cc.kp1[0], kd=cc.kd[0], kp2=cc.kp2[2], bf=cc.bf[2],
+        lam=cc.virtual_damping_gain[2], bv_max=cc.max_virtual_damping[2]))
+    reference = builder.AddNamedSystem("desired_trajectory", SurfaceSlideReference(
+        start=scenario.plant.initial_position, approach_velocity=[0.0, 0.0, -t.approach_speed],
+        settle_time=t.settle_time, slide_direction=t.slide_direction,
+        slide_distance=t.slide_distance, slide_speed=t.slide_speed,
+        period=scenario.estimator.period))
+    desired_force = builder.AddNamedSystem(
+        "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
+    measured = {name: station.GetOutputPort(name)
+                for name in ("measured_state", "measured_force", "contact")}
+    for name, port in measured.items():
+        builder.Connect(port, estimator.GetInputPort(name))
+        builder.Connect(port, controller.GetInputPort(name))
+    for name in ("contact", "measured_state"):
+        builder.Connect(measured[name], reference.GetInputPort(name))
+    for consumer in (estimator, controller):
+        builder.Connect(desired_force.get_output_port(), consumer.GetInputPort("desired_force"))
+    builder.Connect(reference.GetOutputPort("desired_state"),
+                    controller.GetInputPort("desired_state"))
+    for name in ("virtual_desired_position", "estimate_started"):
+        builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
+    frame = estimator.GetOutputPort("surface_normal")
+    if assumed_normal is not None:
+        frame = builder.AddNamedSystem("assumed_normal", ConstantVectorSource(
+            np.asarray(assumed_normal, float))).get_output_port()
+        axis_estimator = builder.AddNamedSystem(
+            "axis_estimator", make_estimator(scenario.estimator, offset))
+        for name, port in measured.items():
+            builder.Connect(port, axis_estimator.GetInputPort(name))
+        builder.Connect(desired_force.get_output_port(),
+                        axis_estimator.GetInputPort("desired_force"))
+        builder.ExportOutput(axis_estimator.GetOutputPort("stiffness"), "axis_stiffness")
+    builder.Connect(frame, controller.GetInputPort("surface_normal"))
+    builder.Connect(frame, reference.GetInputPort("surface_normal"))
+    builder.Connect(controller.GetOutputPort("control_force"),
+                    station.GetInputPort("control_force"))
+    safety = scenario.safety
+    stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(
+        max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
+        max_penetration=safety.max_penetration,
+        period=safety.period or scenario.estimator.period, offset=offset, axes=station.axes))
+    for name, port in measured.items():
+        builder.Connect(port, stop.GetInputPort(name))
+    for name in ("surface_position", "has_estimate"):
+        builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
+    builder.Connect(controller.GetOutputPort("control_force"), stop.GetInputPort("command"))
+    builder.ExportOutput(estimator.GetOutputPort("surface_normal"), "surface_normal")
+    builder.ExportOutput(estimator.GetOutputPort("surface_normal_std"), "surface_normal_std")
+    mux_normal = LogVectorOutput(estimator.GetOutputPort("surface_normal"), builder,
+                                 scenario.estimator.period)
+    mux_normal.set_name(NORMAL_LOGGER)
+    std = LogVectorOutput(estimator.GetOutputPort("surface_normal_std"), builder,
+                          scenario.estimator.period)
+    std.set_name(NORMAL_LOGGER + "_std")
+    return ContactLoop(estimator, controller, reference, desired_force, stop)
+
+
+def plane_truth(scenario) -> dict:
+    """The tilted plane's truth: k, b (per axis, equal), the normal, the
+    point where the approach line meets the plane (as p_e), the tilt."""
+    t = scenario.tilted_plane
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    start = np.asarray(scenario.plant.initial_position, float)
+    below = start + np.array([0.0, 0.0, 1.0]) * (n @ (np.asarray(t.point) - start)) / n[2]
+    return {"k": [t.stiffness] * 3, "b": [t.damping] * 3, "p_e": below.tolist(),
+            "normal": n.tolist()}
+
+
+def normal_logs(closed_loop, context) -> dict:
+    """{"time", "surface_normal", "surface_normal_std"} of a run's Context."""
+    diagram = closed_loop.diagram
+    normal = diagram.GetSubsystemByName(NORMAL_LOGGER).FindLog(context)
+    std = diagram.GetSubsystemByName(NORMAL_LOGGER + "_std").FindLog(context)
+    return {"time": normal.sample_times().copy(), "surface_normal": normal.data().T.copy(),
+            "surface_normal_std": std.data().T[:, 0].copy()}
+
+
+def plane_measures(scenario, logs, normal) -> dict:
+    """The task's measures from a run's logs (diagrams.results.collect_logs)
+    and its normal_logs: the final normal's angle to the truth (deg) and its
+    standard error (deg), k's relative error, the true normal force's largest
+    relative deviation from F_d over the slide (from the time the slide
+    starts plus 0.2 s, settling its start, to its end), its mean, the
+    contact losses after the first contact (true normal force 0), the
+    distance slid along the plane and the time the geometric normal was
+    accepted after contact."""
+    t = scenario.tilted_plane
+    truth = plane_truth(scenario)
+    n = np.asarray(truth["normal"])
+    fd = float(np.linalg.norm(scenario.controller.desired_force))
+    time, force, state = logs["time"], logs["true_force"], logs["state"]
+    fn = -(force @ n)  # F_e = -(F_n n + f)
+    touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
+    out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, n[2]))))}
+    final = normal["surface_normal"][-1]
+    out["normal_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(final @ n)))))
+    out["normal_std_deg"] = float(math.degrees(normal["surface_normal_std"][-1]))
+    k = logs["stiffness"][-1, 0]
+    out["k_error"] = float(k / t.stiffness - 1.0)
+    if touching.size == 0:
+        return {**out, "contact": False}
+    t_c = time[touching[0]]
+    begin = t_c + t.settle_time + 0.2
+    end = t_c + t.settle_time + t.slide_distance / t.slide_speed
+    sliding = (time >= begin) & (time <= end)
+    after = time >= time[touching[0]] + 0.05
+    accepted = np.flatnonzero(~np.isnan(normal["surface_normal_std"]))
+    out.update({
+        "contact": True, "contact_time_s": float(t_c),
+        "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
+        if sliding.any() else math.nan,
+        "slide_force_mean": float(np.mean(fn[sliding])) if sliding.any() else math.nan,
+        "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
+        "slid_m": float(np.linalg.norm((state[-1, :3] - state[touching[0], :3])
+                                       - n * (n @ (state[-1, :3] - state[touching[0], :3])))),
+        "normal_accepted_after_s": float(normal["time"][accepted[0]] - t_c)
+        if accepted.size else math.nan})
+    return out
+
+
+def run_task(scenario, assumed_normal=None) -> dict:
+    """Simulate the tilted-plane scenario (validated) and return
+    plane_measures, with the frame the controller used: the estimate, or
+    `assumed_normal` (add_plane_loop), then also the paper's per-axis
+    estimator's final stiffness ("axis_k") and the frame's angle to the
+    truth ("frame_error_deg")."""
+    from pydrake.systems.analysis import Simulator
+
+    from diagrams.closed_loop import LOOP_LOGGED, ClosedLoop
+    from diagrams.contact_loop import add_loggers
+    from diagrams.point_mass_station import PointMassStation
+    from diagrams.results import collect_logs
+    from diagrams.scenario import validate
+    validate(scenario)
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", PointMassStation(scenario))
+    loop = add_plane_loop(builder, scenario, station, assumed_normal=assumed_normal)
+    logged = LOOP_LOGGED["point_mass"]
+    loggers = add_loggers(builder, logged, loop.estimator, scenario.log_period)
+    closed = ClosedLoop(builder.Build(), station, *loggers, logged, station.axes,
+                        station.truth)
+    simulator = Simulator(closed.diagram)
+    closed.initialize(simulator.get_mutable_context())
+    simulator.AdvanceTo(scenario.simulation_duration)
+    context = simulator.get_context()
+    measures = plane_measures(scenario, collect_logs(closed, context),
+                              normal_logs(closed, context))
+    if assumed_normal is not None:
+        n, frame = np.asarray(station.truth["normal"]), np.asarray(assumed_normal, float)
+        measures["frame_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(
+            frame @ n) / np.linalg.norm(frame)))))
+        measures["axis_k"] = closed.diagram.GetOutputPort("axis_stiffness").Eval(
+            context).tolist()
+    else:
+        measures["frame_error_deg"] = measures["normal_error_deg"]
+    return measures

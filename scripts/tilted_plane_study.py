@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""The tilted plane's task over its tilt, in the estimated frame and in the
+paper's axis-aligned one.
+
+  python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--doc PAGE]
+
+Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
+with the controller in the estimated frame (systems/plane_impedance_estimator.py,
+systems/plane_hybrid_controller.py), and in the frame of world up, the
+paper's assumption of a surface normal to the approach axis, sliding
+downhill (+x) and uphill (-x), with the paper's per-axis estimator
+(cumulative BFGS) beside it. Prints, and with --doc writes, per tilt: the
+normal's error and standard error, k's error, the true normal force's worst
+deviation from F_d over the slide and its mean, the contact losses, the
+distance slid, and for the axis-aligned frame the per-axis estimator's k_z.
+"""
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
+
+from diagrams.provenance import page_header  # noqa: E402
+from diagrams.scenario import load_scenario  # noqa: E402
+from diagrams.tilted_plane import run_task  # noqa: E402
+
+SCENARIO = "point_mass_tilted_plane"
+UP = [0.0, 0.0, 1.0]
+
+
+def rows(tilts):
+    """One table row per tilt: the estimated frame, then the axis-aligned
+    frame downhill and uphill."""
+    out = []
+    for tilt in tilts:
+        cells = [f"{tilt:g}"]
+        for frame, direction in ((None, 1.0), (UP, 1.0), (UP, -1.0)):
+            s = load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}, "
+                                        f"slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
+            m = run_task(s, assumed_normal=frame)
+            text = (f"{m['slide_force_max_error']:.2%}, {m['slide_force_mean']:.3f} N, "
+                    f"{m['contact_losses']}, {1e3 * m['slid_m']:.1f} mm")
+            if frame is None:
+                text = (f"{m['normal_error_deg']:.2g} deg (std {m['normal_std_deg']:.2g}), "
+                        f"{m['k_error']:+.3%}, " + text)
+            else:
+                text += f", k_z {m['axis_k'][2]:.4g} N/m"
+            cells.append(text)
+            print(f"tilt {tilt:g} frame {'estimated' if frame is None else 'world up'} "
+                  f"slide {direction:+g} x: {text}", flush=True)
+        out.append(cells)
+    return out
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tilts", type=float, nargs="+",
+                        default=[0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0])
+    parser.add_argument("--doc", help="write the results page here")
+    args = parser.parse_args(argv)
+    started = time.perf_counter()
+    table = rows(args.tilts)
+    if args.doc:
+        s = load_scenario(SCENARIO)
+        t = s.tilted_plane
+        command = "scripts/tilted_plane_study.py --doc " + args.doc
+        lines = page_header("The tilted plane: finding the normal, pressing along it, "
+                            "sliding", command, time.perf_counter() - started)
+        lines += [
+            f"`{SCENARIO}`: k = {t.stiffness:g} N/m, b = {t.damping:g} N s/m, mu = "
+            f"{t.friction:g}, the plane pitched by the tilt; approach along world down at "
+            f"{t.approach_speed:g} m/s, press with F_d = "
+            f"{max(s.controller.desired_force):g} N for {t.settle_time:g} s, slide "
+            f"{1e3 * t.slide_distance:g} mm at {t.slide_speed:g} m/s along world x projected "
+            "on the controller's plane. The loop is never told the tilt. Slide force: the "
+            "true normal force's worst deviation from F_d and its mean from 0.2 s after "
+            "the slide starts to its end; losses: contact losses after the first contact.",
+            "",
+            "Estimated frame: the plane estimator and the controller in its frame "
+            "(docs/design.md, \"A tilted plane\"). World up: the same controller with its "
+            "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
+            "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m).",
+            "",
+            "| tilt [deg] | estimated frame: normal error (std), k error, slide force worst, "
+            "mean, losses, slid | world up, downhill: slide force worst, mean, losses, "
+            "slid, k_z | world up, uphill: slide force worst, mean, losses, slid, k_z |",
+            "|---|---|---|---|"]
+        lines += ["| " + " | ".join(r) + " |" for r in table]
+        Path(args.doc).write_text("\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,181 @@
+"""The paper's position/force switching controller (eqs. 4-6) in the frame of
+an estimated surface: the force branch along the estimated normal, position
+and velocity control in the estimated tangent plane."""
+
+import math
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+from systems.hybrid_controller import force_control, motion_control, semi_active_damping
+
+
+class PlaneHybridController(LeafSystem):
+    """Motion control in world while the sensor reads zero; in contact, with
+    n the estimated unit normal (out of the surface) and e = -n the pressing
+    direction:
+
+        F_c = e F_c,n + P [M p''_d - k_p1 (p - p_d) - k_d (p' - p'_d) + F]
+
+    with P = I - n n' the estimated tangent plane's projector and
+
+        F_c,n = F_d + k_p2 (F_d - e.F) - b_sem e.p'              (eq. 4)
+        b_sem = b_f + min(lambda |e.(p - p_fd)|, b_v_max)       (eqs. 5, 6)
+
+    F_d = |desired_force| the desired normal force, F the reading (the force
+    the tool exerts on the surface). The tangential reading P F is fed
+    forward: it cancels the friction the surface returns, which the PD would
+    otherwise meet as a steady error mu F_n / k_p1.
+
+    .. pydrake_system::
+
+        name: PlaneHybridController
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - desired_state
+        - desired_force
+        - surface_normal
+        - virtual_desired_position
+        - estimate_started
+        output_ports:
+        - control_force
+        - mode
+
+    measured_state (6) [p, p'], measured_force (3), contact (1) the sensor's
+    flag, desired_state (9) [p_d, p'_d, p''_d] (world; in contact its
+    tangential part is tracked), desired_force (3) (its norm is F_d),
+    surface_normal (3), virtual_desired_position (3) and estimate_started
+    (3) the estimator's. control_force (3) is F_c (world), mode (1) 0 in
+    motion control, 1 in force control. Like HybridController with period
+    0: the output is a direct function of the inputs (sampled by the plant
+    every step). Before the estimate has started (or with a p_fd that is not
+    finite) b_v is b_v_max; a reading that is not finite carries no force
+    error and no feed-forward.
+    Parameters (numbers, attributes): mass, kp1, kd (the motion and the
+    tangential loop), kp2, bf, lam, bv_max (the force branch).
+    """
+
+    def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max):
+        super().__init__()
+        if not mass > 0:
+            raise ValueError("mass must be > 0")
+        self.mass, self.kp1, self.kd = float(mass), float(kp1), float(kd)
+        self.kp2, self.bf, self.lam, self.bv_max = float(kp2), float(bf), float(lam), \
+            float(bv_max)
+        self._state = self.DeclareVectorInputPort("measured_state", 6)
+        self._force = self.DeclareVectorInputPort("measured_force", 3)
+        self._contact = self.DeclareVectorInputPort("contact", 1)
+        self._desired = self.DeclareVectorInputPort("desired_state", 9)
+        self._fd = self.DeclareVectorInputPort("desired_force", 3)
+        self._normal = self.DeclareVectorInputPort("surface_normal", 3)
+        self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
+        self._started = self.DeclareVectorInputPort("estimate_started", 3)
+        deps = {self.all_input_ports_ticket()}
+        self.DeclareVectorOutputPort("control_force", 3,
+                                     lambda c, o: o.set_value(self.control(c)[0]),
+                                     prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort("mode", 1,
+                                     lambda c, o: o.SetAtIndex(0, self.control(c)[1]),
+                                     prerequisites_of_calc=deps)
+
+    def control(self, context):
+        """(F_c, mode) from the current inputs."""
+        x = self._state.Eval(context)
+        p, v = x[:3], x[3:]
+        des = self._desired.Eval(context)
+        pd, vd, ad = des[:3], des[3:6], des[6:]
+        if not self._contact.Eval(context)[0] > 0.5:
+            return [motion_control(self.mass, self.kp1, self.kd, p[i], v[i], pd[i], vd[i],
+                                   ad[i]) for i in range(3)], 0.0
+        n = self._normal.Eval(context)
+        n = n / np.linalg.norm(n)
+        e = -n
+        f = self._force.Eval(context)
+        finite = bool(np.all(np.isfinite(f)))
+        fd = float(np.linalg.norm(self._fd.Eval(context)))
+        pfd = self._pfd.Eval(context)
+        known = self._started.Eval(context)[0] > 0.5 and bool(np.all(np.isfinite(pfd)))
+        b_sem = semi_active_damping(self.bf, self.lam, self.bv_max, float(e @ p),
+                                    float(e @ pfd) if known else None)
+        fn = force_control(fd, float(e @ f) if finite else fd, self.kp2, b_sem, float(e @ v))
+        tangential = motion_control(self.mass, self.kp1, self.kd, p, v, pd, vd, ad)
+        if finite:
+            tangential = tangential + f
+        tangential = tangential - n * (n @ tangential)
+        return (e * fn + tangential).tolist(), 1.0
+
+
+class SurfaceSlideReference(LeafSystem):
+    """The task's desired motion: approach along `approach_velocity` from
+    `start`; from the first contact sample hold the position there (the
+    anchor) for `settle_time`, then slide `slide_distance` at `slide_speed`
+    along the estimated tangent plane's direction nearest `slide_direction`,
+    t = P d / |P d| (P = I - n n', n the estimated normal, read live), and
+    hold.
+
+    .. pydrake_system::
+
+        name: SurfaceSlideReference
+        input_ports:
+        - contact
+        - measured_state
+        - surface_normal
+        output_ports:
+        - desired_state
+
+    contact (1), measured_state (6), surface_normal (3); desired_state (9)
+    [p_d, p'_d, p''_d] (world): before contact start + approach_velocity t;
+    after it anchor + s(t) t with s = clip(slide_speed (t - t_c - settle_time),
+    0, slide_distance), p'_d = slide_speed t while s is inside (0,
+    slide_distance), p''_d = 0. Discrete state [detected, t_c, anchor (3)],
+    sampled every `period`.
+    """
+
+    def __init__(self, start, approach_velocity, settle_time, slide_direction, slide_distance,
+                 slide_speed, period):
+        super().__init__()
+        if not (period > 0 and settle_time >= 0 and slide_distance >= 0 and slide_speed > 0):
+            raise ValueError("need period, slide_speed > 0 and settle_time, slide_distance "
+                             ">= 0")
+        self.start = np.asarray(start, float)
+        self.approach_velocity = np.asarray(approach_velocity, float)
+        self.settle_time, self.slide_distance = float(settle_time), float(slide_distance)
+        self.slide_speed = float(slide_speed)
+        self.slide_direction = np.asarray(slide_direction, float)
+        self._contact = self.DeclareVectorInputPort("contact", 1)
+        self._state = self.DeclareVectorInputPort("measured_state", 6)
+        self._normal = self.DeclareVectorInputPort("surface_normal", 3)
+        self._latch = self.DeclareDiscreteState(np.zeros(5))
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        self.DeclareVectorOutputPort(
+            "desired_state", 9, self._calc,
+            prerequisites_of_calc={self.time_ticket(), self.discrete_state_ticket(self._latch),
+                                   self.input_port_ticket(self._normal.get_index())})
+
+    def _update(self, context, discrete_state):
+        latch = context.get_discrete_state(self._latch).value()
+        if latch[0] == 0.0 and self._contact.Eval(context)[0] > 0.5:
+            p = self._state.Eval(context)[:3]
+            discrete_state.set_value(self._latch, np.concatenate([[1.0, context.get_time()], p]))
+
+    def tangent(self, normal):
+        """The slide direction in the plane of `normal`."""
+        n = normal / np.linalg.norm(normal)
+        d = self.slide_direction - n * (n @ self.slide_direction)
+        return d / np.linalg.norm(d)
+
+    def _calc(self, context, output):
+        t = context.get_time()
+        latch = context.get_discrete_state(self._latch).value()
+        if latch[0] == 0.0:
+            output.set_value(np.concatenate([self.start + self.approach_velocity * t,
+                                             self.approach_velocity, np.zeros(3)]))
+            return
+        direction = self.tangent(self._normal.Eval(context))
+        travel = self.slide_speed * (t - latch[1] - self.settle_time)
+        s = min(max(travel, 0.0), self.slide_distance)
+        speed = self.slide_speed if 0.0 < travel < self.slide_distance else 0.0
+        output.set_value(np.concatenate([latch[2:] + s * direction, speed * direction,
+                                         np.zeros(3)]))

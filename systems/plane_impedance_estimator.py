@@ -1,0 +1,315 @@
+"""An estimator for a contact on one plane of unknown orientation: its unit
+normal n, and along it the paper's Kelvin-Voigt k, b and the plane's offset
+(k_e = k n n', b_e = b n n'), online, with friction in the plane.
+
+The geometry (docs/design.md, "A tilted plane: the normal estimate"):
+
+* Coplanarity. With Coulomb friction the surface's force is F_n n plus a
+  friction along the tangential velocity, so n, the reading F and the
+  velocity v are coplanar: n.(F x v) = 0 at every moving contact sample,
+  whatever the friction coefficient. A sample gives the row
+  u = (F x v) / (|F| |v|); while sliding along t, u is along n x t.
+* The contact points. The points q = p - F / k + (b / k) v all lie on the
+  plane, n.q = n.p0 (the normal law, -n.F = k n.(p0 - p) - b n.v; the
+  friction is tangential and drops out of n.q). Their principal direction,
+  once they spread past min_slide, is a tangent direction t.
+
+n is the eigenvector of the smallest eigenvalue of C = mean(u u') + t t':
+it is orthogonal to every row. Along n the 1-D law F_n = -n.F = k x + b x'
++ c, x = -n.p, is fitted by the cumulative mode of the paper's estimator
+(systems/bfgs_impedance_estimator.py: BFGS with the Wolfe search on the
+least-squares cost from sufficient statistics): the statistics are the
+second moments of [F, p, v] over the contact samples, projected on the
+current n at every sample, so a new normal re-projects all the data at once.
+"""
+
+import math
+
+import numpy as np
+
+from systems.bfgs_impedance_estimator import (_CONTACT_SAMPLES, _FITS, _ITERATIONS,
+                                              _MAX_K_ERROR, _MIN_GATE_DOF, _NOISE_STD,
+                                              _REJECTED, BfgsImpedanceEstimator,
+                                              standard_errors)
+from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
+                                              PE_X, PFD_X)
+
+# The plane state group: the contact samples' count, the means of
+# x = [F (3), p (3), v (3)] and the sums of products of their deviations
+# (Welford, 9 x 9), the moving samples' count and the sum of their u u'
+# (3 x 3), the published normal (3), its angular standard error, and 1.0
+# once the geometric normal is accepted.
+_N, _MEAN, _M2 = 0, slice(1, 10), slice(10, 91)
+_NU, _CU = 91, slice(92, 101)
+_NORMAL, _NORMAL_STD, _HAS_NORMAL = slice(101, 104), 104, 105
+_ALPHA, _BETA, _FIT = 106, 107, slice(108, 111)
+_PLANE_SIZE = 111
+# Gauss-Newton steps of the plane fit per sample (it starts from the last).
+GAUSS_NEWTON_STEPS = 5
+
+
+def tangent_basis(normal):
+    """Two unit vectors (the columns of a 3 x 2 array) completing the unit
+    `normal` to a right-handed orthonormal frame."""
+    helper = np.array([1.0, 0.0, 0.0]) if abs(normal[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = np.cross(normal, helper)
+    e1 /= np.linalg.norm(e1)
+    return np.column_stack([e1, np.cross(normal, e1)])
+
+
+def angular_standard_error(hessian, sigma2):
+    """The standard error (rad) of the normal's direction from the
+    Gauss-Newton normal matrix `hessian` of (two tilts, alpha, beta) and the
+    residual variance sigma2: sqrt(sigma2 trace((H^-1) on the tilts)). inf
+    while H is singular (the data leave a tilt free)."""
+    scale = np.sqrt(np.maximum(np.diag(hessian), 0.0))
+    if not np.all(scale > 0.0):
+        return math.inf
+    scaled = hessian / np.outer(scale, scale)
+    if np.linalg.eigvalsh(scaled)[0] < 1e-10:
+        return math.inf
+    covariance = np.linalg.inv(scaled) / np.outer(scale, scale)
+    return math.sqrt(max(sigma2, 0.0) * (covariance[0, 0] + covariance[1, 1]))
+
+
+class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
+    """The plane's normal, and k, b and its offset along it (the module's
+    method).
+
+    .. pydrake_system::
+
+        name: PlaneImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - estimate_started
+        - surface_normal
+        - surface_normal_std
+
+    Input ports as ImpedanceEstimatorBase's; measured_force is the force the
+    tool exerts on the surface (into it), desired_force's norm is the
+    desired normal force.
+
+    Output ports, the base's read for a plane:
+      stiffness, damping (3 each): k and b of the normal law on every entry
+        (k_e = k n n', b_e = b n n'); their standard errors likewise.
+      surface_position (3): the point of the estimated plane nearest the
+        newest contact position (world); surface_position_std (3): the
+        standard error of the plane's offset n.p0 on every entry.
+      virtual_desired_position (3): p_fd = surface_position - n |F_d| / k,
+        where the normal law gives |F_d| at rest.
+      has_estimate, estimate_started (3): as the base's, equal on all axes.
+      surface_normal (3): the unit normal n (world, out of the surface):
+        initial_normal before contact; then the direction of the mean reading,
+        -mean(F) / |mean(F)|, which is within the friction cone (atan mu) of
+        n; the geometric estimate once its angular standard error is at most
+        max_normal_std.
+      surface_normal_std (1): the geometric estimate's angular standard error
+        (rad, normal_standard_error); NaN until the geometric normal is
+        accepted.
+
+    Parameters beyond BfgsImpedanceEstimator's (cumulative mode; its change
+    test is not run: one plane): initial_normal; min_slide_speed (m/s), the
+    speed from which a sample gives a coplanarity row; min_slide (m), the
+    spread of the contact points from which their principal direction is a
+    tangent row; max_normal_std (rad).
+
+    Discrete state groups beyond BfgsImpedanceEstimator's: 7, the plane
+    statistics (this module's _PLANE_SIZE entries: moments of [F, p, v],
+    the coplanarity rows, the normal, its standard error and whether it is
+    accepted).
+    """
+
+    def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
+                 min_slide=5e-4, max_normal_std=math.radians(0.2), **bfgs):
+        bfgs.pop("mode", None)
+        super().__init__(period, z0, mode="cumulative", **bfgs)
+        n0 = np.asarray(initial_normal, float)
+        if not (n0.shape == (3,) and np.linalg.norm(n0) > 0):
+            raise ValueError("initial_normal must be a nonzero 3-vector")
+        if not (min_slide_speed > 0 and min_slide > 0 and max_normal_std > 0):
+            raise ValueError("min_slide_speed, min_slide and max_normal_std must be > 0")
+        self.min_slide_speed, self.min_slide = float(min_slide_speed), float(min_slide)
+        self.max_normal_std = float(max_normal_std)
+        plane = np.zeros(_PLANE_SIZE)
+        plane[_NORMAL] = n0 / np.linalg.norm(n0)
+        plane[_NORMAL_STD] = np.nan
+        plane[_ALPHA], plane[_BETA] = -1.0 / z0[0], z0[1] / z0[0]
+        plane_index = self.DeclareDiscreteState(plane)
+        self._plane = int(plane_index)
+        deps = {self.discrete_state_ticket(plane_index)}
+        self.DeclareVectorOutputPort(
+            "surface_normal", 3, lambda c, o: o.set_value(
+                c.get_discrete_state(self._plane).value()[_NORMAL]), prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "surface_normal_std", 1, lambda c, o: o.SetAtIndex(
+                0, c.get_discrete_state(self._plane).value()[_NORMAL_STD]),
+            prerequisites_of_calc=deps)
+
+    def _update(self, context, discrete_state):
+        if not self._contact.Eval(context)[0] > 0.5:
+            return
+        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
+        if sample is None:
+            return
+        f, x, fd = sample
+        prm = context.get_numeric_parameter(0).value().tolist()
+        plane = discrete_state.value(self._plane).copy()
+        est = discrete_state.value(self._estimate).tolist()
+        cnt = discrete_state.value(self._counters).tolist()
+        h = discrete_state.value(self._inverse_hessian).tolist()
+        y = np.array(f + x)  # [F, p, v]
+        # Welford on [F, p, v].
+        n = plane[_N] + 1.0
+        mean = plane[_MEAN]
+        dev = y - mean
+        mean = mean + dev / n
+        m2 = plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
+        plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
+        cnt[_CONTACT_SAMPLES.start] = n
+        force, p, v = y[:3], y[3:6], y[6:]
+        speed, size = np.linalg.norm(v), np.linalg.norm(force)
+        if speed > self.min_slide_speed and size > 0.0:
+            u = np.cross(force, v) / (size * speed)  # n.(F x v) = 0
+            plane[_NU] += 1.0
+            plane[_CU] += np.outer(u, u).reshape(-1)
+        started = discrete_state.value(self._started)
+        if started[0] == 0.0:
+            discrete_state.set_value(self._started, np.ones(3))
+        has_normal = plane[_HAS_NORMAL] > 0.5
+        if not has_normal and np.linalg.norm(mean[:3]) > 0.0:
+            plane[_NORMAL] = -mean[:3] / np.linalg.norm(mean[:3])  # the mean reading's
+        iterations, _ = self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)
+        self._update_normal(plane, mean, m2)
+        # The plane's offset c = n.p0 and the nearest point of the plane.
+        normal = plane[_NORMAL]
+        offset = -self._surface_depth(normal, mean, est[K_X], est[B_X])
+        pe = p - normal * (normal @ p - offset)
+        for i in range(3):
+            est[PE_X + i] = pe[i]
+            if i > 0:
+                for q in (K_X, B_X, HAS_X, K_STD_X, B_STD_X):
+                    est[q + i] = est[q]
+            est[PE_STD_X + i] = est[PE_STD_X]
+        fn = math.sqrt(sum(c * c for c in fd))
+        for i in range(3):  # p_fd = p_e - n |F_d| / k
+            est[PFD_X + i] = est[PE_X + i] - normal[i] * fn / est[K_X]
+        cnt[_ITERATIONS] = iterations
+        discrete_state.set_value(self._estimate, np.array(est))
+        discrete_state.set_value(self._inverse_hessian, np.array(h))
+        discrete_state.set_value(self._counters, np.array(cnt))
+        discrete_state.set_value(self._plane, plane)
+
+    @staticmethod
+    def _surface_depth(normal, mean, k, b):
+        """Eq. (9) at the means along n: the plane's depth coordinate
+        x_e = x_m - (F_m - b x'_m) / k, with x = -n.p, F_n = -n.F."""
+        return -(normal @ mean[3:6]) - (-(normal @ mean[:3]) + b * (normal @ mean[6:])) / k
+
+    def _fit_along(self, prm, normal, n, mean, m2, est, h, cnt):
+        """The cumulative fit of F_n = k x + b x' + c along `normal` from the
+        projected statistics (x = -n.p, F_n = -n.F); writes k, b, their
+        standard errors and has_estimate into est (axis x's entries). Returns
+        (BFGS iterations, whether a fit was accepted)."""
+        if n < 3.0:
+            return 0, False
+        blocks = m2.reshape(3, 3, 3, 3).transpose(0, 2, 1, 3)  # [block row, col, 3, 3]
+        s = [[normal @ blocks[r, c] @ normal for c in range(3)] for r in range(3)]
+        # F_n, x and x' are all minus the projections: their products keep the sign.
+        sff, sfp, sfv, spp, spv, svv = s[0][0], s[0][1], s[0][2], s[1][1], s[1][2], s[2][2]
+        c, g1, g2 = sff / n, sfp / n, sfv / n
+        a11, a12, a22 = spp / n, spv / n, svv / n
+        noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
+        fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                      (est[K_X], est[B_X]), (h[0], h[1], h[2]),
+                                      est[HAS_X] == 0.0, cnt)
+        if fit is None:
+            return it, False
+        z, hi, rho, j_min = fit
+        residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
+        sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
+        if est[HAS_X] == 0.0 and (
+                (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
+                or sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2):
+            return it, False
+        est[K_X], est[B_X] = z
+        est[HAS_X] = 1.0
+        mp, mv = -(normal @ mean[3:6]), -(normal @ mean[6:])
+        xe = self._surface_depth(normal, mean, z[0], z[1])
+        est[K_STD_X], est[B_STD_X], est[PE_STD_X] = standard_errors(
+            sigma2, n, a11, a12, a22, z[0], mp - xe, mv, n)
+        h[0], h[1], h[2] = hi
+        cnt[_FITS] += 1.0
+        return it, True
+
+    def _update_normal(self, plane, mean, m2):
+        """Gauss-Newton on the plane fit (the module's J), from the last
+        fit (first from the published normal): up to GAUSS_NEWTON_STEPS steps
+        on (n, alpha, beta), n moved in its tangent plane. The geometric
+        normal is published once alpha < 0 (k > 0), the contact points
+        have spread at least min_slide in the tangent plane and the angular
+        standard error is at most max_normal_std; from then on every fit is."""
+        count = plane[_N]
+        if count < 5.0:
+            return
+        fit = plane[_FIT]
+        if not np.any(fit):
+            fit = plane[_NORMAL].copy()
+        alpha, beta = plane[_ALPHA], plane[_BETA]
+        rows = plane[_CU].reshape(3, 3)
+        weight = self.min_slide ** 2  # a coplanarity row's sine as a residual of min_slide
+        zero = np.zeros(3)
+        for _ in range(GAUSS_NEWTON_STEPS):
+            basis = tangent_basis(fit)
+            g0 = np.concatenate([alpha * fit, fit, beta * fit])  # r_i = g0 . x'_i
+            jac = np.array([np.concatenate([alpha * e, e, beta * e]) for e in basis.T]
+                           + [np.concatenate([fit, zero, zero]),
+                              np.concatenate([zero, zero, fit])])
+            hessian = jac @ m2 @ jac.T
+            gradient = jac @ m2 @ g0
+            hessian[:2, :2] += weight * basis.T @ rows @ basis
+            gradient[:2] += weight * basis.T @ rows @ fit
+            scale = np.sqrt(np.diag(hessian))
+            if not np.all(scale > 0.0):
+                break
+            step = -np.linalg.pinv(hessian / np.outer(scale, scale), rcond=1e-10) \
+                @ (gradient / scale) / scale
+            fit = fit + basis @ step[:2]
+            fit /= np.linalg.norm(fit)
+            alpha, beta = alpha + step[2], beta + step[3]
+            if np.max(np.abs(step[:2])) < 1e-12:
+                break
+        if fit @ mean[:3] > 0.0:  # out of the surface: against the reading
+            fit = -fit
+        plane[_FIT], plane[_ALPHA], plane[_BETA] = fit, alpha, beta
+        # The angular standard error: sigma^2 (H^-1) on the two tilts, sigma^2
+        # the residual sum over count - 4 degrees of freedom.
+        basis = tangent_basis(fit)
+        g0 = np.concatenate([alpha * fit, fit, beta * fit])
+        jac = np.array([np.concatenate([alpha * e, e, beta * e]) for e in basis.T]
+                       + [np.concatenate([fit, zero, zero]), np.concatenate([zero, zero, fit])])
+        hessian = jac @ m2 @ jac.T
+        hessian[:2, :2] += weight * basis.T @ rows @ basis
+        residual = max(g0 @ m2 @ g0 + weight * fit @ rows @ fit, 0.0)
+        std = angular_standard_error(hessian, residual / (count - 4.0))
+        a = np.hstack([alpha * np.eye(3), np.eye(3), beta * np.eye(3)])
+        tangent = np.eye(3) - np.outer(fit, fit)
+        spread = np.linalg.eigvalsh(tangent @ (a @ m2 @ a.T) @ tangent)[2] / count
+        if plane[_HAS_NORMAL] > 0.5 or (alpha < 0.0 and std <= self.max_normal_std
+                                        and spread >= self.min_slide ** 2):
+            plane[_NORMAL] = fit
+            plane[_NORMAL_STD] = std
+            plane[_HAS_NORMAL] = 1.0

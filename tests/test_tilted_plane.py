@@ -1,0 +1,207 @@
+"""The tilted plane: the plant's normal law and friction through its ports,
+the plane estimator on a scripted motion, the closed loop through Drake's
+Simulator over tilts, the paper's axis-aligned frame on the same plane, and
+the scenario's checks."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
+
+from diagrams.scenario import ScenarioError, load_scenario
+from diagrams.tilted_plane import run_task
+from systems.plane_impedance_estimator import PlaneImpedanceEstimator
+from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
+from tests.estimator_harness import FD, EstimatorHarness
+
+K, B, MU = 1e4, 10.0, 0.3
+
+
+def angle_deg(a, b):
+    return math.degrees(math.acos(min(1.0, abs(float(np.dot(a, b)))
+                                      / (np.linalg.norm(a) * np.linalg.norm(b)))))
+
+
+def simulate_plant(normal, force, x0, v0, duration, damping=B, friction=MU):
+    builder = DiagramBuilder()
+    plant = builder.AddSystem(TiltedPlanePlant(normal, [0.0, 0.0, 0.0], K, damping, friction,
+                                               1e-4, 1.0, x0, v0, 2e-4))
+    source = builder.AddSystem(ConstantVectorSource(np.asarray(force, float)))
+    builder.Connect(source.get_output_port(), plant.GetInputPort("control_force"))
+    simulator = Simulator(builder.Build())
+    plant.initialize_context(plant.GetMyMutableContextFromRoot(simulator.get_mutable_context()))
+    simulator.AdvanceTo(duration)
+    context = plant.GetMyContextFromRoot(simulator.get_context())
+    return (plant.GetOutputPort("state").Eval(context),
+            plant.GetOutputPort("contact_force").Eval(context))
+
+
+def test_plane_normal_is_the_rotations_z_axis():
+    assert np.allclose(plane_normal(0, 0, 0), [0, 0, 1])
+    assert np.allclose(plane_normal(0, 15, 0), [math.sin(math.radians(15)), 0,
+                                                math.cos(math.radians(15))])
+    assert angle_deg(plane_normal(20, -10, 40), [0, 0, 1]) == pytest.approx(22.2687, abs=1e-3)
+
+
+def test_pressed_along_the_normal_it_rests_at_the_normal_laws_depth():
+    n = plane_normal(10, 20, 30)
+    # Critically damped (b = 2 sqrt(k M)) so that it comes to rest in 0.5 s.
+    x, f = simulate_plant(n, -10.0 * n, n * 1e-3, [0, 0, 0], 0.5, damping=200.0)
+    assert -n @ x[:3] == pytest.approx(10.0 / K, rel=1e-6)  # d = F / k
+    assert np.allclose(f, -10.0 * n, atol=1e-6)  # F_e = -F_n n, no friction at rest
+
+
+def test_sliding_friction_is_mu_times_the_normal_force_along_the_velocity():
+    n = plane_normal(0, 15, 0)
+    t = np.cross([0.0, 1.0, 0.0], n)
+    x, f = simulate_plant(n, -10.0 * n + 5.0 * t, [0, 0, 0], [0, 0, 0], 0.5, damping=200.0)
+    fn = -n @ f
+    ft = f + fn * n
+    v = x[3:]
+    assert fn == pytest.approx(10.0, rel=1e-4)
+    assert np.linalg.norm(ft) == pytest.approx(MU * fn, rel=1e-9)
+    assert angle_deg(ft, v) < 1e-6 and ft @ v > 0  # on the surface: along the velocity
+    assert abs(n @ v) < 1e-6 * np.linalg.norm(v)  # sliding in the plane
+    assert np.linalg.norm(v) > 0.5  # (5 - 3) N on 1 kg for 0.5 s, less the start
+
+
+def test_a_load_inside_the_friction_cone_holds_it_creeping_below_the_stiction_speed():
+    n = plane_normal(0, 15, 0)
+    # Straight down: tangential 10 sin 15 = 2.59 N < mu F_n = 2.90 N.
+    x, f = simulate_plant(n, [0.0, 0.0, -10.0], n * -1e-3, [0, 0, 0], 1.0, damping=200.0)
+    v_t = x[3:] - n * (n @ x[3:])
+    assert np.linalg.norm(v_t) < 1e-4
+    assert np.linalg.norm(f + n * (-n @ f)) <= MU * (-n @ f)
+
+
+def test_without_friction_the_reading_is_along_the_normal_while_sliding():
+    n = plane_normal(0, 25, 0)
+    x, f = simulate_plant(n, [3.0, 0.0, -10.0], [0, 0, 0], [0, 0, 0], 0.3, damping=200.0,
+                          friction=0.0)
+    assert angle_deg(f, n) < 1e-9 and np.linalg.norm(x[3:]) > 0.1
+
+
+def scripted_contact(n, tangent, k=K, b=B, mu=MU, beta=1.0, period=1e-3):
+    """Samples (F_e, p, v, contact) of a scripted motion against the plane
+    through the origin: approach along world down at 20 mm/s to 1 mm deep,
+    hold for 0.2 s, slide along `tangent` at 20 mm/s for 0.5 s; F_e from the
+    normal law and Coulomb friction (v_s = 1e-4 m/s)."""
+    n, tangent = np.asarray(n, float), np.asarray(tangent, float)
+    down = np.array([0.0, 0.0, -0.02])
+    samples, p = [], n * 2e-4 - down * 0.0
+    phases = [(down, None), (np.zeros(3), 0.2), (0.02 * tangent, 0.5)]
+    for v, duration in phases:
+        steps = int(round(duration / period)) if duration else 10**6
+        for _ in range(steps):
+            p = p + v * period
+            d, dv = -n @ p, -n @ v
+            fn = max(k * d + b * dv, 0.0) if d > 0 else 0.0
+            vt = v - n * (n @ v)
+            f = -fn * n + mu * fn * vt / max(np.linalg.norm(vt), 1e-4)
+            contact = float(np.linalg.norm(f) > beta)
+            samples.append((f * contact, p.copy(), v.copy(), contact))
+            if duration is None and d >= 1e-3:
+                break
+    return samples
+
+
+@pytest.mark.parametrize("rpy", [(0, 0, 0), (0, 15, 0), (0, 30, 0), (20, -10, 40)])
+def test_the_estimator_finds_the_normal_k_and_the_plane_from_a_scripted_slide(rpy):
+    n = plane_normal(*rpy)
+    tangent = np.array([1.0, 0.0, 0.0]) - n * n[0]
+    tangent /= np.linalg.norm(tangent)
+    h = EstimatorHarness(PlaneImpedanceEstimator, z0=[1000.0, 0.0])
+    samples = scripted_contact(n, tangent)
+    slide = len(samples) - 500
+    for i, (f, p, v, contact) in enumerate(samples):
+        h.step(f, p, v, contact)
+        if i == slide - 1:  # pressed and held, not slid: the reading's direction
+            assert np.isnan(h.out("surface_normal_std")[0])
+            assert angle_deg(h.out("surface_normal"), n) <= math.degrees(math.atan(MU)) + 0.1
+    normal = h.out("surface_normal")
+    assert np.linalg.norm(normal) == pytest.approx(1.0)
+    assert normal @ n > 0  # out of the surface
+    assert angle_deg(normal, n) < 1e-3
+    assert h.out("surface_normal_std")[0] < math.radians(0.01)
+    assert np.allclose(h.out("stiffness"), K, rtol=1e-3)
+    assert np.allclose(h.out("damping"), B, rtol=1e-2)
+    assert np.all(h.out("has_estimate") == 1.0) and np.all(h.out("estimate_started") == 1.0)
+    pe = h.out("surface_position")
+    assert abs(n @ pe) < 1e-6  # on the plane (1 um)
+    assert np.linalg.norm(pe - (samples[-1][1] - n * (n @ samples[-1][1]))) < 1e-6
+    assert np.allclose(h.out("virtual_desired_position"),
+                       pe - n * np.linalg.norm(FD) / h.out("stiffness")[0])
+
+
+def test_a_slide_without_contact_data_changes_nothing():
+    h = EstimatorHarness(PlaneImpedanceEstimator, z0=[1000.0, 0.0])
+    h.step([0.0, 0.0, 0.0], [0.0, 0.0, 0.01], [0.02, 0.0, 0.0], contact=0.0)
+    assert np.allclose(h.out("surface_normal"), [0, 0, 1])
+    assert np.all(h.out("estimate_started") == 0.0) and np.all(h.out("has_estimate") == 0.0)
+    h.step([np.nan, 0.0, -10.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+    assert np.all(h.out("estimate_started") == 0.0)
+
+
+# The named scenario, shortened: 0.3 s of press, 15 mm of slide.
+SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_distance: 0.015, %s}}"
+
+
+@pytest.mark.parametrize("rpy", [(0, 0, 0), (0, 15, 0), (0, 30, 0), (-20, 10, 60)])
+def test_the_loop_finds_the_normal_presses_along_it_and_slides(rpy):
+    tilt = "roll: %r, pitch: %r, yaw: %r" % tuple(float(a) for a in rpy)
+    m = run_task(load_scenario("point_mass_tilted_plane", SHORT % tilt))
+    assert m["normal_error_deg"] < 1.0
+    assert abs(m["k_error"]) < 0.05
+    assert m["slide_force_max_error"] < 0.05
+    assert m["contact_losses"] == 0
+    assert m["slid_m"] == pytest.approx(0.015, abs=1e-3)
+
+
+def test_in_the_axis_aligned_frame_the_per_axis_estimator_loses_k():
+    s = load_scenario("point_mass_tilted_plane", SHORT % "pitch: 15.0")
+    aligned = run_task(s, assumed_normal=[0.0, 0.0, 1.0])
+    # The slide moves p_z with no change of F_z: k_z is driven far off.
+    assert not 0.5 < aligned["axis_k"][2] / s.tilted_plane.stiffness < 2.0
+    # F_z is regulated, not F_n: the normal force is off F_d by friction's share.
+    assert abs(aligned["slide_force_mean"] / 10.0 - 1.0) > 0.02
+    # The plane estimator beside it still finds the normal.
+    assert aligned["normal_error_deg"] < 1.0
+
+
+@pytest.mark.parametrize("text, field", [
+    ("{tilted_plane: {roll: 25.0, pitch: 25.0}}", "tilted_plane.roll, tilted_plane.pitch: "
+     "the tilt must be in [0, 30] deg"),
+    ("{tilted_plane: {pitch: 35.0}}", "tilted_plane.pitch: must be a finite number in "
+     "[-30, 30]"),
+    ("{tilted_plane: {friction: -0.1}}", "tilted_plane.friction"),
+    ("{tilted_plane: {slide_direction: [0.0, 0.0, 1.0]}}", "tilted_plane.slide_direction"),
+    ("{estimator: {mode: windowed}}", "estimator.mode: must be cumulative"),
+    ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule: must be paper"),
+])
+def test_bad_tilted_plane_input_names_the_field(text, field):
+    with pytest.raises(ScenarioError) as info:
+        from diagrams.scenario import validate
+        validate(load_scenario("point_mass_tilted_plane", text))
+    assert str(info.value).startswith(field), str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_the_tilted_plane_is_refused_on_the_ur10():
+    with pytest.raises(ScenarioError) as info:
+        from diagrams.scenario import validate
+        validate(load_scenario("ur10_aluminium_plate", "{tilted_plane: {pitch: 10.0}}"))
+    assert str(info.value).startswith("tilted_plane: has no effect on the ur10")
+
+
+def test_with_sensor_noise_the_normal_error_is_within_its_standard_error():
+    text = (SHORT % "pitch: 20.0")[:-1] + (", sensor: {noise_std: [0.2, 0.2, 0.2], seed: 3}, "
+                                           "estimator: {force_noise_std: 0.2}}")
+    s = load_scenario("point_mass_tilted_plane", text)
+    assert s.sensor.noise_std == [0.2, 0.2, 0.2] and s.tilted_plane.pitch == 20.0
+    m = run_task(s)
+    assert 0.0 < m["normal_std_deg"] < 0.5
+    assert m["normal_error_deg"] < 3.0 * m["normal_std_deg"]
+    assert abs(m["k_error"]) < 0.05 and m["contact_losses"] == 0
