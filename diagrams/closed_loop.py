@@ -84,6 +84,9 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
             loop = add_contact_loop(builder, scenario, station, axes=station.axes)
         log_period = scenario.log_period
     logged = LOOP_LOGGED[scenario.station]
+    if scenario.station == "point_mass" and scenario.tilted_plane.enabled:
+        from diagrams.tilted_plane import PLANE_LOGGED
+        logged = {**logged, **PLANE_LOGGED}
     loop_logger, estimate_logger = add_loggers(builder, logged, loop.estimator, log_period)
     return ClosedLoop(builder.Build(), station, loop_logger, estimate_logger, logged,
                       station.axes, station.truth, getattr(station, "q0", None),

@@ -175,6 +175,9 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth, **origin)
+    if scenario.station == "point_mass" and scenario.tilted_plane.enabled:
+        from diagrams.tilted_plane import judge_plane  # judged along the estimated normal
+        summary.update(judge_plane(scenario, logs, summary))
     if out_dir is not None:
         _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
     return summary

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+from pydrake.systems.primitives import ConstantVectorSource
 
 from diagrams.contact_loop import ContactLoop
 from diagrams.estimators import make_estimator
@@ -18,8 +18,13 @@ from systems.plane_impedance_estimator import PlaneImpedanceEstimator
 from systems.protective_stop import ProtectiveStopMonitor
 from systems.tilted_plane_plant import plane_normal
 
-# The loggers of the normal estimate (added by add_plane_loop).
-NORMAL_LOGGER = "log.surface_normal"
+# The loop signals a tilted-plane run logs beyond the point mass's
+# (diagrams/closed_loop.py LOOP_LOGGED): the normal's estimate.
+PLANE_LOGGED = {
+    "surface_normal": ("estimator", "surface_normal"),
+    "surface_normal_std": ("estimator", "surface_normal_std"),
+    "has_surface_normal": ("estimator", "has_surface_normal"),
+}
 
 
 def make_plane_estimator(scenario, offset=0.0):
@@ -40,9 +45,7 @@ def make_plane_estimator(scenario, offset=0.0):
 def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
                    assumed_normal=None) -> ContactLoop:
     """Add and connect the tilted-plane task's loop around `station` (already
-    in `builder`, a point-mass station with the tilted plane); the normal's
-    estimate and its standard error are logged once per estimator period
-    (NORMAL_LOGGER).
+    in `builder`, a point-mass station with the tilted plane).
 
     With `assumed_normal` (a unit 3-vector) the controller and the slide
     reference work in that fixed frame instead of the estimated one, the
@@ -100,14 +103,6 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
     for name in ("surface_position", "has_estimate"):
         builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
     builder.Connect(controller.GetOutputPort("control_force"), stop.GetInputPort("command"))
-    builder.ExportOutput(estimator.GetOutputPort("surface_normal"), "surface_normal")
-    builder.ExportOutput(estimator.GetOutputPort("surface_normal_std"), "surface_normal_std")
-    mux_normal = LogVectorOutput(estimator.GetOutputPort("surface_normal"), builder,
-                                 scenario.estimator.period)
-    mux_normal.set_name(NORMAL_LOGGER)
-    std = LogVectorOutput(estimator.GetOutputPort("surface_normal_std"), builder,
-                          scenario.estimator.period)
-    std.set_name(NORMAL_LOGGER + "_std")
     return ContactLoop(estimator, controller, reference, desired_force, stop)
 
 
@@ -122,18 +117,9 @@ def plane_truth(scenario) -> dict:
             "normal": n.tolist()}
 
 
-def normal_logs(closed_loop, context) -> dict:
-    """{"time", "surface_normal", "surface_normal_std"} of a run's Context."""
-    diagram = closed_loop.diagram
-    normal = diagram.GetSubsystemByName(NORMAL_LOGGER).FindLog(context)
-    std = diagram.GetSubsystemByName(NORMAL_LOGGER + "_std").FindLog(context)
-    return {"time": normal.sample_times().copy(), "surface_normal": normal.data().T.copy(),
-            "surface_normal_std": std.data().T[:, 0].copy()}
-
-
-def plane_measures(scenario, logs, normal) -> dict:
-    """The task's measures from a run's logs (diagrams.results.collect_logs)
-    and its normal_logs: the final normal's angle to the truth (deg) and its
+def plane_measures(scenario, logs) -> dict:
+    """The task's measures from a run's logs (diagrams.results.collect_logs,
+    with PLANE_LOGGED): the final normal's angle to the truth (deg) and its
     standard error (deg), k's relative error, the true normal force's largest
     relative deviation from F_d over the slide (from the time the slide
     starts plus 0.2 s, settling its start, to its end), its mean, the
@@ -148,9 +134,9 @@ def plane_measures(scenario, logs, normal) -> dict:
     fn = -(force @ n)  # F_e = -(F_n n + f)
     touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
     out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, n[2]))))}
-    final = normal["surface_normal"][-1]
+    final = logs["surface_normal"][-1]
     out["normal_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(final @ n)))))
-    out["normal_std_deg"] = float(math.degrees(normal["surface_normal_std"][-1]))
+    out["normal_std_deg"] = float(math.degrees(logs["surface_normal_std"][-1, 0]))
     k = logs["stiffness"][-1, 0]
     out["k_error"] = float(k / t.stiffness - 1.0)
     if touching.size == 0:
@@ -160,7 +146,7 @@ def plane_measures(scenario, logs, normal) -> dict:
     end = t_c + t.settle_time + t.slide_distance / t.slide_speed
     sliding = (time >= begin) & (time <= end)
     after = time >= time[touching[0]] + 0.05
-    accepted = np.flatnonzero(~np.isnan(normal["surface_normal_std"]))
+    accepted = np.flatnonzero(logs["has_surface_normal"][:, 0] > 0.5)
     out.update({
         "contact": True, "contact_time_s": float(t_c),
         "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
@@ -169,7 +155,7 @@ def plane_measures(scenario, logs, normal) -> dict:
         "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
         "slid_m": float(np.linalg.norm((state[-1, :3] - state[touching[0], :3])
                                        - n * (n @ (state[-1, :3] - state[touching[0], :3])))),
-        "normal_accepted_after_s": float(normal["time"][accepted[0]] - t_c)
+        "normal_accepted_after_s": float(time[accepted[0]] - t_c)
         if accepted.size else math.nan})
     return out
 
@@ -191,7 +177,7 @@ def run_task(scenario, assumed_normal=None) -> dict:
     builder = DiagramBuilder()
     station = builder.AddNamedSystem("station", PointMassStation(scenario))
     loop = add_plane_loop(builder, scenario, station, assumed_normal=assumed_normal)
-    logged = LOOP_LOGGED["point_mass"]
+    logged = {**LOOP_LOGGED["point_mass"], **PLANE_LOGGED}
     loggers = add_loggers(builder, logged, loop.estimator, scenario.log_period)
     closed = ClosedLoop(builder.Build(), station, *loggers, logged, station.axes,
                         station.truth)
@@ -199,8 +185,7 @@ def run_task(scenario, assumed_normal=None) -> dict:
     closed.initialize(simulator.get_mutable_context())
     simulator.AdvanceTo(scenario.simulation_duration)
     context = simulator.get_context()
-    measures = plane_measures(scenario, collect_logs(closed, context),
-                              normal_logs(closed, context))
+    measures = plane_measures(scenario, collect_logs(closed, context))
     if assumed_normal is not None:
         n, frame = np.asarray(station.truth["normal"]), np.asarray(assumed_normal, float)
         measures["frame_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(
@@ -210,3 +195,56 @@ def run_task(scenario, assumed_normal=None) -> dict:
     else:
         measures["frame_error_deg"] = measures["normal_error_deg"]
     return measures
+
+
+def judge_plane(scenario, logs, summary) -> dict:
+    """The verdict of a tilted-plane run, judged like diagrams.results.judge
+    but along the normal the loop estimated, what it regulates: over the
+    last SETTLE_WINDOW the measured normal force -n.F (n the estimate at
+    each sample) averages within FORCE_BAND of |F_d| and every sample stays
+    within that band plus NOISE_SIGMAS of the sensor's noise; no contact
+    loss after the first contact. A run that the generic judge ended
+    otherwise (protective_stop, no_contact, a failure, too little contact)
+    keeps that verdict. Returns {"verdict", "verdict_reason",
+    "tilted_plane": plane_measures}."""
+    from diagrams.results import FORCE_BAND, NOISE_SIGMAS, SETTLE_WINDOW
+    out = {"verdict": summary["verdict"], "verdict_reason": summary["verdict_reason"],
+           "tilted_plane": plane_measures(scenario, logs)}
+    t = logs["time"]
+    reading = np.nan_to_num(logs["measured_force"])
+    touching = np.flatnonzero(np.linalg.norm(reading, axis=1) > 0)
+    if summary["verdict"] not in ("settled", "not_settled", "bounced") or not len(touching) \
+            or t[-1] - t[touching[0]] < SETTLE_WINDOW:
+        return out
+    lost = np.linalg.norm(reading[touching[0]:], axis=1) == 0.0
+    losses = int(np.count_nonzero(~lost[:-1] & lost[1:]))
+    if losses:
+        out["verdict"], out["verdict_reason"] = "bounced", (
+            f"contact was lost {losses} times after the first contact")
+        return out
+    fd = float(np.linalg.norm(scenario.controller.desired_force))
+    last = t >= t[-1] - SETTLE_WINDOW
+    fn = -np.sum(logs["surface_normal"][last] * reading[last], axis=1)
+    band = FORCE_BAND * fd
+    allowance = band + NOISE_SIGMAS * float(np.linalg.norm(scenario.sensor.noise_std))
+    mean_error, sample_error = abs(fn.mean() - fd), float(np.max(np.abs(fn - fd)))
+    m = out["tilted_plane"]
+    note = (f"the normal {m['normal_error_deg']:.3g} deg from the truth (standard error "
+            f"{m['normal_std_deg']:.3g} deg), the true normal force over the slide within "
+            f"{100 * m['slide_force_max_error']:.3g} % of F_d")
+    if mean_error > band:
+        out["verdict"], out["verdict_reason"] = "not_settled", (
+            f"over the last {SETTLE_WINDOW:g} s the measured force along the estimated "
+            f"normal averaged {mean_error:.3g} N off F_d = {fd:g} N, outside the "
+            f"{100 * FORCE_BAND:g} % band; {note}")
+    elif sample_error > allowance:
+        out["verdict"], out["verdict_reason"] = "not_settled", (
+            f"over the last {SETTLE_WINDOW:g} s a measured sample along the estimated normal "
+            f"was {sample_error:.3g} N off F_d = {fd:g} N, beyond the band plus the sensor's "
+            f"noise ({allowance:.3g} N); {note}")
+    else:
+        out["verdict"], out["verdict_reason"] = "settled", (
+            f"over the last {SETTLE_WINDOW:g} s the measured force along the estimated normal "
+            f"averaged within {100 * FORCE_BAND:g} % of F_d = {fd:g} N ({mean_error:.3g} N) "
+            f"and stayed within the band plus the sensor's noise, no contact loss; {note}")
+    return out

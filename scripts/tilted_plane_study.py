@@ -6,7 +6,8 @@ paper's axis-aligned one.
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
-systems/plane_hybrid_controller.py), and in the frame of world up, the
+systems/plane_hybrid_controller.py), noise-free and with sensor noise, and
+in the frame of world up, the
 paper's assumption of a surface normal to the approach axis, sliding
 downhill (+x) and uphill (-x), with the paper's per-axis estimator
 (cumulative BFGS) beside it. Prints, and with --doc writes, per tilt: the
@@ -31,26 +32,34 @@ SCENARIO = "point_mass_tilted_plane"
 UP = [0.0, 0.0, 1.0]
 
 
+# The noisy column's sensor: white noise per axis (N), stated to the estimator.
+NOISE = 0.2
+
+
 def rows(tilts):
-    """One table row per tilt: the estimated frame, then the axis-aligned
-    frame downhill and uphill."""
+    """One table row per tilt: the estimated frame noise-free and with
+    sensor noise, then the axis-aligned frame downhill and uphill."""
     out = []
+    noisy = (f"sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, {NOISE!r}]}}, "
+             f"estimator: {{force_noise_std: {NOISE!r}}}, ")
     for tilt in tilts:
         cells = [f"{tilt:g}"]
-        for frame, direction in ((None, 1.0), (UP, 1.0), (UP, -1.0)):
-            s = load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}, "
+        for label, frame, direction, extra in (
+                ("estimated", None, 1.0, ""), ("estimated, noisy", None, 1.0, noisy),
+                ("world up, downhill", UP, 1.0, ""), ("world up, uphill", UP, -1.0, "")):
+            s = load_scenario(SCENARIO, f"{{{extra}tilted_plane: {{pitch: {tilt!r}, "
                                         f"slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
             m = run_task(s, assumed_normal=frame)
             text = (f"{m['slide_force_max_error']:.2%}, {m['slide_force_mean']:.3f} N, "
                     f"{m['contact_losses']}, {1e3 * m['slid_m']:.1f} mm")
             if frame is None:
-                text = (f"{m['normal_error_deg']:.2g} deg (std {m['normal_std_deg']:.2g}), "
-                        f"{m['k_error']:+.3%}, " + text)
+                text = (f"{m['normal_error_deg']:.2g} deg (std {m['normal_std_deg']:.2g}, "
+                        f"at {m['normal_accepted_after_s']:.3f} s), {m['k_error']:+.3%}, "
+                        + text)
             else:
                 text += f", k_z {m['axis_k'][2]:.4g} N/m"
             cells.append(text)
-            print(f"tilt {tilt:g} frame {'estimated' if frame is None else 'world up'} "
-                  f"slide {direction:+g} x: {text}", flush=True)
+            print(f"tilt {tilt:g} {label}: {text}", flush=True)
         out.append(cells)
     return out
 
@@ -84,10 +93,16 @@ def main(argv=None):
             "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
             "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m).",
             "",
-            "| tilt [deg] | estimated frame: normal error (std), k error, slide force worst, "
-            "mean, losses, slid | world up, downhill: slide force worst, mean, losses, "
-            "slid, k_z | world up, uphill: slide force worst, mean, losses, slid, k_z |",
-            "|---|---|---|---|"]
+            f"Noisy: the sensor's white noise {NOISE:g} N per axis (seed 0), stated to the "
+            "estimator (force_noise_std). The normal's time: when the geometric estimate "
+            "was accepted, after the first contact (the slide starts at "
+            f"{t.settle_time:g} s).",
+            "",
+            "| tilt [deg] | estimated frame: normal error (std, at), k error, slide force "
+            "worst, mean, losses, slid | estimated frame, noisy: the same | world up, "
+            "downhill: slide force worst, mean, losses, slid, k_z | world up, uphill: the "
+            "same |",
+            "|---|---|---|---|---|"]
         lines += ["| " + " | ".join(r) + " |" for r in table]
         Path(args.doc).write_text("\n".join(lines) + "\n")
     return 0

@@ -1,26 +1,31 @@
 """An estimator for a contact on one plane of unknown orientation: its unit
 normal n, and along it the paper's Kelvin-Voigt k, b and the plane's offset
-(k_e = k n n', b_e = b n n'), online, with friction in the plane.
+(k_e = k n n', b_e = b n n'), online, with friction in the plane
+(docs/design.md, "A tilted plane").
 
-The geometry (docs/design.md, "A tilted plane: the normal estimate"):
+Two relations hold whatever the friction coefficient:
 
-* Coplanarity. With Coulomb friction the surface's force is F_n n plus a
-  friction along the tangential velocity, so n, the reading F and the
-  velocity v are coplanar: n.(F x v) = 0 at every moving contact sample,
-  whatever the friction coefficient. A sample gives the row
-  u = (F x v) / (|F| |v|); while sliding along t, u is along n x t.
-* The contact points. The points q = p - F / k + (b / k) v all lie on the
-  plane, n.q = n.p0 (the normal law, -n.F = k n.(p0 - p) - b n.v; the
-  friction is tangential and drops out of n.q). Their principal direction,
-  once they spread past min_slide, is a tangent direction t.
+* Coplanarity. The reading is F = -F_n n + (friction along the tangential
+  velocity), so n, F and v are coplanar: n.(F x v) = 0 at every moving
+  contact sample; a sample gives the row u = (F x v) / (|F| |v|) (while
+  sliding along t, u is along n x t).
+* The contact points lie on the plane. The normal law divided by k,
+  -n.F = k n.(p0 - p) - b n.v, reads n.q = n.p0 for q = p + alpha F +
+  beta v, alpha = -1 / k, beta = b / k (the friction is tangential and
+  drops out of n.F).
 
-n is the eigenvector of the smallest eigenvalue of C = mean(u u') + t t':
-it is orthogonal to every row. Along n the 1-D law F_n = -n.F = k x + b x'
-+ c, x = -n.p, is fitted by the cumulative mode of the paper's estimator
-(systems/bfgs_impedance_estimator.py: BFGS with the Wolfe search on the
-least-squares cost from sufficient statistics): the statistics are the
-second moments of [F, p, v] over the contact samples, projected on the
-current n at every sample, so a new normal re-projects all the data at once.
+The normal minimises
+
+    J(n, alpha, beta) = sum_i (n.(q_i - q_mean))^2 + l^2 sum_i (n.u_i)^2,   |n| = 1
+
+(l = min_slide), by Gauss-Newton on the two tilts of n and (alpha, beta),
+from the last fit, every sample. Along the published normal the 1-D law
+F_n = -n.F = k x + b x' + c, x = -n.p, is fitted by the paper's estimator
+in its cumulative mode (systems/bfgs_impedance_estimator.py: BFGS with the
+Wolfe search on the least-squares cost): its statistics are the second
+moments of [F, p, v] over the contact samples projected on the normal, so a
+new normal re-projects all the data at once. Everything is a function of
+those moments and of the sum of u u': O(1) per sample.
 """
 
 import math
@@ -37,8 +42,8 @@ from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X,
 # The plane state group: the contact samples' count, the means of
 # x = [F (3), p (3), v (3)] and the sums of products of their deviations
 # (Welford, 9 x 9), the moving samples' count and the sum of their u u'
-# (3 x 3), the published normal (3), its angular standard error, and 1.0
-# once the geometric normal is accepted.
+# (3 x 3), the published normal (3), its angular standard error, 1.0 once
+# the geometric normal is accepted, and the plane fit's alpha, beta, normal.
 _N, _MEAN, _M2 = 0, slice(1, 10), slice(10, 91)
 _NU, _CU = 91, slice(92, 101)
 _NORMAL, _NORMAL_STD, _HAS_NORMAL = slice(101, 104), 104, 105
@@ -46,6 +51,9 @@ _ALPHA, _BETA, _FIT = 106, 107, slice(108, 111)
 _PLANE_SIZE = 111
 # Gauss-Newton steps of the plane fit per sample (it starts from the last).
 GAUSS_NEWTON_STEPS = 5
+# surface_normal_std before the geometric normal (rad): no bound. The
+# reading's direction is within the friction cone, whose angle is not known.
+NO_BOUND = math.pi / 2
 
 
 def tangent_basis(normal):
@@ -98,6 +106,7 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         - estimate_started
         - surface_normal
         - surface_normal_std
+        - has_surface_normal
 
     Input ports as ImpedanceEstimatorBase's; measured_force is the force the
     tool exerts on the surface (into it), desired_force's norm is the
@@ -118,19 +127,23 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         n; the geometric estimate once its angular standard error is at most
         max_normal_std.
       surface_normal_std (1): the geometric estimate's angular standard error
-        (rad, normal_standard_error); NaN until the geometric normal is
-        accepted.
+        (rad, angular_standard_error: the Gauss-Newton covariance of the two
+        tilts); NO_BOUND (pi / 2) until the geometric normal is accepted.
+      has_surface_normal (1): 1.0 once the geometric normal is accepted (when
+        alpha < 0, the contact points have spread at least min_slide, RMS,
+        in the tangent plane and the standard error is at most
+        max_normal_std), then every fit is published.
 
     Parameters beyond BfgsImpedanceEstimator's (cumulative mode; its change
     test is not run: one plane): initial_normal; min_slide_speed (m/s), the
     speed from which a sample gives a coplanarity row; min_slide (m), the
-    spread of the contact points from which their principal direction is a
-    tangent row; max_normal_std (rad).
+    spread of the contact points needed, and the weight l of the rows;
+    max_normal_std (rad).
 
     Discrete state groups beyond BfgsImpedanceEstimator's: 7, the plane
-    statistics (this module's _PLANE_SIZE entries: moments of [F, p, v],
-    the coplanarity rows, the normal, its standard error and whether it is
-    accepted).
+    statistics (this module's _PLANE_SIZE entries: the moments of [F, p, v],
+    the coplanarity rows, the published normal, its standard error and
+    whether it is accepted, the fit's alpha, beta and normal).
     """
 
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
@@ -146,7 +159,7 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         self.max_normal_std = float(max_normal_std)
         plane = np.zeros(_PLANE_SIZE)
         plane[_NORMAL] = n0 / np.linalg.norm(n0)
-        plane[_NORMAL_STD] = np.nan
+        plane[_NORMAL_STD] = NO_BOUND
         plane[_ALPHA], plane[_BETA] = -1.0 / z0[0], z0[1] / z0[0]
         plane_index = self.DeclareDiscreteState(plane)
         self._plane = int(plane_index)
@@ -157,6 +170,10 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         self.DeclareVectorOutputPort(
             "surface_normal_std", 1, lambda c, o: o.SetAtIndex(
                 0, c.get_discrete_state(self._plane).value()[_NORMAL_STD]),
+            prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "has_surface_normal", 1, lambda c, o: o.SetAtIndex(
+                0, c.get_discrete_state(self._plane).value()[_HAS_NORMAL]),
             prerequisites_of_calc=deps)
 
     def _update(self, context, discrete_state):

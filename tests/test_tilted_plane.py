@@ -119,13 +119,15 @@ def test_the_estimator_finds_the_normal_k_and_the_plane_from_a_scripted_slide(rp
     for i, (f, p, v, contact) in enumerate(samples):
         h.step(f, p, v, contact)
         if i == slide - 1:  # pressed and held, not slid: the reading's direction
-            assert np.isnan(h.out("surface_normal_std")[0])
+            assert h.out("has_surface_normal")[0] == 0.0
+            assert h.out("surface_normal_std")[0] == pytest.approx(math.pi / 2)
             assert angle_deg(h.out("surface_normal"), n) <= math.degrees(math.atan(MU)) + 0.1
     normal = h.out("surface_normal")
     assert np.linalg.norm(normal) == pytest.approx(1.0)
     assert normal @ n > 0  # out of the surface
     assert angle_deg(normal, n) < 1e-3
     assert h.out("surface_normal_std")[0] < math.radians(0.01)
+    assert h.out("has_surface_normal")[0] == 1.0
     assert np.allclose(h.out("stiffness"), K, rtol=1e-3)
     assert np.allclose(h.out("damping"), B, rtol=1e-2)
     assert np.all(h.out("has_estimate") == 1.0) and np.all(h.out("estimate_started") == 1.0)
@@ -205,3 +207,17 @@ def test_with_sensor_noise_the_normal_error_is_within_its_standard_error():
     assert 0.0 < m["normal_std_deg"] < 0.5
     assert m["normal_error_deg"] < 3.0 * m["normal_std_deg"]
     assert abs(m["k_error"]) < 0.05 and m["contact_losses"] == 0
+
+
+def test_a_run_of_the_scenario_is_judged_along_the_estimated_normal():
+    from diagrams.run import run
+    # The last second begins after the slide's start (its first 3 % transient).
+    text = (SHORT % "pitch: 25.0").replace("simulation_duration: 1.6", "simulation_duration: 2.0")
+    summary = run(load_scenario("point_mass_tilted_plane", text), "point_mass_tilted_plane",
+                  progress=None)
+    assert summary["verdict"] == "settled", summary["verdict_reason"]
+    assert "along the estimated normal" in summary["verdict_reason"]
+    plane = summary["tilted_plane"]
+    assert plane["tilt_deg"] == pytest.approx(25.0)
+    assert plane["normal_error_deg"] < 1.0 and plane["contact_losses"] == 0
+    assert summary["truth"]["normal"] == pytest.approx(plane_normal(0, 25, 0).tolist())
