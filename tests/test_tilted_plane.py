@@ -221,3 +221,98 @@ def test_a_run_of_the_scenario_is_judged_along_the_estimated_normal():
     assert plane["tilt_deg"] == pytest.approx(25.0)
     assert plane["normal_error_deg"] < 1.0 and plane["contact_losses"] == 0
     assert summary["truth"]["normal"] == pytest.approx(plane_normal(0, 25, 0).tolist())
+
+
+def fixed_controller(**inputs):
+    """A PlaneHybridController with its inputs fixed (defaults: at rest at
+    the origin, in contact, no estimate)."""
+    from systems.plane_hybrid_controller import PlaneHybridController
+    c = PlaneHybridController(mass=2.0, kp1=1000.0, kd=100.0, kp2=10.0, bf=1.0, lam=1e4,
+                              bv_max=2000.0)
+    context = c.CreateDefaultContext()
+    values = {"measured_state": np.zeros(6), "measured_force": np.zeros(3), "contact": [1.0],
+              "desired_state": np.zeros(9), "desired_force": [0.0, 0.0, 10.0],
+              "surface_normal": [0.0, 0.0, 1.0], "virtual_desired_position": np.zeros(3),
+              "estimate_started": np.zeros(3), **inputs}
+    for name, value in values.items():
+        c.GetInputPort(name).FixValue(context, np.asarray(value, float))
+    return (c.GetOutputPort("control_force").Eval(context).copy(),
+            c.GetOutputPort("mode").Eval(context)[0])
+
+
+def test_the_controller_is_the_papers_force_branch_along_the_normal_and_pd_across_it():
+    n = plane_normal(0, 20, 0)
+    e = -n
+    p, v = np.array([0.01, 0.0, -0.002]), np.array([0.02, 0.0, 0.001])
+    pd, vd = np.array([0.015, 0.0, 0.0]), np.array([0.03, 0.0, 0.0])
+    f = -9.0 * n + np.array([1.0, 0.5, 0.0])
+    pfd = p + 0.001 * e
+    fc, mode = fixed_controller(measured_state=np.concatenate([p, v]), measured_force=f,
+                                desired_state=np.concatenate([pd, vd, np.zeros(3)]),
+                                surface_normal=n, virtual_desired_position=pfd,
+                                estimate_started=np.ones(3))
+    assert mode == 1.0
+    b_sem = 1.0 + min(1e4 * 0.001, 2000.0)  # eqs. (5), (6) along e
+    assert e @ fc == pytest.approx(10.0 + 10.0 * (10.0 - e @ f) - b_sem * (e @ v))  # eq. (4)
+    pd_term = -1000.0 * (p - pd) - 100.0 * (v - vd) + f  # + the tangential reading
+    tangential = fc - n * (n @ fc)
+    assert np.allclose(tangential, pd_term - n * (n @ pd_term))
+    # Before the estimate has started, b_v is b_v_max.
+    fc0, _ = fixed_controller(measured_state=np.concatenate([p, v]), measured_force=f,
+                              surface_normal=n, desired_state=np.concatenate([pd, vd, np.zeros(3)]))
+    assert e @ fc0 == pytest.approx(10.0 + 10.0 * (10.0 - e @ f) - 2001.0 * (e @ v))
+
+
+def test_the_controller_moves_freely_before_contact_and_ignores_a_bad_reading():
+    p, pd = np.array([0.0, 0.0, 0.01]), np.array([0.0, 0.0, 0.0])
+    fc, mode = fixed_controller(contact=[0.0], measured_state=np.concatenate([p, np.zeros(3)]),
+                                desired_state=np.concatenate([pd, [0.0, 0.0, -0.02],
+                                                              [0.0, 0.0, 0.5]]))
+    assert mode == 0.0
+    assert np.allclose(fc, [0.0, 0.0, 2.0 * 0.5 - 1000.0 * 0.01 - 100.0 * 0.02])
+    fc, _ = fixed_controller(measured_force=[np.nan, 0.0, -10.0])
+    assert np.allclose(fc, [0.0, 0.0, -10.0])  # no force error, no feed-forward
+
+
+def test_the_slide_reference_approaches_holds_then_slides_in_the_estimated_plane():
+    from systems.plane_hybrid_controller import SurfaceSlideReference
+    r = SurfaceSlideReference(start=[0.0, 0.0, 0.01], approach_velocity=[0.0, 0.0, -0.02],
+                              settle_time=0.5, slide_direction=[1.0, 0.0, 0.0],
+                              slide_distance=0.03, slide_speed=0.02, period=1e-3)
+    context = r.CreateDefaultContext()
+    n = plane_normal(0, 15, 0)
+    r.GetInputPort("surface_normal").FixValue(context, n)
+    r.GetInputPort("measured_state").FixValue(context, [0.001, 0.0, -0.002, 0, 0, 0])
+    r.GetInputPort("contact").FixValue(context, [0.0])
+    context.SetTime(0.2)
+    assert np.allclose(r.GetOutputPort("desired_state").Eval(context),
+                       [0, 0, 0.006, 0, 0, -0.02, 0, 0, 0])
+    r.GetInputPort("contact").FixValue(context, [1.0])
+    context.SetDiscreteState(r.EvalUniquePeriodicDiscreteUpdate(context))  # latched at 0.2 s
+    anchor = np.array([0.001, 0.0, -0.002])
+    t = r.tangent(n)
+    assert abs(t @ n) < 1e-12 and t[0] > 0.9
+    context.SetTime(0.6)  # settling
+    assert np.allclose(r.GetOutputPort("desired_state").Eval(context)[:6],
+                       np.concatenate([anchor, np.zeros(3)]))
+    context.SetTime(1.2)  # 0.5 s into the slide: 10 mm
+    assert np.allclose(r.GetOutputPort("desired_state").Eval(context)[:6],
+                       np.concatenate([anchor + 0.01 * t, 0.02 * t]))
+    context.SetTime(5.0)  # done: held at its end
+    assert np.allclose(r.GetOutputPort("desired_state").Eval(context)[:6],
+                       np.concatenate([anchor + 0.03 * t, np.zeros(3)]))
+
+
+def test_random_contact_samples_keep_the_estimator_finite_and_the_normal_unit():
+    rng = np.random.default_rng(7)
+    h = EstimatorHarness(PlaneImpedanceEstimator, z0=[1000.0, 0.0])
+    for _ in range(300):
+        f = rng.normal(0.0, 10.0, 3)
+        h.step(f, rng.normal(0.0, 0.01, 3), rng.normal(0.0, 0.05, 3),
+               float(rng.random() < 0.8))
+        normal = h.out("surface_normal")
+        assert np.linalg.norm(normal) == pytest.approx(1.0)
+        assert np.all(np.isfinite(h.out("stiffness"))) and h.out("stiffness")[0] > 0
+        assert np.all(np.isfinite(h.out("virtual_desired_position")))
+        assert 0.0 <= h.out("surface_normal_std")[0] <= math.pi / 2 or \
+            h.out("has_surface_normal")[0] == 1.0
