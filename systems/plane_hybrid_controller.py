@@ -81,30 +81,35 @@ class PlaneHybridController(LeafSystem):
                                      prerequisites_of_calc=deps)
 
     def control(self, context):
-        """(F_c, mode) from the current inputs."""
-        x = self._state.Eval(context)
-        p, v = x[:3], x[3:]
-        des = self._desired.Eval(context)
-        pd, vd, ad = des[:3], des[3:6], des[6:]
+        """(F_c, mode) from the current inputs (plain floats: this runs
+        every plant step)."""
+        x = self._state.Eval(context).tolist()
+        des = self._desired.Eval(context).tolist()
+        m, kp1, kd = self.mass, self.kp1, self.kd
+        # Eq. (4)'s motion branch per axis: M p''_d - k_p1 (p - p_d) - k_d (p' - p'_d).
+        motion = [motion_control(m, kp1, kd, x[i], x[3 + i], des[i], des[3 + i], des[6 + i])
+                  for i in range(3)]
         if not self._contact.Eval(context)[0] > 0.5:
-            return [motion_control(self.mass, self.kp1, self.kd, p[i], v[i], pd[i], vd[i],
-                                   ad[i]) for i in range(3)], 0.0
-        n = self._normal.Eval(context)
-        n = n / np.linalg.norm(n)
-        e = -n
-        f = self._force.Eval(context)
-        finite = bool(np.all(np.isfinite(f)))
-        fd = float(np.linalg.norm(self._fd.Eval(context)))
-        pfd = self._pfd.Eval(context)
-        known = self._started.Eval(context)[0] > 0.5 and bool(np.all(np.isfinite(pfd)))
-        b_sem = semi_active_damping(self.bf, self.lam, self.bv_max, float(e @ p),
-                                    float(e @ pfd) if known else None)
-        fn = force_control(fd, float(e @ f) if finite else fd, self.kp2, b_sem, float(e @ v))
-        tangential = motion_control(self.mass, self.kp1, self.kd, p, v, pd, vd, ad)
+            return motion, 0.0
+        n = self._normal.Eval(context).tolist()
+        size = math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
+        n = [c / size for c in n]
+        f = self._force.Eval(context).tolist()
+        finite = all(map(math.isfinite, f))
+        fd = self._fd.Eval(context).tolist()
+        fd = math.sqrt(fd[0] * fd[0] + fd[1] * fd[1] + fd[2] * fd[2])
+        pfd = self._pfd.Eval(context).tolist()
+        known = self._started.Eval(context)[0] > 0.5 and all(map(math.isfinite, pfd))
+
+        def into(a):  # e.a, e = -n
+            return -(n[0] * a[0] + n[1] * a[1] + n[2] * a[2])
+        b_sem = semi_active_damping(self.bf, self.lam, self.bv_max, into(x[:3]),
+                                    into(pfd) if known else None)
+        fn = force_control(fd, into(f) if finite else fd, self.kp2, b_sem, into(x[3:]))
         if finite:
-            tangential = tangential + f
-        tangential = tangential - n * (n @ tangential)
-        return (e * fn + tangential).tolist(), 1.0
+            motion = [motion[i] + f[i] for i in range(3)]  # the tangential reading fed forward
+        along = -into(motion)  # n.(motion)
+        return [-n[i] * fn + motion[i] - along * n[i] for i in range(3)], 1.0
 
 
 class SurfaceSlideReference(LeafSystem):

@@ -58,11 +58,16 @@ NO_BOUND = math.pi / 2
 
 def tangent_basis(normal):
     """Two unit vectors (the columns of a 3 x 2 array) completing the unit
-    `normal` to a right-handed orthonormal frame."""
-    helper = np.array([1.0, 0.0, 0.0]) if abs(normal[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    e1 = np.cross(normal, helper)
-    e1 /= np.linalg.norm(e1)
-    return np.column_stack([e1, np.cross(normal, e1)])
+    `normal` to a right-handed orthonormal frame (cross products written out:
+    numpy's cross costs more than the arithmetic at three entries)."""
+    x, y, z = (float(c) for c in normal)
+    if abs(x) < 0.9:  # e1 = n x [1, 0, 0]
+        e1 = (0.0, z, -y)
+    else:  # e1 = n x [0, 1, 0]
+        e1 = (-z, 0.0, x)
+    size = math.sqrt(e1[0] ** 2 + e1[1] ** 2 + e1[2] ** 2)
+    a, b, c = e1[0] / size, e1[1] / size, e1[2] / size
+    return np.array([[a, y * c - z * b], [b, z * a - x * c], [c, x * b - y * a]])
 
 
 def angular_standard_error(hessian, sigma2):
@@ -197,10 +202,13 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         m2 = plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
         plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
         cnt[_CONTACT_SAMPLES.start] = n
-        force, p, v = y[:3], y[3:6], y[6:]
-        speed, size = np.linalg.norm(v), np.linalg.norm(force)
+        p = y[3:6]
+        (f0, f1, f2), (v0, v1, v2) = f, x[3:]
+        speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        size = math.sqrt(f0 * f0 + f1 * f1 + f2 * f2)
         if speed > self.min_slide_speed and size > 0.0:
-            u = np.cross(force, v) / (size * speed)  # n.(F x v) = 0
+            scale = 1.0 / (size * speed)  # u = F x v / (|F| |v|): n.u = 0
+            u = np.array([f1 * v2 - f2 * v1, f2 * v0 - f0 * v2, f0 * v1 - f1 * v0]) * scale
             plane[_NU] += 1.0
             plane[_CU] += np.outer(u, u).reshape(-1)
         started = discrete_state.value(self._started)
