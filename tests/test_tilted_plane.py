@@ -151,10 +151,12 @@ def test_a_slide_without_contact_data_changes_nothing():
 SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_distance: 0.015, %s}}"
 
 
-@pytest.mark.parametrize("rpy", [(0, 0, 0), (0, 15, 0), (0, 30, 0), (-20, 10, 60)])
-def test_the_loop_finds_the_normal_presses_along_it_and_slides(rpy):
-    tilt = "roll: %r, pitch: %r, yaw: %r" % tuple(float(a) for a in rpy)
-    m = run_task(load_scenario("point_mass_tilted_plane", SHORT % tilt))
+@pytest.mark.parametrize("plane", [
+    "roll: 0.0, pitch: 0.0", "pitch: 15.0", "pitch: 30.0", "roll: -20.0, pitch: 10.0, yaw: 60.0",
+    "pitch: 30.0, friction: 0.0",  # no friction: the reading is along the normal
+    "pitch: 20.0, stiffness: 1000.0"])  # soft: the press alone moves the contact point
+def test_the_loop_finds_the_normal_presses_along_it_and_slides(plane):
+    m = run_task(load_scenario("point_mass_tilted_plane", SHORT % plane))
     assert m["normal_error_deg"] < 1.0
     assert abs(m["k_error"]) < 0.05
     assert m["slide_force_max_error"] < 0.05
