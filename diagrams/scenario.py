@@ -431,6 +431,11 @@ CROSS_FIELD_CHECKS = (
     "`ur10.environment_modulus` and `ur10.environment_stiffness` not both, and a desired "
     "force at most half the environment model's capacity (checked when the station is "
     "built). On the `point_mass` station: no `ur10` field.",
+    "`tilted_plane`: its fields only with `tilted_plane.enabled` and on the `point_mass` "
+    "station; the tilt (the normal's angle from world up) at most 30 deg; "
+    "`tilted_plane.slide_direction` within 60 deg of the plane; `controller.period` 0, "
+    "`controller.gain_schedule` paper, no guarded approach, `estimator.type` bfgs and "
+    "`estimator.mode` cumulative.",
 )
 
 
@@ -717,8 +722,8 @@ def guarded_approach_speeds(s: Scenario) -> list[float]:
             if fd > 0 else math.inf for fd in c.desired_force]
 
 
-# The steepest plane the tilted-plane task takes (deg): the approach along
-# world down then meets it within the friction cone of mu = 0.58.
+# The steepest plane the tilted-plane task takes (deg), as far as its tests
+# and docs/tilted_plane.md go.
 MAX_TILT = 30.0
 
 
@@ -739,7 +744,9 @@ def _check_tilted_plane(s):
     if s.station != "point_mass":
         raise ScenarioError("tilted_plane: has no effect on the ur10 station; remove it")
     if not t.enabled:
-        return
+        unused = _default_fields(t, TiltedPlaneConfig())
+        raise ScenarioError(f"tilted_plane.{unused[0]}: has no effect unless "
+                            "tilted_plane.enabled is true; remove it (or enable the plane)")
     tilt = plane_tilt(t)
     if tilt > MAX_TILT:
         raise ScenarioError(f"tilted_plane.roll, tilted_plane.pitch: the tilt must be in "
@@ -751,16 +758,15 @@ def _check_tilted_plane(s):
     if not np.linalg.norm(d - n * (n @ d)) >= 0.5 * np.linalg.norm(d) > 0:
         raise ScenarioError("tilted_plane.slide_direction: must be within 60 deg of the plane "
                             f"(got {t.slide_direction!r})")
-    c = s.controller
-    for path, ok, need in (
-            ("controller.period", c.period == 0.0, "0"),
-            ("controller.gain_schedule", c.gain_schedule == "paper", "paper"),
-            ("controller.guarded_approach", not c.guarded_approach, "false"),
-            ("estimator.type", s.estimator.type == "bfgs", "bfgs"),
-            ("estimator.mode", s.estimator.mode == "cumulative", "cumulative")):
-        if not ok:
-            raise ScenarioError(f"{path}: must be {need} with tilted_plane.enabled "
-                                f"(got {getattr(c if path.startswith('c') else s.estimator, path.split('.')[1])!r})")
+    c, e = s.controller, s.estimator
+    for path, value, need in (("controller.period", c.period, 0.0),
+                              ("controller.gain_schedule", c.gain_schedule, "paper"),
+                              ("controller.guarded_approach", c.guarded_approach, False),
+                              ("estimator.type", e.type, "bfgs"),
+                              ("estimator.mode", e.mode, "cumulative")):
+        if value != need:
+            raise ScenarioError(f"{path}: must be {need!r} with tilted_plane.enabled "
+                                f"(got {value!r})")
 
 
 def validate(s: Scenario) -> None:

@@ -152,7 +152,8 @@ SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_dista
 
 
 @pytest.mark.parametrize("plane", [
-    "roll: 0.0, pitch: 0.0", "pitch: 15.0", "pitch: 30.0", "roll: -20.0, pitch: 10.0, yaw: 60.0",
+    "roll: 0.0, pitch: 0.0", "pitch: 15.0", "pitch: 30.0",
+    "roll: -20.0, pitch: 10.0, yaw: 60.0",
     "pitch: 30.0, friction: 0.0",  # no friction: the reading is along the normal
     "pitch: 20.0, stiffness: 1000.0"])  # soft: the press alone moves the contact point
 def test_the_loop_finds_the_normal_presses_along_it_and_slides(plane):
@@ -182,8 +183,9 @@ def test_in_the_axis_aligned_frame_the_per_axis_estimator_loses_k():
      "[-30, 30]"),
     ("{tilted_plane: {friction: -0.1}}", "tilted_plane.friction"),
     ("{tilted_plane: {slide_direction: [0.0, 0.0, 1.0]}}", "tilted_plane.slide_direction"),
-    ("{estimator: {mode: windowed}}", "estimator.mode: must be cumulative"),
-    ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule: must be paper"),
+    ("{estimator: {mode: windowed}}", "estimator.mode: must be 'cumulative'"),
+    ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule: must be 'paper'"),
+    ("{controller: {period: 0.001}}", "controller.period: must be 0.0"),
 ])
 def test_bad_tilted_plane_input_names_the_field(text, field):
     with pytest.raises(ScenarioError) as info:
@@ -318,3 +320,10 @@ def test_random_contact_samples_keep_the_estimator_finite_and_the_normal_unit():
         assert np.all(np.isfinite(h.out("virtual_desired_position")))
         assert 0.0 <= h.out("surface_normal_std")[0] <= math.pi / 2 or \
             h.out("has_surface_normal")[0] == 1.0
+
+
+def test_a_tilted_plane_field_without_the_plane_names_itself():
+    with pytest.raises(ScenarioError) as info:
+        from diagrams.scenario import validate
+        validate(load_scenario("paper_sim1", "{tilted_plane: {pitch: 10.0}}"))
+    assert str(info.value).startswith("tilted_plane.pitch: has no effect unless")
