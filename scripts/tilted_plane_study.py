@@ -2,7 +2,7 @@
 """The tilted plane's task over its tilt, in the estimated frame and in the
 paper's axis-aligned one.
 
-  python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--doc PAGE]
+  python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -13,10 +13,12 @@ downhill (+x) and uphill (-x), with the paper's per-axis estimator
 (cumulative BFGS) beside it. Prints, and with --doc writes, per tilt: the
 normal's error and standard error, k's error, the true normal force's worst
 deviation from F_d over the slide and its mean, the contact losses, the
-distance slid, and for the axis-aligned frame the per-axis estimator's k_z.
+distance slid, and for the axis-aligned frame the per-axis estimator's k_z;
+then the normal's standard error against its error over sensor-noise seeds.
 """
 
 import argparse
+import math
 import os
 import sys
 import time
@@ -64,14 +66,35 @@ def rows(tilts):
     return out
 
 
+def honesty(seeds, tilt=15.0):
+    """(RMS normal error, mean standard error, RMS k error, mean k standard
+    error relative) over sensor-noise seeds at one tilt, noisy as NOISE."""
+    errors, stds = [], []
+    for seed in range(seeds):
+        s = load_scenario(SCENARIO, f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
+                                    f"{NOISE!r}], seed: {seed}}}, estimator: "
+                                    f"{{force_noise_std: {NOISE!r}}}, tilted_plane: "
+                                    f"{{pitch: {tilt!r}}}}}")
+        m = run_task(s)
+        errors.append(m["normal_error_deg"])
+        stds.append(m["normal_std_deg"])
+        print(f"seed {seed}: normal error {m['normal_error_deg']:.3g} deg, standard error "
+              f"{m['normal_std_deg']:.3g} deg, k error {m['k_error']:+.3%}", flush=True)
+    rms = math.sqrt(sum(e * e for e in errors) / len(errors))
+    return rms, sum(stds) / len(stds)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tilts", type=float, nargs="+",
                         default=[0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0])
+    parser.add_argument("--seeds", type=int, default=10,
+                        help="sensor-noise seeds for the standard error's honesty")
     parser.add_argument("--doc", help="write the results page here")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     table = rows(args.tilts)
+    rms, std = honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
     if args.doc:
         s = load_scenario(SCENARIO)
         t = s.tilted_plane
@@ -104,6 +127,10 @@ def main(argv=None):
             "same |",
             "|---|---|---|---|---|"]
         lines += ["| " + " | ".join(r) + " |" for r in table]
+        if args.seeds > 0:
+            lines += ["", f"The normal's standard error against its error, {args.seeds} "
+                      f"sensor-noise seeds ({NOISE:g} N) at 15 deg: RMS error {rms:.3g} deg, "
+                      f"mean standard error {std:.3g} deg (ratio {rms / std:.2f})."]
         Path(args.doc).write_text("\n".join(lines) + "\n")
     return 0
 
