@@ -53,14 +53,12 @@ class PointMassStation(Diagram):
         Diagram.__init__(self)
         env, pm = scenario.environment, scenario.plant
         builder = DiagramBuilder()
-        if scenario.tilted_plane.enabled:
-            self.plant = builder.AddNamedSystem("plant", tilted_plane_plant(scenario))
-        else:
-            self.plant = builder.AddNamedSystem("plant", PointMassPlant(
-                stiffness=env.stiffness, damping=env.damping,
-                surface_position=env.surface_position, mass=pm.mass,
-                viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
-                initial_velocity=pm.initial_velocity, time_step=pm.time_step))
+        tilted = tilted_plane_plant(scenario) if scenario.tilted_plane.enabled else None
+        self.plant = builder.AddNamedSystem("plant", tilted or PointMassPlant(
+            stiffness=env.stiffness, damping=env.damping,
+            surface_position=env.surface_position, mass=pm.mass,
+            viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
+            initial_velocity=pm.initial_velocity, time_step=pm.time_step))
         self.force_sensor = builder.AddNamedSystem("force_sensor",
                                                    scenario_force_sensor(scenario))
         builder.Connect(self.plant.GetOutputPort("contact_force"),
