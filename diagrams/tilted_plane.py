@@ -248,3 +248,52 @@ def judge_plane(scenario, logs, summary) -> dict:
             f"averaged within {100 * FORCE_BAND:g} % of F_d = {fd:g} N ({mean_error:.3g} N) "
             f"and stayed within the band plus the sensor's noise, no contact loss; {note}")
     return out
+
+
+def run_paper_loop(scenario) -> dict:
+    """The paper's loop as it stands (diagrams/contact_loop.py: the per-axis
+    estimator, the hybrid controller switching all three axes to force
+    control at contact, F_d = controller.desired_force per axis) against the
+    scenario's tilted plane, mirrored into the paper's convention (the plane
+    ahead along +z, RollPitchYaw(180 + roll, pitch, yaw): its normal is minus
+    the scenario's; approached along +z at approach_speed from
+    plant.initial_position mirrored). No slide: the paper's task is the
+    press. Returns the true normal force's mean over the last second ("fn"),
+    how far the contact point has moved in the plane since the first contact
+    ("drift_m"), the final speed, and the estimator's final stiffness on z
+    and whether it has an estimate there."""
+    import dataclasses as dc
+
+    from pydrake.systems.analysis import Simulator
+
+    from diagrams.closed_loop import LOOP_LOGGED, ClosedLoop
+    from diagrams.contact_loop import add_contact_loop, add_loggers
+    from diagrams.point_mass_station import PointMassStation
+    from diagrams.results import collect_logs
+    t, pm = scenario.tilted_plane, scenario.plant
+    start = [pm.initial_position[0], pm.initial_position[1], -pm.initial_position[2]]
+    mirrored = dc.replace(
+        scenario, tilted_plane=dc.replace(t, roll=180.0 + t.roll),
+        plant=dc.replace(pm, initial_position=start,
+                         initial_velocity=[0.0, 0.0, t.approach_speed]))
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", PointMassStation(mirrored))
+    loop = add_contact_loop(builder, mirrored, station,
+                            polynomial=[[start[0]], [start[1]], [start[2], t.approach_speed]])
+    logged = LOOP_LOGGED["point_mass"]
+    loggers = add_loggers(builder, logged, loop.estimator, scenario.log_period)
+    closed = ClosedLoop(builder.Build(), station, *loggers, logged, station.axes,
+                        station.truth)
+    simulator = Simulator(closed.diagram)
+    closed.initialize(simulator.get_mutable_context())
+    simulator.AdvanceTo(scenario.simulation_duration)
+    logs = collect_logs(closed, simulator.get_context())
+    n = np.asarray(station.truth["normal"])
+    time, p = logs["time"], logs["state"][:, :3]
+    touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
+    last = time >= time[-1] - 1.0
+    moved = p[-1] - p[touching[0]] if touching.size else np.zeros(3)
+    return {"fn": float(np.mean(-(logs["true_force"][last] @ n))),
+            "drift_m": float(np.linalg.norm(moved - n * (n @ moved))),
+            "speed": float(np.linalg.norm(logs["state"][-1, 3:])),
+            "k_z": float(logs["stiffness"][-1, 2]), "has_z": bool(logs["has_estimate"][-1, 2])}

@@ -10,7 +10,8 @@ systems/plane_hybrid_controller.py), noise-free and with sensor noise, and
 in the frame of world up, the
 paper's assumption of a surface normal to the approach axis, sliding
 downhill (+x) and uphill (-x), with the paper's per-axis estimator
-(cumulative BFGS) beside it. Prints, and with --doc writes, per tilt: the
+(cumulative BFGS) beside it, and the paper's loop as it stands (press only).
+Prints, and with --doc writes, per tilt: the
 normal's error and standard error, k's error, the true normal force's worst
 deviation from F_d over the slide and its mean, the contact losses, the
 distance slid, and for the axis-aligned frame the per-axis estimator's k_z;
@@ -28,7 +29,7 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
-from diagrams.tilted_plane import run_task  # noqa: E402
+from diagrams.tilted_plane import run_paper_loop, run_task  # noqa: E402
 
 SCENARIO = "point_mass_tilted_plane"
 UP = [0.0, 0.0, 1.0]
@@ -62,6 +63,12 @@ def rows(tilts):
                 text += f", k_z {m['axis_k'][2]:.4g} N/m"
             cells.append(text)
             print(f"tilt {tilt:g} {label}: {text}", flush=True)
+        m = run_paper_loop(load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}}}}}"))
+        text = (f"{m['fn']:.3f} N, drift {1e3 * m['drift_m']:.3g} mm, speed "
+                f"{1e3 * m['speed']:.3g} mm/s, k_z {m['k_z']:.4g} N/m"
+                + ("" if m["has_z"] else " (prior)"))
+        cells.append(text)
+        print(f"tilt {tilt:g} the paper's loop: {text}", flush=True)
         out.append(cells)
     return out
 
@@ -114,7 +121,12 @@ def main(argv=None):
             "Estimated frame: the plane estimator and the controller in its frame "
             "(docs/design.md, \"A tilted plane\"). World up: the same controller with its "
             "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
-            "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m).",
+            "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m). "
+            "The paper's loop: diagrams/contact_loop.py as it stands (the per-axis estimator, "
+            "the hybrid controller switching all three axes to force control at contact, F_d "
+            "= [0, 0, 10] N) on the plane mirrored into its convention (ahead along +z), "
+            "pressing for the whole run; drift: the contact point's motion in the plane since "
+            "the first contact; speed: at the run's end.",
             "",
             f"Noisy: the sensor's white noise {NOISE:g} N per axis (seed 0), stated to the "
             "estimator (force_noise_std). The normal's time: when the geometric estimate "
@@ -124,8 +136,9 @@ def main(argv=None):
             "| tilt [deg] | estimated frame: normal error (std, at), k error, slide force "
             "worst, mean, losses, slid | estimated frame, noisy: the same | world up, "
             "downhill: slide force worst, mean, losses, slid, k_z | world up, uphill: the "
-            "same |",
-            "|---|---|---|---|---|"]
+            "same | the paper's loop, press only: normal force (last 1 s), drift, final "
+            "speed, k_z |",
+            "|---|---|---|---|---|---|"]
         lines += ["| " + " | ".join(r) + " |" for r in table]
         if args.seeds > 0:
             lines += ["", f"The normal's standard error against its error, {args.seeds} "

@@ -327,3 +327,15 @@ def test_a_tilted_plane_field_without_the_plane_names_itself():
         from diagrams.scenario import validate
         validate(load_scenario("paper_sim1", "{tilted_plane: {pitch: 10.0}}"))
     assert str(info.value).startswith("tilted_plane.pitch: has no effect unless")
+
+
+def test_the_papers_loop_on_a_tilted_plane_loses_k_and_beyond_the_friction_cone_slides_off():
+    from diagrams.tilted_plane import run_paper_loop
+    text = "{simulation_duration: 1.5, tilted_plane: {pitch: %r}}"
+    flat = run_paper_loop(load_scenario("point_mass_tilted_plane", text % 0.0))
+    assert flat["has_z"] and flat["k_z"] == pytest.approx(1e4, rel=1e-3)
+    assert flat["fn"] == pytest.approx(10.0, rel=1e-6)
+    # 30 deg is outside the friction cone (16.7 deg): F_x regulated to 0 lets it slide.
+    steep = run_paper_loop(load_scenario("point_mass_tilted_plane", text % 30.0))
+    assert steep["drift_m"] > 0.03 and not steep["has_z"]
+    assert steep["fn"] < 9.5  # F_z = F_d: the normal force is F_d cos(30) and friction's share
