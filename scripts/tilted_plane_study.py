@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""The tilted plane's task over its tilt, in the estimated frame and in the
+paper's axis-aligned one.
+
+  python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
+
+Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
+with the controller in the estimated frame (systems/plane_impedance_estimator.py,
+systems/plane_hybrid_controller.py), noise-free and with sensor noise, and
+in the frame of world up, the
+paper's assumption of a surface normal to the approach axis, sliding
+downhill (+x) and uphill (-x), with the paper's per-axis estimator
+(cumulative BFGS) beside it, and the paper's loop as it stands (press only).
+Prints, and with --doc writes, per tilt: the
+normal's error and standard error, k's error, the true normal force's worst
+deviation from F_d over the slide and its mean, the contact losses, the
+distance slid, and for the axis-aligned frame the per-axis estimator's k_z;
+then the normal's standard error against its error over sensor-noise seeds.
+"""
+
+import argparse
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
+
+from diagrams.provenance import page_header  # noqa: E402
+from diagrams.scenario import load_scenario  # noqa: E402
+from diagrams.tilted_plane import run_paper_loop, run_task  # noqa: E402
+
+SCENARIO = "point_mass_tilted_plane"
+UP = [0.0, 0.0, 1.0]
+
+
+# The noisy column's sensor: white noise per axis (N), stated to the estimator.
+NOISE = 0.2
+
+
+def rows(tilts):
+    """One table row per tilt: the estimated frame noise-free and with
+    sensor noise, then the axis-aligned frame downhill and uphill."""
+    out = []
+    noisy = (f"sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, {NOISE!r}]}}, "
+             f"estimator: {{force_noise_std: {NOISE!r}}}, ")
+    for tilt in tilts:
+        cells = [f"{tilt:g}"]
+        for label, frame, direction, extra in (
+                ("estimated", None, 1.0, ""), ("estimated, noisy", None, 1.0, noisy),
+                ("world up, downhill", UP, 1.0, ""), ("world up, uphill", UP, -1.0, "")):
+            s = load_scenario(SCENARIO, f"{{{extra}tilted_plane: {{pitch: {tilt!r}, "
+                                        f"slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
+            m = run_task(s, assumed_normal=frame)
+            text = (f"{m['slide_force_max_error']:.2%}, {m['slide_force_mean']:.3f} N, "
+                    f"{m['contact_losses']}, {1e3 * m['slid_m']:.1f} mm")
+            if frame is None:
+                text = (f"{m['normal_error_deg']:.2g} deg (std {m['normal_std_deg']:.2g}, "
+                        f"at {m['normal_accepted_after_s']:.3f} s), {m['k_error']:+.3%}, "
+                        + text)
+            else:
+                text += f", k_z {m['axis_k'][2]:.4g} N/m"
+            cells.append(text)
+            print(f"tilt {tilt:g} {label}: {text}", flush=True)
+        m = run_paper_loop(load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}}}}}"))
+        text = (f"{m['fn']:.3f} N, drift {1e3 * m['drift_m']:.3g} mm, speed "
+                f"{1e3 * m['speed']:.3g} mm/s, k_z {m['k_z']:.4g} N/m"
+                + ("" if m["has_z"] else " (prior)"))
+        cells.append(text)
+        print(f"tilt {tilt:g} the paper's loop: {text}", flush=True)
+        out.append(cells)
+    return out
+
+
+def honesty(seeds, tilt=15.0):
+    """(RMS normal error, mean standard error, RMS k error, mean k standard
+    error relative) over sensor-noise seeds at one tilt, noisy as NOISE."""
+    errors, stds = [], []
+    for seed in range(seeds):
+        s = load_scenario(SCENARIO, f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
+                                    f"{NOISE!r}], seed: {seed}}}, estimator: "
+                                    f"{{force_noise_std: {NOISE!r}}}, tilted_plane: "
+                                    f"{{pitch: {tilt!r}}}}}")
+        m = run_task(s)
+        errors.append(m["normal_error_deg"])
+        stds.append(m["normal_std_deg"])
+        print(f"seed {seed}: normal error {m['normal_error_deg']:.3g} deg, standard error "
+              f"{m['normal_std_deg']:.3g} deg, k error {m['k_error']:+.3%}", flush=True)
+    rms = math.sqrt(sum(e * e for e in errors) / len(errors))
+    return rms, sum(stds) / len(stds)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tilts", type=float, nargs="+",
+                        default=[0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0])
+    parser.add_argument("--seeds", type=int, default=10,
+                        help="sensor-noise seeds for the standard error's honesty")
+    parser.add_argument("--doc", help="write the results page here")
+    args = parser.parse_args(argv)
+    started = time.perf_counter()
+    table = rows(args.tilts)
+    rms, std = honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
+    if args.doc:
+        s = load_scenario(SCENARIO)
+        t = s.tilted_plane
+        command = "scripts/tilted_plane_study.py --doc " + args.doc
+        lines = page_header("The tilted plane: finding the normal, pressing along it, "
+                            "sliding", command, time.perf_counter() - started)
+        lines += [
+            f"`{SCENARIO}`: k = {t.stiffness:g} N/m, b = {t.damping:g} N s/m, mu = "
+            f"{t.friction:g}, the plane pitched by the tilt; approach along world down at "
+            f"{t.approach_speed:g} m/s, press with F_d = "
+            f"{max(s.controller.desired_force):g} N for {t.settle_time:g} s, slide "
+            f"{1e3 * t.slide_distance:g} mm at {t.slide_speed:g} m/s along world x projected "
+            "on the controller's plane. The loop is never told the tilt. Slide force: the "
+            "true normal force's worst deviation from F_d and its mean from 0.2 s after "
+            "the slide starts to its end; losses: contact losses after the first contact.",
+            "",
+            "Estimated frame: the plane estimator and the controller in its frame "
+            "(docs/design.md, \"A tilted plane\"). World up: the same controller with its "
+            "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
+            "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m). "
+            "The paper's loop: diagrams/contact_loop.py as it stands (the per-axis estimator, "
+            "the hybrid controller switching all three axes to force control at contact, F_d "
+            "= [0, 0, 10] N) on the plane mirrored into its convention (ahead along +z), "
+            "pressing for the whole run; drift: the contact point's motion in the plane since "
+            "the first contact; speed: at the run's end.",
+            "",
+            f"Noisy: the sensor's white noise {NOISE:g} N per axis (seed 0), stated to the "
+            "estimator (force_noise_std). The normal's time: when the geometric estimate "
+            "was accepted, after the first contact (the slide starts at "
+            f"{t.settle_time:g} s).",
+            "",
+            "| tilt [deg] | estimated frame: normal error (std, at), k error, slide force "
+            "worst, mean, losses, slid | estimated frame, noisy: the same | world up, "
+            "downhill: slide force worst, mean, losses, slid, k_z | world up, uphill: the "
+            "same | the paper's loop, press only: normal force (last 1 s), drift, final "
+            "speed, k_z |",
+            "|---|---|---|---|---|---|"]
+        lines += ["| " + " | ".join(r) + " |" for r in table]
+        if args.seeds > 0:
+            lines += ["", f"The normal's standard error against its error, {args.seeds} "
+                      f"sensor-noise seeds ({NOISE:g} N) at 15 deg: RMS error {rms:.3g} deg, "
+                      f"mean standard error {std:.3g} deg (ratio {rms / std:.2f})."]
+        Path(args.doc).write_text("\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
