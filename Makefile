@@ -3,7 +3,7 @@
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make docs (every results
-# page in docs/ but the comparison and the campaigns; about 10 min), make
+# page in docs/ but the comparison and the campaigns; about 30 min), make
 # benchmark, make compare
 # (the estimator comparison, docs/estimator_comparison.md, and the k error
 # against time on sim 2; about 90 min),
@@ -41,6 +41,7 @@ docs: $(STAMP)
 	cp out/stiffness_range/force_range.png docs/figures/ur10_force_range.png
 	$(PY) scripts/gain_schedule_study.py
 	$(PY) scripts/balloon_study.py --figures docs/figures --doc docs/balloon.md
+	$(PY) scripts/tilted_plane_study.py --figures docs/figures --doc docs/tilted_plane.md
 	$(PY) scripts/benchmark.py --doc docs/speed.md
 
 test: $(STAMP)

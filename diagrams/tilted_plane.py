@@ -160,12 +160,12 @@ def plane_measures(scenario, logs) -> dict:
     return out
 
 
-def run_task(scenario, assumed_normal=None) -> dict:
+def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
     """Simulate the tilted-plane scenario (validated) and return
     plane_measures, with the frame the controller used: the estimate, or
     `assumed_normal` (add_plane_loop), then also the paper's per-axis
     estimator's final stiffness ("axis_k") and the frame's angle to the
-    truth ("frame_error_deg")."""
+    truth ("frame_error_deg"); with keep_logs the run's logs too ("logs")."""
     from pydrake.systems.analysis import Simulator
 
     from diagrams.closed_loop import LOOP_LOGGED, ClosedLoop
@@ -185,7 +185,10 @@ def run_task(scenario, assumed_normal=None) -> dict:
     closed.initialize(simulator.get_mutable_context())
     simulator.AdvanceTo(scenario.simulation_duration)
     context = simulator.get_context()
-    measures = plane_measures(scenario, collect_logs(closed, context))
+    logs = collect_logs(closed, context)
+    measures = plane_measures(scenario, logs)
+    if keep_logs:
+        measures["logs"] = logs
     if assumed_normal is not None:
         n, frame = np.asarray(station.truth["normal"]), np.asarray(assumed_normal, float)
         measures["frame_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(

@@ -3,6 +3,7 @@
 paper's axis-aligned one.
 
   python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
+                                       [--figures DIR]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -29,10 +30,11 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
-from diagrams.tilted_plane import run_paper_loop, run_task  # noqa: E402
+from diagrams.tilted_plane import plane_truth, run_paper_loop, run_task  # noqa: E402
 
 SCENARIO = "point_mass_tilted_plane"
 UP = [0.0, 0.0, 1.0]
+FIGURE = "tilted_plane.png"
 
 
 # The noisy column's sensor: white noise per axis (N), stated to the estimator.
@@ -91,6 +93,48 @@ def honesty(seeds, tilt=15.0):
     return rms, sum(stds) / len(stds)
 
 
+def figure(path, cases):
+    """The normal's error and the true force's components against time, one
+    column per case (label, scenario text) of point_mass_tilted_plane."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    fig, axes = plt.subplots(2, len(cases), figsize=(5.5 * len(cases), 6), sharex="col")
+    for j, (label, text) in enumerate(cases):
+        s = load_scenario(SCENARIO, text)
+        m = run_task(s, keep_logs=True)
+        logs, n = m["logs"], np.asarray(plane_truth(s)["normal"])
+        t = logs["time"]
+        error = np.degrees(np.arccos(np.minimum(1.0, np.abs(logs["surface_normal"] @ n))))
+        force = logs["true_force"]
+        fn = -(force @ n)
+        tangential = np.linalg.norm(force + fn[:, None] * n, axis=1)
+        on = t >= m["contact_time_s"]
+        top, bottom = axes[0, j], axes[1, j]
+        top.semilogy(t[on], np.maximum(error[on], 1e-6), label="estimated normal's error")
+        top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-6),
+                     "--", label="its standard error")
+        top.axhline(1.0, color="r", lw=0.8, label="1 deg")
+        top.set_ylabel("deg")
+        top.set_title(label, fontsize=9)
+        top.legend(fontsize=7)
+        fd = float(np.linalg.norm(s.controller.desired_force))
+        bottom.plot(t[on], fn[on], label="true normal force")
+        bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
+        bottom.axhline(fd, color="k", lw=0.6, ls=":", label="F_d")
+        start = m["contact_time_s"] + s.tilted_plane.settle_time
+        for x in (start, start + s.tilted_plane.slide_distance / s.tilted_plane.slide_speed):
+            top.axvline(x, color="0.6", lw=0.6)
+            bottom.axvline(x, color="0.6", lw=0.6)
+        bottom.set_xlabel("t [s] (grey: the slide)")
+        bottom.set_ylabel("N")
+        bottom.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tilts", type=float, nargs="+",
@@ -98,9 +142,18 @@ def main(argv=None):
     parser.add_argument("--seeds", type=int, default=10,
                         help="sensor-noise seeds for the standard error's honesty")
     parser.add_argument("--doc", help="write the results page here")
+    parser.add_argument("--figures", default="docs/figures",
+                        help="where the page's figure goes (with --doc)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     table = rows(args.tilts)
+    if args.doc:
+        Path(args.figures).mkdir(parents=True, exist_ok=True)
+        figure(Path(args.figures) / FIGURE, [
+            ("15 deg, sensor noise 0.2 N", f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
+             f"{NOISE!r}]}}, estimator: {{force_noise_std: {NOISE!r}}}, tilted_plane: "
+             "{pitch: 15.0}}"),
+            ("30 deg, noise-free", "{tilted_plane: {pitch: 30.0}}")])
     rms, std = honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
     if args.doc:
         s = load_scenario(SCENARIO)
@@ -144,6 +197,9 @@ def main(argv=None):
             lines += ["", f"The normal's standard error against its error, {args.seeds} "
                       f"sensor-noise seeds ({NOISE:g} N) at 15 deg: RMS error {rms:.3g} deg, "
                       f"mean standard error {std:.3g} deg (ratio {rms / std:.2f})."]
+        lines += ["", "The estimated normal's error and the true force's components against "
+                  "time, from the first contact (the slide between the grey lines):", "",
+                  f"![tilted plane]({os.path.relpath(Path(args.figures) / FIGURE, Path(args.doc).parent)})"]
         Path(args.doc).write_text("\n".join(lines) + "\n")
     return 0
 
