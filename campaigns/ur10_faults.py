@@ -2,7 +2,7 @@
 ur10_aluminium_plate (its base text, campaigns/ur10_faults.yaml, changes
 nothing but the simulated time) with, per trial, seeded:
 
-* the plate's modulus log-uniform in [1.0e6, 2.21e6] Pa (k = E A / H = 6.3e3
+* the plate's modulus log-uniform in [2.0e6, 4.42e6] Pa (k = E A / H = 6.3e3
   to 1.4e4 N/m: the range in which scripts/stiffness_range.py finds the
   0.01 s speed loop to settle);
 * the sensor's noise 0.5 to 3 x the scenario's, with the estimator's
@@ -45,11 +45,11 @@ BASE_SCENARIO = "ur10_aluminium_plate"
 # time (scripts/sweep.py --duration replaces it).
 BASE_TEXT = read_base_text(__file__)
 
-# k = E A / H on the plate (A = pi 0.01^2 m^2, H = 50 mm: k / E = 6.28e-3 m).
+# k = E A / H on the plate (A = pi 0.01^2 m^2, H = 100 mm: k / E = 3.14e-3 m).
 FAULTS = ("none", "dropouts_stale", "dropouts_nan", "spikes", "saturation")
 RANGES = {
     "environment_modulus": {
-        "law": "log-uniform", "low": 1.0e6, "high": 2.21e6, "unit": "Pa",
+        "law": "log-uniform", "low": 2.0e6, "high": 4.42e6, "unit": "Pa",
         "note": "k = E A / H = 6283 to 13886 N/m: the lowest and highest stiffness at which "
                 "scripts/stiffness_range.py finds the loop to settle; above it the loop "
                 "rings"},

@@ -290,7 +290,7 @@ class Ur10Config:
                                        Allowed(0.0, 1e12))
     environment_stiffness: float = field(0.0, "sets the environment's tangent stiffness at "
                                          "the press F_d through its modulus (a box's k = "
-                                         "E A / H; 0: keep; on the plate at least 6000); "
+                                         "E A / H; 0: keep; on the plate at least 3000); "
                                          "exclusive with environment_modulus",
                                          "N/m", Allowed(0.0, 1e7))
     probe_face_side: float = field(0.0, "the side of the probe's square pressing face "
@@ -829,17 +829,17 @@ def validate(s: Scenario) -> None:
         raise ScenarioError(f"ur10.environment_model: must be one of "
                             f"{list(ENVIRONMENT_MODELS)} or a path to a model file "
                             f"(got {u.environment_model!r})")
-    # The plate's compliant layer (H = 50 mm, tip face A = pi 1e-4 m^2) carries
-    # k H before the probe punches through: at least 300 N from k = 6000 N/m,
+    # The plate's compliant layer (H = 100 mm, tip face A = pi 1e-4 m^2) carries
+    # k H before the probe punches through: at least 300 N from k = 3000 N/m,
     # E = k H / A = 9.55e5 Pa (tests/test_models.py ties these to the file).
     plate = u.environment_model == "aluminium_plate"
     for path, x, hi, lo, unit in (
             ("ur10.environment_modulus", u.environment_modulus, 1e12,
-             6000.0 * 0.05 / (math.pi * 1e-4), "Pa"),
-            ("ur10.environment_stiffness", u.environment_stiffness, 1e7, 6000.0, "N/m")):
+             3000.0 * 0.1 / (math.pi * 1e-4), "Pa"),
+            ("ur10.environment_stiffness", u.environment_stiffness, 1e7, 3000.0, "N/m")):
         if plate and 0 < x < lo:
             raise ScenarioError(f"{path}: must be 0 (keep the model's) or in [{lo:g}, {hi:g}] "
-                                f"{unit} on the aluminium_plate, whose 50 mm layer then "
+                                f"{unit} on the aluminium_plate, whose 100 mm layer then "
                                 f"carries at least 300 N (got {x!r})")
     if u.environment_modulus > 0 and u.environment_stiffness > 0:
         raise ScenarioError("ur10.environment_stiffness: set it or ur10.environment_modulus, "

@@ -6,8 +6,8 @@ with the paper's fixed gains and with the gain schedule on the estimate?
                                     [--forces 10 30 50 100 150] [--out DIR] [--doc PAGE]
 
 Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
-k = E A / H) swept from about 6e3 to 1e6 N/m (the plate's 50 mm deep layer
-carries k H, 314 N and more, far above F_d), with the paper's fixed gains,
+k = E A / H) swept from 3e3 to 1e6 N/m (the plate's 100 mm deep layer
+carries k H, 300 N and more, far above F_d), with the paper's fixed gains,
 with the gain schedule on the estimate (told the stiffest swept k as
 max_expected_stiffness), and with the schedule and the guarded approach; prints
 per stiffness the worst force error over the last second, the overshoot, the
@@ -34,7 +34,7 @@ from diagrams.run import SimulationError, simulate  # noqa: E402
 from diagrams.scenario import ScenarioError, approach_speed, load_scenario  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
-STIFFNESS = (6.2832e3, 1.0e6)  # N/m, the swept range
+STIFFNESS = (3.0e3, 1.0e6)  # N/m, the swept range
 # The desired-force sweep's plate stiffnesses (N/m) and controllers.
 FORCE_STIFFNESSES = (1.0e4, 1.0e5, 1.0e6)
 FORCE_SERIES = ("paper", "estimate, guarded")
@@ -179,9 +179,8 @@ def main():
             "`ur10.start_gap`, the run is that much longer. Contact losses: the true force "
             "falling to zero after detection (the probe leaving the plate); reading drops: the "
             "thresholded reading falling back to zero with the probe still pressing. The sweep "
-            "starts at 6.28e3 N/m because the plate's 50 mm compliant layer must carry 300 N "
-            "(k H, models/README.md): softer plates are refused, and the balloons "
-            "(docs/balloon.md) are the soft surfaces.", "",
+            "starts at 3e3 N/m, the softest plate whose 100 mm compliant layer carries 300 N "
+            "(k H, models/README.md); the balloons (docs/balloon.md) are softer.", "",
             "| k [N/m] | " + " | ".join(f"{label}: worst, overshoot, losses, drops, verdict"
                                        for label in SERIES) + " |",
             "|---|" + "---|" * len(SERIES)]

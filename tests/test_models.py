@@ -47,12 +47,12 @@ TIP_FROM_SENSOR_FRAME = 0.136
 SENSOR_MASS, PROBE_MASS = 0.25, 0.12
 ENVIRONMENTS = {
     # model file: (body, collision, E [Pa], relaxation time [s], k, b)
-    "aluminium_plate": ("plate", "plate_collision", 1.5e6, 0.002, 9.42e3, 18.8),
+    "aluminium_plate": ("plate", "plate_collision", 3.0e6, 0.002, 9.42e3, 18.8),
     "balloon_box": ("balloon", "balloon_collision", 1.0e5, 0.066, 314.0, 20.7),
 }
 # Where "surface" sits on the top face: (x, y) off its centre [m], and how deep
 # the tip may go with the law intact, kept clear of every edge [m]: H.
-SURFACE_OFFSET = {"aluminium_plate": ((-0.08, -0.02), 0.05),
+SURFACE_OFFSET = {"aluminium_plate": ((-0.08, -0.02), 0.1),
                   "balloon_box": ((-0.03, 0.0), 0.1)}
 # The balloon: a compliant sphere (radius [m], E [Pa], relaxation time [s],
 # Hunt-Crossley dissipation [s/m]), pressed at its top with a face this wide.
@@ -61,7 +61,7 @@ BALLOON_FACE_SIDE = 0.25
 # The plate carries k H before the probe punches through: at least this much
 # at every stiffness it can be given (diagrams/scenario.py's lower bound).
 PLATE_MIN_CAPACITY = 300.0  # N
-PLATE_MIN_STIFFNESS = 6000.0  # N/m
+PLATE_MIN_STIFFNESS = 3000.0  # N/m
 
 
 def dh_forward_kinematics(q, upto=6):
@@ -469,7 +469,7 @@ def press_free_probe(name, added_mass, t_end=1.5):
 @pytest.mark.parametrize("name, added_mass", [("aluminium_plate", 2.0), ("balloon_box", 0.0)])
 def test_flat_tip_feels_kelvin_voigt_with_k_equal_EA_over_H(name, added_mass):
     _, _, E, tau, _, _ = ENVIRONMENTS[name]
-    H = 0.05 if name == "aluminium_plate" else 0.1
+    H = 0.1
     k = E * TIP_AREA / H
     depth, rate, force, weight = press_free_probe(name, added_mass)
     # Settled: the contact carries the weight, at the depth k predicts.
@@ -488,7 +488,7 @@ def test_flat_tip_feels_kelvin_voigt_with_k_equal_EA_over_H(name, added_mass):
 
 def test_plate_carries_300_newtons_at_every_settable_stiffness():
     """The plate pushes back at most k times the depth its law holds to
-    (H = 50 mm): at the lowest stiffness the scenario accepts that is still
+    (H = 100 mm): at the lowest stiffness the scenario accepts that is still
     300 N, and the scenario's bounds on the modulus and the stiffness are
     the same k."""
     from diagrams.scenario import ScenarioError, load_scenario
@@ -497,12 +497,12 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
     plant.Finalize()
     law = press_law_of(plant, scene_graph, plant.GetBodyByName("plate", plate),
                        plant.GetBodyByName("probe", tool))
-    assert law.size == pytest.approx(0.05) and law.depth == pytest.approx(law.size)
+    assert law.size == pytest.approx(0.1) and law.depth == pytest.approx(law.size)
     assert law.A == pytest.approx(TIP_AREA, rel=1e-9)
     assert PLATE_MIN_STIFFNESS * law.depth >= PLATE_MIN_CAPACITY
-    # The probe's 100 mm rod is longer than the deepest press: nothing but the
-    # face reaches the plate.
-    assert law.depth < 0.1
+    # The probe's 100 mm rod is as long as the deepest press: nothing but the
+    # face reaches the plate before it punches through.
+    assert law.depth <= 0.1 + 1e-12
     modulus_bound = PLATE_MIN_STIFFNESS * law.size / law.A
     for field, bound in (("environment_stiffness", PLATE_MIN_STIFFNESS),
                          ("environment_modulus", modulus_bound)):
@@ -513,10 +513,10 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
 
 def test_plate_holds_300_newtons_and_gives_way_past_its_capacity():
     """Pressed with 300 N (the guide's drive, with the tool's weight) the
-    probe settles at F / k, inside the 50 mm layer; pressed with more than
+    probe settles at F / k, inside the 100 mm layer; pressed with more than
     k H it goes through."""
     from diagrams.calibration import probe_rig, run_rig
-    k, H = ENVIRONMENTS["aluminium_plate"][2] * TIP_AREA / 0.05, 0.05
+    k, H = ENVIRONMENTS["aluminium_plate"][2] * TIP_AREA / 0.1, 0.1
     rig = probe_rig("aluminium_plate", "sap", drive=300.0)
     _, depth, rate, force = run_rig(rig, 1.0, initial_depth=0.0)
     assert abs(rate[-1]) < 1e-4

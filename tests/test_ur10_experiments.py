@@ -47,9 +47,9 @@ def test_plate_truth_is_the_hydroelastic_law(plate):
     assert truth["k"][0] == pytest.approx(law["E"] * law["A"] / law["H"])
     assert truth["b"][0] == pytest.approx(0.002 * truth["k"][0])  # sap: tau k
     assert truth["p_e"][0] == pytest.approx(-0.42)  # the surface, task z = -world z
-    # The 50 mm deep law: the plate pushes back up to k H before the probe
+    # The 100 mm deep law: the plate pushes back up to k H before the probe
     # punches through, and that is at least 300 N.
-    assert law["H"] == pytest.approx(0.05) and law["depth"] == pytest.approx(0.05)
+    assert law["H"] == pytest.approx(0.1) and law["depth"] == pytest.approx(0.1)
     assert truth["capacity"][0] == pytest.approx(truth["k"][0] * law["H"])
     assert truth["capacity"][0] >= 300.0
 
@@ -109,13 +109,13 @@ def test_balloon_is_detected_past_its_surface_and_settles_at_10_newtons(balloon)
 
 def test_desired_force_beyond_half_the_capacity_is_refused():
     scenario = load_scenario("ur10_aluminium_plate")
-    scenario.controller.desired_force = [0.0, 0.0, 240.0]  # capacity 471 N
+    scenario.controller.desired_force = [0.0, 0.0, 480.0]  # capacity 942 N
     with pytest.raises(ReachError, match=r"controller.desired_force\[2\]: must be at most "
-                                         r"235.6 N, half the aluminium_plate model's "
-                                         r"capacity of 471.2 N"):
+                                         r"471.2 N, half the aluminium_plate model's "
+                                         r"capacity of 942.5 N"):
         Ur10Station(scenario)
-    scenario.controller.desired_force = [0.0, 0.0, 235.0]
-    assert Ur10Station(scenario).truth["capacity"][0] == pytest.approx(471.24, abs=0.01)
+    scenario.controller.desired_force = [0.0, 0.0, 470.0]
+    assert Ur10Station(scenario).truth["capacity"][0] == pytest.approx(942.48, abs=0.01)
 
 
 def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
@@ -155,8 +155,8 @@ def test_environment_stiffness_sets_k(name, stiffness):
      "ur10.environment_stiffness: set it or ur10.environment_modulus, not both"),
     ("{ur10: {environment_stiffness: -1.0}}",
      r"ur10.environment_stiffness: must be a finite number in \[0, 1e\+07\]"),
-    ("{ur10: {environment_stiffness: 5000.0}}",
-     r"ur10.environment_stiffness: must be 0 \(keep the model's\) or in \[6000, 1e\+07\] "
+    ("{ur10: {environment_stiffness: 2500.0}}",
+     r"ur10.environment_stiffness: must be 0 \(keep the model's\) or in \[3000, 1e\+07\] "
      r"N/m on the aluminium_plate"),
 ])
 def test_environment_stiffness_is_validated(text, message):
