@@ -322,8 +322,9 @@ class Ur10Station(Diagram):
                 f"through) (got {cc.desired_force[2]!r})")
         # The schedule's gains before an estimate, and the guarded approach,
         # assume no environment is stiffer than max_expected_stiffness.
+        # (A relative 1e-9 for the modulus's round trip: k = (k H / A) A / H.)
         if (cc.gain_schedule == "estimate" or cc.guarded_approach) and \
-                truth["tangent"] > cc.max_expected_stiffness:
+                truth["tangent"] > cc.max_expected_stiffness * (1.0 + 1e-9):
             raise StiffnessLimitError(
                 f"controller.max_expected_stiffness: must be at least the "
                 f"{u.environment_model} model's k = {truth['tangent']:.4g} N/m "

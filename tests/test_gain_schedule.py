@@ -231,6 +231,12 @@ def test_a_ur10_environment_stiffer_than_the_schedule_expects_is_refused():
     with pytest.raises(StiffnessLimitError, match=r"^controller\.max_expected_stiffness: must "
                        r"be at least the aluminium_plate model's k = 9425 N/m"):
         build_station(scenario)
+    # A plate set to exactly the stiffest expected is accepted (the modulus's
+    # round trip k -> E -> k is not exact).
+    for k in (3.0e3, 1.0e5, 1.0e6):
+        build_station(load_scenario("ur10_aluminium_plate", "{controller: {gain_schedule: "
+                                    f"estimate, max_expected_stiffness: {k!r}}}, ur10: "
+                                    f"{{environment_stiffness: {k!r}}}}}"))
 
 
 @pytest.mark.parametrize("zeta", [0.7, 1.0, 1.5])
