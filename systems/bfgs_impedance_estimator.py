@@ -8,9 +8,10 @@ from pydrake.common.containers import namedview
 from scipy.stats import chi2
 from pydrake.systems.framework import BasicVector
 
+from systems import _cumulative
 from systems.bfgs import bfgs_minimize, bfgs_minimize_quadratic
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
-                                              PE_X, ImpedanceEstimatorBase)
+                                              PE_X, EstimateState, ImpedanceEstimatorBase)
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 from systems.thresholded_force_sensor import lowpass_coefficient
 
@@ -74,6 +75,18 @@ _LAST = 13  # within an axis's statistics: the previous sample (F, p, p')
 _MAX_LAG_PRODUCT = 0.98
 # The window's rows: the x row of F, p and p' (axis i's is that + i).
 _F_ROW, _P_ROW, _V_ROW = 0, 3, 6
+
+# The compiled cumulative update (systems/_native/cumulative.c) holds these
+# layouts and constants as its own.
+if (tuple(axis_fields(*_cumulative.ESTIMATE)) != tuple(EstimateState.get_fields())
+        or _cumulative.PARAMETERS != tuple(BfgsParameters.get_fields())
+        or _cumulative.COUNTERS != tuple(BfgsCounters.get_fields())
+        or _cumulative.STATISTICS != tuple(
+            name[:-2] for name in ContactStatistics.get_fields()[_STATS_AXIS[0]])
+        or _cumulative.CONSTANTS != (_MIN_TEST_DOF, _MIN_GATE_DOF, _NESTED_CHI2,
+                                     _MAX_LAG_PRODUCT)):
+    raise ImportError("systems._cumulative was built for another state layout: rebuild it "
+                      "(pip install -e .)")
 
 
 def surface_from_force(p, v, force, k, b):
@@ -242,6 +255,12 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
       outlier_threshold (N, 0 = off), max_consecutive_outliers, anchor_mean
       (0 = newest, 1 = mean), reject_repeated_readings (0 or 1).
     """
+
+    # The cumulative mode's per-sample arithmetic (_update_cumulative, its
+    # fits, standard errors and eq. 9) runs in systems/_native/cumulative.c,
+    # the same arithmetic to the bit; False runs this module's Python, the
+    # reference it is tested against.
+    cumulative_native = True
 
     def __init__(self, period, z0, delta1=0.1, delta2=0.5, epsilon=1e-3,
                  mode="windowed", window=20, max_iterations=50,
@@ -640,8 +659,16 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
         squares over change_samples samples: a sum above change_threshold
         (chi-square) means the environment changed, and the statistics
         restart from that sample. The test starts once the residual variance
-        has _MIN_TEST_DOF degrees of freedom."""
+        has _MIN_TEST_DOF degrees of freedom.
+
+        With cumulative_native (the default) the arithmetic below runs
+        compiled, all three axes in one call, bit for bit the same."""
         stats = discrete_state.value(self._statistics).tolist()
+        if self.cumulative_native:
+            total = _cumulative.update(prm, est, h, cnt, stats, f, p, v, touching,
+                                       self.MIN_STIFFNESS)
+            discrete_state.set_value(self._statistics, np.array(stats))
+            return total
         noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
         change_samples, change_threshold = prm[_CHANGE_SAMPLES], prm[_CHANGE_THRESHOLD]
         samples = _CONTACT_SAMPLES.start

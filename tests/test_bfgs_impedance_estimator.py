@@ -322,7 +322,8 @@ def test_cumulative_standard_errors_are_honest_under_coloured_noise(inflated, mo
     axis-runs (k, b, p_e). Inflated by the residuals' and regressors' own
     lag-one correlations (eq. 8's fit, Bartlett's AR(1) factor) it lies within
     three in at least 57 of 60 (0.997 expected)."""
-    if not inflated:
+    if not inflated:  # (the Python update: the compiled one has no such switch)
+        monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", False)
         monkeypatch.setattr(bfgs_impedance_estimator, "lag_one_inflation",
                             lambda *args: (1.0, 1.0, 1.0))
     inside = []
@@ -378,6 +379,7 @@ def test_fits_the_gate_must_reject_are_skipped_without_changing_anything(mode, m
     f[:, 1] = rng.normal(scale=0.1, size=len(f)) + 1.0  # y: a force no spring explains
 
     def run(skip):
+        monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", False)  # the Python
         if not skip:
             original = BfgsImpedanceEstimator._fit_quadratic
             monkeypatch.setattr(BfgsImpedanceEstimator, "_fit_quadratic",
