@@ -1,4 +1,4 @@
-# Two commands do all the set-up on a fresh machine (Python 3.10+ and pip):
+# Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers, gcc):
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
@@ -19,7 +19,7 @@ export MPLBACKEND := Agg
 
 .PHONY: demo paper docs test benchmark compare campaigns clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py systems/_native/cumulative.c
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test]'
