@@ -32,6 +32,7 @@ from diagrams.provenance import page_header  # noqa: E402
 from diagrams.results import summarize  # noqa: E402
 from diagrams.run import SimulationError, simulate  # noqa: E402
 from diagrams.scenario import ScenarioError, approach_speed, load_scenario  # noqa: E402
+from systems import gain_schedule as gs  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
 STIFFNESS = (3.0e3, 1.0e6)  # N/m, the swept range
@@ -181,19 +182,33 @@ def main():
             "thresholded reading falling back to zero with the probe still pressing. The sweep "
             "starts at 3e3 N/m, the softest plate whose 100 mm compliant layer carries 300 N "
             "(k H, models/README.md); the balloons (docs/balloon.md) are softer.", "",
-            "| k [N/m] | " + " | ".join(f"{label}: worst, overshoot, losses, drops, verdict"
-                                       for label in SERIES) + " |",
-            "|---|" + "---|" * len(SERIES)]
+            "The impact bound is beta + k v (T + latency) at the scenario's approach speed "
+            "(T the sensor's and the loop's period, the latency one loop period): where it "
+            "exceeds F_d (bold) no gains avoid the overshoot at that speed, and only the "
+            "guarded approach's slower one does.", "",
+            "| k [N/m] | impact bound [N] | " + " | ".join(
+                f"{label}: worst, overshoot, losses, drops, verdict" for label in SERIES) + " |",
+            "|---|---|" + "---|" * len(SERIES)]
+        base = load_scenario(args.scenario)
+        period = max(base.controller.period, base.sensor.period)
         for i, k in enumerate(stiffnesses):
             cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[5]}, {r[4]}"
                      for r in (rows[label][i] for label in SERIES)]
-            lines.append(f"| {k:.3g} | " + " | ".join(cells) + " |")
+            bound = gs.impact_force_bound(base.sensor.threshold, k, base.ur10.approach_speed,
+                                          period, base.controller.period)
+            mark = f"**{bound:.0f}**" if bound > base.controller.desired_force[2] \
+                else f"{bound:.0f}"
+            lines.append(f"| {k:.3g} | {mark} | " + " | ".join(cells) + " |")
         lines += ["", "![stiffness range](figures/ur10_stiffness_range.png)", "",
                   "## The desired force swept", "",
                   f"F_d from {min(args.forces):g} to {max(args.forces):g} N on plates of "
                   + ", ".join(f"{k:.0e}" for k in FORCE_STIFFNESSES)
                   + " N/m, with the paper's gains and with the schedule and the guarded "
-                  "approach (`max_expected_stiffness` as above).", "",
+                  "approach (`max_expected_stiffness` as above). The guarded approach's speed "
+                  "is ((1 - margin) F_d - beta) / (k_max (T + latency + t_b)): with F_d near "
+                  "beta and k_max far above the plate it crawls, and after contact a soft "
+                  "plate's force rises only at k v per second, so the softest plate's row at the "
+                  "smallest F_d may not settle within the scenario's duration after contact.", "",
                   "| F_d [N] | " + " | ".join(f"{label}, k = {k:.0e}"
                                              for label, k in forces) + " |",
                   "|---|" + "---|" * len(forces)]
