@@ -160,24 +160,15 @@ def plane_measures(scenario, logs) -> dict:
     return out
 
 
-def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
-    """Simulate the tilted-plane scenario (validated) and return
-    plane_measures, with the frame the controller used: the estimate, or
-    `assumed_normal` (add_plane_loop), then also the paper's per-axis
-    estimator's final stiffness ("axis_k") and the frame's angle to the
-    truth ("frame_error_deg"); with keep_logs the run's logs too ("logs")."""
+def _simulate(builder, station, loop, logged, scenario):
+    """Log `logged` and the estimator (add_loggers), build, simulate the
+    scenario's duration from its initial state; (closed loop, final context,
+    logs)."""
     from pydrake.systems.analysis import Simulator
 
-    from diagrams.closed_loop import LOOP_LOGGED, ClosedLoop
+    from diagrams.closed_loop import ClosedLoop
     from diagrams.contact_loop import add_loggers
-    from diagrams.point_mass_station import PointMassStation
     from diagrams.results import collect_logs
-    from diagrams.scenario import validate
-    validate(scenario)
-    builder = DiagramBuilder()
-    station = builder.AddNamedSystem("station", PointMassStation(scenario))
-    loop = add_plane_loop(builder, scenario, station, assumed_normal=assumed_normal)
-    logged = {**LOOP_LOGGED["point_mass"], **PLANE_LOGGED}
     loggers = add_loggers(builder, logged, loop.estimator, scenario.log_period)
     closed = ClosedLoop(builder.Build(), station, *loggers, logged, station.axes,
                         station.truth)
@@ -185,7 +176,24 @@ def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
     closed.initialize(simulator.get_mutable_context())
     simulator.AdvanceTo(scenario.simulation_duration)
     context = simulator.get_context()
-    logs = collect_logs(closed, context)
+    return closed, context, collect_logs(closed, context)
+
+
+def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
+    """Simulate the tilted-plane scenario (validated) and return
+    plane_measures, with the frame the controller used: the estimate, or
+    `assumed_normal` (add_plane_loop), then also the paper's per-axis
+    estimator's final stiffness ("axis_k") and the frame's angle to the
+    truth ("frame_error_deg"); with keep_logs the run's logs too ("logs")."""
+    from diagrams.closed_loop import LOOP_LOGGED
+    from diagrams.point_mass_station import PointMassStation
+    from diagrams.scenario import validate
+    validate(scenario)
+    builder = DiagramBuilder()
+    station = builder.AddNamedSystem("station", PointMassStation(scenario))
+    loop = add_plane_loop(builder, scenario, station, assumed_normal=assumed_normal)
+    closed, context, logs = _simulate(builder, station, loop,
+                                      {**LOOP_LOGGED["point_mass"], **PLANE_LOGGED}, scenario)
     measures = plane_measures(scenario, logs)
     if keep_logs:
         measures["logs"] = logs
@@ -267,12 +275,9 @@ def run_paper_loop(scenario) -> dict:
     and whether it has an estimate there."""
     import dataclasses as dc
 
-    from pydrake.systems.analysis import Simulator
-
-    from diagrams.closed_loop import LOOP_LOGGED, ClosedLoop
-    from diagrams.contact_loop import add_contact_loop, add_loggers
+    from diagrams.closed_loop import LOOP_LOGGED
+    from diagrams.contact_loop import add_contact_loop
     from diagrams.point_mass_station import PointMassStation
-    from diagrams.results import collect_logs
     t, pm = scenario.tilted_plane, scenario.plant
     start = [pm.initial_position[0], pm.initial_position[1], -pm.initial_position[2]]
     mirrored = dc.replace(
@@ -283,14 +288,7 @@ def run_paper_loop(scenario) -> dict:
     station = builder.AddNamedSystem("station", PointMassStation(mirrored))
     loop = add_contact_loop(builder, mirrored, station,
                             polynomial=[[start[0]], [start[1]], [start[2], t.approach_speed]])
-    logged = LOOP_LOGGED["point_mass"]
-    loggers = add_loggers(builder, logged, loop.estimator, scenario.log_period)
-    closed = ClosedLoop(builder.Build(), station, *loggers, logged, station.axes,
-                        station.truth)
-    simulator = Simulator(closed.diagram)
-    closed.initialize(simulator.get_mutable_context())
-    simulator.AdvanceTo(scenario.simulation_duration)
-    logs = collect_logs(closed, simulator.get_context())
+    _, _, logs = _simulate(builder, station, loop, LOOP_LOGGED["point_mass"], scenario)
     n = np.asarray(station.truth["normal"])
     time, p = logs["time"], logs["state"][:, :3]
     touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
