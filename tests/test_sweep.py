@@ -275,7 +275,7 @@ def test_ur10_draws_are_reproducible_in_range_and_reach_the_scenario():
     assert faults == set(ur10_faults.FAULTS)
     assert ur10_faults.draw_trial(1) != ur10_faults.draw_trial(2)
     # The derived stiffness is where the loop settles (6.3e3-1.4e4 N/m).
-    a_over_h = 3.14159265e-4 / 0.05
+    a_over_h = 3.14159265e-4 / 0.1
     assert 6.2e3 <= e["low"] * a_over_h and e["high"] * a_over_h <= 1.4e4
     # The draws reach the validated scenario.
     seen = set()
@@ -435,7 +435,7 @@ def test_tiny_ur10_campaign_through_the_script(tmp_path):
         assert rec["status"] in ("ok", "failed") and len(rec["errors"]["k_relative"]) == 1
         assert rec["params"] == ur10_faults.draw_trial(rec["seed"])
         assert rec["truth"]["k"][0] == pytest.approx(
-            rec["params"]["environment_modulus"] * 3.14159265e-4 / 0.05, rel=1e-4)
+            rec["params"]["environment_modulus"] * 3.14159265e-4 / 0.1, rel=1e-4)
     assert json.loads((out / "sweep.json").read_text())["campaign"] == "ur10_faults"
     # Resuming it as another campaign is refused with one line.
     r = _cli("--trials", "2", "--seed", "5", "--out", str(out), timeout=60)
