@@ -51,6 +51,9 @@ _MIN_TEST_DOF = 30
 # The cumulative mode's first fit, without a stated noise, waits for this
 # many degrees of freedom of its residual variance.
 _MIN_GATE_DOF = 10
+# The residual variance's value after a restart until a fit passes the gate
+# (the change test pauses, the published estimate stays).
+_AWAITING_FIT = -1.0
 # Before an axis's first accepted fit, a fit of k alone (b held) is taken
 # when adding b does not lower the cost significantly: n (J_k - J_kb) /
 # sigma^2 below the chi-square (1 dof) quantile at 1e-3 (_fit_k_alone).
@@ -84,7 +87,7 @@ if (tuple(axis_fields(*_cumulative.ESTIMATE)) != tuple(EstimateState.get_fields(
         or _cumulative.STATISTICS != tuple(
             name[:-2] for name in ContactStatistics.get_fields()[_STATS_AXIS[0]])
         or _cumulative.CONSTANTS != (_MIN_TEST_DOF, _MIN_GATE_DOF, _NESTED_CHI2,
-                                     _MAX_LAG_PRODUCT)):
+                                     _MAX_LAG_PRODUCT, _AWAITING_FIT)):
     raise ImportError("systems._cumulative was built for another state layout: rebuild it "
                       "(pip install -e .)")
 
@@ -685,7 +688,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # The axis's statistics as locals (ContactStatistics' order).
             (n, mf, mp, mv, sff, sfp, sfv, spp, spv, svv, test_sum, test_count,
              res_var, lf, lp, lv, lff, lfp, lfv, lpp, lpv, lvv) = stats[o:o + _STATS_SIZE]
-            if has and n >= 3.0 + _MIN_TEST_DOF:  # the change test
+            # (Not while a restart awaits its first gated fit: the published
+            # estimate is the old environment's.)
+            if has and res_var >= 0.0 and n >= 3.0 + _MIN_TEST_DOF:  # the change test
                 # The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d),
                 # d the sample's distance from the means (its leverage).
                 d1, d2 = pi - mp, vi - mv
@@ -699,8 +704,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
                     test_count += 1.0
                 if test_count >= change_samples:
                     if test_sum > change_threshold:  # restart
-                        n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0
+                        n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = 0.0
                         lff = lfp = lfv = lpp = lpv = lvv = 0.0
+                        res_var = _AWAITING_FIT
                         cnt[_RESTARTS] += 1.0
                     test_sum = test_count = 0.0
             # Welford: the means and the sums of products of deviations.
@@ -752,8 +758,9 @@ class BfgsImpedanceEstimator(ImpedanceEstimatorBase):
             # The first fit waits until k is pinned down to max_stiffness_error,
             # judged with the stated noise or else with a residual variance of
             # _MIN_GATE_DOF degrees of freedom at least (from fewer, three noisy
-            # samples fit exactly and look certain).
-            if not has and (
+            # samples fit exactly and look certain); so does the first after a
+            # restart, which holds less data than the estimate it would replace.
+            if (not has or res_var < 0.0) and (
                     (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
                     or sigma2 / (n * a11 * (1.0 if rho is None else 1.0 - rho * rho))
                     > (max_k_err * z[0]) ** 2):

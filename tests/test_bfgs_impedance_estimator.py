@@ -503,3 +503,24 @@ def test_a_noisy_creep_gives_k_with_b_held_when_b_explains_nothing():
     assert np.all(error <= 4.0 * est.out("stiffness_std")), (error, est.out("stiffness_std"))
     np.testing.assert_allclose(est.out("stiffness"), k - b * gamma, rtol=0.1)
     assert np.all(np.isnan(est.out("damping_std")))
+
+
+@pytest.mark.parametrize("native", [True, False])
+def test_a_restart_keeps_the_estimate_until_a_new_fit_passes_the_gate(native, monkeypatch):
+    # A drifting force at rest (a sensor bias walk) fails the change test: the
+    # statistics restart, but the data since then (little motion) cannot pin k
+    # down, so the estimate from the press stays published.
+    monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", native)
+    rng = np.random.default_rng(2)
+    h = Harness(mode="cumulative", force_noise_std=0.1, max_stiffness_error=0.02)
+    f, p, v = noisy_press(400, rng)
+    h.run(f, p, v)
+    k = h.out("stiffness").copy()
+    np.testing.assert_allclose(k, K, rtol=0.02)
+    drift = np.linspace(0.0, 3.0, 600)[:, None] * np.ones(3)  # N, at rest
+    rest = f[-1] + drift + rng.normal(scale=0.1, size=drift.shape)
+    # (The loop holds the probe with a little motion, enough to fit on.)
+    h.run(rest, p[-1] + rng.normal(scale=2e-6, size=drift.shape),
+          rng.normal(scale=2e-4, size=drift.shape))
+    assert h.counters().restarts >= 1.0
+    np.testing.assert_allclose(h.out("stiffness"), K, rtol=0.01)

@@ -37,6 +37,7 @@ enum { N, MEAN_F, MEAN_P, MEAN_V, S_FF, S_FP, S_FV, S_PP, S_PV, S_VV, TEST_SUM, 
 
 /* The module's constants of bfgs_impedance_estimator.py (checked there). */
 #define MIN_TEST_DOF 30.0
+#define AWAITING_FIT (-1.0)
 #define MIN_GATE_DOF 10.0
 #define NESTED_CHI2 10.83
 #define MAX_LAG_PRODUCT 0.98
@@ -462,7 +463,8 @@ static long update(Ctx *x, const double *prm, double *est, double *h, double *cn
         double lf = st[LAST_F], lp = st[LAST_P], lv = st[LAST_V];
         double lff = st[L_FF], lfp = st[L_FP], lfv = st[L_FV], lpp = st[L_PP],
                lpv = st[L_PV], lvv = st[L_VV];
-        if (has && n >= 3.0 + MIN_TEST_DOF) { /* the change test */
+        /* (Not while a restart awaits its first gated fit.) */
+        if (has && res_var >= 0.0 && n >= 3.0 + MIN_TEST_DOF) { /* the change test */
             /* The residual's predictive variance: sigma^2 (1 + 1/n + d'(n A)^-1 d). */
             double d1 = pi - mp, d2 = vi - mv;
             double det = spp * svv - spv * spv;
@@ -480,8 +482,9 @@ static long update(Ctx *x, const double *prm, double *est, double *h, double *cn
             }
             if (test_count >= change_samples) {
                 if (test_sum > change_threshold) { /* restart */
-                    n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = res_var = 0.0;
+                    n = mf = mp = mv = sff = sfp = sfv = spp = spv = svv = 0.0;
                     lff = lfp = lfv = lpp = lpv = lvv = 0.0;
+                    res_var = AWAITING_FIT;
                     cnt[RESTARTS] += 1.0;
                 }
                 test_sum = test_count = 0.0;
@@ -557,7 +560,7 @@ static long update(Ctx *x, const double *prm, double *est, double *h, double *cn
         double residual = n > dof ? dv(x, fit.j * n, n - dof) : py_nan;
         double sigma2 = n > dof ? py_max(residual, noise2)
                                 : (noise2 != 0.0 ? noise2 : py_nan);
-        if (!has) { /* the first fit's gate */
+        if (!has || res_var < 0.0) { /* the first fit's gate, and a restart's */
             if (noise2 == 0.0 && n < 3.0 + MIN_GATE_DOF)
                 continue;
             double lhs = dv(x, sigma2, n * a11 * (fit.has_rho ? 1.0 - fit.rho * fit.rho : 1.0));
@@ -721,7 +724,8 @@ PyMODINIT_FUNC PyInit__cumulative(void)
                       "s_fp", "s_fv", "s_pp", "s_pv", "s_vv", "test_sum", "test_count",
                       "residual_variance", "last_f", "last_p", "last_v", "l_ff", "l_fp",
                       "l_fv", "l_pp", "l_pv", "l_vv"),
-        Py_BuildValue("(dddd)", MIN_TEST_DOF, MIN_GATE_DOF, NESTED_CHI2, MAX_LAG_PRODUCT),
+        Py_BuildValue("(ddddd)", MIN_TEST_DOF, MIN_GATE_DOF, NESTED_CHI2, MAX_LAG_PRODUCT,
+                      AWAITING_FIT),
     };
     const char *names[5] = {"ESTIMATE", "PARAMETERS", "COUNTERS", "STATISTICS", "CONSTANTS"};
     for (int j = 0; j < 5; j++) {
