@@ -217,11 +217,20 @@ def judge_plane(scenario, logs, summary) -> dict:
     loss after the first contact. A run that the generic judge ended
     otherwise (protective_stop, no_contact, a failure, too little contact)
     keeps that verdict. Returns {"verdict", "verdict_reason",
-    "tilted_plane": plane_measures}."""
+    "tilted_plane": plane_measures, "estimate": the summary's with the final
+    estimated normal ("normal", unit, world, out of the surface) and its
+    standard error ("normal_std", rad), "slide_time_s": [start, end] of the
+    slide in the run (None if it did not start)}."""
     from diagrams.results import FORCE_BAND, NOISE_SIGMAS, SETTLE_WINDOW
     out = {"verdict": summary["verdict"], "verdict_reason": summary["verdict_reason"],
-           "tilted_plane": plane_measures(scenario, logs)}
+           "tilted_plane": plane_measures(scenario, logs),
+           "estimate": {**summary["estimate"], "normal": logs["surface_normal"][-1].tolist(),
+                        "normal_std": float(logs["surface_normal_std"][-1, 0])}}
     t = logs["time"]
+    p = scenario.tilted_plane
+    start = out["tilted_plane"].get("contact_time_s", math.inf) + p.settle_time
+    out["slide_time_s"] = None if start > t[-1] else [
+        float(start), float(min(start + p.slide_distance / p.slide_speed, t[-1]))]
     reading = np.nan_to_num(logs["measured_force"])
     touching = np.flatnonzero(np.linalg.norm(reading, axis=1) > 0)
     if summary["verdict"] not in ("settled", "not_settled", "bounced") or not len(touching) \
