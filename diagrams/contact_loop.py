@@ -22,10 +22,10 @@ from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput,
                                         Multiplexer, TrajectorySource, VectorLogSink)
 from pydrake.trajectories import PiecewisePolynomial
 
-from diagrams.estimators import make_estimator
+from diagrams.estimators import add_estimate_fields, make_estimator
 from systems.contact_latch import ContactLatch
 from systems.impedance_estimator_base import ESTIMATE_PORTS
-from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
+from systems.protective_stop import ProtectiveStop
 from systems.symbolic_hybrid_controller import make_hybrid_controller
 from systems.thresholded_force_sensor import make_force_sensor
 
@@ -135,9 +135,11 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
         contact = latch.GetOutputPort("contact")
     builder.Connect(contact, controller.GetInputPort("contact"))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
-    for name in ("virtual_desired_position", "has_estimate", "estimate_started", "stiffness",
-                 "damping"):
-        builder.Connect(estimator.GetOutputPort(name), controller.GetInputPort(name))
+    fields = add_estimate_fields(builder, estimator)
+    for name in ("virtual_desired_position", "has_estimate", "stiffness", "damping"):
+        builder.Connect(fields[name], controller.GetInputPort(name))
+    builder.Connect(estimator.GetOutputPort("estimate_started"),
+                    controller.GetInputPort("estimate_started"))
     safety = scenario.safety
     command = "velocity_command" if station.HasInputPort("velocity_command") \
         else "control_force"
@@ -153,12 +155,12 @@ def add_contact_loop(builder: DiagramBuilder, scenario, station: Diagram,
         # The force command is removed at the trip, where the run ends: nothing
         # acts after it, so the command goes to the plant ungated (no system
         # on the per-step path).
-        stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(**limits))
+        stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(**limits, gate=False))
         builder.Connect(controller.GetOutputPort(command), station.GetInputPort(command))
     for name, port in measured.items():
         builder.Connect(port, stop.GetInputPort(name))
     for name in ("surface_position", "has_estimate"):
-        builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
+        builder.Connect(fields[name], stop.GetInputPort(name))
     builder.Connect(controller.GetOutputPort(command), stop.GetInputPort("command"))
     return ContactLoop(estimator, controller, trajectory, desired_force, stop)
 

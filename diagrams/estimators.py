@@ -5,9 +5,12 @@ drops in where the paper's estimator stands. `bfgs` takes the config's named
 fields; the peers take `period`, `z0` and the config's `parameters` mapping
 as keyword arguments (their constructors document them)."""
 
+from pydrake.systems.primitives import Demultiplexer
+
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
 from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
+from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.naive_impedance_estimator import NaiveImpedanceEstimator
 from systems.rls_impedance_estimator import RlsImpedanceEstimator
 
@@ -49,3 +52,14 @@ def make_estimator(config, offset=0.0):
     """The estimator system a scenario's `estimator:` section describes,
     sampling at `offset` past multiples of its period."""
     return ESTIMATORS[config.type](config, offset)
+
+
+def add_estimate_fields(builder, estimator, name="estimate_fields"):
+    """The estimator's per-quantity outputs (ESTIMATE_PORTS: stiffness,
+    damping, ..., 3 each) as the outputs of a Demultiplexer on its `estimate`
+    state port, {port name: output port}: the same values as the estimator's
+    own ports, computed in C++ (the estimator's own are Python calls, one per
+    port each time its state changes)."""
+    split = builder.AddNamedSystem(name, Demultiplexer([3] * len(ESTIMATE_PORTS)))
+    builder.Connect(estimator.GetOutputPort("estimate"), split.get_input_port())
+    return {port: split.get_output_port(i) for i, port in enumerate(ESTIMATE_PORTS)}

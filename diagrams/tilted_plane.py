@@ -15,7 +15,7 @@ from diagrams.contact_loop import ContactLoop
 from diagrams.estimators import make_estimator
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
-from systems.protective_stop import ProtectiveStopMonitor
+from systems.protective_stop import ProtectiveStop
 from systems.tilted_plane_plant import plane_normal
 
 # The loop signals a tilted-plane run logs beyond the point mass's
@@ -94,10 +94,11 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
     builder.Connect(controller.GetOutputPort("control_force"),
                     station.GetInputPort("control_force"))
     safety = scenario.safety
-    stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(
+    stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
         max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
         max_penetration=safety.max_penetration,
-        period=safety.period or scenario.estimator.period, offset=offset, axes=station.axes))
+        period=safety.period or scenario.estimator.period, offset=offset, axes=station.axes,
+        gate=False))
     for name, port in measured.items():
         builder.Connect(port, stop.GetInputPort(name))
     for name in ("surface_position", "has_estimate"):

@@ -143,7 +143,8 @@ def test_the_monitor_latches_the_first_limit_and_ends_the_run(limit):
     force = [0, 0, 150.0] if limit == "max_force" else [0, 0, 20.0]
     for name, value in (("measured_state", state), ("measured_force", force),
                         ("contact", [1.0]), ("surface_position", [0, 0, 0.02]),
-                        ("has_estimate", [0, 0, 1]), ("command", [1.0, 2.0, 3.0])):
+                        ("has_estimate", [0, 0, 1]), ("command", [1.0, 2.0, 3.0]),
+                        ("alert", [1.0])):
         monitor.GetInputPort(name).FixValue(context, value)
     simulator = Simulator(monitor, context)
     status = simulator.AdvanceTo(1.0)
@@ -164,7 +165,7 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
     for name, value in (("measured_state", [0, 0, 0.021, 0, 0, 0.5]),
                         ("measured_force", [math.nan] * 3), ("contact", [1.0]),
                         ("surface_position", [0, 0, 0.02]), ("has_estimate", [0, 0, 1]),
-                        ("command", [1.0, 2.0, 3.0])):
+                        ("command", [1.0, 2.0, 3.0]), ("alert", [1.0])):
         monitor.GetInputPort(name).FixValue(context, value)
     status = Simulator(monitor, context).AdvanceTo(0.1)
     assert status.reason() == status.ReturnReason.kReachedBoundaryTime
@@ -347,3 +348,43 @@ def check_accepted_input(name, text, out):
     assert written["verdict"] == summary["verdict"]
     with np.load(out / "log.npz") as log:
         assert len(log["time"]) >= 1
+
+
+def _stop_status(system, inputs, alert=None):
+    from pydrake.systems.analysis import Simulator
+    context = system.CreateDefaultContext()
+    for name, value in inputs.items():
+        system.GetInputPort(name).FixValue(context, value)
+    if alert is not None:
+        system.GetInputPort("alert").FixValue(context, [alert])
+    status = Simulator(system, context).AdvanceTo(0.01)
+    return status.reason(), system.GetOutputPort("status").Eval(context).copy()
+
+
+@pytest.mark.parametrize("case", range(40))
+def test_the_compiled_alert_trips_the_stop_exactly_where_the_monitor_alone_does(case):
+    """ProtectiveStop (the monitor checked only where limit_alert says) and
+    the monitor checking every sample trip on the same sample with the same
+    status, on signals at the limits to the last digits, NaN dropouts and
+    surfaces with and without an estimate."""
+    from systems.protective_stop import ProtectiveStop
+    rng = np.random.default_rng(case)
+    limits = (100.0, 1.0, 0.01)
+    near = lambda limit: limit * (1.0 + rng.choice([-1e-12, 0.0, 1e-12, -1e-3, 1e-3]))
+    force = rng.normal(size=3)
+    force *= near(limits[0]) / np.linalg.norm(force)
+    if rng.random() < 0.2:
+        force[:] = math.nan
+    speed = rng.normal(size=3)
+    speed *= near(limits[1]) / np.linalg.norm(speed)
+    surface = rng.choice([0.02, math.nan, math.inf], size=3)
+    has = rng.integers(0, 2, size=3).astype(float)
+    position = np.where(has > 0.5, surface, 0.0) + near(limits[2])
+    position[~np.isfinite(position)] = near(limits[2])
+    inputs = {"measured_state": np.concatenate([position, speed]), "measured_force": force,
+              "contact": [float(rng.integers(0, 2))], "surface_position": surface,
+              "has_estimate": has, "command": [1.0, 2.0, 3.0]}
+    alone = _stop_status(ProtectiveStopMonitor(*limits, period=1e-3), inputs, alert=1.0)
+    wired = _stop_status(ProtectiveStop(*limits, period=1e-3, gate=False), inputs)
+    assert alone[0] == wired[0]
+    np.testing.assert_array_equal(alone[1], wired[1])
