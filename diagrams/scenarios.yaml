@@ -67,10 +67,10 @@ paper_sim2:
   sensor:
     threshold: 1.0
     period: 2.0e-5
-  # Every fifth reading: every one would cost most of the run's time for
-  # sqrt(5) of the standard error.
+  # Every reading: at 0.15 N of noise sim 2's k error is a third of that on
+  # every fifth reading (docs/estimator_comparison.md), for twice the time.
   estimator:
-    period: 1.0e-4
+    period: 2.0e-5
     z0: [100.0, 0.0]
   controller:
     kp2: [1000.0, 500.0, 2000.0]

@@ -98,7 +98,7 @@ def page(results, command, wall, figures):
     lines = page_header("The paper's simulations, reproduced", command, wall) + [
         "Both simulations of the paper (Section 4) on the point-mass loop, in three estimator "
         "modes: `cumulative` (the default: the paper's BFGS on the whole contact's cost, "
-        "sampling every sensor reading on sim 1 and every fifth on sim 2), `windowed` (the "
+        "sampling every sensor reading), `windowed` (the "
         "same on the last 20 samples, every 1 ms) and `paper_literal` (Algorithm 1 as "
         "printed, every 1 ms); docs/design.md derives them. The paper's column is what it "
         "reports.", ""] + tables(results) + [
