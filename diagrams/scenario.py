@@ -450,11 +450,30 @@ CROSS_FIELD_CHECKS = (
 )
 
 
+def parse_yaml(text):
+    """YAML text as Python data (safe), parsed by libyaml where pyyaml has
+    it: the pure-Python parser cost a short run a fifth of its time."""
+    import yaml  # pyyaml ships with drake
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
+_scenarios_cache = {}
+
+
+def _scenarios_file() -> tuple[str, dict]:
+    """scenarios.yaml's text and its parsed entries, read once per change of
+    the file (callers copy what they change)."""
+    st = SCENARIOS_FILE.stat()
+    key = (str(SCENARIOS_FILE), st.st_mtime_ns, st.st_size)
+    if _scenarios_cache.get("key") != key:
+        text = SCENARIOS_FILE.read_text()
+        _scenarios_cache.update(key=key, text=text, data=parse_yaml(text), named={})
+    return _scenarios_cache["text"], _scenarios_cache["data"]
+
+
 def scenario_names() -> list[str]:
     """The named scenarios in diagrams/scenarios.yaml."""
-    import yaml  # pyyaml ships with drake
-    with open(SCENARIOS_FILE) as f:
-        return [k for k in yaml.safe_load(f) if not k.startswith(".")]
+    return [k for k in _scenarios_file()[1] if not k.startswith(".")]
 
 
 def _check_shape(data, schema, path):
@@ -498,12 +517,16 @@ def _check_shape(data, schema, path):
         raise ScenarioError(f"{where}: must be a string (got {data!r})")
 
 
-def _load(text, child_name=None, defaults=None):
+def _load(text, child_name=None, defaults=None, data=None):
+    """A Scenario from YAML text (its entry child_name), over defaults;
+    data: the text already parsed."""
     import yaml  # pyyaml ships with drake
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise ScenarioError("scenario: not valid YAML: " + " ".join(str(e).split())) from None
+    if data is None:
+        try:
+            data = parse_yaml(text)
+        except yaml.YAMLError as e:
+            raise ScenarioError("scenario: not valid YAML: " + " ".join(str(e).split())) \
+                from None
     if child_name is not None:
         data = data[child_name]
     _check_shape(data if data is not None else {}, Scenario, "")
@@ -517,12 +540,22 @@ def _load(text, child_name=None, defaults=None):
 def _named(name, inheriting=()):
     """The named scenario of scenarios.yaml. An entry with `base: OTHER`
     is OTHER with the entry's fields overriding it (nested partial
-    overrides keep the other fields, as --scenario_text does)."""
+    overrides keep the other fields, as --scenario_text does). Loaded once
+    per change of the file; each call returns its own copy."""
+    _scenarios_file()
+    named = _scenarios_cache["named"]
+    if name not in named:
+        named[name] = _load_named(name, inheriting)
+    return copy.deepcopy(named[name])
+
+
+def _load_named(name, inheriting):
     import yaml  # pyyaml ships with drake
-    entry = yaml.safe_load(SCENARIOS_FILE.read_text())[name]
+    text, entries = _scenarios_file()
+    entry = entries[name]
     base = entry.get("base") if isinstance(entry, dict) else None
     if base is None:
-        return _load(SCENARIOS_FILE.read_text(), child_name=name)
+        return _load(text, child_name=name, data=entries)
     if base not in scenario_names() or base in inheriting:
         raise ScenarioError(f"{name}.base: must name another scenario of "
                             f"{SCENARIOS_FILE.name}, without a cycle (got {base!r})")

@@ -58,3 +58,15 @@ def test_cli_writes_results(tmp_path):
     assert "k   =" in proc.stdout
     assert proc.stdout.splitlines()[-1].startswith("verdict: not_settled: contact began")
     assert (tmp_path / "log.npz").exists() and (tmp_path / "tracking.png").exists()
+
+
+def test_a_named_scenario_is_read_once_per_change_of_the_file_and_copied(monkeypatch, tmp_path):
+    import diagrams.scenario as scenario
+    first = load_scenario("paper_sim2")
+    first.environment.stiffness[0] = -1.0  # a caller's change stays in its copy
+    assert load_scenario("paper_sim2").environment.stiffness[0] == 500.0
+    changed = tmp_path / "scenarios.yaml"
+    changed.write_text(scenario.SCENARIOS_FILE.read_text().replace(
+        "stiffness: [500.0, 200.0, 100.0]", "stiffness: [400.0, 200.0, 100.0]"))
+    monkeypatch.setattr(scenario, "SCENARIOS_FILE", changed)
+    assert load_scenario("paper_sim2").environment.stiffness[0] == 400.0
