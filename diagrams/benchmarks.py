@@ -26,6 +26,23 @@ def realtime_factor(scenario, repeats=5):
             "wall_times_s": walls}
 
 
+def loop_bounds(scenario, repeats=5):
+    """What bounds a loop: the median real-time factors of the scenario
+    with the protective stop's Python check sampled once a second
+    (safety.period = 1 s, its largest), and with the estimator's Python
+    update sampled once a second too (what remains is the compiled systems
+    and the Simulator). The two variants' loops do less (no stop; no
+    estimate, p_fd from the prior), not the same run faster: they are
+    bounds on what removing each Python part can give, not results."""
+    from diagrams.scenario import overridden
+    once = 1.0
+    variants = {"without the stop's check": overridden(
+                    scenario, f"{{safety: {{period: {once!r}}}}}"),
+                "compiled systems only": overridden(
+                    scenario, f"{{safety: {{period: {once!r}}}, estimator: {{period: {once!r}}}}}")}
+    return {name: realtime_factor(s, repeats)["realtime_factor"] for name, s in variants.items()}
+
+
 def estimator_update_cost(scenario, repeats=3):
     """Microseconds per estimator update on the contact samples of a run of
     the scenario, the estimator alone with its inputs fixed sample by sample.

@@ -573,8 +573,14 @@ def load_scenario(scenario: str, scenario_text: str | None = None) -> "Scenario"
     else:
         raise ScenarioError(
             f"scenario: '{scenario}' is neither a file nor one of {scenario_names()}")
-    if scenario_text:
-        result = _load(scenario_text, defaults=result)
+    return overridden(result, scenario_text)
+
+
+def overridden(scenario: "Scenario", scenario_text: str | None) -> "Scenario":
+    """A copy of scenario overridden by the YAML string scenario_text (nested
+    partial overrides keep the other fields), validated."""
+    result = _load(scenario_text, defaults=copy.deepcopy(scenario)) if scenario_text \
+        else scenario
     validate(result)
     return result
 

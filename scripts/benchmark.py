@@ -17,8 +17,9 @@ import time
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.benchmarks import (estimator_update_cost, numpy_reference_loop,  # noqa: E402
-                                 python_loop_floor, realtime_factor, time_by_file)
+from diagrams.benchmarks import (estimator_update_cost, loop_bounds,  # noqa: E402
+                                 numpy_reference_loop, python_loop_floor, realtime_factor,
+                                 time_by_file)
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
@@ -67,6 +68,19 @@ def page(results, scenarios, command, wall):
             "it:", "", "| loop | x the numpy loop | target |", "|---|---|---|"]
         for loop, ratio in ref["ratios"].items():
             lines.append(f"| {loop} | {ratio:.2f} | {TARGETS[loop]:g} |")
+        lines += [
+            "", "What bounds each loop, same run (diagrams/benchmarks.py loop_bounds): the "
+            "same loop with the protective stop's Python check sampled once a second, and "
+            "with the estimator's Python update sampled once a second too, which leaves the "
+            "compiled systems (plant, sensor, controller, the stop's alert, loggers) and the "
+            "Simulator. Those loops do less than the real one (no stop; no estimate): bounds "
+            "on what taking each Python part out of the per-step path can give, over the "
+            "numpy loop.", "",
+            "| loop | as is | without the stop's check | compiled systems only |",
+            "|---|---|---|---|"]
+        for loop, bounds in results.get("loop_bounds", {}).items():
+            lines.append(f"| {loop} | {ref['ratios'][loop]:.2f} | " + " | ".join(
+                f"{rtf / ref['realtime_factor']:.2f}" for rtf in bounds.values()) + " |")
         lines += [
             "", "The same point-mass loop with a do-nothing Python controller (the C++ plant "
             f"and noise-free sensor, a logger) ran at {floor['realtime_factor']:.2f}x real "
@@ -123,6 +137,12 @@ def main():
               f"{reference:.3f} s, {rtf:.2f}x real time; real-time factor over it:")
         for loop, ratio in ratios.items():
             print(f"  {loop:<20} {ratio:6.2f}  (target {TARGETS[loop]:g})")
+        results["loop_bounds"] = {}
+        for loop in ratios:
+            bounds = loop_bounds(scenarios[loop], args.repeats)
+            results["loop_bounds"][loop] = bounds
+            print(f"  {loop:<20} bounds over the numpy loop: " + ", ".join(
+                f"{key} {value / rtf:.2f}" for key, value in bounds.items()), flush=True)
         pm = scenarios[name].plant
         floor = python_loop_floor(pm.time_step, scenarios[name].simulation_duration,
                                   args.repeats)

@@ -70,3 +70,13 @@ def test_a_named_scenario_is_read_once_per_change_of_the_file_and_copied(monkeyp
         "stiffness: [500.0, 200.0, 100.0]", "stiffness: [400.0, 200.0, 100.0]"))
     monkeypatch.setattr(scenario, "SCENARIOS_FILE", changed)
     assert load_scenario("paper_sim2").environment.stiffness[0] == 400.0
+
+
+def test_overridden_copies_then_validates():
+    from diagrams.scenario import ScenarioError, overridden
+    s = load_scenario("paper_sim1")
+    t = overridden(s, "{safety: {period: 1.0}}")
+    assert t.safety.period == 1.0 and s.safety.period != 1.0
+    assert t.environment == s.environment
+    with pytest.raises(ScenarioError, match="safety.period"):
+        overridden(s, "{safety: {period: 3.0}}")
