@@ -69,11 +69,17 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
     cc = scenario.controller
     if scenario.station == "ur10":
         station = builder.AddNamedSystem("station", Ur10Station(scenario, meshcat))
-        # Free motion: approach along z at the commanded speed from the start pose.
-        p0, speed = station.start_tool_position, approach_speed(scenario)
-        loop = add_contact_loop(
-            builder, scenario, station, polynomial=[[p0[0]], [p0[1]], [p0[2], speed]],
-            controller_options={"initial_velocity": [0.0, 0.0, speed]}, axes=station.axes)
+        if scenario.ur10.plane_loop:
+            from diagrams.tilted_plane import add_plane_loop, add_ur10_truth_signals
+            loop = add_plane_loop(builder, scenario, station)
+            add_ur10_truth_signals(builder, station, loop.estimator)
+        else:
+            # Free motion: approach along z at the commanded speed from the start pose.
+            p0, speed = station.start_tool_position, approach_speed(scenario)
+            loop = add_contact_loop(
+                builder, scenario, station, polynomial=[[p0[0]], [p0[1]], [p0[2], speed]],
+                controller_options={"initial_velocity": [0.0, 0.0, speed]},
+                axes=station.axes)
         log_period = cc.period
     else:
         station = builder.AddNamedSystem("station", PointMassStation(scenario))
@@ -87,6 +93,9 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
     if scenario.station == "point_mass" and scenario.tilted_plane.enabled:
         from diagrams.tilted_plane import PLANE_LOGGED
         logged = {**logged, **PLANE_LOGGED}
+    elif scenario.station == "ur10" and scenario.ur10.plane_loop:
+        from diagrams.tilted_plane import UR10_PLANE_LOGGED
+        logged = {**logged, **UR10_PLANE_LOGGED}
     loop_logger, estimate_logger = add_loggers(builder, logged, loop.estimator, log_period)
     return ClosedLoop(builder.Build(), station, loop_logger, estimate_logger, logged,
                       station.axes, station.truth, getattr(station, "q0", None),

@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.closed_loop import ClosedLoop, build_closed_loop
 from diagrams.results import collect_logs, summarize, write_figures
-from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, validate
+from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, plane_task, validate
 
 
 def _progress(fraction, started, stream):
@@ -175,7 +175,7 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth, **origin)
-    if scenario.station == "point_mass" and scenario.tilted_plane.enabled:
+    if plane_task(scenario):
         from diagrams.tilted_plane import judge_plane  # judged along the estimated normal
         summary.update(judge_plane(scenario, logs, summary))
     if out_dir is not None:

@@ -296,6 +296,32 @@ class Ur10Config:
     probe_face_side: float = field(0.0, "the side of the probe's square pressing face "
                                    "(0: the tool model's, sqrt(pi) x 10 mm)", "m",
                                    Allowed(0.0, 1.0))
+    surface_rpy_deg: list[float] = field([0.0, 0.0, 0.0], "[roll, pitch, yaw] of the "
+                                         "surface frame (RollPitchYaw, about the surface "
+                                         "point; the tilt, its z axis's angle from world "
+                                         "up, at most 30 deg); the probe's flat face is "
+                                         "mounted parallel to it; the loop is not told",
+                                         "deg", Allowed(-180.0, 180.0), 3)
+    surface_friction: float = field(0.0, "Coulomb's mu between the probe and the "
+                                    "environment (both geometries' friction; 0: the "
+                                    "models')", "", CUSTOM)
+    plane_loop: bool = field(False, "run the plane task (diagrams/tilted_plane.py): the "
+                             "plane estimator, the controller in its estimated frame, "
+                             "speedl in 3-D translation; approach along world down, press "
+                             "with |controller.desired_force| along the estimated normal for "
+                             "settle_time, then slide in the estimated plane")
+    settle_time: float = field(1.0, "the plane task's press before the slide, from contact",
+                               "s", Allowed(0.0, 100.0))
+    slide_distance: float = field(0.10, "the plane task's slide", "m", Allowed(0.0, 0.2))
+    slide_speed: float = field(0.02, "the plane task's slide speed", "m/s",
+                               Allowed(0.0, 0.1, lo_open=True))
+    slide_heading_deg: float = field(0.0, "the plane task's slide heading: world [cos h, "
+                                     "sin h, 0] projected on the estimated plane", "deg",
+                                     Allowed(-180.0, 180.0))
+    max_normal_std: float = field(0.5, "the plane task's estimator: the angular standard "
+                                  "error at which the geometric normal replaces the force's "
+                                  "direction (tilted_plane.max_normal_std's, at the UR10's "
+                                  "100 Hz)", "deg", Allowed(0.0, 10.0, lo_open=True))
 
 
 @dc.dataclass
@@ -447,6 +473,13 @@ CROSS_FIELD_CHECKS = (
     "`tilted_plane.slide_direction` within 60 deg of the plane; `controller.period` 0, "
     "`controller.gain_schedule` paper, no guarded approach, `estimator.type` bfgs and "
     "`estimator.mode` cumulative.",
+    "`ur10.surface_rpy_deg`: the tilt (the surface frame's z axis's angle from world up) at "
+    "most 30 deg; `ur10.surface_friction` 0 (the models') or in [0.2, 0.5]; "
+    "`ur10.settle_time`, `ur10.slide_distance`, `ur10.slide_speed`, "
+    "`ur10.slide_heading_deg` and `ur10.max_normal_std` only with `ur10.plane_loop`, which takes "
+    "`controller.gain_schedule` paper, no guarded approach, `controller.contact_switch` "
+    "flag, `estimator.type` bfgs and `estimator.mode` cumulative (any heading is within 30 deg "
+    "of the plate's plane).",
 )
 
 
@@ -780,6 +813,68 @@ def _check_tilted_plane(s):
                                 f"(got {value!r})")
 
 
+# The plane task's fields on the UR10 (inert unless ur10.plane_loop is true).
+UR10_PLANE_FIELDS = ("settle_time", "slide_distance", "slide_speed", "slide_heading_deg",
+                     "max_normal_std")
+# ur10.surface_friction's range, when set (0 keeps the models' friction).
+SURFACE_FRICTION = (0.2, 0.5)
+
+
+def surface_rotation(u: "Ur10Config"):
+    """The UR10 surface frame's rotation in world (ur10.surface_rpy_deg), a
+    pydrake RotationMatrix."""
+    from pydrake.math import RollPitchYaw, RotationMatrix
+    return RotationMatrix(RollPitchYaw([math.radians(a) for a in u.surface_rpy_deg]))
+
+
+def surface_tilt(u: "Ur10Config") -> float:
+    """The UR10 surface's tilt (deg): its frame's z axis's angle from world up."""
+    z = surface_rotation(u).matrix()[2, 2]
+    return math.degrees(math.acos(min(1.0, max(-1.0, float(z)))))
+
+
+def slide_heading(u: "Ur10Config") -> list[float]:
+    """ur10.slide_heading_deg as a world direction, [cos h, sin h, 0]."""
+    h = math.radians(u.slide_heading_deg)
+    return [math.cos(h), math.sin(h), 0.0]
+
+
+def plane_task(s: Scenario) -> bool:
+    """Whether the scenario runs the plane task (diagrams/tilted_plane.py):
+    the point mass's tilted_plane.enabled or the UR10's ur10.plane_loop."""
+    return s.tilted_plane.enabled if s.station == "point_mass" else s.ur10.plane_loop
+
+
+def _check_ur10_surface(s):
+    """The UR10's surface pose and friction, and the plane task's loop."""
+    u = s.ur10
+    tilt = surface_tilt(u)
+    if tilt > MAX_TILT:
+        raise ScenarioError(f"ur10.surface_rpy_deg: the tilt (the surface's normal from "
+                            f"world up) must be in [0, {MAX_TILT:g}] deg (got {tilt:.4g} "
+                            f"from {u.surface_rpy_deg!r})")
+    lo, hi = SURFACE_FRICTION
+    if u.surface_friction != 0 and not lo <= u.surface_friction <= hi:
+        raise ScenarioError(f"ur10.surface_friction: must be 0 (the models') or in "
+                            f"[{lo:g}, {hi:g}] (got {u.surface_friction!r})")
+    if not u.plane_loop:
+        defaults = Ur10Config()
+        for name in UR10_PLANE_FIELDS:
+            if getattr(u, name) != getattr(defaults, name):
+                raise ScenarioError(f"ur10.{name}: has no effect unless ur10.plane_loop is "
+                                    "true; remove it (or set ur10.plane_loop)")
+        return
+    c, e = s.controller, s.estimator
+    for path, value, need in (("controller.gain_schedule", c.gain_schedule, "paper"),
+                              ("controller.guarded_approach", c.guarded_approach, False),
+                              ("controller.contact_switch", c.contact_switch, "flag"),
+                              ("estimator.type", e.type, "bfgs"),
+                              ("estimator.mode", e.mode, "cumulative")):
+        if value != need:
+            raise ScenarioError(f"{path}: must be {need!r} with ur10.plane_loop "
+                                f"(got {value!r})")
+
+
 def validate(s: Scenario) -> None:
     """Raise ScenarioError naming the first field out of its range: each
     field against the `Allowed` of its schema entry, then the checks that
@@ -819,6 +914,8 @@ def validate(s: Scenario) -> None:
                       lo=-1e3, hi=1e3)
     _check_station_fields(s)
     _check_tilted_plane(s)
+    if s.station == "ur10":
+        _check_ur10_surface(s)
     _check_reachable(s)
     u = s.ur10
     if u.environment_model.endswith(MODEL_FILE_SUFFIXES):

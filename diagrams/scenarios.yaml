@@ -227,3 +227,25 @@ point_mass_tilted_plane:
     slide_direction: [1.0, 0.0, 0.0]
     slide_distance: 0.03
     slide_speed: 0.02
+
+# The aluminium plate tilted 15 deg (pitch) with Coulomb friction mu = 0.3
+# (both the plate's and the probe's geometry), the probe's flat face mounted
+# parallel to it, the tilt unknown to the loop: the UR10 approaches along
+# world down, presses with 50 N along the estimated normal for 1 s, then
+# slides 0.10 m at 0.02 m/s in the estimated plane (heading world x), its
+# speedl 3-D translational, orientation held (docs/design.md, "A tilted
+# plane"). The tangential loop is damped (k_d 200: damping ratio 1 at
+# k_p1 1000 and M 10).
+ur10_tilted_plate:
+  base: ur10_aluminium_plate
+  simulation_duration: 7.0
+  ur10:
+    surface_rpy_deg: [0.0, 15.0, 0.0]
+    surface_friction: 0.3
+    plane_loop: true
+    settle_time: 1.0
+    slide_distance: 0.10
+    slide_speed: 0.02
+    slide_heading_deg: 0.0
+  controller:
+    kd: [200.0, 200.0, 200.0]

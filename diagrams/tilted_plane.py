@@ -1,21 +1,30 @@
-"""The tilted-plane task's loop around the point-mass station (a scenario
-with tilted_plane.enabled): the plane estimator, the controller in its
-estimated frame, the approach / press / slide reference, the desired force
-and the protective stop, connected to the station's ports by name; and the
-task's own measures (the normal's error, k's, the normal force while
-sliding)."""
+"""The plane task's loop around a station (a point-mass scenario with
+tilted_plane.enabled, a UR10 scenario with ur10.plane_loop): the plane
+estimator, the controller in its estimated frame, the approach / press /
+slide reference, the desired force and the protective stop, connected to
+the station's ports by name; and the task's own measures (the normal's
+error, k's, the normal force while sliding).
 
+The loop works in the station's frame (the point mass's world; the UR10's
+task frame A, z down): the approach along world down, the initial normal
+world up and the slide direction are expressed there. On the UR10 the
+controller runs in its speed mode (speedl, 3-D translational) and the
+truth's signals are logged beside it: the contact force on the probe and
+the plate's normal (world), and the estimated normal in world."""
+
+import dataclasses as dc
 import math
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.primitives import ConstantVectorSource, MatrixGain
 
 from diagrams.contact_loop import ContactLoop
 from diagrams.estimators import make_estimator
+from systems.contact_force_on_body import ContactForceOnBody
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
-from systems.protective_stop import ProtectiveStopMonitor
+from systems.protective_stop import ProtectiveStop, ProtectiveStopMonitor
 from systems.tilted_plane_plant import plane_normal
 
 # The loop signals a tilted-plane run logs beyond the point mass's
@@ -25,27 +34,81 @@ PLANE_LOGGED = {
     "surface_normal_std": ("estimator", "surface_normal_std"),
     "has_surface_normal": ("estimator", "has_surface_normal"),
 }
+# A UR10 plane run logs also (add_ur10_truth_signals): the estimated normal
+# in world, the true contact force on the probe (world) and the plate's
+# normal (world, out of it).
+UR10_PLANE_LOGGED = {
+    **PLANE_LOGGED,
+    "surface_normal_world": ("surface_normal_world", "y0"),
+    "contact_force_world": ("contact_force", "force"),
+    "contact_normal_world": ("contact_normal", "y0"),
+}
 
 
-def make_plane_estimator(scenario, offset=0.0):
-    """The plane estimator from the scenario's estimator and tilted_plane
-    sections (started from the normal opposite the approach: world up)."""
-    e, t = scenario.estimator, scenario.tilted_plane
+@dc.dataclass
+class PlaneTask:
+    """The plane task in the station's frame: the approach from `start` at
+    `approach_velocity`, the estimator's `initial_normal` (opposite the
+    approach), the press for settle_time, the slide (slide_direction,
+    projected on the estimated plane, slide_distance, slide_speed) and the
+    plane estimator's own parameters (min_slide_speed, min_slide in m,
+    max_normal_std in deg)."""
+    start: list
+    approach_velocity: list
+    initial_normal: list
+    settle_time: float
+    slide_direction: list
+    slide_distance: float
+    slide_speed: float
+    min_slide_speed: float
+    min_slide: float
+    max_normal_std: float
+
+
+def plane_task(scenario, station=None) -> PlaneTask:
+    """The scenario's plane task: its tilted_plane section on the point mass;
+    on the UR10 its ur10 section in the task frame A (`station`, a
+    Ur10Station, gives the start), with the estimator's min_slide_speed and
+    min_slide at the tilted_plane section's defaults."""
+    from diagrams.scenario import TiltedPlaneConfig, approach_speed, slide_heading
+    if scenario.station == "point_mass":
+        t = scenario.tilted_plane
+        return PlaneTask(scenario.plant.initial_position, [0.0, 0.0, -t.approach_speed],
+                         [0.0, 0.0, 1.0], t.settle_time, t.slide_direction, t.slide_distance,
+                         t.slide_speed, t.min_slide_speed, t.min_slide, t.max_normal_std)
+    from diagrams.ur10_station import R_AW
+    u, t = scenario.ur10, TiltedPlaneConfig()
+    start = station.start_tool_position.tolist() if station is not None else None
+    return PlaneTask(start, [0.0, 0.0, approach_speed(scenario)],
+                     (R_AW @ [0.0, 0.0, 1.0]).tolist(), u.settle_time,
+                     (R_AW @ slide_heading(u)).tolist(), u.slide_distance, u.slide_speed,
+                     t.min_slide_speed, t.min_slide, u.max_normal_std)
+
+
+def make_plane_estimator(scenario, offset=0.0, task=None):
+    """The plane estimator from the scenario's estimator section and its
+    plane task (`task`, default plane_task(scenario)), started from the
+    normal opposite the approach (world up)."""
+    e, t = scenario.estimator, task or plane_task(scenario)
     return PlaneImpedanceEstimator(
-        period=e.period, z0=e.z0, initial_normal=(0.0, 0.0, 1.0),
+        period=e.period, z0=e.z0, initial_normal=t.initial_normal,
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
         max_normal_std=math.radians(t.max_normal_std), delta1=e.delta1, delta2=e.delta2,
         epsilon=e.epsilon, max_iterations=e.max_iterations,
         min_position_excitation=e.min_position_excitation,
         min_velocity_excitation=e.min_velocity_excitation,
         min_decorrelation=e.min_decorrelation, force_noise_std=e.force_noise_std,
-        max_stiffness_error=e.max_stiffness_error, offset=offset)
+        max_stiffness_error=e.max_stiffness_error, offset=offset,
+        lowpass_cutoff_hz=e.lowpass_cutoff_hz)
 
 
 def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
                    assumed_normal=None) -> ContactLoop:
-    """Add and connect the tilted-plane task's loop around `station` (already
-    in `builder`, a point-mass station with the tilted plane).
+    """Add and connect the plane task's loop around `station` (already in
+    `builder`: a point-mass station with the tilted plane, whose
+    control_force input the controller drives, or a UR10 station, whose
+    velocity_command the controller's speed mode drives through the
+    protective stop, which ramps it down after a trip).
 
     With `assumed_normal` (a unit 3-vector) the controller and the slide
     reference work in that fixed frame instead of the estimated one, the
@@ -53,13 +116,18 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
     (the scenario's estimator section, diagrams.estimators) runs beside the
     plane estimator on the same signals, its stiffness exported as
     "axis_stiffness"."""
-    cc, t = scenario.controller, scenario.tilted_plane
-    estimator = builder.AddNamedSystem("estimator", make_plane_estimator(scenario, offset))
+    cc = scenario.controller
+    t = plane_task(scenario, station)
+    speed = station.HasInputPort("velocity_command")
+    estimator = builder.AddNamedSystem("estimator",
+                                       make_plane_estimator(scenario, offset, t))
     controller = builder.AddNamedSystem("controller", PlaneHybridController(
         mass=cc.mass, kp1=cc.kp1[0], kd=cc.kd[0], kp2=cc.kp2[2], bf=cc.bf[2],
-        lam=cc.virtual_damping_gain[2], bv_max=cc.max_virtual_damping[2]))
+        lam=cc.virtual_damping_gain[2], bv_max=cc.max_virtual_damping[2],
+        **(dict(period=cc.period, implicit_damping=cc.implicit_damping,
+                initial_velocity=t.approach_velocity, offset=offset) if speed else {})))
     reference = builder.AddNamedSystem("desired_trajectory", SurfaceSlideReference(
-        start=scenario.plant.initial_position, approach_velocity=[0.0, 0.0, -t.approach_speed],
+        start=t.start, approach_velocity=t.approach_velocity,
         settle_time=t.settle_time, slide_direction=t.slide_direction,
         slide_distance=t.slide_distance, slide_speed=t.slide_speed,
         period=scenario.estimator.period))
@@ -91,19 +159,42 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
         builder.ExportOutput(axis_estimator.GetOutputPort("stiffness"), "axis_stiffness")
     builder.Connect(frame, controller.GetInputPort("surface_normal"))
     builder.Connect(frame, reference.GetInputPort("surface_normal"))
-    builder.Connect(controller.GetOutputPort("control_force"),
-                    station.GetInputPort("control_force"))
     safety = scenario.safety
-    stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(
-        max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
-        max_penetration=safety.max_penetration,
-        period=safety.period or scenario.estimator.period, offset=offset, axes=station.axes))
+    limits = dict(max_force=safety.max_force, max_tip_speed=safety.max_tip_speed,
+                  max_penetration=safety.max_penetration,
+                  period=safety.period or scenario.estimator.period, offset=offset,
+                  axes=station.axes)
+    command = "velocity_command" if speed else "control_force"
+    if speed:  # the stop gates the speed command (diagrams/contact_loop.py)
+        stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
+            **limits, deceleration=safety.stop_deceleration))
+        builder.Connect(stop.GetOutputPort("command"), station.GetInputPort(command))
+    else:
+        builder.Connect(controller.GetOutputPort(command), station.GetInputPort(command))
+        stop = builder.AddNamedSystem("protective_stop", ProtectiveStopMonitor(**limits))
     for name, port in measured.items():
         builder.Connect(port, stop.GetInputPort(name))
     for name in ("surface_position", "has_estimate"):
         builder.Connect(estimator.GetOutputPort(name), stop.GetInputPort(name))
-    builder.Connect(controller.GetOutputPort("control_force"), stop.GetInputPort("command"))
+    builder.Connect(controller.GetOutputPort(command), stop.GetInputPort("command"))
     return ContactLoop(estimator, controller, reference, desired_force, stop)
+
+
+def add_ur10_truth_signals(builder: DiagramBuilder, station, estimator) -> None:
+    """The systems UR10_PLANE_LOGGED reads beside a UR10 plane loop: the
+    contact force on the probe from the plant's contact results
+    ("contact_force", world), the plate's normal ("contact_normal", world,
+    the station's truth) and the estimated normal turned from the task frame
+    to world ("surface_normal_world"). None of them feeds the loop."""
+    from diagrams.ur10_station import R_AW
+    force = builder.AddNamedSystem("contact_force", ContactForceOnBody(
+        station.plant, station.probe))
+    builder.Connect(station.GetOutputPort("contact_results"),
+                    force.GetInputPort("contact_results"))
+    builder.AddNamedSystem("contact_normal", ConstantVectorSource(
+        np.asarray(station.truth["normal"], float)))
+    world = builder.AddNamedSystem("surface_normal_world", MatrixGain(R_AW.T))
+    builder.Connect(estimator.GetOutputPort("surface_normal"), world.get_input_port())
 
 
 def plane_truth(scenario) -> dict:
@@ -117,30 +208,41 @@ def plane_truth(scenario) -> dict:
             "normal": n.tolist()}
 
 
-def plane_measures(scenario, logs) -> dict:
+def plane_measures(scenario, logs, truth=None) -> dict:
     """The task's measures from a run's logs (diagrams.results.collect_logs,
-    with PLANE_LOGGED): the final normal's angle to the truth (deg) and its
-    standard error (deg), k's relative error, the true normal force's largest
-    relative deviation from F_d over the slide (from the time the slide
-    starts plus 0.2 s, settling its start, to its end), its mean, the
-    contact losses after the first contact (true normal force 0), the
-    distance slid along the plane and the time the geometric normal was
-    accepted after contact."""
-    t = scenario.tilted_plane
-    truth = plane_truth(scenario)
-    n = np.asarray(truth["normal"])
+    with PLANE_LOGGED, on the UR10 UR10_PLANE_LOGGED): the final normal's
+    angle to the truth (deg) and its standard error (deg), k's relative
+    error, the true normal force's largest relative deviation from F_d over
+    the slide (from the time the slide starts plus 0.2 s, settling its start,
+    to its end), its mean, the contact losses after the first contact (true
+    normal force 0), the distance slid along the plane and the time the
+    geometric normal was accepted after contact. On the UR10 the truth is
+    the station's (`truth`: its "k" and "normal"), the true force the plant's
+    contact force on the probe and the normal the estimate in world."""
+    t = plane_task(scenario)
+    if scenario.station == "point_mass":
+        truth = plane_truth(scenario)
+        n = np.asarray(truth["normal"])
+        fn = -(logs["true_force"] @ n)  # F_e = -(F_n n + f)
+        estimated, k_true, n_frame = logs["surface_normal"], scenario.tilted_plane.stiffness, n
+    else:
+        from diagrams.ur10_station import R_AW
+        n = np.asarray(truth["normal"], float)
+        fn = logs["contact_force_world"] @ n  # the plate's force on the probe, along n
+        estimated, k_true = logs["surface_normal_world"], truth["k"][0]
+        n_frame = R_AW @ n  # the logged state is in the task frame
     fd = float(np.linalg.norm(scenario.controller.desired_force))
-    time, force, state = logs["time"], logs["true_force"], logs["state"]
-    fn = -(force @ n)  # F_e = -(F_n n + f)
+    time, state = logs["time"], logs["state"]
     touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
     out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, n[2]))))}
-    final = logs["surface_normal"][-1]
+    final = estimated[-1]
     out["normal_error_deg"] = float(math.degrees(math.acos(min(1.0, abs(final @ n)))))
     out["normal_std_deg"] = float(math.degrees(logs["surface_normal_std"][-1, 0]))
     k = logs["stiffness"][-1, 0]
-    out["k_error"] = float(k / t.stiffness - 1.0)
+    out["k_error"] = float(k / k_true - 1.0)
     if touching.size == 0:
         return {**out, "contact": False}
+    n = n_frame
     t_c = time[touching[0]]
     begin = t_c + t.settle_time + 0.2
     end = t_c + t.settle_time + t.slide_distance / t.slide_speed
@@ -208,8 +310,35 @@ def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
     return measures
 
 
+def run_ur10_task(scenario, keep_logs=False) -> dict:
+    """Simulate a UR10 plane-task scenario (ur10.plane_loop; validated) and
+    return plane_measures, with the true normal force's worst relative
+    deviation from F_d over the whole slide, from its first sample
+    ("slide_force_max_error_from_start"), whether the protective stop
+    tripped ("protective_stop") and with
+    keep_logs the run's logs ("logs") and the station's truth ("truth")."""
+    from diagrams.run import simulate
+    from diagrams.scenario import validate
+    validate(scenario)
+    station, logs, _ = simulate(scenario)
+    measures = plane_measures(scenario, logs, station.truth)
+    t = plane_task(scenario)
+    fd = float(np.linalg.norm(scenario.controller.desired_force))
+    fn = logs["contact_force_world"] @ np.asarray(station.truth["normal"])
+    if measures["contact"]:
+        start = measures["contact_time_s"] + t.settle_time
+        sliding = (logs["time"] >= start) & (
+            logs["time"] <= start + t.slide_distance / t.slide_speed)
+        measures["slide_force_max_error_from_start"] = float(
+            np.max(np.abs(fn[sliding] / fd - 1.0))) if sliding.any() else math.nan
+    measures["protective_stop"] = bool(logs["protective_stop"][0] > 0.5)
+    if keep_logs:
+        measures["logs"], measures["truth"] = logs, station.truth
+    return measures
+
+
 def judge_plane(scenario, logs, summary) -> dict:
-    """The verdict of a tilted-plane run, judged like diagrams.results.judge
+    """The verdict of a plane-task run, judged like diagrams.results.judge
     but along the normal the loop estimated, what it regulates: over the
     last SETTLE_WINDOW the measured normal force -n.F (n the estimate at
     each sample) averages within FORCE_BAND of |F_d| and every sample stays
@@ -222,12 +351,13 @@ def judge_plane(scenario, logs, summary) -> dict:
     standard error ("normal_std", rad), "slide_time_s": [start, end] of the
     slide in the run (None if it did not start)}."""
     from diagrams.results import FORCE_BAND, NOISE_SIGMAS, SETTLE_WINDOW
+    world = logs["surface_normal_world" if scenario.station == "ur10" else "surface_normal"]
     out = {"verdict": summary["verdict"], "verdict_reason": summary["verdict_reason"],
-           "tilted_plane": plane_measures(scenario, logs),
-           "estimate": {**summary["estimate"], "normal": logs["surface_normal"][-1].tolist(),
+           "tilted_plane": plane_measures(scenario, logs, summary["truth"]),
+           "estimate": {**summary["estimate"], "normal": world[-1].tolist(),
                         "normal_std": float(logs["surface_normal_std"][-1, 0])}}
     t = logs["time"]
-    p = scenario.tilted_plane
+    p = plane_task(scenario)
     start = out["tilted_plane"].get("contact_time_s", math.inf) + p.settle_time
     out["slide_time_s"] = None if start > t[-1] else [
         float(start), float(min(start + p.slide_distance / p.slide_speed, t[-1]))]

@@ -18,13 +18,13 @@ for it with the same ports; the loop would not change. `true_force`,
 import numpy as np
 from pydrake.geometry import Box, Mesh, ProximityProperties, RoleAssign
 from pydrake.math import RigidTransform
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.contact_loop import scenario_force_sensor
 from diagrams.hydroelastic_law import face_side, press_law
-from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed
+from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed, surface_rotation
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
@@ -79,12 +79,15 @@ def add_model(parser, path, field):
 
 
 def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
-                              iterations=100):
-    """q with the tool frame at p_WT and oriented as at q_seed (damped
-    Newton steps on the tool's spatial Jacobian). Raises ReachError."""
+                              iterations=100, R_turn=None):
+    """q with the tool frame at p_WT and oriented as at q_seed, turned by the
+    world rotation R_turn if given (damped Newton steps on the tool's
+    spatial Jacobian). Raises ReachError."""
     context = plant.CreateDefaultContext()
     plant.SetPositions(context, instance, q_seed)
     R_target = tool_frame.CalcPoseInWorld(context).rotation()
+    if R_turn is not None:
+        R_target = R_turn.multiply(R_target)
     q = np.array(q_seed, float)
     for _ in range(iterations):
         plant.SetPositions(context, instance, q)
@@ -177,6 +180,17 @@ def set_environment_stiffness(plant, scene_graph, environment_body, tip_body, st
                              law.modulus_for_secant(stiffness, press_force))
 
 
+def set_coulomb_friction(plant, scene_graph, body, mu):
+    """Give a body's collision geometries Coulomb friction mu (static and
+    dynamic; before Finalize). Drake combines two geometries' mu as
+    2 mu_1 mu_2 / (mu_1 + mu_2): both at mu, the contact's is mu."""
+    inspector = scene_graph.model_inspector()
+    for gid in plant.GetCollisionGeometriesForBody(body):
+        props = ProximityProperties(inspector.GetProximityProperties(gid))
+        props.UpdateProperty("material", "coulomb_friction", CoulombFriction(mu, mu))
+        scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
+
+
 def set_probe_face_side(plant, scene_graph, tip_body, side):
     """Scale the probe's square pressing face (its collision mesh, and the
     visual marking it, "tip_face_marker") to the side `side` (m), in its
@@ -208,6 +222,12 @@ class Ur10Station(Diagram):
     (ur10.joint_stiffness, joint_damping). With a Meshcat, also its
     visualizer and contact visualizer.
 
+    The environment's "surface" frame is welded at ur10.surface_position,
+    turned by ur10.surface_rpy_deg about that point, and the arm starts with
+    the tool turned by the same rotation, so that the probe's flat face is
+    parallel to the surface. ur10.surface_friction, when set, becomes both
+    the environment's and the probe's Coulomb friction (so the contact's).
+
     .. pydrake_system::
 
         name: Ur10Station
@@ -226,7 +246,8 @@ class Ur10Station(Diagram):
     Input port:
       velocity_command (3): the tool's speed in A (speedl's), sampled every
         controller period one plant step after the period starts (the
-        computation's latency).
+        computation's latency); its z component only, all three with
+        ur10.plane_loop (SpeedlSampler's translational mode).
     Output ports:
       measured_state (6): the tip's [p, p'] in A.
       measured_force (3), contact (1): the thresholded sensor's reading and
@@ -255,8 +276,10 @@ class Ur10Station(Diagram):
     hydroelastic_truth), "p_e" (the true surface, where the force
     vanishes), "capacity"; and "law": the force law's shape, E, A, the
     face's side, depth, H (box) or R (sphere), the press depth x_F, the
-    tangent stiffness there and the tangent law's surface depth);
-    camera_target (world point to frame: the surface under the tip).
+    tangent stiffness there and the tangent law's surface depth; with a
+    turned surface or ur10.plane_loop also "normal", the surface's unit
+    normal in world, out of it); probe (the probe body); camera_target
+    (world point to frame: the surface under the tip).
     """
 
     def __init__(self, scenario, meshcat=None):
@@ -280,8 +303,12 @@ class Ur10Station(Diagram):
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
         plant.WeldFrames(plant.GetFrameByName("flange", arm),
                          plant.GetFrameByName("sensor_frame", tool))
-        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env),
-                         RigidTransform(np.asarray(u.surface_position, float)))
+        # The surface frame turned by ur10.surface_rpy_deg about the surface point.
+        tilted = any(a != 0 for a in u.surface_rpy_deg)
+        R_WS = surface_rotation(u) if tilted else None
+        X_WS = RigidTransform(R_WS, np.asarray(u.surface_position, float)) if tilted \
+            else RigidTransform(np.asarray(u.surface_position, float))
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env), X_WS)
         # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
         arm_actuators = [i for i in plant.GetJointActuatorIndices()
                          if plant.get_joint_actuator(i).model_instance() == arm]
@@ -297,11 +324,18 @@ class Ur10Station(Diagram):
         elif u.environment_stiffness > 0:  # (validation excludes both)
             set_environment_stiffness(plant, scene_graph, env_body, probe,
                                       u.environment_stiffness, cc.desired_force[2])
+        if u.surface_friction > 0:
+            for body in (env_body, probe):
+                set_coulomb_friction(plant, scene_graph, body, u.surface_friction)
         plant.Finalize()
 
         tip = plant.GetFrameByName("tip", tool)
         surface = np.asarray(u.surface_position, float)
-        q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap])
+        # The probe's flat face parallel to the surface (a rigid face meeting it
+        # at an angle would touch on its rim, and Drake's hydroelastic force on a
+        # rigid face is along the face's own normal, not the surface's).
+        q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap],
+                                       R_turn=R_WS)
         plant.SetDefaultPositions(arm, q0)
         # The arm starts moving at the approach speed (as speedl does once it runs).
         context = plant.CreateDefaultContext()
@@ -348,7 +382,7 @@ class Ur10Station(Diagram):
         # samplers' period starts (the computation's latency).
         speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
             plant, arm, tip, R_AW, q0, period=cc.period, offset=u.time_step,
-            hold_gain=u.hold_gain, qdot0=qdot0))
+            hold_gain=u.hold_gain, qdot0=qdot0, translational=u.plane_loop))
         gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
             plant, arm, q0, cc.period))
         builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
@@ -391,6 +425,9 @@ class Ur10Station(Diagram):
                               ("H" if law.shape == "box" else "R"): law.size,
                               **{key: truth[key] for key in (
                                   "press_depth", "tangent", "tangent_surface_depth")}}}
+        if tilted or u.plane_loop:  # the surface's unit normal (world, out of it)
+            self.truth["normal"] = X_WS.rotation().matrix()[:, 2].tolist()
+        self.probe = probe
         self.camera_target = surface.tolist()
 
     def initialize(self, root_context: Context) -> None:

@@ -4,6 +4,7 @@ paper's axis-aligned one.
 
   python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
                                        [--figures DIR]
+  python scripts/tilted_plane_study.py --ur10 [--tilts 0 10 20 30]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -17,6 +18,10 @@ normal's error and standard error, k's error, the true normal force's worst
 deviation from F_d over the slide and its mean, the contact losses, the
 distance slid, and for the axis-aligned frame the per-axis estimator's k_z;
 then the normal's standard error against its error over sensor-noise seeds.
+
+With --ur10, runs `ur10_tilted_plate` instead (the UR10 against the
+hydroelastic plate pitched by each tilt, sliding downhill, uphill and across
+the slope) and prints its table (ur10_rows).
 """
 
 import argparse
@@ -73,6 +78,47 @@ def rows(tilts):
         print(f"tilt {tilt:g} the paper's loop: {text}", flush=True)
         out.append(cells)
     return out
+
+
+UR10_SCENARIO = "ur10_tilted_plate"
+# The UR10's slide headings (deg): with the plate pitched, 0 is downhill
+# (the normal leans toward +x), 180 uphill, 90 across the slope.
+UR10_HEADINGS = (0.0, 180.0, 90.0)
+
+
+def ur10_rows(tilts, headings=UR10_HEADINGS):
+    """One table row per (tilt, heading) of ur10_tilted_plate, the plate
+    pitched by the tilt: the normal's error and standard error, k's error,
+    the true normal force's worst deviation over the slide (from its start,
+    and from 0.2 s after it as on the point mass), its mean, the contact
+    losses, the distance slid, when the geometric normal was accepted."""
+    from diagrams.tilted_plane import run_ur10_task
+    out = []
+    for tilt in tilts:
+        for heading in headings:
+            s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, "
+                                             f"0.0], slide_heading_deg: {heading!r}}}}}")
+            m = run_ur10_task(s)
+            if not m["contact"]:
+                cells = [f"{tilt:g}", f"{heading:g}", "no contact"]
+            else:
+                cells = [f"{tilt:g}", f"{heading:g}", f"{m['normal_error_deg']:.2g} deg",
+                         f"{m['normal_std_deg']:.2g} deg", f"{m['k_error']:+.2%}",
+                         f"{m['slide_force_max_error_from_start']:.2%}",
+                         f"{m['slide_force_max_error']:.2%}",
+                         f"{m['slide_force_mean']:.2f} N", f"{m['contact_losses']}",
+                         f"{1e3 * m['slid_m']:.1f} mm",
+                         f"{m['normal_accepted_after_s']:.2f} s",
+                         "yes" if m["protective_stop"] else "no"]
+            print(" | ".join(cells), flush=True)
+            out.append(cells)
+    return out
+
+
+UR10_HEADER = ("| tilt [deg] | heading [deg] | normal error | its std | k error | slide force "
+               "worst (from the start) | worst (from +0.2 s) | mean | losses | slid | normal "
+               "accepted after contact | stop |\n|---|---|---|---|---|---|---|---|---|---|---|"
+               "---|")
 
 
 def honesty(seeds, tilt=15.0):
@@ -142,10 +188,18 @@ def main(argv=None):
     parser.add_argument("--seeds", type=int, default=10,
                         help="sensor-noise seeds for the standard error's honesty")
     parser.add_argument("--doc", help="write the results page here")
+    parser.add_argument("--ur10", action="store_true",
+                        help=f"only {UR10_SCENARIO} at each tilt (pitch) and slide heading "
+                        f"{', '.join(f'{h:g}' for h in UR10_HEADINGS)} deg: print its table")
     parser.add_argument("--figures", default="docs/figures",
                         help="where the page's figure goes (with --doc)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
+    if args.ur10:
+        table = ur10_rows(args.tilts)
+        print(UR10_HEADER)
+        print("\n".join("| " + " | ".join(r) + " |" for r in table))
+        return 0
     table = rows(args.tilts)
     if args.doc:
         Path(args.figures).mkdir(parents=True, exist_ok=True)

@@ -42,23 +42,42 @@ class PlaneHybridController(LeafSystem):
         output_ports:
         - control_force
         - mode
+        - velocity_command
 
     measured_state (6) [p, p'], measured_force (3), contact (1) the sensor's
     flag, desired_state (9) [p_d, p'_d, p''_d] (world; in contact its
     tangential part is tracked), desired_force (3) (its norm is F_d),
     surface_normal (3), virtual_desired_position (3) and estimate_started
     (3) the estimator's. control_force (3) is F_c (world), mode (1) 0 in
-    motion control, 1 in force control. Like HybridController with period
-    0: the output is a direct function of the inputs (sampled by the plant
-    every step). Before the estimate has started (or with a p_fd that is not
+    motion control, 1 in force control. With period 0 (like HybridController's)
+    the output is a direct function of the inputs (sampled by the plant every
+    step), and there is no velocity_command.
+
+    With period > 0, the speed-control mode of the UR10 (UR's speedl): sampled
+    every period from `offset`, it integrates p'' = (F_c - F) / M into the
+    velocity command velocity_command (3), held in its state, explicitly,
+    v[n+1] = v[n] + T (F_c - F) / M, or with implicit_damping the force
+    branch's damping taken at the new velocity along the normal,
+    e.v[n+1] = (e.v[n] + T (F_d + k_p2 (F_d - e.F) - e.F) / M) / (1 + T b_sem / M),
+    as HybridController does per axis; the tangential part P v[n+1] =
+    P v[n] + T P (motion) / M (the fed-forward reading cancels P F). A reading
+    that is not finite counts as F_d along e in contact, a component that is
+    not finite as zero in free motion. control_force and mode are then the sampled values. Discrete
+    state (period > 0): [F_c (3), mode (1), velocity command (3)], starting
+    at initial_velocity. Before the estimate has started (or with a p_fd that is not
     finite) b_v is b_v_max; a reading that is not finite carries no force
     error and no feed-forward.
     Parameters (numbers, attributes): mass, kp1, kd (the motion and the
-    tangential loop), kp2, bf, lam, bv_max (the force branch).
+    tangential loop), kp2, bf, lam, bv_max (the force branch); period,
+    implicit_damping, initial_velocity, offset (the speed mode).
     """
 
-    def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max):
+    def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max, period=0.0,
+                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0):
         super().__init__()
+        if not period >= 0:
+            raise ValueError("period must be >= 0")
+        self.period, self.implicit_damping = float(period), bool(implicit_damping)
         if not mass > 0:
             raise ValueError("mass must be > 0")
         self.mass, self.kp1, self.kd = float(mass), float(kp1), float(kd)
@@ -72,6 +91,18 @@ class PlaneHybridController(LeafSystem):
         self._normal = self.DeclareVectorInputPort("surface_normal", 3)
         self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
         self._started = self.DeclareVectorInputPort("estimate_started", 3)
+        if self.period > 0:
+            held = self.DeclareDiscreteState(np.concatenate(
+                [np.zeros(4), np.asarray(initial_velocity, float)]))
+            self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._sample)
+            deps = {self.discrete_state_ticket(held)}
+            for name, sl in (("control_force", slice(0, 3)), ("mode", slice(3, 4)),
+                             ("velocity_command", slice(4, 7))):
+                self.DeclareVectorOutputPort(
+                    name, 3 if sl.stop - sl.start == 3 else 1,
+                    lambda c, o, sl=sl: o.set_value(c.get_discrete_state(0).value()[sl]),
+                    prerequisites_of_calc=deps)
+            return
         deps = {self.all_input_ports_ticket()}
         self.DeclareVectorOutputPort("control_force", 3,
                                      lambda c, o: o.set_value(self.control(c)[0]),
@@ -80,9 +111,33 @@ class PlaneHybridController(LeafSystem):
                                      lambda c, o: o.SetAtIndex(0, self.control(c)[1]),
                                      prerequisites_of_calc=deps)
 
-    def control(self, context):
+    def _sample(self, context, discrete_state):
+        """The speed mode's step: F_c, the mode and the new velocity command."""
+        fc, mode, terms = self.control(context, terms=True)
+        m, dt = self.mass, self.period
+        v = discrete_state.value(0)[4:7].copy()
+        f = self._force.Eval(context)
+        if not mode:
+            v = v + dt * (np.asarray(fc) - np.nan_to_num(f, nan=0.0)) / m
+        else:
+            n, b_sem, fd = terms
+            f = f if np.all(np.isfinite(f)) else -n * fd  # no force error
+            e = -n
+            tangent = np.asarray(fc) - np.asarray(f)
+            tangent = tangent - n * (n @ tangent)
+            if self.implicit_damping:  # b_sem acts on the new velocity along e
+                speed = self._state.Eval(context)[3:]
+                ve = (e @ v + dt * (e @ fc + b_sem * (e @ speed) - e @ f) / m) / \
+                    (1.0 + dt * b_sem / m)
+            else:
+                ve = e @ v + dt * (e @ fc - e @ f) / m
+            v = e * ve + (v - n * (n @ v)) + dt * tangent / m
+        discrete_state.set_value(0, np.concatenate([fc, [mode], v]))
+
+    def control(self, context, terms=False):
         """(F_c, mode) from the current inputs (plain floats: this runs
-        every plant step)."""
+        every plant step); with `terms`, also (n, b_sem, F_d) in contact
+        (None in free motion) as a third entry."""
         x = self._state.Eval(context).tolist()
         des = self._desired.Eval(context).tolist()
         m, kp1, kd = self.mass, self.kp1, self.kd
@@ -90,7 +145,7 @@ class PlaneHybridController(LeafSystem):
         motion = [motion_control(m, kp1, kd, x[i], x[3 + i], des[i], des[3 + i], des[6 + i])
                   for i in range(3)]
         if not self._contact.Eval(context)[0] > 0.5:
-            return motion, 0.0
+            return (motion, 0.0, None) if terms else (motion, 0.0)
         n = self._normal.Eval(context).tolist()
         size = math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
         n = [c / size for c in n]
@@ -109,7 +164,10 @@ class PlaneHybridController(LeafSystem):
         if finite:
             motion = [motion[i] + f[i] for i in range(3)]  # the tangential reading fed forward
         along = -into(motion)  # n.(motion)
-        return [-n[i] * fn + motion[i] - along * n[i] for i in range(3)], 1.0
+        fc = [-n[i] * fn + motion[i] - along * n[i] for i in range(3)]
+        if terms:
+            return fc, 1.0, (np.array(n), b_sem, fd)
+        return fc, 1.0
 
 
 class SurfaceSlideReference(LeafSystem):

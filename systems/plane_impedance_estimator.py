@@ -33,7 +33,7 @@ import math
 import numpy as np
 
 from systems.bfgs_impedance_estimator import (_CONTACT_SAMPLES, _FITS, _ITERATIONS,
-                                              _MAX_K_ERROR, _MIN_GATE_DOF, _NOISE_STD,
+                                              _LOWPASS, _MAX_K_ERROR, _MIN_GATE_DOF, _NOISE_STD,
                                               _REJECTED, BfgsImpedanceEstimator,
                                               standard_errors)
 from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
@@ -139,6 +139,10 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         in the tangent plane and the standard error is at most
         max_normal_std), then every fit is published.
 
+    With lowpass_cutoff_hz (BfgsImpedanceEstimator's) the position and
+    velocity pass through the sensor's first-order low-pass before they enter
+    the statistics, as the reading did.
+
     Parameters beyond BfgsImpedanceEstimator's (cumulative mode; its change
     test is not run: one plane): initial_normal; min_slide_speed (m/s), the
     speed from which a sample gives a coplanarity row; min_slide (m), the
@@ -183,12 +187,21 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
 
     def _update(self, context, discrete_state):
         if not self._contact.Eval(context)[0] > 0.5:
+            alpha = context.get_numeric_parameter(0).GetAtIndex(_LOWPASS)
+            if alpha > 0.0:  # the regressors' low-pass runs in free motion too
+                x = self._measured_state.Eval(context).tolist()
+                if all(map(math.isfinite, x)):
+                    self._lowpass(discrete_state, alpha, x)
             return
         sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
         if sample is None:
             return
         f, x, fd = sample
         prm = context.get_numeric_parameter(0).value().tolist()
+        if prm[_LOWPASS] > 0.0:
+            # The reading went through the sensor's low-pass: so do [p, p'], so
+            # that the plane's relations (linear in F, p, v) hold between them.
+            x = self._lowpass(discrete_state, prm[_LOWPASS], x)
         plane = discrete_state.value(self._plane).copy()
         est = discrete_state.value(self._estimate).tolist()
         cnt = discrete_state.value(self._counters).tolist()

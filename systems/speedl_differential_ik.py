@@ -49,12 +49,12 @@ class SpeedlDifferentialIK(Diagram):
     [q, qdot] joint command. Arguments: SpeedlSampler's."""
 
     def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
-                 hold_gain=10.0, damping=1e-3, qdot0=None):
+                 hold_gain=10.0, damping=1e-3, qdot0=None, translational=False):
         Diagram.__init__(self)
         builder = DiagramBuilder()
         sampler = builder.AddNamedSystem("sampler", SpeedlSampler(
             plant, model_instance, tool_frame, R_AW, q0, period, offset, hold_gain, damping,
-            qdot0))
+            qdot0, translational))
         ramp = builder.AddNamedSystem("ramp", joint_command_ramp(
             plant.num_positions(model_instance)))
         builder.Connect(sampler.GetOutputPort("command"), ramp.get_input_port())
@@ -70,10 +70,11 @@ class SpeedlSampler(LeafSystem):
     by damped least squares on the tool frame's spatial Jacobian, with the
     approach axis (task z) following the command and the other five
     directions held at the start pose by a proportional correction
-    (`hold_gain`, 1/s). Joint speeds are scaled down together to respect the
-    joints' velocity limits. The joint command is integrated between updates
-    (by joint_command_ramp): desired q(t) = q_n + (t - t_n) qdot_n, desired
-    qdot = qdot_n.
+    (`hold_gain`, 1/s); with `translational`, all three translations follow
+    the command and only the orientation is held. Joint speeds are scaled
+    down together to respect the joints' velocity limits. The joint command
+    is integrated between updates (by joint_command_ramp): desired q(t) =
+    q_n + (t - t_n) qdot_n, desired qdot = qdot_n.
 
     .. pydrake_system::
 
@@ -85,8 +86,9 @@ class SpeedlSampler(LeafSystem):
         - command
 
     velocity_command (3) is in the task frame; only its z component is
-    executed. robot_state (2 nq) is the arm's measured [q, qdot]. command
-    (2 nq + 1) is [q_n, qdot_n, t_n], the state.
+    executed (all three with `translational`). robot_state (2 nq) is the
+    arm's measured [q, qdot]. command (2 nq + 1) is [q_n, qdot_n, t_n], the
+    state.
     Parameters (one vector), SpeedlParameters: hold_gain (1), damping (1).
     Discrete state: [q_n (nq), qdot_n (nq), t_n (1)].
     The tool frame's start pose and the task frame are fixed at construction.
@@ -95,8 +97,9 @@ class SpeedlSampler(LeafSystem):
     """
 
     def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
-                 hold_gain=10.0, damping=1e-3, qdot0=None):
+                 hold_gain=10.0, damping=1e-3, qdot0=None, translational=False):
         super().__init__()
+        self._translational = bool(translational)
         self._plant = plant
         self._instance = model_instance
         self._frame = tool_frame
@@ -134,11 +137,14 @@ class SpeedlSampler(LeafSystem):
         measured = self._robot_state.Eval(context)
         plant.SetPositions(self._scratch, self._instance, measured[:nq])
         X_WT = self._frame.CalcPoseInWorld(self._scratch)
-        # Approach along task z as commanded; hold the rest at the start pose.
-        v_A = np.array([0.0, 0.0, self._command.Eval(context)[2]])
-        error_A = self._R_AW @ (self._X_WT0.translation() - X_WT.translation())
-        error_A[2] = 0.0
-        v_W = self._R_AW.T @ (v_A + gain * error_A)
+        if self._translational:  # every translation as commanded
+            v_W = self._R_AW.T @ self._command.Eval(context)
+        else:
+            # Approach along task z as commanded; hold the rest at the start pose.
+            v_A = np.array([0.0, 0.0, self._command.Eval(context)[2]])
+            error_A = self._R_AW @ (self._X_WT0.translation() - X_WT.translation())
+            error_A[2] = 0.0
+            v_W = self._R_AW.T @ (v_A + gain * error_A)
         R_err = self._X_WT0.rotation().multiply(X_WT.rotation().inverse())
         angle_axis = R_err.ToAngleAxis()
         w_W = gain * angle_axis.angle() * angle_axis.axis()
