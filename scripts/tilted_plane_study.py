@@ -4,7 +4,7 @@ paper's axis-aligned one.
 
   python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
                                        [--figures DIR]
-  python scripts/tilted_plane_study.py --ur10 [--tilts 0 10 20 30]
+  python scripts/tilted_plane_study.py --ur10 [--tilts 0 10 20 30] [--ur10-figure PNG]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -121,6 +121,53 @@ UR10_HEADER = ("| tilt [deg] | heading [deg] | normal error | its std | k error 
                "---|")
 
 
+def ur10_figure(path, tilts=(15.0, 30.0)):
+    """The estimated normal's error and its standard error, and the true
+    normal and tangential force on the probe, against time, one column per
+    tilt of ur10_tilted_plate (heading 0, downhill)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from diagrams.tilted_plane import run_ur10_task
+    fig, axes = plt.subplots(2, len(tilts), figsize=(5.5 * len(tilts), 6), sharex="col")
+    for j, tilt in enumerate(tilts):
+        s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, 0.0]}}}}")
+        m = run_ur10_task(s, keep_logs=True)
+        logs, n = m["logs"], np.asarray(m["truth"]["normal"])
+        t = logs["time"]
+        error = np.degrees(np.arccos(np.minimum(1.0, np.abs(logs["surface_normal_world"] @ n))))
+        force = logs["contact_force_world"]
+        fn = force @ n
+        tangential = np.linalg.norm(force - fn[:, None] * n, axis=1)
+        on = t >= m["contact_time_s"]
+        top, bottom = axes[0, j], axes[1, j]
+        top.semilogy(t[on], np.maximum(error[on], 1e-6), label="estimated normal's error")
+        top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-6),
+                     "--", label="its standard error")
+        top.axhline(1.0, color="r", lw=0.8, label="1 deg")
+        top.set_ylabel("deg")
+        top.set_title(f"UR10, plate pitched {tilt:g} deg, mu {s.ur10.surface_friction:g}",
+                      fontsize=9)
+        top.legend(fontsize=7)
+        fd = float(np.linalg.norm(s.controller.desired_force))
+        bottom.plot(t[on], fn[on], label="true normal force")
+        bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
+        for level, style in ((fd, ":"), (0.95 * fd, "--"), (1.05 * fd, "--")):
+            bottom.axhline(level, color="k", lw=0.6, ls=style)
+        start = m["contact_time_s"] + s.ur10.settle_time
+        for x in (start, start + s.ur10.slide_distance / s.ur10.slide_speed):
+            top.axvline(x, color="0.6", lw=0.6)
+            bottom.axvline(x, color="0.6", lw=0.6)
+        bottom.set_xlabel("t [s] (grey: the slide; dashed: F_d +- 5 %)")
+        bottom.set_ylabel("N")
+        bottom.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def honesty(seeds, tilt=15.0):
     """(RMS normal error, mean standard error, RMS k error, mean k standard
     error relative) over sensor-noise seeds at one tilt, noisy as NOISE."""
@@ -191,6 +238,8 @@ def main(argv=None):
     parser.add_argument("--ur10", action="store_true",
                         help=f"only {UR10_SCENARIO} at each tilt (pitch) and slide heading "
                         f"{', '.join(f'{h:g}' for h in UR10_HEADINGS)} deg: print its table")
+    parser.add_argument("--ur10-figure", metavar="PNG",
+                        help="with --ur10, also draw the 15 and 30 deg runs (ur10_figure)")
     parser.add_argument("--figures", default="docs/figures",
                         help="where the page's figure goes (with --doc)")
     args = parser.parse_args(argv)
@@ -199,6 +248,8 @@ def main(argv=None):
         table = ur10_rows(args.tilts)
         print(UR10_HEADER)
         print("\n".join("| " + " | ".join(r) + " |" for r in table))
+        if args.ur10_figure:
+            ur10_figure(args.ur10_figure)
         return 0
     table = rows(args.tilts)
     if args.doc:
