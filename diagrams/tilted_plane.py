@@ -52,7 +52,8 @@ class PlaneTask:
     approach), the press for settle_time, the slide (slide_direction,
     projected on the estimated plane, slide_distance, slide_speed) and the
     plane estimator's own parameters (min_slide_speed, min_slide in m,
-    max_normal_std in deg)."""
+    max_normal_std in deg), and whether the reference holds the slide's end
+    point once reached (SurfaceSlideReference's hold_end; the UR10's)."""
     start: list
     approach_velocity: list
     initial_normal: list
@@ -63,6 +64,7 @@ class PlaneTask:
     min_slide_speed: float
     min_slide: float
     max_normal_std: float
+    hold_end: bool = False
 
 
 def plane_task(scenario, station=None) -> PlaneTask:
@@ -82,7 +84,7 @@ def plane_task(scenario, station=None) -> PlaneTask:
     return PlaneTask(start, [0.0, 0.0, approach_speed(scenario)],
                      (R_AW @ [0.0, 0.0, 1.0]).tolist(), u.settle_time,
                      (R_AW @ slide_heading(u)).tolist(), u.slide_distance, u.slide_speed,
-                     t.min_slide_speed, t.min_slide, u.max_normal_std)
+                     t.min_slide_speed, t.min_slide, u.max_normal_std, hold_end=True)
 
 
 def make_plane_estimator(scenario, offset=0.0, task=None):
@@ -130,7 +132,7 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
         start=t.start, approach_velocity=t.approach_velocity,
         settle_time=t.settle_time, slide_direction=t.slide_direction,
         slide_distance=t.slide_distance, slide_speed=t.slide_speed,
-        period=scenario.estimator.period))
+        period=scenario.estimator.period, hold_end=t.hold_end))
     desired_force = builder.AddNamedSystem(
         "desired_force", ConstantVectorSource(np.asarray(cc.desired_force, float)))
     measured = {name: station.GetOutputPort(name)

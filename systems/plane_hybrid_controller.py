@@ -176,7 +176,8 @@ class SurfaceSlideReference(LeafSystem):
     anchor) for `settle_time`, then slide `slide_distance` at `slide_speed`
     along the estimated tangent plane's direction nearest `slide_direction`,
     t = P d / |P d| (P = I - n n', n the estimated normal, read live), and
-    hold.
+    hold (with `hold_end`, at the point the slide ended: the end point is
+    latched at the first sample past it, and the normal read no more).
 
     .. pydrake_system::
 
@@ -193,11 +194,11 @@ class SurfaceSlideReference(LeafSystem):
     after it anchor + s(t) t with s = clip(slide_speed (t - t_c - settle_time),
     0, slide_distance), p'_d = slide_speed t while s is inside (0,
     slide_distance), p''_d = 0. Discrete state [detected, t_c, anchor (3)],
-    sampled every `period`.
+    with `hold_end` also [ended, end (3)], sampled every `period`.
     """
 
     def __init__(self, start, approach_velocity, settle_time, slide_direction, slide_distance,
-                 slide_speed, period):
+                 slide_speed, period, hold_end=False):
         super().__init__()
         if not (period > 0 and settle_time >= 0 and slide_distance >= 0 and slide_speed > 0):
             raise ValueError("need period, slide_speed > 0 and settle_time, slide_distance "
@@ -207,10 +208,11 @@ class SurfaceSlideReference(LeafSystem):
         self.settle_time, self.slide_distance = float(settle_time), float(slide_distance)
         self.slide_speed = float(slide_speed)
         self.slide_direction = np.asarray(slide_direction, float)
+        self.hold_end = bool(hold_end)
         self._contact = self.DeclareVectorInputPort("contact", 1)
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._normal = self.DeclareVectorInputPort("surface_normal", 3)
-        self._latch = self.DeclareDiscreteState(np.zeros(5))
+        self._latch = self.DeclareDiscreteState(np.zeros(9 if self.hold_end else 5))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
         self.DeclareVectorOutputPort(
             "desired_state", 9, self._calc,
@@ -221,7 +223,12 @@ class SurfaceSlideReference(LeafSystem):
         latch = context.get_discrete_state(self._latch).value()
         if latch[0] == 0.0 and self._contact.Eval(context)[0] > 0.5:
             p = self._state.Eval(context)[:3]
-            discrete_state.set_value(self._latch, np.concatenate([[1.0, context.get_time()], p]))
+            discrete_state.set_value(self._latch, np.concatenate(
+                [[1.0, context.get_time()], p, latch[5:]]))
+        elif self.hold_end and latch[0] != 0.0 and latch[5] == 0.0 and self.slide_speed * (
+                context.get_time() - latch[1] - self.settle_time) >= self.slide_distance:
+            end = latch[2:5] + self.slide_distance * self.tangent(self._normal.Eval(context))
+            discrete_state.set_value(self._latch, np.concatenate([latch[:5], [1.0], end]))
 
     def tangent(self, normal):
         """The slide direction in the plane of `normal`."""
@@ -236,9 +243,12 @@ class SurfaceSlideReference(LeafSystem):
             output.set_value(np.concatenate([self.start + self.approach_velocity * t,
                                              self.approach_velocity, np.zeros(3)]))
             return
+        if self.hold_end and latch[5] != 0.0:
+            output.set_value(np.concatenate([latch[6:], np.zeros(6)]))
+            return
         direction = self.tangent(self._normal.Eval(context))
         travel = self.slide_speed * (t - latch[1] - self.settle_time)
         s = min(max(travel, 0.0), self.slide_distance)
         speed = self.slide_speed if 0.0 < travel < self.slide_distance else 0.0
-        output.set_value(np.concatenate([latch[2:] + s * direction, speed * direction,
+        output.set_value(np.concatenate([latch[2:5] + s * direction, speed * direction,
                                          np.zeros(3)]))

@@ -171,3 +171,31 @@ def test_the_results_carry_the_normals_and_the_true_contact_force(tilted_run):
     plate = -(logs["contact_force_world"] @ R_AW.T)
     assert np.max(np.linalg.norm(wrist - plate, axis=1)[logs["time"] > 1.0]) < 0.01
     assert np.all(logs["contact_force_world"][logs["time"] < 0.2] == 0.0)
+
+
+def test_the_reference_holds_the_end_of_the_slide_only_with_hold_end():
+    from systems.plane_hybrid_controller import SurfaceSlideReference
+    ends = []
+    for hold in (False, True):
+        reference = SurfaceSlideReference(
+            start=[0.0, 0.0, 0.0], approach_velocity=[0.0, 0.0, 0.01], settle_time=0.1,
+            slide_direction=[1.0, 0.0, 0.0], slide_distance=0.01, slide_speed=0.1,
+            period=0.01, hold_end=hold)
+        context = reference.CreateDefaultContext()
+        reference.GetInputPort("contact").FixValue(context, [1.0])
+        reference.GetInputPort("measured_state").FixValue(context, np.zeros(6))
+        normal = reference.GetInputPort("surface_normal")
+        normal.FixValue(context, [0.0, 0.0, -1.0])
+        for time in (0.0, 0.3):  # the contact, then a sample past the slide's end
+            context.SetTime(time)
+            state = context.get_discrete_state().Clone()
+            reference._update(context, state)  # the periodic update's handler
+            context.SetDiscreteState(state)
+        before = reference.GetOutputPort("desired_state").Eval(context)[:3].copy()
+        tilt = math.radians(10.0)
+        normal.FixValue(context, [-math.sin(tilt), 0.0, -math.cos(tilt)])
+        after = reference.GetOutputPort("desired_state").Eval(context)[:3]
+        assert before == pytest.approx([0.01, 0.0, 0.0])
+        ends.append(np.linalg.norm(after - before))
+    assert ends[0] > 1e-4  # read live: the end point turns with the normal
+    assert ends[1] == 0.0
