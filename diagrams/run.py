@@ -75,7 +75,9 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     run is shown live, and with record also recorded for playback. The run
     ends early when the protective stop trips (logs["protective_stop"] says
     so). If the Simulator stops or the loop diverges (checked after every
-    chunk), raises SimulationError (one line) with the logs so far."""
+    chunk), raises SimulationError (one line) with the logs so far. A UR10
+    plane-task recording also draws the estimated normal and tangent plane
+    at the tool (diagrams.tilted_plane.draw_plane_estimate)."""
     station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     station.initialize(simulator.get_mutable_context())
@@ -124,10 +126,14 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
             raise stopped("diverged", f"the loop diverged ({type(e).__name__}: {e}).") \
                 from None
     wall = time.perf_counter() - started
+    logs = collect_logs(station, context)
     if meshcat is not None and record:
         meshcat.StopRecording()
+        if scenario.station == "ur10" and plane_task(scenario):
+            from diagrams.tilted_plane import draw_plane_estimate
+            draw_plane_estimate(meshcat, logs)
         meshcat.PublishRecording()
-    return station, collect_logs(station, context), wall
+    return station, logs, wall
 
 
 def start_meshcat(host="localhost", port=None):

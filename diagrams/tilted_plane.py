@@ -199,6 +199,45 @@ def add_ur10_truth_signals(builder: DiagramBuilder, station, estimator) -> None:
     builder.Connect(estimator.GetOutputPort("surface_normal"), world.get_input_port())
 
 
+# The estimate drawn in a recording (draw_plane_estimate): the normal's
+# arrow length and radius, the tangent plane's side and thickness (m).
+DRAWN_NORMAL = (0.08, 0.002)
+DRAWN_PLANE = (0.08, 0.001)
+
+
+def draw_plane_estimate(meshcat, logs) -> None:
+    """Add the estimated normal (a red rod along it from the tool's tip) and
+    tangent plane (a translucent blue square through the tip) to the
+    Meshcat's recording, at every logged sample of a UR10 plane run (logs
+    of UR10_PLANE_LOGGED: the tip's state in the task frame, the normal in
+    world), shown from the first contact on. Call after the recording
+    stops and before it is published."""
+    from pydrake.geometry import Box, Cylinder, Rgba
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    from diagrams.ur10_station import R_AW
+    length, radius = DRAWN_NORMAL
+    side, thickness = DRAWN_PLANE
+    normal_path, plane_path = "/drake/plane_estimate/normal", "/drake/plane_estimate/plane"
+    meshcat.SetObject(normal_path, Cylinder(radius, length), Rgba(0.85, 0.1, 0.1, 1.0))
+    meshcat.SetObject(plane_path, Box(side, side, thickness), Rgba(0.1, 0.4, 0.9, 0.35))
+    animation = meshcat.get_mutable_recording()
+    touching = np.flatnonzero(np.linalg.norm(np.nan_to_num(logs["measured_force"]), axis=1) > 0)
+    first = touching[0] if touching.size else len(logs["time"])
+    for path in (normal_path, plane_path):
+        animation.SetProperty(animation.frame(0.0), path, "visible", False)
+    for k in range(first, len(logs["time"])):
+        frame = animation.frame(float(logs["time"][k]))
+        n = logs["surface_normal_world"][k]
+        tip = R_AW.T @ logs["state"][k, :3]
+        R = RotationMatrix.MakeFromOneVector(n, 2)
+        animation.SetTransform(frame, plane_path, RigidTransform(R, tip))
+        animation.SetTransform(frame, normal_path, RigidTransform(R, tip + 0.5 * length * n))
+        if k == first:
+            for path in (normal_path, plane_path):
+                animation.SetProperty(frame, path, "visible", True)
+
+
 def plane_truth(scenario) -> dict:
     """The tilted plane's truth: k, b (per axis, equal), the normal, the
     point where the approach line meets the plane (as p_e), the tilt."""

@@ -3,8 +3,10 @@ task's scenario fields, the speed mode of the plane controller, speedl's
 3-D translation, and a short run of ur10_tilted_plate (the normal, k and the
 normal force along the slide against the truth; the results' additions)."""
 
+import base64
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -124,11 +126,11 @@ def tilted_run(tmp_path_factory):
     s = load_scenario(NAME, "{simulation_duration: 3.0, ur10: {slide_distance: 0.03}}")
     summary = run(s, NAME, out_dir=out, progress=None)
     return s, summary, json.loads((out / "summary.json").read_text()), \
-        dict(np.load(out / "log.npz"))
+        dict(np.load(out / "log.npz")), out
 
 
 def test_the_normal_k_and_the_normal_force_meet_the_targets(tilted_run):
-    s, summary, _, logs = tilted_run
+    s, summary, _, logs, _ = tilted_run
     m = summary["tilted_plane"]
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert m["tilt_deg"] == pytest.approx(15.0)
@@ -150,7 +152,7 @@ def test_the_normal_k_and_the_normal_force_meet_the_targets(tilted_run):
 
 def test_the_results_carry_the_normals_and_the_true_contact_force(tilted_run):
     from diagrams.ur10_station import R_AW
-    s, summary, written, logs = tilted_run
+    s, summary, written, logs, out = tilted_run
     n_true = np.asarray(written["truth"]["normal"])
     assert n_true == pytest.approx([math.sin(math.radians(15.0)), 0.0,
                                     math.cos(math.radians(15.0))])
@@ -171,6 +173,13 @@ def test_the_results_carry_the_normals_and_the_true_contact_force(tilted_run):
     plate = -(logs["contact_force_world"] @ R_AW.T)
     assert np.max(np.linalg.norm(wrist - plate, axis=1)[logs["time"] > 1.0]) < 0.01
     assert np.all(logs["contact_force_world"][logs["time"] < 0.2] == 0.0)
+    # The replay draws the estimated normal and tangent plane at the tool
+    # (its messages are embedded base64-encoded).
+    replay = (out / "replay.html").read_text()
+    messages = b"".join(base64.b64decode(m) for m in re.findall(r"base64,([A-Za-z0-9+/=]+)",
+                                                                  replay))
+    assert b"/drake/plane_estimate/normal" in messages
+    assert b"/drake/plane_estimate/plane" in messages
 
 
 def test_the_reference_holds_the_end_of_the_slide_only_with_hold_end():
