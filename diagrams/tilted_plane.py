@@ -355,9 +355,9 @@ def run_ur10_task(scenario, keep_logs=False) -> dict:
     """Simulate a UR10 plane-task scenario (ur10.plane_loop; validated) and
     return plane_measures, with the true normal force's worst relative
     deviation from F_d over the whole slide, from its first sample
-    ("slide_force_max_error_from_start"), whether the protective stop
-    tripped ("protective_stop") and with
-    keep_logs the run's logs ("logs") and the station's truth ("truth")."""
+    ("slide_force_max_error_from_start") and whether the protective stop
+    tripped ("protective_stop"); with keep_logs also the run's logs ("logs")
+    and the station's truth ("truth")."""
     from diagrams.run import simulate
     from diagrams.scenario import validate
     validate(scenario)
