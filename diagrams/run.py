@@ -14,7 +14,7 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.closed_loop import ClosedLoop, build_closed_loop
 from diagrams.results import collect_logs, summarize, write_figures
-from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, validate
+from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, plane_task, validate
 
 
 def _progress(fraction, started, stream):
@@ -75,7 +75,9 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     run is shown live, and with record also recorded for playback. The run
     ends early when the protective stop trips (logs["protective_stop"] says
     so). If the Simulator stops or the loop diverges (checked after every
-    chunk), raises SimulationError (one line) with the logs so far."""
+    chunk), raises SimulationError (one line) with the logs so far. A UR10
+    plane-task recording also draws the estimated normal and tangent plane
+    at the tool (diagrams.tilted_plane.draw_plane_estimate)."""
     station = build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     station.initialize(simulator.get_mutable_context())
@@ -124,10 +126,14 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
             raise stopped("diverged", f"the loop diverged ({type(e).__name__}: {e}).") \
                 from None
     wall = time.perf_counter() - started
+    logs = collect_logs(station, context)
     if meshcat is not None and record:
         meshcat.StopRecording()
+        if scenario.station == "ur10" and plane_task(scenario):
+            from diagrams.tilted_plane import draw_plane_estimate
+            draw_plane_estimate(meshcat, logs)
         meshcat.PublishRecording()
-    return station, collect_logs(station, context), wall
+    return station, logs, wall
 
 
 def start_meshcat(host="localhost", port=None):
@@ -175,7 +181,7 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
     summary = summarize(scenario, name, logs, wall, station.axes, station.truth, **origin)
-    if scenario.station == "point_mass" and scenario.tilted_plane.enabled:
+    if plane_task(scenario):
         from diagrams.tilted_plane import judge_plane  # judged along the estimated normal
         summary.update(judge_plane(scenario, logs, summary))
     if out_dir is not None:
