@@ -84,6 +84,9 @@ UR10_SCENARIO = "ur10_tilted_plate"
 # The UR10's slide headings (deg): with the plate pitched, 0 is downhill
 # (the normal leans toward +x), 180 uphill, 90 across the slope.
 UR10_HEADINGS = (0.0, 180.0, 90.0)
+# The UR10's tilts on the page (deg), and its figure.
+UR10_TILTS = (0.0, 10.0, 20.0, 30.0)
+UR10_FIGURE = "ur10_tilted_plate.png"
 
 
 def ur10_rows(tilts, headings=UR10_HEADINGS):
@@ -241,7 +244,10 @@ def main(argv=None):
     parser.add_argument("--ur10-figure", metavar="PNG",
                         help="with --ur10, also draw the 15 and 30 deg runs (ur10_figure)")
     parser.add_argument("--figures", default="docs/figures",
-                        help="where the page's figure goes (with --doc)")
+                        help="where the page's figures go (with --doc)")
+    parser.add_argument("--ur10-tilts", type=float, nargs="*", default=list(UR10_TILTS),
+                        help=f"with --doc, {UR10_SCENARIO}'s tilts on the page (none: no "
+                        "UR10 section)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     if args.ur10:
@@ -260,10 +266,14 @@ def main(argv=None):
              "{pitch: 15.0}}"),
             ("30 deg, noise-free", "{tilted_plane: {pitch: 30.0}}")])
     rms, std = honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
+    ur10_table = ur10_rows(args.ur10_tilts) if args.doc and args.ur10_tilts else []
+    if ur10_table:
+        ur10_figure(Path(args.figures) / UR10_FIGURE)
     if args.doc:
         s = load_scenario(SCENARIO)
         t = s.tilted_plane
-        command = "scripts/tilted_plane_study.py --doc " + args.doc
+        command = " ".join(["scripts/tilted_plane_study.py",
+                            *(sys.argv[1:] if argv is None else argv)])
         lines = page_header("The tilted plane: finding the normal, pressing along it, "
                             "sliding", command, time.perf_counter() - started)
         lines += [
@@ -305,6 +315,24 @@ def main(argv=None):
         lines += ["", "The estimated normal's error and the true force's components against "
                   "time, from the first contact (the slide between the grey lines):", "",
                   f"![tilted plane]({os.path.relpath(Path(args.figures) / FIGURE, Path(args.doc).parent)})"]
+        if ur10_table:
+            u = load_scenario(UR10_SCENARIO).ur10
+            lines += [
+                "", "## The UR10 on a tilted plate", "",
+                f"`{UR10_SCENARIO}` (docs/design.md, \"The tilted plate on the UR10\"): the "
+                f"aluminium plate pitched by the tilt, mu {u.surface_friction:g}, F_d = "
+                f"{max(load_scenario(UR10_SCENARIO).controller.desired_force):g} N; after "
+                f"the press ({u.settle_time:g} s) a {1e3 * u.slide_distance:g} mm slide at "
+                f"{u.slide_speed:g} m/s with heading 0 (downhill), 180 (uphill) and 90 (across "
+                "the slope); the scenario's sensor (noise, bias walk, low-pass, 100 Hz). The "
+                "normal's error at the run's end; the slide force: the true normal force's "
+                "worst deviation from F_d over the slide from its start, and from 0.2 s after "
+                "it; losses: contact losses after the first contact; stop: the protective "
+                "stop tripped.", "", UR10_HEADER]
+            lines += ["| " + " | ".join(r) + " |" for r in ur10_table]
+            lines += ["", "The normal's error and the true force's components against time "
+                      "on the UR10, downhill, at 15 and 30 deg:", "",
+                      f"![UR10 tilted plate]({os.path.relpath(Path(args.figures) / UR10_FIGURE, Path(args.doc).parent)})"]
         Path(args.doc).write_text("\n".join(lines) + "\n")
     return 0
 
