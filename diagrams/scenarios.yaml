@@ -69,8 +69,12 @@ paper_sim2:
     period: 2.0e-5
   # Every reading: at 0.15 N of noise sim 2's k error is a third of that on
   # every fifth reading (docs/estimator_comparison.md), for twice the time.
+  # The first fits' samples then span a fifth of the motion: BFGS stops
+  # closer to the minimum (epsilon 1e-6) so that they hold the exact fit
+  # noise-free (k_z at most 100.003; at 1e-3 the first fits are 8 % off).
   estimator:
     period: 2.0e-5
+    epsilon: 1.0e-6
     z0: [100.0, 0.0]
   controller:
     kp2: [1000.0, 500.0, 2000.0]
