@@ -94,8 +94,8 @@ def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
         from diagrams.tilted_plane import PLANE_LOGGED
         logged = {**logged, **PLANE_LOGGED}
     elif scenario.station == "ur10" and scenario.ur10.plane_loop:
-        from diagrams.tilted_plane import UR10_PLANE_LOGGED
-        logged = {**logged, **UR10_PLANE_LOGGED}
+        from diagrams.tilted_plane import ur10_plane_logged
+        logged = {**logged, **ur10_plane_logged(station)}
     loop_logger, estimate_logger = add_loggers(builder, logged, loop.estimator, log_period)
     return ClosedLoop(builder.Build(), station, loop_logger, estimate_logger, logged,
                       station.axes, station.truth, getattr(station, "q0", None),

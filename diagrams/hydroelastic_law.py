@@ -12,12 +12,23 @@ p = E e, with e the distance to the boundary over its largest value:
           below the top cuts a disc of radius a = sqrt(2 R x - x^2), and a
           face covering it feels F = pi E x^2 (1 - 2 x / (3 R)), quadratic at
           first touch (a smaller face: the integral over the face, below).
-The face is a square, as the tool's tip_face.obj is."""
+The face is a square, as the tool's tip_face.obj is.
+
+A ball-ended probe (models/tool_ball.sdf, radius r) pressed a depth x into a
+body whose pressure near the surface is p = E d / H (d the depth below the
+surface: a box's, or a cylinder's away from its caps, H = R there) feels
+(BallPressLaw), by the divergence theorem over the immersed region V (p = 0
+on the body's surface), F = -integral over V of grad p: on a flat surface
+F = (E / H) pi x^2 (r - x / 3), the cap's volume times E / H; on a cylinder
+of radius R, with the ball's centre a distance R + r - x from the axis,
+F = (E / H) integral over the ball's disc of (R - rho_low)+, rho_low the
+distance from the axis of the ball's lower surface there, along the radius
+through the ball's centre (the cylinder's normal under it)."""
 
 import dataclasses as dc
 
 import numpy as np
-from pydrake.geometry import Box, Mesh, ReadObjToTriangleSurfaceMesh, Sphere
+from pydrake.geometry import Box, Cylinder, Mesh, ReadObjToTriangleSurfaceMesh, Sphere
 from scipy.optimize import brentq
 
 # Angles in the sphere's integrals over the face (midpoint sums; the
@@ -86,6 +97,112 @@ class PressLaw:
         at the press F = force: F scales with E, so E scales by force / F(x)
         at x = force / stiffness (the box's E = k H / A at any force)."""
         return self.E * force / self.force(force / stiffness)
+
+    def truth_fields(self) -> dict:
+        """The law's shape and sizes as the station's truth states them."""
+        return {"shape": self.shape, "E": self.E, "A": self.A, "side": self.side,
+                "depth": self.depth, ("H" if self.shape == "box" else "R"): self.size}
+
+
+# Samples of the ball's law's integral over the ball's disc (midpoint sums
+# in polar coordinates about the ball's axis, out to the flat surface's
+# contact radius, which bounds a convex surface's): within 1e-4 of the
+# flat surface's closed form, tested.
+BALL_RADIAL_SAMPLES, BALL_ANGULAR_SAMPLES = 400, 360
+
+
+@dc.dataclass
+class BallPressLaw:
+    """The law F(x) of a ball of radius `ball_radius` pressed a depth x into
+    a body whose pressure rises as E d / H with the depth d under its
+    surface, the surface flat (`surface_radius` inf: a box's top) or a
+    cylinder's of radius surface_radius, pressed across its axis; `depth`,
+    how deep the law holds (the ball's radius at most: past its equator the
+    rod would enter). A, side: the ball's cross-section and diameter (the
+    PressLaw's face's, for the truth's fields)."""
+    shape: str
+    E: float
+    size: float
+    ball_radius: float
+    surface_radius: float
+    depth: float
+
+    @property
+    def A(self) -> float:
+        return float(np.pi * self.ball_radius ** 2)
+
+    @property
+    def side(self) -> float:
+        return 2.0 * self.ball_radius
+
+    def _integrals(self, x):
+        """(F, F') on the cylinder: over the ball's disc, with c = R + r - x
+        the centre's distance from the axis and z = c - sqrt(r^2 - rho^2) the
+        lower surface's height, the immersed height R - sqrt(u^2 + z^2) (u
+        across the axis), and its x-derivative z / sqrt(u^2 + z^2)."""
+        r, R = self.ball_radius, self.surface_radius
+        a = np.sqrt(max(min(r * r, 2 * r * x - x * x), 0.0))
+        rho = (np.arange(BALL_RADIAL_SAMPLES) + 0.5) * (a / BALL_RADIAL_SAMPLES)
+        theta = (np.arange(BALL_ANGULAR_SAMPLES) + 0.5) * (2 * np.pi / BALL_ANGULAR_SAMPLES)
+        P, T = np.meshgrid(rho, theta)
+        u = P * np.cos(T)
+        z = (R + r - x) - np.sqrt(r * r - P * P)
+        d = np.hypot(u, z)
+        inside = d < R
+        weight = P * (a / BALL_RADIAL_SAMPLES) * (2 * np.pi / BALL_ANGULAR_SAMPLES)
+        scale = self.E / self.size
+        return (float(scale * np.sum(np.where(inside, R - d, 0.0) * weight)),
+                float(scale * np.sum(np.where(inside, z / d, 0.0) * weight)))
+
+    def force(self, x: float) -> float:
+        """F(x) (N)."""
+        if x <= 0:
+            return 0.0
+        if np.isinf(self.surface_radius):
+            return float(self.E / self.size * np.pi * x * x * (self.ball_radius - x / 3))
+        return self._integrals(x)[0]
+
+    def stiffness(self, x: float) -> float:
+        """The tangent stiffness F'(x) (N/m)."""
+        if x <= 0:
+            return 0.0
+        if np.isinf(self.surface_radius):
+            return float(self.E / self.size * np.pi * (2 * self.ball_radius * x - x * x))
+        return self._integrals(x)[1]
+
+    capacity = PressLaw.capacity
+    depth_at = PressLaw.depth_at
+    modulus_for_secant = PressLaw.modulus_for_secant
+
+    def truth_fields(self) -> dict:
+        """The law's shape and sizes as the station's truth states them: H,
+        the ball's radius r and the surface's R (none when flat)."""
+        return {"shape": self.shape, "E": self.E, "A": self.A, "side": self.side,
+                "depth": self.depth, "H": self.size, "r": self.ball_radius,
+                "R": None if np.isinf(self.surface_radius) else self.surface_radius}
+
+
+def ball_press_law(body_shape, X_body_surface, E, ball_radius) -> BallPressLaw:
+    """The BallPressLaw of a ball of radius ball_radius pressed at the point
+    X_body_surface (the surface frame's position in the body's geometry
+    frame) into a compliant Box (on a face, away from its sides) or Cylinder
+    (on its curved side, across its axis, the geometry's z; the end caps at
+    least two ball radii away)."""
+    p = np.asarray(X_body_surface, float)
+    r = float(ball_radius)
+    if isinstance(body_shape, Box):
+        H = min(body_shape.size()) / 2
+        clear = min(body_shape.width() / 2 - abs(p[0]),
+                    body_shape.depth() / 2 - abs(p[1])) - r
+        return BallPressLaw("ball_on_box", E, H, r, np.inf, max(0.0, min(H, r, clear)))
+    if isinstance(body_shape, Cylinder):
+        R, half = body_shape.radius(), body_shape.length() / 2
+        if not np.isclose(np.hypot(p[0], p[1]), R, atol=1e-9) or half - abs(p[2]) < 2 * r:
+            raise ValueError("the cylinder's surface frame must be on its curved side, at "
+                             "least two ball radii from its ends")
+        # The pressure's scale is the largest distance to the boundary.
+        return BallPressLaw("ball_on_cylinder", E, min(R, half), r, R, min(r, R))
+    raise ValueError("the ball's force law needs a compliant Box or Cylinder")
 
 
 def face_side(mesh_shape: Mesh) -> tuple[float, float]:

@@ -73,7 +73,8 @@ def field(default, doc, unit="", allowed=CUSTOM, size=None):
 
 
 STATIONS = ("point_mass", "ur10")
-ENVIRONMENT_MODELS = ("aluminium_plate", "balloon", "balloon_box")
+ENVIRONMENT_MODELS = ("aluminium_plate", "balloon", "balloon_box", "compliant_cylinder")
+PROBE_TIPS = ("flat", "ball")  # ur10.probe_tip: models/tool.sdf, models/tool_ball.sdf
 MODEL_FILE_SUFFIXES = (".sdf", ".urdf", ".xml")  # ur10.environment_model as a file
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")  # Drake's discrete ones with hydroelastic
 
@@ -267,7 +268,9 @@ class Ur10Config:
     contact. The controller works along the task frame's z axis (world -z,
     down); it is never told where the surface is."""
     environment_model: str = field("aluminium_plate", "one of `aluminium_plate`, `balloon` "
-                                   "(a sphere), `balloon_box`, or a model file's path")
+                                   "(a sphere), `balloon_box`, `compliant_cylinder` (a "
+                                   "horizontal drum, with the ball probe), or a model file's "
+                                   "path")
     surface_position: list[float] = field([-0.688, -0.164, 0.49], "the surface, world "
                                           "(the truth)", "m", Allowed(-3.0, 3.0), 3)
     start_gap: float = field(0.01, "the tip starts this far above the surface", "m",
@@ -296,11 +299,15 @@ class Ur10Config:
     probe_face_side: float = field(0.0, "the side of the probe's square pressing face "
                                    "(0: the tool model's, sqrt(pi) x 10 mm)", "m",
                                    Allowed(0.0, 1.0))
+    probe_tip: str = field("flat", "the probe's end: flat (models/tool.sdf, its square "
+                           "face) or ball (models/tool_ball.sdf, a 20 mm radius ball)", "",
+                           Allowed(choices=PROBE_TIPS))
     surface_rpy_deg: list[float] = field([0.0, 0.0, 0.0], "[roll, pitch, yaw] of the "
                                          "surface frame (RollPitchYaw, about the surface "
                                          "point; the tilt, its z axis's angle from world "
                                          "up, at most 30 deg); the probe's flat face is "
-                                         "mounted parallel to it; the loop is not told",
+                                         "mounted parallel to it (a ball probe stays "
+                                         "vertical); the loop is not told",
                                          "deg", Allowed(-180.0, 180.0), 3)
     surface_friction: float = field(0.0, "Coulomb's mu between the probe and the "
                                     "environment (both geometries' friction; 0: the "
@@ -322,6 +329,11 @@ class Ur10Config:
                                   "error at which the geometric normal replaces the force's "
                                   "direction (tilted_plane.max_normal_std's, at the UR10's "
                                   "100 Hz)", "deg", Allowed(0.0, 10.0, lo_open=True))
+    forgetting_time: float = field(0.0, "the plane task's estimator: the time constant of "
+                                   "the exponential forgetting of its moments, so that it "
+                                   "tracks a turning normal (0: none, the whole contact "
+                                   "weighs equally; else at least 10 estimator periods)", "s",
+                                   Allowed(0.0, 100.0))
 
 
 @dc.dataclass
@@ -476,10 +488,14 @@ CROSS_FIELD_CHECKS = (
     "`ur10.surface_rpy_deg`: the tilt (the surface frame's z axis's angle from world up) at "
     "most 30 deg; `ur10.surface_friction` 0 (the models') or in [0.2, 0.5]; "
     "`ur10.settle_time`, `ur10.slide_distance`, `ur10.slide_speed`, "
-    "`ur10.slide_heading_deg` and `ur10.max_normal_std` only with `ur10.plane_loop`, which takes "
+    "`ur10.slide_heading_deg`, `ur10.max_normal_std` and `ur10.forgetting_time` only with "
+    "`ur10.plane_loop`, which takes "
     "`controller.gain_schedule` paper, no guarded approach, `controller.contact_switch` "
     "flag, `estimator.type` bfgs and `estimator.mode` cumulative (any heading is within 30 deg "
-    "of the plate's plane).",
+    "of the plate's plane); `ur10.forgetting_time` 0 or at least 10 `estimator.period`s.",
+    "`ur10.probe_tip`: flat on `aluminium_plate`, `balloon` or `balloon_box`; ball on "
+    "`aluminium_plate`, `balloon_box` or `compliant_cylinder`, with `ur10.probe_face_side` "
+    "0.",
 )
 
 
@@ -854,7 +870,14 @@ def _check_tilted_plane(s):
 
 # The plane task's fields on the UR10 (inert unless ur10.plane_loop is true).
 UR10_PLANE_FIELDS = ("settle_time", "slide_distance", "slide_speed", "slide_heading_deg",
-                     "max_normal_std")
+                     "max_normal_std", "forgetting_time")
+# The environment models a probe tip can press (the others' force law is not
+# derived: a flat face cannot follow the cylinder's curve, and a ball on the
+# balloon's sphere is not modelled).
+PROBE_TIP_MODELS = {"flat": ("aluminium_plate", "balloon", "balloon_box"),
+                    "ball": ("aluminium_plate", "balloon_box", "compliant_cylinder")}
+# ur10.forgetting_time, when set: at least this many estimator periods.
+MIN_FORGETTING_PERIODS = 10
 # ur10.surface_friction's range, when set (0 keeps the models' friction).
 SURFACE_FRICTION = (0.2, 0.5)
 
@@ -896,6 +919,19 @@ def _check_ur10_surface(s):
     if u.surface_friction != 0 and not lo <= u.surface_friction <= hi:
         raise ScenarioError(f"ur10.surface_friction: must be 0 (the models') or in "
                             f"[{lo:g}, {hi:g}] (got {u.surface_friction!r})")
+    models = PROBE_TIP_MODELS[u.probe_tip]
+    if not u.environment_model.endswith(MODEL_FILE_SUFFIXES) and \
+            u.environment_model in ENVIRONMENT_MODELS and u.environment_model not in models:
+        raise ScenarioError(f"ur10.probe_tip: the {u.probe_tip} probe presses only "
+                            f"{', '.join(models)} (got {u.environment_model!r})")
+    if u.probe_tip == "ball" and u.probe_face_side != 0:
+        raise ScenarioError("ur10.probe_face_side: must be 0 with ur10.probe_tip ball (the "
+                            f"ball has no face; got {u.probe_face_side!r})")
+    least = MIN_FORGETTING_PERIODS * s.estimator.period
+    if u.forgetting_time != 0 and u.forgetting_time < least:
+        raise ScenarioError(f"ur10.forgetting_time: must be 0 (none) or at least {least:g} s, "
+                            f"{MIN_FORGETTING_PERIODS} estimator periods (got "
+                            f"{u.forgetting_time!r})")
     if not u.plane_loop:
         defaults = Ur10Config()
         for name in UR10_PLANE_FIELDS:

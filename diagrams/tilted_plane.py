@@ -22,6 +22,7 @@ from pydrake.systems.primitives import ConstantVectorSource, MatrixGain
 from diagrams.contact_loop import ContactLoop
 from diagrams.estimators import add_estimate_fields, make_estimator
 from systems.contact_force_on_body import ContactForceOnBody
+from systems.cylinder_normal import CylinderNormal
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
 from systems.protective_stop import ProtectiveStop
@@ -53,7 +54,8 @@ class PlaneTask:
     projected on the estimated plane, slide_distance, slide_speed) and the
     plane estimator's own parameters (min_slide_speed, min_slide in m,
     max_normal_std in deg), and whether the reference holds the slide's end
-    point once reached (SurfaceSlideReference's hold_end; the UR10's)."""
+    point once reached (SurfaceSlideReference's hold_end; the UR10's), and
+    the estimator's forgetting_time (s; 0: none)."""
     start: list
     approach_velocity: list
     initial_normal: list
@@ -65,6 +67,7 @@ class PlaneTask:
     min_slide: float
     max_normal_std: float
     hold_end: bool = False
+    forgetting_time: float = 0.0
 
 
 def plane_task(scenario, station=None) -> PlaneTask:
@@ -84,7 +87,8 @@ def plane_task(scenario, station=None) -> PlaneTask:
     return PlaneTask(start, [0.0, 0.0, approach_speed(scenario)],
                      (R_AW @ [0.0, 0.0, 1.0]).tolist(), u.settle_time,
                      (R_AW @ slide_heading(u)).tolist(), u.slide_distance, u.slide_speed,
-                     t.min_slide_speed, t.min_slide, u.max_normal_std, hold_end=True)
+                     t.min_slide_speed, t.min_slide, u.max_normal_std, hold_end=True,
+                     forgetting_time=u.forgetting_time)
 
 
 def make_plane_estimator(scenario, offset=0.0, task=None):
@@ -95,7 +99,8 @@ def make_plane_estimator(scenario, offset=0.0, task=None):
     return PlaneImpedanceEstimator(
         period=e.period, z0=e.z0, initial_normal=t.initial_normal,
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
-        max_normal_std=math.radians(t.max_normal_std), delta1=e.delta1, delta2=e.delta2,
+        max_normal_std=math.radians(t.max_normal_std), forgetting_time=t.forgetting_time,
+        delta1=e.delta1, delta2=e.delta2,
         epsilon=e.epsilon, max_iterations=e.max_iterations,
         min_position_excitation=e.min_position_excitation,
         min_velocity_excitation=e.min_velocity_excitation,
@@ -185,19 +190,41 @@ def add_plane_loop(builder: DiagramBuilder, scenario, station, offset=0.0,
     return ContactLoop(estimator, controller, reference, desired_force, stop)
 
 
+def curved(station) -> bool:
+    """Whether a UR10 station presses a cylinder with a ball probe, whose
+    true normal under the probe turns (add_ur10_truth_signals)."""
+    return getattr(station, "cylinder_axis", None) is not None and \
+        getattr(station, "p_probe_ball", None) is not None
+
+
+def ur10_plane_logged(station) -> dict:
+    """UR10_PLANE_LOGGED for `station`: on a cylinder pressed with a ball
+    probe its contact_normal_world is the CylinderNormal's output."""
+    if curved(station):
+        return {**UR10_PLANE_LOGGED, "contact_normal_world": ("contact_normal", "normal")}
+    return UR10_PLANE_LOGGED
+
+
 def add_ur10_truth_signals(builder: DiagramBuilder, station, estimator) -> None:
     """The systems UR10_PLANE_LOGGED reads beside a UR10 plane loop: the
     contact force on the probe from the plant's contact results
-    ("contact_force", world), the plate's normal ("contact_normal", world,
-    the station's truth) and the estimated normal turned from the task frame
-    to world ("surface_normal_world"). None of them feeds the loop."""
+    ("contact_force", world), the surface's normal ("contact_normal", world:
+    the plate's, the station's truth; on a cylinder pressed with a ball probe
+    the cylinder's normal through the ball's centre, CylinderNormal, from the
+    geometry) and the estimated normal turned from the task frame to world
+    ("surface_normal_world"). None of them feeds the loop."""
     from diagrams.ur10_station import R_AW
     force = builder.AddNamedSystem("contact_force", ContactForceOnBody(
         station.plant, station.probe))
     builder.Connect(station.GetOutputPort("contact_results"),
                     force.GetInputPort("contact_results"))
-    builder.AddNamedSystem("contact_normal", ConstantVectorSource(
-        np.asarray(station.truth["normal"], float)))
+    if curved(station):
+        normal = builder.AddNamedSystem("contact_normal", CylinderNormal(
+            station.plant, station.probe, station.p_probe_ball, *station.cylinder_axis))
+        builder.Connect(station.GetOutputPort("body_poses"), normal.GetInputPort("body_poses"))
+    else:
+        builder.AddNamedSystem("contact_normal", ConstantVectorSource(
+            np.asarray(station.truth["normal"], float)))
     world = builder.AddNamedSystem("surface_normal_world", MatrixGain(R_AW.T))
     builder.Connect(estimator.GetOutputPort("surface_normal"), world.get_input_port())
 
@@ -252,6 +279,74 @@ def plane_truth(scenario) -> dict:
             "normal": n.tolist()}
 
 
+def turning_normal(logs) -> bool:
+    """Whether a UR10 plane run's true normal under the probe changes over
+    the run (a curved surface: contact_normal_world from CylinderNormal)."""
+    normals = logs.get("contact_normal_world")
+    return normals is not None and len(normals) > 0 and bool(np.ptp(normals, axis=0).max() > 0)
+
+
+def true_normal_force(logs, truth) -> np.ndarray:
+    """The true normal force on the probe at every sample of a UR10 plane
+    run: the contact force along the true normal, the station's (a plate's)
+    or, on a curved surface, the sample's contact_normal_world."""
+    if turning_normal(logs):
+        return np.sum(logs["contact_force_world"] * logs["contact_normal_world"], axis=1)
+    return logs["contact_force_world"] @ np.asarray(truth["normal"], float)
+
+
+def angle_deg(a, b) -> np.ndarray:
+    """The angle between unit vectors (rows of a and b), degrees."""
+    return np.degrees(np.arccos(np.minimum(1.0, np.abs(np.sum(np.atleast_2d(a) * np.atleast_2d(b),
+                                                               axis=1)))))
+
+
+def curved_measures(scenario, logs, truth) -> dict:
+    """plane_measures on a curved surface (turning_normal), against the
+    true normal under the probe at each sample: its tilt and the estimate's
+    error at the run's end, the true normal force over the slide and the
+    contact losses as plane_measures, the angle the true normal turned
+    through over the slide ("normal_turn_deg"), the estimate's worst and mean
+    error over the slide ("slide_normal_error_max_deg", "..._mean_deg"),
+    the chord from the first contact point to the last ("slid_m") and k's
+    error against the truth's (secant) k."""
+    t = plane_task(scenario)
+    normals, estimated = logs["contact_normal_world"], logs["surface_normal_world"]
+    fn = true_normal_force(logs, truth)
+    fd = float(np.linalg.norm(scenario.controller.desired_force))
+    time, state = logs["time"], logs["state"]
+    error = angle_deg(estimated, normals)
+    out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, normals[-1][2])))),
+           "normal_error_deg": float(error[-1]),
+           "normal_std_deg": float(math.degrees(logs["surface_normal_std"][-1, 0])),
+           "k_error": float(logs["stiffness"][-1, 0] / truth["k"][0] - 1.0)}
+    touching = np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)
+    if touching.size == 0:
+        return {**out, "contact": False}
+    t_c = time[touching[0]]
+    start = t_c + t.settle_time
+    end = start + t.slide_distance / t.slide_speed
+    sliding = (time >= start + 0.2) & (time <= end)
+    whole = (time >= start) & (time <= end)
+    after = time >= t_c + 0.05
+    accepted = np.flatnonzero(logs["has_surface_normal"][:, 0] > 0.5)
+    out.update({
+        "contact": True, "contact_time_s": float(t_c),
+        "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
+        if sliding.any() else math.nan,
+        "slide_force_mean": float(np.mean(fn[sliding])) if sliding.any() else math.nan,
+        "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
+        "slid_m": float(np.linalg.norm(state[-1, :3] - state[touching[0], :3])),
+        "normal_accepted_after_s": float(time[accepted[0]] - t_c)
+        if accepted.size else math.nan,
+        "normal_turn_deg": float(angle_deg(normals[whole][0], normals[whole][-1])[0])
+        if whole.any() else math.nan,
+        "slide_normal_error_max_deg": float(np.max(error[whole])) if whole.any() else math.nan,
+        "slide_normal_error_mean_deg": float(np.mean(error[whole])) if whole.any()
+        else math.nan})
+    return out
+
+
 def plane_measures(scenario, logs, truth=None) -> dict:
     """The task's measures from a run's logs (diagrams.results.collect_logs,
     with PLANE_LOGGED, on the UR10 UR10_PLANE_LOGGED): the final normal's
@@ -262,7 +357,10 @@ def plane_measures(scenario, logs, truth=None) -> dict:
     normal force 0), the distance slid along the plane and the time the
     geometric normal was accepted after contact. On the UR10 the truth is
     the station's (`truth`: its "k" and "normal"), the true force the plant's
-    contact force on the probe and the normal the estimate in world."""
+    contact force on the probe and the normal the estimate in world; on a
+    curved surface (turning_normal) curved_measures."""
+    if scenario.station != "point_mass" and turning_normal(logs):
+        return curved_measures(scenario, logs, truth)
     t = plane_task(scenario)
     if scenario.station == "point_mass":
         truth = plane_truth(scenario)
@@ -368,7 +466,7 @@ def run_ur10_task(scenario, keep_logs=False) -> dict:
     measures = plane_measures(scenario, logs, station.truth)
     t = plane_task(scenario)
     fd = float(np.linalg.norm(scenario.controller.desired_force))
-    fn = logs["contact_force_world"] @ np.asarray(station.truth["normal"])
+    fn = true_normal_force(logs, station.truth)
     if measures["contact"]:
         start = measures["contact_time_s"] + t.settle_time
         sliding = (logs["time"] >= start) & (
@@ -400,6 +498,9 @@ def judge_plane(scenario, logs, summary) -> dict:
            "tilted_plane": plane_measures(scenario, logs, summary["truth"]),
            "estimate": {**summary["estimate"], "normal": world[-1].tolist(),
                         "normal_std": float(logs["surface_normal_std"][-1, 0])}}
+    if scenario.station != "point_mass" and turning_normal(logs):
+        out["truth"] = {**summary["truth"],
+                        "normal": logs["contact_normal_world"][-1].tolist()}
     t = logs["time"]
     p = plane_task(scenario)
     start = out["tilted_plane"].get("contact_time_s", math.inf) + p.settle_time

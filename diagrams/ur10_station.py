@@ -16,14 +16,14 @@ for it with the same ports; the loop would not change. `true_force`,
 `contact_results` and `query_object` are the simulation's own."""
 
 import numpy as np
-from pydrake.geometry import Box, Mesh, ProximityProperties, RoleAssign
+from pydrake.geometry import Box, Cylinder, Mesh, ProximityProperties, RoleAssign, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.contact_loop import scenario_force_sensor
-from diagrams.hydroelastic_law import face_side, press_law
+from diagrams.hydroelastic_law import ball_press_law, face_side, press_law
 from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed, surface_rotation
 from models import model_file, offline_parser
 from systems.gravity_compensation import GravityCompensation
@@ -111,11 +111,19 @@ def press_law_of(plant, scene_graph, environment_body, tip_body):
     """The PressLaw (diagrams/hydroelastic_law.py) between the probe's flat
     pressing face (its only collision geometry: an open mesh of that face)
     and the environment's compliant body, pressed along z at its "surface"
-    frame."""
+    frame; with a ball-ended probe (its only collision geometry a sphere) the
+    BallPressLaw."""
     inspector = scene_graph.model_inspector()
     (env_id,) = plant.GetCollisionGeometriesForBody(environment_body)
     (tip_id,) = plant.GetCollisionGeometriesForBody(tip_body)
     face = inspector.GetShape(tip_id)
+    if isinstance(face, Sphere):
+        surface = plant.GetFrameByName("surface", environment_body.model_instance())
+        p_GS = inspector.GetPoseInFrame(env_id).inverse() @ \
+            surface.GetFixedPoseInBodyFrame().translation()
+        E = inspector.GetProximityProperties(env_id).GetProperty("hydroelastic",
+                                                                 "hydroelastic_modulus")
+        return ball_press_law(inspector.GetShape(env_id), p_GS, E, face.radius())
     if not isinstance(face, Mesh):
         raise ValueError("the truth needs a probe whose collision geometry is its flat "
                          "pressing face, a mesh")
@@ -225,8 +233,10 @@ class Ur10Station(Diagram):
     The environment's "surface" frame is welded at ur10.surface_position,
     turned by ur10.surface_rpy_deg about that point, and the arm starts with
     the tool turned by the same rotation, so that the probe's flat face is
-    parallel to the surface. ur10.surface_friction, when set, becomes both
-    the environment's and the probe's Coulomb friction (so the contact's).
+    parallel to the surface; with ur10.probe_tip "ball" the tool is
+    models/tool_ball.sdf and starts vertical (the ball's force follows the
+    surface's normal). ur10.surface_friction, when set, becomes both the
+    environment's and the probe's Coulomb friction (so the contact's).
 
     .. pydrake_system::
 
@@ -242,6 +252,7 @@ class Ur10Station(Diagram):
         - arm_desired_state
         - contact_results
         - query_object
+        - body_poses
 
     Input port:
       velocity_command (3): the tool's speed in A (speedl's), sampled every
@@ -255,7 +266,8 @@ class Ur10Station(Diagram):
       true_force (3): the tared wrist force in A (what the sensor reads).
       arm_state (12): the arm's joint positions and velocities.
       arm_desired_state (12): the joint servo's setpoints.
-      contact_results, query_object: the plant's and the scene graph's.
+      contact_results, query_object, body_poses: the plant's and the scene
+        graph's.
 
     The samplers run at the control period from t = 0, on plant steps: the
     plant's step (an unrestricted update: its output ports are sampled)
@@ -278,8 +290,13 @@ class Ur10Station(Diagram):
     face's side, depth, H (box) or R (sphere), the press depth x_F, the
     tangent stiffness there and the tangent law's surface depth; with a
     turned surface or ur10.plane_loop also "normal", the surface's unit
-    normal in world, out of it); probe (the probe body); camera_target
-    (world point to frame: the surface under the tip).
+    normal in world, out of it, at the surface point); probe (the probe
+    body); camera_target (world point to frame: the surface under the tip);
+    cylinder_axis (a cylinder environment's axis in world, (point, unit
+    direction), else None) and p_probe_ball (a ball probe's centre on the
+    probe body, else None): with both, the true normal under the probe is
+    the cylinder's radius through the ball's centre
+    (systems/cylinder_normal.py).
     """
 
     def __init__(self, scenario, meshcat=None):
@@ -294,7 +311,8 @@ class Ur10Station(Diagram):
             discrete_contact_approximation=u.contact_approximation), builder)
         parser = offline_parser(plant)
         arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
-        tool = add_model(parser, model_file("tool"), "models/tool.sdf")
+        tool_name = "tool" if u.probe_tip == "flat" else "tool_ball"
+        tool = add_model(parser, model_file(tool_name), f"models/{tool_name}.sdf")
         env = add_model(parser, environment_file(u.environment_model),
                         "ur10.environment_model")
         if not plant.HasFrameNamed("surface", env):
@@ -333,9 +351,10 @@ class Ur10Station(Diagram):
         surface = np.asarray(u.surface_position, float)
         # The probe's flat face parallel to the surface (a rigid face meeting it
         # at an angle would touch on its rim, and Drake's hydroelastic force on a
-        # rigid face is along the face's own normal, not the surface's).
+        # rigid face is along the face's own normal, not the surface's); a ball
+        # probe stays vertical (its force follows the surface's normal).
         q0 = solve_start_configuration(plant, arm, tip, surface + [0.0, 0.0, u.start_gap],
-                                       R_turn=R_WS)
+                                       R_turn=R_WS if u.probe_tip == "flat" else None)
         plant.SetDefaultPositions(arm, q0)
         # The arm starts moving at the approach speed (as speedl does once it runs).
         context = plant.CreateDefaultContext()
@@ -410,6 +429,7 @@ class Ur10Station(Diagram):
         builder.ExportOutput(speedl.GetOutputPort("desired_state"), "arm_desired_state")
         builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
         builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
+        builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
         builder.BuildInto(self)
 
         self.plant, self.scene_graph, self.arm, self.tool = plant, scene_graph, arm, tool
@@ -420,15 +440,28 @@ class Ur10Station(Diagram):
         self.truth = {"k": [truth["k"]], "b": [truth["b"]],
                       "p_e": [float((R_AW @ surface)[2])],
                       "capacity": [truth["capacity"]],
-                      "law": {"shape": law.shape, "E": law.E, "A": law.A, "side": law.side,
-                              "depth": law.depth,
-                              ("H" if law.shape == "box" else "R"): law.size,
+                      "law": {**law.truth_fields(),
                               **{key: truth[key] for key in (
                                   "press_depth", "tangent", "tangent_surface_depth")}}}
         if tilted or u.plane_loop:  # the surface's unit normal (world, out of it)
             self.truth["normal"] = X_WS.rotation().matrix()[:, 2].tolist()
         self.probe = probe
         self.camera_target = surface.tolist()
+        # A cylinder's axis (world: a point, the unit direction), whose radius
+        # through the ball's centre is the true normal under a ball probe;
+        # and the ball's centre on the probe body. None otherwise.
+        self.cylinder_axis, self.p_probe_ball = None, None
+        inspector = scene_graph.model_inspector()
+        (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
+        if isinstance(inspector.GetShape(env_id), Cylinder):
+            env_surface = plant.GetFrameByName("surface", env)
+            X_WG = X_WS @ env_surface.GetFixedPoseInBodyFrame().inverse() @ \
+                inspector.GetPoseInFrame(env_id)
+            self.cylinder_axis = (X_WG.translation().tolist(),
+                                  X_WG.rotation().matrix()[:, 2].tolist())
+        if u.probe_tip == "ball":
+            self.p_probe_ball = plant.GetFrameByName("ball_centre", tool) \
+                .GetFixedPoseInBodyFrame().translation().tolist()
 
     def initialize(self, root_context: Context) -> None:
         """Set the arm's start velocities (qdot0) in a Context of any diagram

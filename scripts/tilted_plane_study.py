@@ -5,6 +5,7 @@ paper's axis-aligned one.
   python scripts/tilted_plane_study.py [--tilts 0 5 10 15 20 25 30] [--seeds 10] [--doc PAGE]
                                        [--figures DIR]
   python scripts/tilted_plane_study.py --ur10 [--tilts 0 10 20 30] [--ur10-figure PNG]
+  python scripts/tilted_plane_study.py --curved [--curved-figure PNG]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -22,6 +23,12 @@ then the normal's standard error against its error over sensor-noise seeds.
 With --ur10, runs `ur10_tilted_plate` instead (the UR10 against the
 hydroelastic plate pitched by each tilt, sliding downhill, uphill and across
 the slope) and prints its table (ur10_rows).
+
+With --curved, runs `ur10_curved_surface` (the UR10's ball probe across a
+compliant cylinder, the normal under it turning) with the estimator's
+forgetting time at the scenario's and at other values, and prints its table
+(curved_rows); --curved-figure also draws the scenario's run (curved_figure).
+With --doc the page carries that section too.
 """
 
 import argparse
@@ -122,6 +129,123 @@ UR10_HEADER = ("| tilt [deg] | heading [deg] | normal error | its std | k error 
                "worst (from the start) | worst (from +0.2 s) | mean | losses | slid | normal "
                "accepted after contact | stop |\n|---|---|---|---|---|---|---|---|---|---|---|"
                "---|")
+
+
+CURVED_SCENARIO = "ur10_curved_surface"
+# The estimator's forgetting times on the curved surface's table (s; 0: none).
+CURVED_FORGETTING = (0.2, 0.1, 0.5, 0.0)
+CURVED_FIGURE = "ur10_curved_surface.png"
+CURVED_HEADER = ("| forgetting time [s] | normal turned over the slide | normal error over the "
+                 "slide: worst, mean | at the end (its std) | normal accepted after contact | "
+                 "slide force worst (from the start) | worst (from +0.2 s) | mean | losses | "
+                 "slid (chord) | k at the end (truth's secant, tangent) | stop |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+
+def curved_rows(forgetting=CURVED_FORGETTING):
+    """One table row per forgetting time of ur10_curved_surface: the angle
+    the true normal turned through over the slide, the estimated normal's
+    error against the true one under the probe over the slide and at the
+    end, the true normal force's worst deviation over the slide (from its
+    start and from 0.2 s after it), its mean, the contact losses, the
+    distance slid, k at the end and whether the protective stop tripped."""
+    from diagrams.tilted_plane import run_ur10_task
+    out = []
+    for tau in forgetting:
+        s = load_scenario(CURVED_SCENARIO, f"{{ur10: {{forgetting_time: {tau!r}}}}}")
+        m = run_ur10_task(s, keep_logs=True)
+        law = m["truth"]["law"]
+        if not m["contact"]:
+            cells = [f"{tau:g}", "no contact"]
+        else:
+            k = m["logs"]["stiffness"][-1, 0]
+            cells = [f"{tau:g}", f"{m['normal_turn_deg']:.3g} deg",
+                     f"{m['slide_normal_error_max_deg']:.2g}, "
+                     f"{m['slide_normal_error_mean_deg']:.2g} deg",
+                     f"{m['normal_error_deg']:.2g} deg ({m['normal_std_deg']:.2g})",
+                     f"{m['normal_accepted_after_s']:.2f} s",
+                     f"{m['slide_force_max_error_from_start']:.2%}",
+                     f"{m['slide_force_max_error']:.2%}", f"{m['slide_force_mean']:.2f} N",
+                     f"{m['contact_losses']}", f"{1e3 * m['slid_m']:.1f} mm",
+                     f"{k:.4g} N/m ({m['truth']['k'][0]:.4g}, {law['tangent']:.4g})",
+                     "yes" if m["protective_stop"] else "no"]
+        print(" | ".join(cells), flush=True)
+        out.append(cells)
+    return out
+
+
+def curved_figure(path):
+    """The estimated normal's error against the true normal under the probe
+    and its standard error, the true normal's tilt, and the true normal and
+    tangential force on the probe, against time, on ur10_curved_surface."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from diagrams.tilted_plane import angle_deg, run_ur10_task, true_normal_force
+    s = load_scenario(CURVED_SCENARIO)
+    m = run_ur10_task(s, keep_logs=True)
+    logs = m["logs"]
+    t, normals, force = logs["time"], logs["contact_normal_world"], logs["contact_force_world"]
+    error = angle_deg(logs["surface_normal_world"], normals)
+    fn = true_normal_force(logs, m["truth"])
+    tangential = np.linalg.norm(force - fn[:, None] * normals, axis=1)
+    on = t >= m["contact_time_s"]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+    top.semilogy(t[on], np.maximum(error[on], 1e-3), label="estimated normal's error")
+    top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-3), "--",
+                 label="its standard error")
+    top.set_ylim(1e-2, 1e2)
+    top.set_ylabel("deg")
+    tilt = top.twinx()
+    tilt.plot(t[on], np.degrees(np.arctan2(normals[on, 0], normals[on, 2])), color="0.5",
+              lw=0.8, label="true normal's angle from world up (right)")
+    tilt.set_ylabel("true normal's angle [deg]")
+    top.legend(fontsize=7, loc="upper right")
+    tilt.legend(fontsize=7, loc="lower left")
+    u = s.ur10
+    top.set_title(f"UR10, ball probe across a compliant cylinder (R {m['truth']['law']['R']:g} m, "
+                  f"r {m['truth']['law']['r']:g} m), mu {u.surface_friction:g}, forgetting "
+                  f"{u.forgetting_time:g} s", fontsize=9)
+    fd = float(np.linalg.norm(s.controller.desired_force))
+    bottom.plot(t[on], fn[on], label="true normal force")
+    bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
+    for level, style in ((fd, ":"), (0.9 * fd, "--"), (1.1 * fd, "--")):
+        bottom.axhline(level, color="k", lw=0.6, ls=style)
+    start = m["contact_time_s"] + u.settle_time
+    for x in (start, start + u.slide_distance / u.slide_speed):
+        top.axvline(x, color="0.6", lw=0.6)
+        bottom.axvline(x, color="0.6", lw=0.6)
+    bottom.set_xlabel("t [s] (grey: the slide; dashed: F_d +- 10 %)")
+    bottom.set_ylabel("N")
+    bottom.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def curved_section(table, figure_path, doc):
+    """The page's section on ur10_curved_surface (lines)."""
+    s = load_scenario(CURVED_SCENARIO)
+    u = s.ur10
+    return [
+        "", "## The UR10 across a curved surface", "",
+        f"`{CURVED_SCENARIO}` (docs/design.md, \"A curved surface\"): the ball-ended probe "
+        f"(models/tool_ball.sdf) across a compliant horizontal cylinder "
+        f"(models/compliant_cylinder.sdf), mu {u.surface_friction:g}, F_d = "
+        f"{max(s.controller.desired_force):g} N; after the press ({u.settle_time:g} s) a "
+        f"{1e3 * u.slide_distance:g} mm slide at {u.slide_speed:g} m/s across the axis, over "
+        "the top; the scenario's sensor. The normal's error is against the true normal under "
+        "the probe (the cylinder's radius through the ball's centre) at each sample; the "
+        "slide force: the true normal force's worst deviation from F_d over the slide from "
+        "its start, and from 0.2 s after it; losses: contact losses after the first contact; "
+        "stop: the protective stop tripped. The forgetting time: the estimator's moments' "
+        f"(the scenario's {u.forgetting_time:g} s; 0: none).", "", CURVED_HEADER,
+        *("| " + " | ".join(r) + " |" for r in table),
+        "", "The normal's error and the true force's components against time on the curved "
+        "surface:", "",
+        f"![UR10 curved surface]({os.path.relpath(figure_path, Path(doc).parent)})"]
 
 
 def ur10_figure(path, tilts=(15.0, 30.0)):
@@ -243,6 +367,11 @@ def main(argv=None):
                         f"{', '.join(f'{h:g}' for h in UR10_HEADINGS)} deg: print its table")
     parser.add_argument("--ur10-figure", metavar="PNG",
                         help="with --ur10, also draw the 15 and 30 deg runs (ur10_figure)")
+    parser.add_argument("--curved", action="store_true",
+                        help=f"only {CURVED_SCENARIO} at the forgetting times "
+                        f"{', '.join(f'{f:g}' for f in CURVED_FORGETTING)} s: print its table")
+    parser.add_argument("--curved-figure", metavar="PNG",
+                        help="with --curved, also draw the scenario's run (curved_figure)")
     parser.add_argument("--figures", default="docs/figures",
                         help="where the page's figures go (with --doc)")
     parser.add_argument("--ur10-tilts", type=float, nargs="*", default=list(UR10_TILTS),
@@ -250,6 +379,13 @@ def main(argv=None):
                         "UR10 section)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
+    if args.curved:
+        table = curved_rows()
+        print(CURVED_HEADER)
+        print("\n".join("| " + " | ".join(r) + " |" for r in table))
+        if args.curved_figure:
+            curved_figure(args.curved_figure)
+        return 0
     if args.ur10:
         table = ur10_rows(args.tilts)
         print(UR10_HEADER)
@@ -269,6 +405,9 @@ def main(argv=None):
     ur10_table = ur10_rows(args.ur10_tilts) if args.doc and args.ur10_tilts else []
     if ur10_table:
         ur10_figure(Path(args.figures) / UR10_FIGURE)
+    curved_table = curved_rows() if args.doc else []
+    if curved_table:
+        curved_figure(Path(args.figures) / CURVED_FIGURE)
     if args.doc:
         s = load_scenario(SCENARIO)
         t = s.tilted_plane
@@ -333,6 +472,8 @@ def main(argv=None):
             lines += ["", "The normal's error and the true force's components against time "
                       "on the UR10, downhill, at 15 and 30 deg:", "",
                       f"![UR10 tilted plate]({os.path.relpath(Path(args.figures) / UR10_FIGURE, Path(args.doc).parent)})"]
+        if curved_table:
+            lines += curved_section(curved_table, Path(args.figures) / CURVED_FIGURE, args.doc)
         Path(args.doc).write_text("\n".join(lines) + "\n")
     return 0
 

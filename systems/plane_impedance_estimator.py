@@ -26,6 +26,13 @@ Wolfe search on the least-squares cost): its statistics are the second
 moments of [F, p, v] over the contact samples projected on the normal, so a
 new normal re-projects all the data at once. Everything is a function of
 those moments and of the sum of u u': O(1) per sample.
+
+With forgetting_time tau > 0 the moments and the sum of u u' are weighted
+exponentially, each sample by lambda^age, lambda = exp(-period / tau), so
+that the fit follows a surface whose normal turns (a curved one) over the
+last tau or so: a plane fitted to the contact points of the last tau
+(docs/design.md, "A curved surface"). tau = 0 weighs the whole contact
+equally (one plane).
 """
 
 import math
@@ -147,7 +154,9 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
     test is not run: one plane): initial_normal; min_slide_speed (m/s), the
     speed from which a sample gives a coplanarity row; min_slide (m), the
     spread of the contact points needed, and the weight l of the rows;
-    max_normal_std (rad).
+    max_normal_std (rad); forgetting_time (s): the time constant tau of the
+    moments' exponential forgetting (0: none). With it the counts are the
+    weights' sums (at most 1 / (1 - lambda), about tau / period).
 
     Discrete state groups beyond BfgsImpedanceEstimator's: 7, the plane
     statistics (this module's _PLANE_SIZE entries: the moments of [F, p, v],
@@ -156,9 +165,14 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
     """
 
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
-                 min_slide=5e-4, max_normal_std=math.radians(0.2), **bfgs):
+                 min_slide=5e-4, max_normal_std=math.radians(0.2), forgetting_time=0.0,
+                 **bfgs):
         bfgs.pop("mode", None)
         super().__init__(period, z0, mode="cumulative", **bfgs)
+        if not forgetting_time >= 0:
+            raise ValueError("forgetting_time must be >= 0")
+        # Each sample's weight decays by lambda per period (1.0: none).
+        self.forgetting = math.exp(-period / forgetting_time) if forgetting_time > 0 else 1.0
         n0 = np.asarray(initial_normal, float)
         if not (n0.shape == (3,) and np.linalg.norm(n0) > 0):
             raise ValueError("initial_normal must be a nonzero 3-vector")
@@ -207,12 +221,21 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         cnt = discrete_state.value(self._counters).tolist()
         h = discrete_state.value(self._inverse_hessian).tolist()
         y = np.array(f + x)  # [F, p, v]
-        # Welford on [F, p, v].
-        n = plane[_N] + 1.0
-        mean = plane[_MEAN]
-        dev = y - mean
-        mean = mean + dev / n
-        m2 = plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
+        lam = self.forgetting
+        if lam == 1.0:  # Welford on [F, p, v].
+            n = plane[_N] + 1.0
+            mean = plane[_MEAN]
+            dev = y - mean
+            mean = mean + dev / n
+            m2 = plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
+        else:  # weighted: W+ = lam W + 1, M2+ = lam M2 + dev (y - mean+)'
+            n = lam * plane[_N] + 1.0
+            mean = plane[_MEAN]
+            dev = y - mean
+            mean = mean + dev / n
+            m2 = lam * plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
+            plane[_NU] *= lam
+            plane[_CU] *= lam
         plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
         cnt[_CONTACT_SAMPLES.start] = n
         p = y[3:6]

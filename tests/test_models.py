@@ -108,6 +108,8 @@ def ur10():
     ("aluminium_plate", ["surface"]),
     ("balloon", ["surface"]),
     ("balloon_box", ["surface"]),
+    ("tool_ball", ["sensor_frame", "tip", "ball_centre"]),
+    ("compliant_cylinder", ["surface"]),
 ])
 def test_each_model_parses_and_is_left_free(name, frames):
     _, plant, _, (instance,) = make_plant(name)
@@ -123,7 +125,7 @@ def test_each_model_parses_and_is_left_free(name, frames):
 
 
 @pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon",
-                                  "balloon_box"])
+                                  "balloon_box", "tool_ball", "compliant_cylinder"])
 def test_model_files_need_nothing_from_outside(name):
     text = (MODELS / f"{name}.sdf").read_text()
     for forbidden in ("package://", "model://", "http", "<include", "file://"):
@@ -137,7 +139,7 @@ def test_model_files_need_nothing_from_outside(name):
 
 
 @pytest.mark.parametrize("name", ["ur10", "tool", "aluminium_plate", "balloon",
-                                  "balloon_box"])
+                                  "balloon_box", "tool_ball", "compliant_cylinder"])
 def test_every_link_has_a_primitive_visual_and_valid_inertia(name):
     _, plant, scene_graph, (instance,) = make_plant(name)
     plant.Finalize()

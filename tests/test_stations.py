@@ -34,7 +34,7 @@ def test_ur10_station_ports():
     assert port_names(station) == (
         ["velocity_command"],
         ["measured_state", "measured_force", "contact", "true_force", "arm_state",
-         "arm_desired_state", "contact_results", "query_object"])
+         "arm_desired_state", "contact_results", "query_object", "body_poses"])
     assert {"plant", "scene_graph", "wrist_force", "tool_state", "force_sensor", "speedl",
             "gravity_compensation"} <= subsystem_names(station)
     assert station.GetOutputPort("arm_state").size() == 12

@@ -1,0 +1,169 @@
+"""The UR10's ball probe across a compliant cylinder (ur10_curved_surface):
+the new fields' checks, the ball's force law against Drake's pressure field,
+the cylinder's true normal, the estimator's forgetting, and a run meeting the
+normal-force target over the slide while the normal under the probe turns
+(the results' additions)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from diagrams.hydroelastic_law import BallPressLaw
+from diagrams.run import run
+from diagrams.scenario import ScenarioError, load_scenario
+from systems.cylinder_normal import cylinder_normal
+from systems.plane_impedance_estimator import PlaneImpedanceEstimator
+
+NAME = "ur10_curved_surface"
+
+
+@pytest.mark.parametrize("scenario, text, field", [
+    (NAME, "{ur10: {probe_tip: cone}}", "ur10.probe_tip"),
+    (NAME, "{ur10: {forgetting_time: 0.05}}", "ur10.forgetting_time"),  # < 10 periods
+    (NAME, "{ur10: {forgetting_time: -1.0}}", "ur10.forgetting_time"),
+    (NAME, "{ur10: {probe_tip: flat}}", "ur10.probe_tip"),  # a flat face on the cylinder
+    (NAME, "{ur10: {probe_face_side: 0.05}}", "ur10.probe_face_side"),
+    (NAME, "{ur10: {environment_model: balloon}}", "ur10.probe_tip"),
+    (NAME, "{ur10: {surface_rpy_deg: [0.0, -31.0, 0.0]}}", "ur10.surface_rpy_deg"),
+    ("ur10_aluminium_plate", "{ur10: {forgetting_time: 0.5}}", "ur10.forgetting_time"),
+])
+def test_the_curved_surface_fields_are_checked_and_named(scenario, text, field):
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(scenario, text)
+    message = str(info.value)
+    assert message.startswith(field), message
+    assert "\n" not in message
+
+
+def test_the_ball_probe_is_valid_on_the_plate_and_the_defaults_keep_the_flat_probe():
+    s = load_scenario("ur10_tilted_plate")
+    assert s.ur10.probe_tip == "flat" and s.ur10.forgetting_time == 0.0
+    load_scenario("ur10_tilted_plate", "{ur10: {probe_tip: ball}}")
+
+
+def test_the_ball_law_on_a_flat_surface_is_the_caps_volume_and_the_cylinders_is_less():
+    E, H, r = 5e5, 0.3, 0.1
+    flat = BallPressLaw("ball_on_box", E, H, r, math.inf, r)
+    # The cylinder's integral with a radius far larger than the ball's is the flat law.
+    wide = BallPressLaw("ball_on_cylinder", E, H, r, 1e6, r)
+    cylinder = BallPressLaw("ball_on_cylinder", E, H, r, 0.3, r)
+    for x in (0.002, 0.01, 0.02):
+        assert flat.force(x) == pytest.approx(E / H * math.pi * x * x * (r - x / 3))
+        assert wide.force(x) == pytest.approx(flat.force(x), rel=1e-4)
+        assert wide.stiffness(x) == pytest.approx(flat.stiffness(x), rel=1e-4)
+        assert cylinder.force(x) < flat.force(x)
+        # F' is the derivative of F.
+        h = 1e-6
+        assert cylinder.stiffness(x) == pytest.approx(
+            (cylinder.force(x + h) - cylinder.force(x - h)) / (2 * h), rel=1e-3)
+
+
+def test_drakes_pressure_on_the_ball_follows_the_law_and_the_cylinders_normal():
+    """The pressure integrated over Drake's contact surface between the
+    models' ball and cylinder (no contact solver): the law's force within 2 %
+    at the press and along the cylinder's radius through the ball's centre
+    within 0.05 deg, wherever on the cylinder."""
+    from pydrake.geometry import HydroelasticContactRepresentation
+    from pydrake.math import RigidTransform
+    from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+    from pydrake.systems.framework import DiagramBuilder
+
+    from diagrams.ur10_station import press_law_of
+    from models import model_file, offline_parser
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+        time_step=1e-3, contact_model="hydroelastic"), builder)
+    parser = offline_parser(plant)
+    tool = parser.AddModels(model_file("tool_ball"))[0]
+    drum = parser.AddModels(model_file("compliant_cylinder"))[0]
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("cylinder", drum))
+    probe = plant.GetBodyByName("probe", tool)
+    plant.Finalize()
+    law = press_law_of(plant, scene_graph, plant.GetBodyByName("cylinder", drum), probe)
+    assert law.shape == "ball_on_cylinder" and law.surface_radius == 0.3
+    diagram = builder.Build()
+    context = plant.GetMyMutableContextFromRoot(diagram.CreateDefaultContext())
+    (ball,) = plant.GetCollisionGeometriesForBody(probe)
+    p_PC = plant.GetFrameByName("ball_centre", tool).GetFixedPoseInBodyFrame().translation()
+    x = law.depth_at(50.0)
+    for angle in (0.0, 3.0, 10.0, 20.0):
+        n = np.array([math.sin(math.radians(angle)), 0.0, math.cos(math.radians(angle))])
+        centre = (0.3 + law.ball_radius - x) * n
+        # The tool floats by its sensor body; the probe is 30 mm along its axis.
+        plant.SetFreeBodyPose(context, plant.GetBodyByName("sensor", tool),
+                              RigidTransform(centre - p_PC - [0.0, 0.0, 0.03]))
+        query = plant.get_geometry_query_input_port().Eval(context)
+        force = np.zeros(3)
+        for surface in query.ComputeContactSurfaces(HydroelasticContactRepresentation.kPolygon):
+            mesh, pressure = surface.poly_mesh_W(), surface.poly_e_MN()
+            sign = 1.0 if surface.id_M() == ball else -1.0  # the normal points into M
+            for f in range(mesh.num_faces()):
+                force += sign * mesh.area(f) * pressure.EvaluateCartesian(
+                    f, mesh.element_centroid(f)) * mesh.face_normal(f)
+        assert np.linalg.norm(force) == pytest.approx(50.0, rel=0.02), angle
+        assert math.degrees(math.acos(force @ n / np.linalg.norm(force))) < 0.05, angle
+
+
+def test_the_cylinders_normal_is_its_radius_through_the_point():
+    n = cylinder_normal([0.3, 5.0, 0.4], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    assert n == pytest.approx([0.6, 0.0, 0.8])
+
+
+def test_forgetting_bounds_the_estimators_weights_and_none_is_the_default():
+    assert PlaneImpedanceEstimator(period=0.01, z0=[1000.0, 0.0]).forgetting == 1.0
+    estimator = PlaneImpedanceEstimator(period=0.01, z0=[1000.0, 0.0], forgetting_time=0.2)
+    assert estimator.forgetting == pytest.approx(math.exp(-0.05))
+    with pytest.raises(ValueError):
+        PlaneImpedanceEstimator(period=0.01, z0=[1000.0, 0.0], forgetting_time=-1.0)
+
+
+@pytest.fixture(scope="module")
+def curved_run(tmp_path_factory):
+    """ur10_curved_surface until just past the slide's end."""
+    out = tmp_path_factory.mktemp(NAME)
+    s = load_scenario(NAME, "{simulation_duration: 6.5}")
+    summary = run(s, NAME, out_dir=out, progress=None)
+    return s, summary, json.loads((out / "summary.json").read_text()), \
+        dict(np.load(out / "log.npz"))
+
+
+def test_the_normal_force_stays_within_10_percent_over_the_whole_slide(curved_run):
+    s, summary, _, logs = curved_run
+    m = summary["tilted_plane"]
+    assert logs["protective_stop"][0] == 0.0
+    assert m["normal_turn_deg"] > 10.0  # the normal under the probe turns
+    start, end = summary["slide_time_s"]
+    assert end - start == pytest.approx(s.ur10.slide_distance / s.ur10.slide_speed)
+    sliding = (logs["time"] >= start) & (logs["time"] <= end)
+    assert sliding.sum() > 400
+    fn = np.sum(logs["contact_force_world"] * logs["contact_normal_world"], axis=1)
+    assert np.max(np.abs(fn[sliding] / 50.0 - 1.0)) < 0.10
+    first = np.flatnonzero(fn > 0)[0]
+    assert np.all(fn[first:] > 0) and m["contact_losses"] == 0  # no contact loss
+    # The estimate tracks the turning normal over the slide.
+    assert m["slide_normal_error_max_deg"] < 3.0
+    assert m["slide_normal_error_mean_deg"] < 2.0
+    assert m["slid_m"] == pytest.approx(0.10, abs=5e-3)
+
+
+def test_the_results_carry_the_turning_normal(curved_run):
+    s, summary, written, logs = curved_run
+    samples = len(logs["time"])
+    for key in ("contact_force_world", "contact_normal_world", "surface_normal_world",
+                "surface_normal", "surface_normal_std", "has_surface_normal"):
+        assert logs[key].shape[0] == samples, key
+    normals = logs["contact_normal_world"]
+    assert np.linalg.norm(normals, axis=1) == pytest.approx(np.ones(samples))
+    # The truth's normal is the one under the probe at the run's end.
+    assert written["truth"]["normal"] == pytest.approx(normals[-1].tolist())
+    assert np.linalg.norm(written["estimate"]["normal"]) == pytest.approx(1.0)
+    assert written["truth"]["law"]["shape"] == "ball_on_cylinder"
+    assert written["truth"]["k"][0] == pytest.approx(
+        50.0 / written["truth"]["law"]["press_depth"])
+    # Before the slide the probe sits 7.5 deg before the top; after it, past the top.
+    start, end = written["slide_time_s"]
+    tilt = np.degrees(np.arctan2(normals[:, 0], normals[:, 2]))
+    assert tilt[np.searchsorted(logs["time"], start)] < -5.0
+    assert tilt[-1] > 5.0
