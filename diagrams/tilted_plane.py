@@ -326,19 +326,10 @@ def curved_measures(scenario, logs, truth) -> dict:
     t_c = time[touching[0]]
     start = t_c + t.settle_time
     end = start + t.slide_distance / t.slide_speed
-    sliding = (time >= start + 0.2) & (time <= end)
     whole = (time >= start) & (time <= end)
-    after = time >= t_c + 0.05
-    accepted = np.flatnonzero(logs["has_surface_normal"][:, 0] > 0.5)
     out.update({
-        "contact": True, "contact_time_s": float(t_c),
-        "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
-        if sliding.any() else math.nan,
-        "slide_force_mean": float(np.mean(fn[sliding])) if sliding.any() else math.nan,
-        "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
+        **_slide_measures(time, fn, fd, t_c, start, end, logs["has_surface_normal"]),
         "slid_m": float(np.linalg.norm(state[-1, :3] - state[touching[0], :3])),
-        "normal_accepted_after_s": float(time[accepted[0]] - t_c)
-        if accepted.size else math.nan,
         "normal_turn_deg": float(angle_deg(normals[whole][0], normals[whole][-1])[0])
         if whole.any() else math.nan,
         "slide_normal_error_max_deg": float(np.max(error[whole])) if whole.any() else math.nan,
@@ -386,22 +377,32 @@ def plane_measures(scenario, logs, truth=None) -> dict:
         return {**out, "contact": False}
     n = n_frame
     t_c = time[touching[0]]
-    begin = t_c + t.settle_time + 0.2
-    end = t_c + t.settle_time + t.slide_distance / t.slide_speed
-    sliding = (time >= begin) & (time <= end)
-    after = time >= time[touching[0]] + 0.05
-    accepted = np.flatnonzero(logs["has_surface_normal"][:, 0] > 0.5)
+    start = t_c + t.settle_time
+    end = start + t.slide_distance / t.slide_speed
+    moved = state[-1, :3] - state[touching[0], :3]
     out.update({
+        **_slide_measures(time, fn, fd, t_c, start, end, logs["has_surface_normal"]),
+        "slid_m": float(np.linalg.norm(moved - n * (n @ moved)))})
+    return out
+
+
+def _slide_measures(time, fn, fd, t_c, start, end, has_surface_normal) -> dict:
+    """The measures every plane task shares, from the first contact at t_c
+    and the slide [start, end]: the true normal force fn's worst relative
+    deviation from fd and its mean from start + 0.2 s to end, the contact
+    losses (fn to 0) from t_c + 0.05 s, when the geometric normal was
+    accepted after t_c."""
+    sliding = (time >= start + 0.2) & (time <= end)
+    after = time >= t_c + 0.05
+    accepted = np.flatnonzero(has_surface_normal[:, 0] > 0.5)
+    return {
         "contact": True, "contact_time_s": float(t_c),
         "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
         if sliding.any() else math.nan,
         "slide_force_mean": float(np.mean(fn[sliding])) if sliding.any() else math.nan,
         "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
-        "slid_m": float(np.linalg.norm((state[-1, :3] - state[touching[0], :3])
-                                       - n * (n @ (state[-1, :3] - state[touching[0], :3])))),
         "normal_accepted_after_s": float(time[accepted[0]] - t_c)
-        if accepted.size else math.nan})
-    return out
+        if accepted.size else math.nan}
 
 
 def _simulate(builder, station, loop, logged, scenario):

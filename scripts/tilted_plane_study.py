@@ -38,11 +38,13 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.scenario import load_scenario  # noqa: E402
-from diagrams.tilted_plane import plane_truth, run_paper_loop, run_task  # noqa: E402
+from diagrams.tilted_plane import angle_deg, plane_truth, run_paper_loop, run_task  # noqa: E402,E501
 
 SCENARIO = "point_mass_tilted_plane"
 UP = [0.0, 0.0, 1.0]
@@ -174,6 +176,34 @@ def curved_rows(forgetting=CURVED_FORGETTING):
     return out
 
 
+def _plot_case(top, bottom, t, error, std, normal_force, tangential, fd, slide, title,
+               band=None, floor=1e-6):
+    """One case's column: the estimated normal's error and its standard error
+    (deg, log scale) on `top`, the true normal and tangential force on
+    `bottom` (F_d dotted, F_d +- band dashed), the slide [start, end] in grey."""
+    top.semilogy(t, np.maximum(error, floor), label="estimated normal's error")
+    top.semilogy(t, np.maximum(std, floor), "--", label="its standard error")
+    top.set_ylabel("deg")
+    top.set_title(title, fontsize=9)
+    bottom.plot(t, normal_force, label="true normal force")
+    bottom.plot(t, tangential, label="true tangential (friction) force")
+    bottom.axhline(fd, color="k", lw=0.6, ls=":", label="F_d")
+    for level in ((1.0 - band) * fd, (1.0 + band) * fd) if band else ():
+        bottom.axhline(level, color="k", lw=0.6, ls="--")
+    for x in slide:
+        top.axvline(x, color="0.6", lw=0.6)
+        bottom.axvline(x, color="0.6", lw=0.6)
+    bottom.set_xlabel("t [s] (grey: the slide" + (f"; dashed: F_d +- {band:.0%})" if band
+                                                  else ")"))
+    bottom.set_ylabel("N")
+    bottom.legend(fontsize=7)
+
+
+def _slide(m, settle_time, distance, speed):
+    start = m["contact_time_s"] + settle_time
+    return start, start + distance / speed
+
+
 def curved_figure(path):
     """The estimated normal's error against the true normal under the probe
     and its standard error, the true normal's tilt, and the true normal and
@@ -181,9 +211,8 @@ def curved_figure(path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
-    from diagrams.tilted_plane import angle_deg, run_ur10_task, true_normal_force
+    from diagrams.tilted_plane import run_ur10_task, true_normal_force
     s = load_scenario(CURVED_SCENARIO)
     m = run_ur10_task(s, keep_logs=True)
     logs = m["logs"]
@@ -193,33 +222,20 @@ def curved_figure(path):
     tangential = np.linalg.norm(force - fn[:, None] * normals, axis=1)
     on = t >= m["contact_time_s"]
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
-    top.semilogy(t[on], np.maximum(error[on], 1e-3), label="estimated normal's error")
-    top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-3), "--",
-                 label="its standard error")
+    u = s.ur10
+    _plot_case(top, bottom, t[on], error[on], np.degrees(logs["surface_normal_std"][on, 0]),
+               fn[on], tangential[on], float(np.linalg.norm(s.controller.desired_force)),
+               _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
+               f"UR10, ball probe across a compliant cylinder (R {m['truth']['law']['R']:g} m, "
+               f"r {m['truth']['law']['r']:g} m), mu {u.surface_friction:g}, forgetting "
+               f"{u.forgetting_time:g} s", band=0.1, floor=1e-3)
     top.set_ylim(1e-2, 1e2)
-    top.set_ylabel("deg")
     tilt = top.twinx()
     tilt.plot(t[on], np.degrees(np.arctan2(normals[on, 0], normals[on, 2])), color="0.5",
               lw=0.8, label="true normal's angle from world up (right)")
     tilt.set_ylabel("true normal's angle [deg]")
     top.legend(fontsize=7, loc="upper right")
     tilt.legend(fontsize=7, loc="lower left")
-    u = s.ur10
-    top.set_title(f"UR10, ball probe across a compliant cylinder (R {m['truth']['law']['R']:g} m, "
-                  f"r {m['truth']['law']['r']:g} m), mu {u.surface_friction:g}, forgetting "
-                  f"{u.forgetting_time:g} s", fontsize=9)
-    fd = float(np.linalg.norm(s.controller.desired_force))
-    bottom.plot(t[on], fn[on], label="true normal force")
-    bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
-    for level, style in ((fd, ":"), (0.9 * fd, "--"), (1.1 * fd, "--")):
-        bottom.axhline(level, color="k", lw=0.6, ls=style)
-    start = m["contact_time_s"] + u.settle_time
-    for x in (start, start + u.slide_distance / u.slide_speed):
-        top.axvline(x, color="0.6", lw=0.6)
-        bottom.axvline(x, color="0.6", lw=0.6)
-    bottom.set_xlabel("t [s] (grey: the slide; dashed: F_d +- 10 %)")
-    bottom.set_ylabel("N")
-    bottom.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -255,41 +271,27 @@ def ur10_figure(path, tilts=(15.0, 30.0)):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
-    from diagrams.tilted_plane import run_ur10_task
-    fig, axes = plt.subplots(2, len(tilts), figsize=(5.5 * len(tilts), 6), sharex="col")
+    from diagrams.tilted_plane import run_ur10_task, true_normal_force
+    fig, axes = plt.subplots(2, len(tilts), figsize=(5.5 * len(tilts), 6), sharex="col",
+                             squeeze=False)
     for j, tilt in enumerate(tilts):
         s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, 0.0]}}}}")
         m = run_ur10_task(s, keep_logs=True)
-        logs, n = m["logs"], np.asarray(m["truth"]["normal"])
-        t = logs["time"]
-        error = np.degrees(np.arccos(np.minimum(1.0, np.abs(logs["surface_normal_world"] @ n))))
-        force = logs["contact_force_world"]
-        fn = force @ n
-        tangential = np.linalg.norm(force - fn[:, None] * n, axis=1)
-        on = t >= m["contact_time_s"]
+        logs = m["logs"]
+        n = np.asarray(m["truth"]["normal"])
+        fn = true_normal_force(logs, m["truth"])
+        on = logs["time"] >= m["contact_time_s"]
         top, bottom = axes[0, j], axes[1, j]
-        top.semilogy(t[on], np.maximum(error[on], 1e-6), label="estimated normal's error")
-        top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-6),
-                     "--", label="its standard error")
+        u = s.ur10
+        _plot_case(top, bottom, logs["time"][on], angle_deg(logs["surface_normal_world"], n)[on],
+                   np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
+                   np.linalg.norm(logs["contact_force_world"] - fn[:, None] * n, axis=1)[on],
+                   float(np.linalg.norm(s.controller.desired_force)),
+                   _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
+                   f"UR10, plate pitched {tilt:g} deg, mu {u.surface_friction:g}", band=0.05)
         top.axhline(1.0, color="r", lw=0.8, label="1 deg")
-        top.set_ylabel("deg")
-        top.set_title(f"UR10, plate pitched {tilt:g} deg, mu {s.ur10.surface_friction:g}",
-                      fontsize=9)
         top.legend(fontsize=7)
-        fd = float(np.linalg.norm(s.controller.desired_force))
-        bottom.plot(t[on], fn[on], label="true normal force")
-        bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
-        for level, style in ((fd, ":"), (0.95 * fd, "--"), (1.05 * fd, "--")):
-            bottom.axhline(level, color="k", lw=0.6, ls=style)
-        start = m["contact_time_s"] + s.ur10.settle_time
-        for x in (start, start + s.ur10.slide_distance / s.ur10.slide_speed):
-            top.axvline(x, color="0.6", lw=0.6)
-            bottom.axvline(x, color="0.6", lw=0.6)
-        bottom.set_xlabel("t [s] (grey: the slide; dashed: F_d +- 5 %)")
-        bottom.set_ylabel("N")
-        bottom.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -319,37 +321,24 @@ def figure(path, cases):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
-    fig, axes = plt.subplots(2, len(cases), figsize=(5.5 * len(cases), 6), sharex="col")
+    fig, axes = plt.subplots(2, len(cases), figsize=(5.5 * len(cases), 6), sharex="col",
+                             squeeze=False)
     for j, (label, text) in enumerate(cases):
         s = load_scenario(SCENARIO, text)
         m = run_task(s, keep_logs=True)
         logs, n = m["logs"], np.asarray(plane_truth(s)["normal"])
-        t = logs["time"]
-        error = np.degrees(np.arccos(np.minimum(1.0, np.abs(logs["surface_normal"] @ n))))
         force = logs["true_force"]
         fn = -(force @ n)
-        tangential = np.linalg.norm(force + fn[:, None] * n, axis=1)
-        on = t >= m["contact_time_s"]
+        on = logs["time"] >= m["contact_time_s"]
         top, bottom = axes[0, j], axes[1, j]
-        top.semilogy(t[on], np.maximum(error[on], 1e-6), label="estimated normal's error")
-        top.semilogy(t[on], np.maximum(np.degrees(logs["surface_normal_std"][on, 0]), 1e-6),
-                     "--", label="its standard error")
+        p = s.tilted_plane
+        _plot_case(top, bottom, logs["time"][on], angle_deg(logs["surface_normal"], n)[on],
+                   np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
+                   np.linalg.norm(force + fn[:, None] * n, axis=1)[on],
+                   float(np.linalg.norm(s.controller.desired_force)),
+                   _slide(m, p.settle_time, p.slide_distance, p.slide_speed), label)
         top.axhline(1.0, color="r", lw=0.8, label="1 deg")
-        top.set_ylabel("deg")
-        top.set_title(label, fontsize=9)
         top.legend(fontsize=7)
-        fd = float(np.linalg.norm(s.controller.desired_force))
-        bottom.plot(t[on], fn[on], label="true normal force")
-        bottom.plot(t[on], tangential[on], label="true tangential (friction) force")
-        bottom.axhline(fd, color="k", lw=0.6, ls=":", label="F_d")
-        start = m["contact_time_s"] + s.tilted_plane.settle_time
-        for x in (start, start + s.tilted_plane.slide_distance / s.tilted_plane.slide_speed):
-            top.axvline(x, color="0.6", lw=0.6)
-            bottom.axvline(x, color="0.6", lw=0.6)
-        bottom.set_xlabel("t [s] (grey: the slide)")
-        bottom.set_ylabel("N")
-        bottom.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
