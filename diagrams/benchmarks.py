@@ -11,7 +11,6 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
-from diagrams.estimators import make_estimator
 from diagrams.run import simulate
 from systems.point_mass_plant import PointMassPlant
 from systems.thresholded_force_sensor import IdealThresholdedForceSensor
@@ -45,10 +44,12 @@ def loop_bounds(scenario, repeats=5):
 
 def estimator_update_cost(scenario, repeats=3):
     """Microseconds per estimator update on the contact samples of a run of
-    the scenario, the estimator alone with its inputs fixed sample by sample.
+    the scenario, the loop's estimator (on a plane task the plane estimator)
+    alone with its inputs fixed sample by sample.
     Returns the median and 90th percentile over updates (median of repeats)."""
-    _, logs, _ = simulate(scenario)
-    estimator = make_estimator(scenario.estimator)
+    loop, logs, _ = simulate(scenario)
+    # The loop's own estimator (on a plane task the plane estimator), alone.
+    estimator = loop.diagram.GetSubsystemByName("estimator")
     period = scenario.estimator.period
     step = max(1, int(round(period / scenario.log_period)))
     t = logs["time"][::step]

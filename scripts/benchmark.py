@@ -43,7 +43,8 @@ def page(results, scenarios, command, wall):
     """docs/speed.md from the benchmark's results."""
     lines = page_header("Speed", command, wall) + [
         "Real-time factor of each named scenario (median of the repeats), the estimator's "
-        "microseconds per 3-axis update (its ports fixed sample by sample from a run's log), "
+        "microseconds per 3-axis update (the loop's own estimator, on the plane tasks the plane "
+        "estimator, its ports fixed sample by sample from a run's log), "
         "two references for the machine's speed at that moment, and where a run's time goes "
         "(profiled own time per file). All from one run of the command: on a shared machine "
         "medians move by tens of percent within an hour, so compare ratios within one page.",
