@@ -62,10 +62,10 @@ class PlaneHybridController(LeafSystem):
     as HybridController does per axis; the tangential part P v[n+1] =
     P v[n] + T P (motion) / M (the fed-forward reading cancels P F). A reading
     that is not finite counts as F_d along e in contact, a component that is
-    not finite as zero in free motion. control_force and mode are then the sampled values. Discrete
-    state (period > 0): [F_c (3), mode (1), velocity command (3)], starting
-    at initial_velocity. Before the estimate has started (or with a p_fd that is not
-    finite) b_v is b_v_max; a reading that is not finite carries no force
+    not finite as zero in free motion. control_force and mode are then the
+    sampled values. Discrete state (period > 0): [F_c (3), mode (1),
+    velocity command (3)], starting at initial_velocity. Before the estimate
+    has started (or with a p_fd that is not finite) b_v is b_v_max; a reading that is not finite carries no force
     error and no feed-forward.
     Parameters (numbers, attributes): mass, kp1, kd (the motion and the
     tangential loop), kp2, bf, lam, bv_max (the force branch); period,
@@ -99,7 +99,7 @@ class PlaneHybridController(LeafSystem):
             for name, sl in (("control_force", slice(0, 3)), ("mode", slice(3, 4)),
                              ("velocity_command", slice(4, 7))):
                 self.DeclareVectorOutputPort(
-                    name, 3 if sl.stop - sl.start == 3 else 1,
+                    name, sl.stop - sl.start,
                     lambda c, o, sl=sl: o.set_value(c.get_discrete_state(0).value()[sl]),
                     prerequisites_of_calc=deps)
             return

@@ -222,20 +222,15 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         h = discrete_state.value(self._inverse_hessian).tolist()
         y = np.array(f + x)  # [F, p, v]
         lam = self.forgetting
-        if lam == 1.0:  # Welford on [F, p, v].
-            n = plane[_N] + 1.0
-            mean = plane[_MEAN]
-            dev = y - mean
-            mean = mean + dev / n
-            m2 = plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
-        else:  # weighted: W+ = lam W + 1, M2+ = lam M2 + dev (y - mean+)'
-            n = lam * plane[_N] + 1.0
-            mean = plane[_MEAN]
-            dev = y - mean
-            mean = mean + dev / n
-            m2 = lam * plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
-            plane[_NU] *= lam
-            plane[_CU] *= lam
+        # Welford on [F, p, v], weighted: W+ = lam W + 1, M2+ = lam M2 + dev (y - mean+)'
+        # (lam = 1: unweighted, and the products by lam are exact).
+        n = lam * plane[_N] + 1.0
+        mean = plane[_MEAN]
+        dev = y - mean
+        mean = mean + dev / n
+        m2 = lam * plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
+        plane[_NU] *= lam
+        plane[_CU] *= lam
         plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
         cnt[_CONTACT_SAMPLES.start] = n
         p = y[3:6]
