@@ -1,7 +1,10 @@
 # Named scenarios. Each is a Scenario (diagrams/scenario.py; the fields, units
 # and ranges in docs/scenarios.md); fields left out keep the schema's
 # defaults, and an entry with `base: NAME` starts from that scenario instead.
-# Override any field from the command line with --scenario_text, e.g.
+# The station, the environment, the task and the estimator are variants named
+# by a YAML tag (`!PointMass`, `!Surfaces`, `!Press`, `!BfgsCumulative`, ...);
+# an override without the tag keeps the variant it overrides. Override any
+# field from the command line with --scenario_text, e.g.
 # --scenario_text '{environment: {stiffness: [5e3, 5e3, 5e3]}}'.
 
 # Simulation 1 of Wang et al. (2021): a stiff environment. The force at the
@@ -10,34 +13,34 @@
 paper_sim1:
   simulation_duration: 3.0
   log_period: 2.0e-4
-  environment:
-    stiffness: [10000.0, 20000.0, 50000.0]
-    damping: [10.0, 10.0, 20.0]
-    surface_position: [0.05, 0.01, 0.02]
-  plant:
+  station: !PointMass
     mass: 1.0
     viscous_friction: [0.0, 0.0, 0.0]
     initial_position: [0.0, 0.0, 0.0]
     initial_velocity: [0.0, 0.0, 0.02]
     time_step: 2.0e-4
+  environment: !Surfaces
+    stiffness: [10000.0, 20000.0, 50000.0]
+    damping: [10.0, 10.0, 20.0]
+    surface_position: [0.05, 0.01, 0.02]
+  task: !Press
+    approach: !Trajectory
+      # p_d = [0.05 t^2, 0.01 t^2, 0.02 t]: every axis reaches its surface at t = 1 s.
+      polynomial: [[0.0, 0.0, 0.05], [0.0, 0.0, 0.01], [0.0, 0.02]]
   sensor:
     threshold: 5.0
     noise_std: [0.0, 0.0, 0.0]
     period: 2.0e-4
     seed: 0
   # The paper's BFGS on the whole contact's cost (docs/design.md), sampling
-  # every reading: on noisy data it ends within the offline fit's error,
-  # where the 20-sample window (mode: windowed, at 1 ms) ends several times
-  # farther (docs/estimator_comparison.md). Noise-free both are exact.
-  estimator:
-    type: bfgs
-    mode: cumulative
+  # every reading; docs/estimator_comparison.md sets it beside the 20-sample
+  # window (!BfgsWindowed) on noisy data.
+  estimator: !BfgsCumulative
     period: 2.0e-4
     z0: [1000.0, 0.0]
     delta1: 0.1
     delta2: 0.5
     epsilon: 1.0e-3
-    window: 20
   controller:
     period: 0.0
     mass: 1.0
@@ -48,9 +51,6 @@ paper_sim1:
     virtual_damping_gain: [20000.0, 10000.0, 50000.0]
     max_virtual_damping: [2000.0, 2000.0, 2000.0]
     desired_force: [10.0, 20.0, 50.0]
-  desired_trajectory:
-    # p_d = [0.05 t^2, 0.01 t^2, 0.02 t]: every axis reaches its surface at t = 1 s.
-    polynomial: [[0.0, 0.0, 0.05], [0.0, 0.0, 0.01], [0.0, 0.02]]
 
 # Simulation 2: a soft environment. The damping force at contact, 1.095 N,
 # exceeds beta = 1 N, so detection happens at the surface.
@@ -60,18 +60,16 @@ paper_sim1:
 paper_sim2:
   base: paper_sim1
   log_period: 2.0e-5
-  plant:
+  station:
     time_step: 2.0e-5
   environment:
     stiffness: [500.0, 200.0, 100.0]
   sensor:
     threshold: 1.0
     period: 2.0e-5
-  # Every reading: at 0.15 N of noise sim 2's k error is a third of that on
-  # every fifth reading (docs/estimator_comparison.md), for twice the time.
-  # The first fits' samples then span a fifth of the motion: BFGS stops
-  # closer to the minimum (epsilon 1e-6) so that they hold the exact fit
-  # noise-free (k_z at most 100.003; at 1e-3 the first fits are 8 % off).
+  # Every reading, and BFGS stopped close to the minimum: the first fits'
+  # samples span a small part of the motion (docs/design.md, "Simulation 2's
+  # sampling").
   estimator:
     period: 2.0e-5
     epsilon: 1.0e-6
@@ -87,19 +85,21 @@ paper_sim2:
 # is on. The truth follows from the hydroelastic model (k = E A / H,
 # b = tau k).
 ur10_aluminium_plate:
-  station: ur10
   simulation_duration: 4.0
   log_period: 0.01
-  ur10:
-    environment_model: aluminium_plate
-    surface_position: [-0.688, -0.164, 0.42]
+  station: !Ur10
     start_gap: 0.01
-    approach_speed: 0.03
     time_step: 2.5e-3
     contact_approximation: sap
     joint_stiffness: [1.0e6, 1.0e6, 5.0e5, 2.0e4, 2.0e4, 2.0e4]
     joint_damping: [3000.0, 3000.0, 1500.0, 60.0, 60.0, 60.0]
     hold_gain: 10.0
+  environment: !SurfaceModel
+    model: aluminium_plate
+    surface_position: [-0.688, -0.164, 0.42]
+  task: !Press
+    approach: !Straight
+      speed: 0.03
   sensor:
     threshold: 5.0
     period: 0.01
@@ -110,20 +110,16 @@ ur10_aluminium_plate:
     bias_walk_std: [0.1, 0.1, 0.1]
     quantum: 0.01
     range: 200.0
-  # The whole contact's cost: over sensor seeds 0-7 and 100-107 its k and b
-  # end nearer the truth than any window's, within their standard errors.
-  # epsilon bounds the published estimate's distance from the data's
-  # minimiser (relative); at 0.1 each fit stopped where the first one
-  # stood while its standard error shrank (docs/design.md).
-  estimator:
-    type: bfgs
-    mode: cumulative
+  # The whole contact's cost: over sensor seeds its k and b end nearer the
+  # truth than any window's, within their standard errors. epsilon bounds
+  # the published estimate's distance from the data's minimiser (relative;
+  # docs/design.md).
+  estimator: !BfgsCumulative
     period: 0.01
     z0: [1000.0, 0.0]
     delta1: 0.1
     delta2: 0.5
     epsilon: 1.0e-3
-    window: 20
     force_noise_std: 0.15
     max_stiffness_error: 0.02
     # A real sensor's stale sample repeats the last reading exactly (the
@@ -145,9 +141,8 @@ ur10_aluminium_plate:
     desired_force: [0.0, 0.0, 50.0]
     implicit_damping: true
   # The protective stop: below the sensor's 200 N range, a tool speed far
-  # above the approach's (the plate run peaks at 0.23 m/s, the balloon at
-  # 0.09 m/s), penetration past the estimated surface (plate 8 mm, balloon
-  # 33 mm at their peaks).
+  # above the approach's, penetration past the estimated surface well beyond
+  # the presses' (docs/experiments.md gives the peaks the runs reach).
   safety:
     max_force: 180.0
     max_tip_speed: 0.5
@@ -156,20 +151,20 @@ ur10_aluminium_plate:
 # Experiment 2: a balloon, F_d = 10 N, beta = 0.5 N, b_f = 50, lambda = 20000,
 # epsilon = 0.01, z0 = [50, 0]. The balloon is a compliant sphere pressed with
 # a 0.25 m flat face (2 R, wider than its contact patch): F = pi E x^2 (1 -
-# 2 x / (3 R)) with no damping at first touch, 0.5 N at 10 mm, 10 N at 51 mm
-# (models/balloon.sdf, docs/balloon.md).
+# 2 x / (3 R)) with no damping at first touch (models/balloon.sdf,
+# docs/balloon.md).
 ur10_balloon:
   base: ur10_aluminium_plate
   simulation_duration: 6.0
-  ur10:
-    environment_model: balloon
+  station:
     probe_face_side: 0.25
+  environment:
+    model: balloon
   sensor:
     threshold: 0.5
   # The whole contact's cost: a 20-sample window of this slow, soft press
   # rarely passes the fit gate and holds the prior (docs/estimator_comparison.md).
   estimator:
-    mode: cumulative
     z0: [50.0, 0.0]
     epsilon: 0.01
     max_stiffness_error: 0.03
@@ -183,16 +178,17 @@ ur10_balloon:
 # beta, so it is detected at its surface.
 ur10_balloon_linear:
   base: ur10_balloon
-  ur10:
-    environment_model: balloon_box
+  station:
     probe_face_side: 0.0
+  environment:
+    model: balloon_box
 
 # The plate under Drake's lagged approximation: Hunt-Crossley contact,
 # F = k x (1 + d x'), which the Kelvin-Voigt estimators do not model (a
 # model-mismatch case; its truth b is the effective d F_d at the press).
 ur10_aluminium_plate_lagged:
   base: ur10_aluminium_plate
-  ur10:
+  station:
     contact_approximation: lagged
 
 # A plane tilted 15 deg with Coulomb friction (mu 0.3), its orientation
@@ -202,23 +198,10 @@ ur10_aluminium_plate_lagged:
 point_mass_tilted_plane:
   simulation_duration: 3.0
   log_period: 1.0e-3
-  plant:
+  station: !PointMass
     initial_position: [0.0, 0.0, 0.005]
     initial_velocity: [0.0, 0.0, -0.02]
-  sensor:
-    threshold: 1.0
-  estimator:
-    type: bfgs
-    mode: cumulative
-    period: 1.0e-3
-    z0: [1000.0, 0.0]
-  controller:
-    kp1: [1000.0, 1000.0, 1000.0]
-    kd: [100.0, 100.0, 100.0]
-    kp2: [10.0, 10.0, 10.0]
-    desired_force: [0.0, 0.0, 10.0]
-  tilted_plane:
-    enabled: true
+  environment: !TiltedPlane
     roll: 0.0
     pitch: 15.0
     yaw: 0.0
@@ -226,11 +209,22 @@ point_mass_tilted_plane:
     stiffness: 1.0e4
     damping: 10.0
     friction: 0.3
+  task: !PressAndSlide
     approach_speed: 0.02
     settle_time: 0.5
     slide_direction: [1.0, 0.0, 0.0]
     slide_distance: 0.03
     slide_speed: 0.02
+  sensor:
+    threshold: 1.0
+  estimator: !BfgsPlane
+    period: 1.0e-3
+    z0: [1000.0, 0.0]
+  controller:
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [100.0, 100.0, 100.0]
+    kp2: [10.0, 10.0, 10.0]
+    desired_force: [0.0, 0.0, 10.0]
 
 # The aluminium plate tilted 15 deg (pitch) with Coulomb friction mu = 0.3
 # (both the plate's and the probe's geometry), the probe's flat face mounted
@@ -243,36 +237,50 @@ point_mass_tilted_plane:
 ur10_tilted_plate:
   base: ur10_aluminium_plate
   simulation_duration: 7.0
-  ur10:
-    surface_rpy_deg: [0.0, 15.0, 0.0]
-    surface_friction: 0.3
-    plane_loop: true
+  environment:
+    rpy_deg: [0.0, 15.0, 0.0]
+    friction: 0.3
+  task: !PressAndSlide
+    approach_speed: 0.03
     settle_time: 1.0
+    slide_direction: [1.0, 0.0, 0.0]
     slide_distance: 0.10
     slide_speed: 0.02
-    slide_heading_deg: 0.0
+  # The plane estimator at the UR10's 100 Hz: the geometric normal replaces
+  # the force's direction from a 0.5 deg standard error.
+  estimator: !BfgsPlane
+    period: 0.01
+    z0: [1000.0, 0.0]
+    delta1: 0.1
+    delta2: 0.5
+    epsilon: 1.0e-3
+    force_noise_std: 0.15
+    max_stiffness_error: 0.02
+    lowpass_cutoff_hz: 50.0
+    max_normal_std: 0.5
   controller:
     kd: [200.0, 200.0, 200.0]
 
 # A compliant horizontal cylinder (models/compliant_cylinder.sdf: R = 0.3 m,
-# E = 5.0e5 Pa) pressed with the ball-ended probe (models/tool_ball.sdf,
-# r = 0.1 m), mu = 0.3, the loop of ur10_tilted_plate: the cylinder turned
-# about the surface point so that the probe first touches it 7.5 deg before
-# its top; the slide (0.10 m at 0.02 m/s, across the axis) crosses the top,
-# the normal under the probe turning by 14 deg. The plane estimator forgets
-# its moments with a 0.2 s time constant (4 mm of slide) to track the
-# turning normal, accepts the geometric normal at a 3 deg standard error (the
-# ball's nonlinear law leaves residuals of 0.1-0.2 mm) and fits k only while
-# the depth varies by 0.3 mm RMS (during the slide it varies with the normal's
-# lag, not with the law) (docs/design.md, "A curved surface").
+# E = 5.0e5 Pa) pressed with the ball-ended probe (models/tool_ball.sdf),
+# mu = 0.3, the loop of ur10_tilted_plate: the cylinder turned about the
+# surface point so that the probe first touches it 7.5 deg before its top;
+# the slide (0.10 m at 0.02 m/s, across the axis) crosses the top, the normal
+# under the probe turning by 14 deg. The plane estimator forgets its moments
+# with a 0.2 s time constant (4 mm of slide) to track the turning normal,
+# accepts the geometric normal at a 3 deg standard error (the ball's
+# nonlinear law leaves residuals of a fraction of a millimetre) and fits k
+# only while the depth varies by 0.3 mm RMS (during the slide it varies with
+# the normal's lag, not with the law) (docs/design.md, "A curved surface").
 ur10_curved_surface:
   base: ur10_tilted_plate
-  ur10:
-    environment_model: compliant_cylinder
+  station:
     probe_tip: ball
-    surface_rpy_deg: [0.0, -10.0, 0.0]
-    surface_friction: 0.3
+  environment:
+    model: compliant_cylinder
+    rpy_deg: [0.0, -10.0, 0.0]
+    friction: 0.3
+  estimator:
     forgetting_time: 0.2
     max_normal_std: 3.0
-  estimator:
     min_position_excitation: 3.0e-4
