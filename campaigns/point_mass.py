@@ -109,19 +109,19 @@ def trial_overrides(params: dict, base_scenario: Any, seed: int) -> dict:
     once another axis is detected, and those samples are not Kelvin-Voigt
     data. Arriving together, every axis touches before the first detection.
     """
-    p0 = np.asarray(base_scenario.plant.initial_position, float)
+    p0 = np.asarray(base_scenario.station.initial_position, float)
     surface = np.asarray(base_scenario.environment.surface_position, float) \
         + np.asarray(params["surface_offset"], float)
-    arrival = CONTACT_TIME - 0.5 * base_scenario.plant.time_step
+    arrival = CONTACT_TIME - 0.5 * base_scenario.station.time_step
     v = (surface - p0) / arrival
     return {
         "environment": {"stiffness": params["stiffness"], "damping": params["damping"],
                         "surface_position": surface.tolist()},
-        "plant": {"initial_velocity": v.tolist()},
+        "station": {"initial_velocity": v.tolist()},
         "sensor": {"threshold": params["threshold"], "noise_std": params["noise_std"],
                    "seed": int(seed)},
         "estimator": {"force_noise_std": float(min(params["noise_std"]))},
-        "desired_trajectory": {"polynomial": [[float(a), float(b)] for a, b in zip(p0, v)]},
+        "task": {"approach": {"polynomial": [[float(a), float(b)] for a, b in zip(p0, v)]}},
     }
 
 

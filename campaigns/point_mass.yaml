@@ -11,16 +11,14 @@ simulation_duration: 2.0
 log_period: 2.0e-4
 environment:
   surface_position: [0.04, 0.04, 0.04]  # trials add up to +-2 cm per axis
-plant:
+station:
   mass: 1.0
   viscous_friction: [0.0, 0.0, 0.0]
   time_step: 2.0e-4
   initial_position: [0.0, 0.0, 0.0]
 sensor:
   period: 2.0e-4
-estimator:
-  type: bfgs
-  mode: windowed
+estimator: !BfgsWindowed
   period: 1.0e-3
   z0: [1000.0, 0.0]
   epsilon: 1.0e-3

@@ -147,15 +147,15 @@ def trial_scenario_text(seed: int, base: str | None = None, base_text: str | Non
                         campaign: str | Campaign = DEFAULT_CAMPAIGN) -> str:
     """The YAML overriding `base` for the trial with this seed: the base text
     with the trial's draws merged in (None: the campaign's base)."""
-    import yaml  # pyyaml ships with drake
+    from pydrake.common.yaml import yaml_dump
 
-    from diagrams.scenario import parse_yaml
+    from diagrams.schema import parse
     c = get_campaign(campaign)
     base, base_text = resolve_base(c, base, base_text)
     base_scenario = _base_scenario(base, base_text)
     over = c.overrides(c.draw(seed), base_scenario, seed)
-    merged = _merge(parse_yaml(base_text) or {}, over)
-    return yaml.safe_dump(merged, default_flow_style=None, sort_keys=False)
+    merged = _merge(parse(base_text) if base_text else {}, over)
+    return yaml_dump(merged)
 
 
 def trial_scenario(seed: int, base: str | None = None, base_text: str | None = None,

@@ -149,7 +149,7 @@ def trial_overrides(params: dict, base_scenario: Any, seed: int) -> dict:
         estimator["outlier_threshold"] = OUTLIER_THRESHOLD
     elif fault == "saturation":
         sensor["range"] = params["range"]
-    return {"ur10": {"environment_modulus": params["environment_modulus"]},
+    return {"environment": {"modulus": params["environment_modulus"]},
             "sensor": sensor, "estimator": estimator}
 
 
