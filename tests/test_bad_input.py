@@ -22,28 +22,28 @@ BAD = [
     ("{environment: {stiffness: [-1, 2, 3]}}", "environment.stiffness[0]"),
     ("{environment: {damping: [1, .inf, 3]}}", "environment.damping[1]"),
     ("{sensor: {threshold: -1}}", "sensor.threshold"),
-    ("{plant: {mass: 0}}", "plant.mass"),
+    ("{station: {mass: 0}}", "station.mass"),
     ("{controller: {mass: -2}}", "controller.mass"),
-    ("{plant: {time_step: 0}}", "plant.time_step"),
+    ("{station: {time_step: 0}}", "station.time_step"),
     ("{estimator: {period: -0.001}}", "estimator.period"),
     ("{sensor: {period: 0}}", "sensor.period"),
     ("{estimator: {z0: [0, 0]}}", "estimator.z0[0]"),
     ("{estimator: {z0: [1000]}}", "estimator.z0"),
-    ("{estimator: {mode: fast}}", "estimator.mode"),
-    ("{estimator: {anchor: oldest}}", "estimator.anchor"),
+    ("{estimator: {mode: cumulative}}", "estimator.mode: unknown field of !BfgsCumulative"),
+    ("{estimator: !BfgsWindowed {anchor: oldest}}", "estimator.anchor"),
     ("{estimator: {reject_repeated_readings: 3}}", "estimator.reject_repeated_readings"),
-    ("{estimator: {type: magic}}", "estimator.type"),
+    ("{estimator: !Magic {}}", "estimator: unknown variant !Magic"),
     ("{estimator: {delta1: 0.7}}", "estimator.delta2"),
-    ("{estimator: {window: 2}}", "estimator.window"),
+    ("{estimator: !BfgsWindowed {window: 2}}", "estimator.window"),
     ("{sensor: {delay_samples: 1.5}}", "sensor.delay_samples"),
     ("{simulation_duration: 0}", "simulation_duration"),
-    ("{desired_trajectory: {polynomial: [[0, 1]]}}", "desired_trajectory.polynomial"),
+    ("{task: {approach: {polynomial: [[0, 1]]}}}", "task.approach.polynomial"),
     ("[1, 2", "scenario"),
     # Values that pass alone but cannot work.
     ("{estimator: {z0: [1.0e300, 0.0]}}", "estimator.z0[0]"),
     ("{estimator: {z0: [1000, 1.0e9]}}", "estimator.z0[1]"),
-    ("{plant: {mass: 1.0e-12}}", "plant.mass"),
-    ("{plant: {time_step: 1.0e-9}}", "plant.time_step"),
+    ("{station: {mass: 1.0e-12}}", "station.mass"),
+    ("{station: {time_step: 1.0e-9}}", "station.time_step"),
     ("{sensor: {threshold: 1.0e9}}", "sensor.threshold: must be below the desired force"),
     ("{sensor: {range: 20}}", "sensor.range"),
     ("{controller: {desired_force: [10, -20, 50]}}", "controller.desired_force[1]"),
@@ -53,23 +53,35 @@ BAD = [
     ("{safety: {max_penetration: -1}}", "safety.max_penetration"),
     ("{safety: {period: 1.0e-9}}", "safety.period"),
     ("{safety: {stop_deceleration: 0}}", "safety.stop_deceleration"),
-    ("{ur10: {approach_speed: 0.05}}", "ur10.approach_speed: has no effect on the point_mass"),
+    ("{station: {start_gap: 0.05}}", "station.start_gap: unknown field of !PointMass"),
+    # Variants that do not go together.
+    ("{station: !Ur10 {}}", "environment: must be !SurfaceModel on the !Ur10 station"),
+    ("{environment: !TiltedPlane {}}", "task: must be !PressAndSlide on a !TiltedPlane"),
+    ("{task: !PressAndSlide {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
+    ("{task: {approach: !Straight {}}}", "task.approach: must be !Trajectory on the "
+     "!PointMass station"),
+    ("{task: !Slide {}}", "task: unknown variant !Slide (allowed: !Press, !PressAndSlide)"),
 ]
 
 # Fields that cannot take effect on the UR10 station.
 BAD_UR10 = [
-    ("{environment: {stiffness: [1, 2, 3]}}", "environment.stiffness: has no effect"),
-    ("{plant: {mass: 2.0}}", "plant.mass: has no effect"),
-    ("{desired_trajectory: {polynomial: [[0], [0], [0, 1]]}}",
-     "desired_trajectory.polynomial: has no effect"),
+    ("{environment: {stiffness: [1, 2, 3]}}", "environment.stiffness: must be a number"),
+    ("{environment: !Surfaces {}}", "environment: must be !SurfaceModel on the !Ur10"),
+    ("{station: {mass: 2.0}}", "station.mass: unknown field of !Ur10"),
+    ("{task: {approach: !Trajectory {}}}", "task.approach: must be !Straight on the !Ur10"),
     ("{controller: {desired_force: [5, 0, 50]}}", "controller.desired_force[0]"),
     ("{controller: {desired_force: [0, 5, 50]}}", "controller.desired_force[1]"),
     ("{controller: {period: 0}}", "controller.period"),
+    ("{environment: {rpy_deg: [0, 31, 0]}}", "environment.rpy_deg: the tilt"),
+    ("{environment: {friction: 0.9}}", "environment.friction"),
+    ("{station: {probe_tip: ball}, environment: {model: balloon}}",
+     "station.probe_tip: the ball probe presses only"),
+    ("{environment: {modulus: 1.0e6, stiffness: 1.0e4}}", "environment.stiffness: set it"),
 ]
 
 
 @pytest.mark.parametrize("text,field", BAD_UR10)
-def test_fields_without_effect_on_the_ur10_name_the_field(text, field):
+def test_fields_that_cannot_apply_on_the_ur10_name_the_field(text, field):
     with pytest.raises(ScenarioError) as info:
         load_scenario("ur10_aluminium_plate", text)
     assert str(info.value).startswith(field), str(info.value)
@@ -101,8 +113,9 @@ def test_cli_exits_2_with_one_line(args, tmp_path):
 
 
 @pytest.mark.parametrize("text, field", [
-    ("{ur10: {environment_model: BAD}}", "ur10.environment_model: the model file"),
-    ("{ur10: {surface_position: [3.0, 0.0, 0.4]}}", "ur10.surface_position: the tool cannot"),
+    ("{environment: {model: BAD}}", "environment.model: the model file"),
+    ("{environment: {surface_position: [3.0, 0.0, 0.4]}}",
+     "environment.surface_position: the tool cannot"),
 ])
 def test_cli_model_errors_exit_2_with_one_line(text, field, tmp_path):
     bad = tmp_path / "bad.sdf"
