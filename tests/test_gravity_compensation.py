@@ -63,18 +63,18 @@ def test_the_torques_start_at_q0_and_are_held_between_samples(arm):
     port = system.GetInputPort("robot_state")
     port.FixValue(context, np.concatenate([q1, np.zeros(6)]))
     actuation = system.GetOutputPort("actuation")
-    at = {q.tobytes(): compensation(plant, instance, Q_DOWN, np.concatenate([q, np.zeros(6)]))
-          for q in (q0, q1, q2)}
-    np.testing.assert_array_equal(actuation.Eval(context), at[q0.tobytes()])
+    at = [compensation(plant, instance, Q_DOWN, np.concatenate([q, np.zeros(6)]))
+          for q in (q0, q1, q2)]
+    np.testing.assert_array_equal(actuation.Eval(context), at[0])
     simulator.AdvanceTo(0.001)  # before the first sample, at the offset
-    np.testing.assert_array_equal(actuation.Eval(context), at[q0.tobytes()])
+    np.testing.assert_array_equal(actuation.Eval(context), at[0])
     simulator.AdvanceTo(0.003)
-    np.testing.assert_array_equal(actuation.Eval(context), at[q1.tobytes()])
+    np.testing.assert_array_equal(actuation.Eval(context), at[1])
     port.FixValue(context, np.concatenate([q2, np.zeros(6)]))
     simulator.AdvanceTo(0.002 + PERIOD - 1e-4)  # held until the next sample
-    np.testing.assert_array_equal(actuation.Eval(context), at[q1.tobytes()])
+    np.testing.assert_array_equal(actuation.Eval(context), at[1])
     simulator.AdvanceTo(0.002 + PERIOD + 1e-4)
-    np.testing.assert_array_equal(actuation.Eval(context), at[q2.tobytes()])
+    np.testing.assert_array_equal(actuation.Eval(context), at[2])
 
 
 def test_a_compensated_arm_at_rest_stays_at_rest():
