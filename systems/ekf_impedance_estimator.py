@@ -7,12 +7,11 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X,
-                                              PE_STD_X, PE_X, ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import (ImpedanceEstimatorBase, check_positive,
+                                              check_positive_vector, virtual_desired_positions)
+from systems.impedance_fit import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X, PE_X,
+                                   SYM3_ENTRIES, sym3_is_positive_definite, sym3_matrices)
 from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
-from systems.rls_impedance_estimator import (SYM3_ENTRIES, check_positive,
-                                             check_positive_vector,
-                                             sym3_is_positive_definite, sym3_matrices)
 
 EkfParameters = namedview("EkfParameters", [
     "process_noise_k", "process_noise_b", "process_noise_p_e", "noise_variance",
@@ -128,30 +127,20 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
             np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3)))
         self._last_used = int(self.DeclareDiscreteState(np.zeros(6)))
         self._counters = int(self.DeclareDiscreteState(np.zeros(4)))
+        self._rejected = _REJECTED
 
     def covariances(self, context):
         """The three 3x3 covariances of x = [k, b, p_e] in the context."""
         return sym3_matrices(context.get_discrete_state(self._covariance).value())
 
-    def _update(self, context, discrete_state):
-        if not self._contact.Eval(context)[0] > 0.5:
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        cnt = discrete_state.value(self._counters).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
         q1, q2, q3, r = prm[_Q_K], prm[_Q_B], prm[_Q_PE], prm[self.R]
         p01, p02, p03 = prm[_P0_K], prm[_P0_B], prm[_P0_PE]
         min_dp, min_dv = prm[self.MIN_DP], prm[self.MIN_DV]
         max_tr, iterations = prm[self.MAX_TRACE], int(prm[self.ITERATIONS])
         tr_q = q1 / p01 + q2 / p02 + q3 / p03
-        est = discrete_state.value(self._estimate).tolist()
         cov = discrete_state.value(self._covariance).tolist()
         last = discrete_state.value(self._last_used).tolist()
-        started = discrete_state.value(self._started).tolist()
-        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -162,7 +151,6 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
             if started[i] == 0.0:  # first contact: x0 with eq. (9), P0
                 est[PE_X + i] = pi - (fi - est[B_X + i] * vi) / est[K_X + i]
                 started[i] = 1.0
-                newly_started = True
                 cov[q] = p01, 0.0, 0.0, p02, 0.0, p03
                 last[_P_X + i], last[_V_X + i] = pi, vi
                 continue
@@ -222,9 +210,7 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
             cov[q] = new
             last[_P_X + i], last[_V_X + i] = pi, vi
             cnt[_UPDATES] += 1.0
-        if newly_started:
-            discrete_state.set_value(self._started, np.array(started))
-        self._store_estimate(context, discrete_state, est)
+        virtual_desired_positions(est, fd)
         discrete_state.set_value(self._covariance, np.array(cov))
         discrete_state.set_value(self._last_used, np.array(last))
-        discrete_state.set_value(self._counters, np.array(cnt))
+        return True

@@ -8,8 +8,8 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X, PFD_X,
-                                              ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import ImpedanceEstimatorBase, virtual_desired_positions
+from systems.impedance_fit import B_X, HAS_X, K_X, PE_X, PFD_X
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 
 _TINY_X = 1e-12  # m, the smallest penetration a residual is evaluated at
@@ -172,6 +172,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             HuntCrossleyAxes, sigma=1.0, mu=_MU0, samples=0.0, p_first=0.0)))
         self._counters = int(self.DeclareDiscreteState(
             np.zeros(len(HuntCrossleyCounters.get_fields()))))
+        self._rejected = _REJECTED
         # _valid[c]: which window columns hold the last c samples (a constant).
         self._valid = (np.arange(self._w)[None, :]
                        >= self._w - np.arange(self._w + 1)[:, None]).astype(float)
@@ -182,29 +183,19 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
 
     # -- the periodic update -------------------------------------------------
 
-    def _update(self, context, discrete_state):
-        contact = self._contact.Eval(context)[0] > 0.5
+    def _free_motion(self, context, discrete_state):
         axis = discrete_state.value(self._axes)
-        if not contact:
-            if axis[_SAMPLES].any():  # contact lost: the windows start afresh
-                a = axis.copy()
-                a[_SAMPLES] = 0.0
-                discrete_state.set_value(self._axes, a)
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        cnt = discrete_state.value(self._counters).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
-        est = discrete_state.value(self._estimate).tolist()
+        if axis[_SAMPLES].any():  # contact lost: the windows start afresh
+            a = axis.copy()
+            a[_SAMPLES] = 0.0
+            discrete_state.set_value(self._axes, a)
+
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
         th = discrete_state.value(self._model).tolist()
-        ax = axis.tolist()
+        ax = discrete_state.value(self._axes).tolist()
         w = self._w
         win = discrete_state.value(self._window).reshape(3, 3, w)
         newest = win[:, _P_ROW, -1].tolist()  # the newest window entry's position
-        started = discrete_state.value(self._started).tolist()
-        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         max_depth, min_step = prm[self.MAX_DEPTH], prm[self.MIN_STEP]
         fit, appended = [False] * 3, []
@@ -229,7 +220,6 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                     th[_MODEL_AXIS[i]] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
                 ax[_SIGMA_X + i], ax[_MU_X + i], ax[_P_FIRST_X + i] = s, _MU0, p[i]
                 est[PE_X + i], started[i] = p[i] - s * x0, 1.0
-                newly_started = True
                 continue
             fit[i] = ax[_SAMPLES_X + i] >= prm[self.MIN_SAMPLES]
         if appended:  # shift the window in place, newest last
@@ -244,8 +234,6 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             for i in range(3):  # a fit stored: the axis has an estimate
                 if th[_MODEL_AXIS[i]] != before[_MODEL_AXIS[i]]:
                     est[HAS_X + i] = 1.0
-        if newly_started:
-            discrete_state.set_value(self._started, np.array(started))
         for i in range(3):
             if f[i] == 0.0 or started[i] == 0.0:
                 continue
@@ -255,17 +243,16 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             k_eff, b_eff = n * k * xn / xi, lam * xn + b  # dF/dp, dF/dp'
             if k_eff >= self.MIN_STIFFNESS and math.isfinite(k_eff + b_eff):
                 est[K_X + i], est[B_X + i], est[PE_X + i] = k_eff, b_eff, pe
-        self._store_estimate(context, discrete_state, est)
         # p_fd where the static force k x^n equals F_d (see docstring).
-        out = discrete_state.get_mutable_vector(self._estimate)
+        virtual_desired_positions(est, fd)
         for i in range(3):
             if started[i] != 0.0:
                 k, n, _, _, pe = th[_MODEL_AXIS[i]]
                 s = ax[_SIGMA_X + i]
-                out.SetAtIndex(PFD_X + i, pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n))
+                est[PFD_X + i] = pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n)
         discrete_state.set_value(self._model, np.array(th))
         discrete_state.set_value(self._axes, np.array(ax))
-        discrete_state.set_value(self._counters, np.array(cnt))
+        return True
 
     def _fit(self, window, prm, th, ax, cnt, fit):
         """Levenberg-Marquardt steps on (n, p_e) with (k, lam, b) projected

@@ -7,19 +7,40 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import LeafSystem
 
-from systems.named_vectors import axis_fields, axis_slice, field_index
+from systems.impedance_fit import ESTIMATE, K_X, PE_X, PFD_X
+from systems.named_vectors import axis_fields, axis_slice
 
-# Discrete state group 0 of every estimator: the published estimate.
-EstimateState = namedview("EstimateState", axis_fields(
-    "k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
-# The index of each quantity's x entry (axis i's is that + i), for the
-# per-sample loops, which work on the estimate as a list.
-K_X, B_X, PE_X, PFD_X, HAS_X, K_STD_X, B_STD_X, PE_STD_X = (
-    field_index(EstimateState, f"{name}_x") for name in
-    ("k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
+# Discrete state group 0 of every estimator: the published estimate (its
+# quantities' x entries K_X, B_X, ... are those of systems.impedance_fit,
+# where the per-sample code works on the estimate as a list).
+EstimateState = namedview("EstimateState", axis_fields(*ESTIMATE))
 # The output ports that publish slices of the estimate, in EstimateState's order.
 ESTIMATE_PORTS = ("stiffness", "damping", "surface_position", "virtual_desired_position",
                   "has_estimate", "stiffness_std", "damping_std", "surface_position_std")
+
+
+def virtual_desired_positions(est, fd):
+    """p_fd = p_e + F_d / k per axis (Section 2), into est (EstimateState
+    as a list), fd the sample's F_d."""
+    for i in range(3):
+        est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]
+
+
+def check_positive_vector(name, value, size=3):
+    """value as a tuple of `size` floats, each finite and > 0."""
+    v = np.asarray(value, float).reshape(-1)
+    if v.shape != (size,) or not np.all(np.isfinite(v)) or not np.all(v > 0):
+        raise ValueError(f"{name} must be {size} finite values > 0, got {value!r}")
+    return tuple(v.tolist())
+
+
+def check_positive(name, value, allow_zero=False):
+    """value as a finite float > 0 (>= 0 with allow_zero)."""
+    value = float(value)
+    ok = value >= 0.0 if allow_zero else value > 0.0
+    if not (ok and math.isfinite(value)):
+        raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
+    return value
 
 
 class ImpedanceEstimatorBase(LeafSystem):
@@ -73,17 +94,26 @@ class ImpedanceEstimatorBase(LeafSystem):
     Discrete state group 0 is the estimate, EstimateState: [k (3), b (3),
     p_e (3), p_fd (3), has_estimate (3), k_std (3), b_std (3), p_e_std (3)];
     group 1 (3) marks the axes whose contact has started (the estimator's
-    own, e.g. the prior's p_e taken at first contact; `_started`).
-    Subclasses declare further groups and implement `_update(context,
-    discrete_state)`, called every period, which ends with
-    `_store_estimate`. Subclasses keep k >= MIN_STIFFNESS (a smaller k is no
-    stiffness: F_d / k overflows p_fd).
+    own, e.g. the prior's p_e taken at first contact).
+
+    Every period, `_update` runs the per-sample template: without contact
+    (the contact flag not above 0.5) `_free_motion`; with contact the
+    sample (F, [p, p'], F_d) is read, and if any of it is not finite entry
+    `_rejected` of the counters' state group `_counters` (which the subclass
+    declares) is incremented and nothing else changes; else
+    `_contact_update(discrete_state, prm, est, started, cnt, f, x, fd)`
+    runs on the parameters, the estimate, the started flags and the counters
+    as lists, updating them and the subclass's own groups, and returns
+    whether the estimate is to be written (False: the sample was refused,
+    the estimate stays as it was); then the template writes the estimate,
+    the started flags where they changed, and the counters. A subclass
+    fills est's p_fd (virtual_desired_positions for p_e + F_d / k) and keeps
+    k >= MIN_STIFFNESS (a smaller k is no stiffness: F_d / k overflows p_fd).
     """
 
     MIN_STIFFNESS = 1e-6  # N/m
     K, B, PE, PFD, HAS, K_STD, B_STD, PE_STD = (
-        axis_slice(EstimateState, name) for name in
-        ("k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std", "p_e_std"))
+        axis_slice(EstimateState, name) for name in ESTIMATE)
 
     def __init__(self, period, initial_stiffness, initial_damping, offset=0.0):
         super().__init__()
@@ -117,29 +147,33 @@ class ImpedanceEstimatorBase(LeafSystem):
                 c.get_discrete_state(self._estimate).value()[self.K_STD.start:]),
             prerequisites_of_calc=xd)
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, offset, self._update)
+        # The subclass's counters group and its entry for rejected samples.
+        self._counters = self._rejected = None
 
-    def _finite_sample(self, context, discrete_state, counters, rejected):
-        """The sample (F, [p, p'], F_d) as lists, or None if any of it is not
-        finite, in which case entry `rejected` of state group `counters` is
-        incremented: a bad sample changes nothing but that counter."""
+    def _update(self, context, discrete_state):
+        # discrete_state arrives holding the current state (Drake's contract).
+        if not self._contact.Eval(context)[0] > 0.5:
+            self._free_motion(context, discrete_state)
+            return
         f = self._measured_force.Eval(context).tolist()
         x = self._measured_state.Eval(context).tolist()
         fd = self._desired_force.Eval(context).tolist()
-        if all(map(math.isfinite, f + x + fd)):
-            return f, x, fd
-        cnt = discrete_state.value(counters).copy()
-        cnt[rejected] += 1.0
-        discrete_state.set_value(counters, cnt)
-        return None
+        cnt = discrete_state.value(self._counters).tolist()
+        if not all(map(math.isfinite, f + x + fd)):
+            cnt[self._rejected] += 1.0  # a bad sample changes nothing but that counter
+        else:
+            prm = context.get_numeric_parameter(0).value().tolist()
+            est = discrete_state.value(self._estimate).tolist()
+            started = discrete_state.value(self._started).tolist()
+            before = list(started)
+            if self._contact_update(discrete_state, prm, est, started, cnt, f, x, fd):
+                if started != before:  # an axis started at this sample
+                    discrete_state.set_value(self._started, np.array(started))
+                discrete_state.set_value(self._estimate, np.array(est))
+        discrete_state.set_value(self._counters, np.array(cnt))
 
-    def _store_estimate(self, context, discrete_state, est, fd=None):
-        """Write est, EstimateState as a list, with its p_fd computed (fd:
-        the sample's F_d as a list, when already evaluated)."""
-        if fd is None:
-            fd = self._desired_force.Eval(context).tolist()
-        for i in range(3):
-            est[PFD_X + i] = est[PE_X + i] + fd[i] / est[K_X + i]  # p_fd = p_e + F_d / k
-        discrete_state.set_value(self._estimate, np.array(est))
+    def _free_motion(self, context, discrete_state):
+        """A period without contact: nothing changes (a subclass may override)."""
 
-    def _update(self, context, discrete_state):
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
         raise NotImplementedError

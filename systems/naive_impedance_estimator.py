@@ -7,7 +7,8 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import HAS_X, K_X, PE_X, ImpedanceEstimatorBase
+from systems.impedance_estimator_base import ImpedanceEstimatorBase, virtual_desired_positions
+from systems.impedance_fit import HAS_X, K_X, PE_X
 from systems.named_vectors import field_index, vector
 
 NaiveParameters = namedview("NaiveParameters", ["min_penetration"])
@@ -68,26 +69,16 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
             NaiveParameters, min_penetration=min_penetration)))
         self._counters = int(self.DeclareDiscreteState(
             np.zeros(len(NaiveCounters.get_fields()))))
+        self._rejected = _REJECTED
 
-    def _update(self, context, discrete_state):
-        if not self._contact.Eval(context)[0] > 0.5:
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        cnt = discrete_state.value(self._counters).tolist()
-        min_pen = context.get_numeric_parameter(0).GetAtIndex(_MIN_PENETRATION)
-        est = discrete_state.value(self._estimate).tolist()
-        started = discrete_state.value(self._started).tolist()
-        newly_started = False  # an axis starts at this sample: the state changes
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
+        min_pen = prm[_MIN_PENETRATION]
         p = x[:3]
         for i in range(3):
             if f[i] == 0.0:  # this axis is not touching its surface
                 continue
             if started[i] == 0.0:  # first detection: the surface is here
                 est[PE_X + i], started[i] = p[i], 1.0
-                newly_started = True
                 continue
             d = p[i] - est[PE_X + i]
             k = f[i] / d if abs(d) >= min_pen else 0.0  # k = F / (p - p_e)
@@ -96,7 +87,5 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
                 cnt[_UPDATES] += 1.0
             else:
                 cnt[_HELD] += 1.0
-        if newly_started:
-            discrete_state.set_value(self._started, np.array(started))
-        self._store_estimate(context, discrete_state, est)
-        discrete_state.set_value(self._counters, np.array(cnt))
+        virtual_desired_positions(est, fd)
+        return True

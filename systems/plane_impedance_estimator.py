@@ -21,8 +21,8 @@ The normal minimises
 (l = min_slide), by Gauss-Newton on the two tilts of n and (alpha, beta),
 from the last fit, every sample. Along the published normal the 1-D law
 F_n = -n.F = k x + b x' + c, x = -n.p, is fitted by the paper's estimator
-in its cumulative mode (systems/bfgs_impedance_estimator.py: BFGS with the
-Wolfe search on the least-squares cost): its statistics are the second
+in its cumulative mode (systems/impedance_fit.py: BFGS with the Wolfe search
+on the least-squares cost, the gate and the standard errors): its statistics are the second
 moments of [F, p, v] over the contact samples projected on the normal, so a
 new normal re-projects all the data at once. Everything is a function of
 those moments and of the sum of u u': O(1) per sample.
@@ -39,12 +39,11 @@ import math
 
 import numpy as np
 
-from systems.bfgs_impedance_estimator import (_CONTACT_SAMPLES, _FITS, _ITERATIONS,
-                                              _LOWPASS, _MAX_K_ERROR, _MIN_GATE_DOF, _NOISE_STD,
-                                              _REJECTED, BfgsImpedanceEstimator,
-                                              standard_errors)
-from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X,
-                                              PE_X, PFD_X)
+from systems.bfgs_estimator_base import BfgsEstimatorBase
+from systems.impedance_fit import (B_STD_X, B_X, CONTACT_SAMPLES_X, FITS, HAS_X, ITERATIONS,
+                                   K_STD_X, K_X, LOWPASS, MAX_K_ERROR, MIN_GATE_DOF, NOISE_STD,
+                                   PE_STD_X, PE_X, PFD_X, REJECTED, fit_quadratic,
+                                   standard_errors, stiffness_variance, surface_from_force)
 
 # The plane state group: the contact samples' count, the means of
 # x = [F (3), p (3), v (3)] and the sums of products of their deviations
@@ -92,7 +91,7 @@ def angular_standard_error(hessian, sigma2):
     return math.sqrt(max(sigma2, 0.0) * (covariance[0, 0] + covariance[1, 1]))
 
 
-class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
+class PlaneImpedanceEstimator(BfgsEstimatorBase):
     """The plane's normal, and k, b and its offset along it (the module's
     method).
 
@@ -146,19 +145,24 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         in the tangent plane and the standard error is at most
         max_normal_std), then every fit is published.
 
-    With lowpass_cutoff_hz (BfgsImpedanceEstimator's) the position and
-    velocity pass through the sensor's first-order low-pass before they enter
-    the statistics, as the reading did.
+    With lowpass_cutoff_hz (BfgsEstimatorBase's) the position and velocity
+    pass through the sensor's first-order low-pass before they enter the
+    statistics, as the reading did (the filter runs in free motion too).
+    Every finite contact sample enters (no stale or outlier test), and a
+    lost contact keeps the moments.
 
-    Parameters beyond BfgsImpedanceEstimator's (cumulative mode; its change
-    test is not run: one plane): initial_normal; min_slide_speed (m/s), the
+    Parameters: BfgsEstimatorBase's (the fit is the cumulative mode's, its
+    change test not run: one plane); the constructor's beyond them (not in
+    the Context): initial_normal; min_slide_speed (m/s), the
     speed from which a sample gives a coplanarity row; min_slide (m), the
     spread of the contact points needed, and the weight l of the rows;
     max_normal_std (rad); forgetting_time (s): the time constant tau of the
     moments' exponential forgetting (0: none). With it the counts are the
     weights' sums (at most 1 / (1 - lambda), about tau / period).
 
-    Discrete state groups beyond BfgsImpedanceEstimator's: 7, the plane
+    Discrete state groups: BfgsEstimatorBase's (of which the plane uses the
+    inverse Hessian's x entries, the counters, their contact samples' x
+    entry holding the moments' count, and the low-pass), and 7, the plane
     statistics (this module's _PLANE_SIZE entries: the moments of [F, p, v],
     the coplanarity rows, the published normal, its standard error and
     whether it is accepted, the fit's alpha, beta and normal).
@@ -167,8 +171,9 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
                  min_slide=5e-4, max_normal_std=math.radians(0.2), forgetting_time=0.0,
                  **bfgs):
-        bfgs.pop("mode", None)
-        super().__init__(period, z0, mode="cumulative", **bfgs)
+        bfgs.pop("mode", None)  # (the cumulative fit, whatever the mode)
+        bfgs.pop("window", None)
+        super().__init__(period, z0, **bfgs)
         if not forgetting_time >= 0:
             raise ValueError("forgetting_time must be >= 0")
         # Each sample's weight decays by lambda per period (1.0: none).
@@ -199,26 +204,15 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
                 0, c.get_discrete_state(self._plane).value()[_HAS_NORMAL]),
             prerequisites_of_calc=deps)
 
-    def _update(self, context, discrete_state):
-        if not self._contact.Eval(context)[0] > 0.5:
-            alpha = context.get_numeric_parameter(0).GetAtIndex(_LOWPASS)
-            if alpha > 0.0:  # the regressors' low-pass runs in free motion too
-                x = self._measured_state.Eval(context).tolist()
-                if all(map(math.isfinite, x)):
-                    self._lowpass(discrete_state, alpha, x)
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        prm = context.get_numeric_parameter(0).value().tolist()
-        if prm[_LOWPASS] > 0.0:
+    def _free_motion(self, context, discrete_state):
+        self._filter_free_motion(context, discrete_state)
+
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
+        if prm[LOWPASS] > 0.0:
             # The reading went through the sensor's low-pass: so do [p, p'], so
             # that the plane's relations (linear in F, p, v) hold between them.
-            x = self._lowpass(discrete_state, prm[_LOWPASS], x)
+            x = self._lowpass(discrete_state, prm[LOWPASS], x)
         plane = discrete_state.value(self._plane).copy()
-        est = discrete_state.value(self._estimate).tolist()
-        cnt = discrete_state.value(self._counters).tolist()
         h = discrete_state.value(self._inverse_hessian).tolist()
         y = np.array(f + x)  # [F, p, v]
         lam = self.forgetting
@@ -232,7 +226,7 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         plane[_NU] *= lam
         plane[_CU] *= lam
         plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
-        cnt[_CONTACT_SAMPLES.start] = n
+        cnt[CONTACT_SAMPLES_X] = n
         p = y[3:6]
         (f0, f1, f2), (v0, v1, v2) = f, x[3:]
         speed = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
@@ -242,9 +236,8 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
             u = np.array([f1 * v2 - f2 * v1, f2 * v0 - f0 * v2, f0 * v1 - f1 * v0]) * scale
             plane[_NU] += 1.0
             plane[_CU] += np.outer(u, u).reshape(-1)
-        started = discrete_state.value(self._started)
         if started[0] == 0.0:
-            discrete_state.set_value(self._started, np.ones(3))
+            started[:] = [1.0, 1.0, 1.0]
         has_normal = plane[_HAS_NORMAL] > 0.5
         if not has_normal and np.linalg.norm(mean[:3]) > 0.0:
             plane[_NORMAL] = -mean[:3] / np.linalg.norm(mean[:3])  # the mean reading's
@@ -263,17 +256,17 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         fn = math.sqrt(sum(c * c for c in fd))
         for i in range(3):  # p_fd = p_e - n |F_d| / k
             est[PFD_X + i] = est[PE_X + i] - normal[i] * fn / est[K_X]
-        cnt[_ITERATIONS] = iterations
-        discrete_state.set_value(self._estimate, np.array(est))
+        cnt[ITERATIONS] = iterations
         discrete_state.set_value(self._inverse_hessian, np.array(h))
-        discrete_state.set_value(self._counters, np.array(cnt))
         discrete_state.set_value(self._plane, plane)
+        return True
 
     @staticmethod
     def _surface_depth(normal, mean, k, b):
         """Eq. (9) at the means along n: the plane's depth coordinate
         x_e = x_m - (F_m - b x'_m) / k, with x = -n.p, F_n = -n.F."""
-        return -(normal @ mean[3:6]) - (-(normal @ mean[:3]) + b * (normal @ mean[6:])) / k
+        return surface_from_force(-(normal @ mean[3:6]), -(normal @ mean[6:]),
+                                  -(normal @ mean[:3]), k, b)
 
     def _fit_along(self, prm, normal, n, mean, m2, est, h, cnt):
         """The cumulative fit of F_n = k x + b x' + c along `normal` from the
@@ -288,18 +281,19 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         sff, sfp, sfv, spp, spv, svv = s[0][0], s[0][1], s[0][2], s[1][1], s[1][2], s[2][2]
         c, g1, g2 = sff / n, sfp / n, sfv / n
         a11, a12, a22 = spp / n, spv / n, svv / n
-        noise2, max_k_err = prm[_NOISE_STD] ** 2, prm[_MAX_K_ERROR]
-        fit, it = self._fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
-                                      (est[K_X], est[B_X]), (h[0], h[1], h[2]),
-                                      est[HAS_X] == 0.0, cnt)
+        noise2, max_k_err = prm[NOISE_STD] ** 2, prm[MAX_K_ERROR]
+        fit, it, rejected = fit_quadratic(prm, (a11, a12, a22), (g1, g2), c,
+                                          (est[K_X], est[B_X]), (h[0], h[1], h[2]),
+                                          est[HAS_X] == 0.0, self.MIN_STIFFNESS)
+        cnt[REJECTED] += rejected
         if fit is None:
             return it, False
         z, hi, rho, j_min = fit
         residual = j_min * n / (n - 3.0) if n > 3.0 else math.nan
         sigma2 = max(residual, noise2) if n > 3.0 else (noise2 or math.nan)
         if est[HAS_X] == 0.0 and (
-                (noise2 == 0.0 and n < 3.0 + _MIN_GATE_DOF)
-                or sigma2 / (n * a11 * (1.0 - rho * rho)) > (max_k_err * z[0]) ** 2):
+                (noise2 == 0.0 and n < 3.0 + MIN_GATE_DOF)
+                or stiffness_variance(sigma2, n, a11, rho) > (max_k_err * z[0]) ** 2):
             return it, False
         est[K_X], est[B_X] = z
         est[HAS_X] = 1.0
@@ -308,7 +302,7 @@ class PlaneImpedanceEstimator(BfgsImpedanceEstimator):
         est[K_STD_X], est[B_STD_X], est[PE_STD_X] = standard_errors(
             sigma2, n, a11, a12, a22, z[0], mp - xe, mv, n)
         h[0], h[1], h[2] = hi
-        cnt[_FITS] += 1.0
+        cnt[FITS] += 1.0
         return it, True
 
     def _update_normal(self, plane, mean, m2):

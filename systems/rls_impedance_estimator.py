@@ -10,13 +10,11 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_STD_X, B_X, HAS_X, K_STD_X, K_X,
-                                              PE_STD_X, PE_X, ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import (ImpedanceEstimatorBase, check_positive,
+                                              check_positive_vector, virtual_desired_positions)
+from systems.impedance_fit import (B_STD_X, B_X, HAS_X, K_STD_X, K_X, PE_STD_X, PE_X,
+                                   SYM3_ENTRIES, sym3_is_positive_definite, sym3_matrices)
 from systems.named_vectors import axis_fields, field_index, per_axis_view, vector
-
-# A symmetric 3x3 per axis stored as its upper triangle (the covariances).
-SYM3_ENTRIES = ("p11", "p12", "p13", "p22", "p23", "p33")
-
 
 RlsParameters = namedview("RlsParameters", [
     "forgetting_factor", "noise_variance", "initial_covariance_k",
@@ -32,45 +30,6 @@ _P0_X, _P_X, _V_X = (field_index(RlsReference, f"{name}_x") for name in ("p0", "
 RlsCounters = namedview("RlsCounters", ["updates", "skipped", "discarded", "rejected"])
 _UPDATES, _SKIPPED, _DISCARDED, _REJECTED = (
     field_index(RlsCounters, name) for name in RlsCounters.get_fields())
-
-
-def sym3_is_positive_definite(a, eps=1e-13):
-    """A symmetric 3x3 given as (a11, a12, a13, a22, a23, a33) is positive
-    definite, with its correlation matrix's leading minors above eps (so a
-    matrix on the edge of rounding to singular counts as not definite)."""
-    a11, a12, a13, a22, a23, a33 = a
-    if not (a11 > 0.0 and a22 > 0.0 and a33 > 0.0):
-        return False
-    s1, s2, s3 = 1.0 / math.sqrt(a11), 1.0 / math.sqrt(a22), 1.0 / math.sqrt(a33)
-    r12, r13, r23 = a12 * s1 * s2, a13 * s1 * s3, a23 * s2 * s3
-    m2 = 1.0 - r12 * r12
-    det = m2 - r13 * r13 - r23 * r23 + 2.0 * r12 * r13 * r23
-    return m2 > eps and det > eps
-
-
-def sym3_matrices(values):
-    """The 3x3 matrices of a state vector of (a11, a12, a13, a22, a23, a33)
-    per axis (for tests and logging)."""
-    out = []
-    for a11, a12, a13, a22, a23, a33 in np.asarray(values, float).reshape(-1, 6):
-        out.append(np.array([[a11, a12, a13], [a12, a22, a23], [a13, a23, a33]]))
-    return out
-
-
-def check_positive_vector(name, value, size=3):
-    """value as a tuple of `size` floats, each finite and > 0."""
-    v = np.asarray(value, float).reshape(-1)
-    if v.shape != (size,) or not np.all(np.isfinite(v)) or not np.all(v > 0):
-        raise ValueError(f"{name} must be {size} finite values > 0, got {value!r}")
-    return tuple(v.tolist())
-
-
-def check_positive(name, value, allow_zero=False):
-    value = float(value)
-    ok = value >= 0.0 if allow_zero else value > 0.0
-    if not (ok and math.isfinite(value)):
-        raise ValueError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
-    return value
 
 
 class RlsImpedanceEstimator(ImpedanceEstimatorBase):
@@ -169,30 +128,20 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
             np.tile([p0[0], 0, 0, p0[1], 0, p0[2]], 3)))
         self._reference = int(self.DeclareDiscreteState(np.zeros(9)))
         self._counters = int(self.DeclareDiscreteState(np.zeros(4)))
+        self._rejected = _REJECTED
 
     def covariances(self, context):
         """The three 3x3 covariances of theta = [k, b, c] in the context."""
         return sym3_matrices(context.get_discrete_state(self._covariance).value())
 
-    def _update(self, context, discrete_state):
-        if not self._contact.Eval(context)[0] > 0.5:
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        cnt = discrete_state.value(self._counters).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
         inv_lambda, r = 1.0 / prm[self.LAMBDA], prm[self.R]
         p0k, p0b, p0c = prm[self.P0K], prm[self.P0B], prm[self.P0C]
         min_dp, min_dv = prm[self.MIN_DP], prm[self.MIN_DV]
         min_s, max_tr = prm[self.MIN_INFO] * r, prm[self.MAX_TRACE]
-        est = discrete_state.value(self._estimate).tolist()
         th = discrete_state.value(self._theta).tolist()
         cov = discrete_state.value(self._covariance).tolist()
         ref = discrete_state.value(self._reference).tolist()
-        started = discrete_state.value(self._started).tolist()
-        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         for i in range(3):
             fi = f[i]
@@ -207,7 +156,6 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                 ref[_P0_X + i], ref[_P_X + i], ref[_V_X + i] = pi, pi, vi
                 est[PE_X + i] = pi - c0 / est[K_X + i]
                 started[i] = 1.0
-                newly_started = True
                 continue
             if abs(pi - ref[_P_X + i]) < min_dp and abs(vi - ref[_V_X + i]) < min_dv:
                 cnt[_SKIPPED] += 1.0  # no motion since the last sample used: hold
@@ -253,10 +201,8 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
                     gk * gk * p11 + 2.0 * gk * gc * p13 + gc * gc * p33, 0.0))
             else:
                 cnt[_DISCARDED] += 1.0  # k <= 0 is not published: the estimate holds
-        if newly_started:
-            discrete_state.set_value(self._started, np.array(started))
-        self._store_estimate(context, discrete_state, est)
+        virtual_desired_positions(est, fd)
         discrete_state.set_value(self._theta, np.array(th))
         discrete_state.set_value(self._covariance, np.array(cov))
         discrete_state.set_value(self._reference, np.array(ref))
-        discrete_state.set_value(self._counters, np.array(cnt))
+        return True

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from estimator_harness import FD, EstimatorHarness
-from systems import bfgs_impedance_estimator
-from systems.bfgs_impedance_estimator import (BfgsCounters, BfgsImpedanceEstimator,
-                                              InverseHessian)
+from systems import impedance_fit
+from systems.bfgs_estimator_base import BfgsCounters, InverseHessian
+from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
+from systems.cumulative_impedance_estimator import CumulativeImpedanceEstimator
 from systems.named_vectors import axis_slice, field_index
 
 CONTACT_SAMPLES = axis_slice(BfgsCounters, "contact_samples")
@@ -323,8 +324,8 @@ def test_cumulative_standard_errors_are_honest_under_coloured_noise(inflated, mo
     lag-one correlations (eq. 8's fit, Bartlett's AR(1) factor) it lies within
     three in at least 57 of 60 (0.997 expected)."""
     if not inflated:  # (the Python update: the compiled one has no such switch)
-        monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", False)
-        monkeypatch.setattr(bfgs_impedance_estimator, "lag_one_inflation",
+        monkeypatch.setattr(CumulativeImpedanceEstimator, "cumulative_native", False)
+        monkeypatch.setattr(impedance_fit, "lag_one_inflation",
                             lambda *args: (1.0, 1.0, 1.0))
     inside = []
     for seed in range(20):
@@ -354,7 +355,7 @@ def test_lag_one_inflation_is_one_for_white_residuals_and_grows_with_correlation
         s = [d[i] @ d[j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
         lag = [(d[i][1:] @ d[j][:-1] + d[j][1:] @ d[i][:-1]) / 2.0
                for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))]
-        return bfgs_impedance_estimator.lag_one_inflation(1e3, 5.0, s, lag)
+        return impedance_fit.lag_one_inflation(1e3, 5.0, s, lag)
 
     white = factors(rng.normal(size=n))
     np.testing.assert_allclose(white, 1.0, atol=0.05)
@@ -379,12 +380,11 @@ def test_fits_the_gate_must_reject_are_skipped_without_changing_anything(mode, m
     f[:, 1] = rng.normal(scale=0.1, size=len(f)) + 1.0  # y: a force no spring explains
 
     def run(skip):
-        monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", False)  # the Python
-        if not skip:
-            original = BfgsImpedanceEstimator._fit_quadratic
-            monkeypatch.setattr(BfgsImpedanceEstimator, "_fit_quadratic",
-                                lambda self, *args: original(self, *args[:8], None,
-                                                             *args[9:]))
+        monkeypatch.setattr(CumulativeImpedanceEstimator, "cumulative_native", False)
+        if not skip:  # the fits without the gate's skip (argument 8)
+            original = impedance_fit.fit_quadratic
+            monkeypatch.setattr(impedance_fit, "fit_quadratic",
+                                lambda *args: original(*args[:8], None, *args[9:]))
         h = Harness(mode=mode, force_noise_std=0.1, max_stiffness_error=0.05)
         h.run(f, p, v)
         monkeypatch.undo()
@@ -510,7 +510,7 @@ def test_a_restart_keeps_the_estimate_until_a_new_fit_passes_the_gate(native, mo
     # A drifting force at rest (a sensor bias walk) fails the change test: the
     # statistics restart, but the data since then (little motion) cannot pin k
     # down, so the estimate from the press stays published.
-    monkeypatch.setattr(BfgsImpedanceEstimator, "cumulative_native", native)
+    monkeypatch.setattr(CumulativeImpedanceEstimator, "cumulative_native", native)
     rng = np.random.default_rng(2)
     h = Harness(mode="cumulative", force_noise_std=0.1, max_stiffness_error=0.02)
     f, p, v = noisy_press(400, rng)
