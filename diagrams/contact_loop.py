@@ -27,7 +27,7 @@ from systems.contact_latch import ContactLatch
 from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.protective_stop import ProtectiveStop
 from systems.symbolic_hybrid_controller import make_hybrid_controller
-from systems.thresholded_force_sensor import make_force_sensor
+from systems.symbolic_force_sensor import make_force_sensor
 
 # The estimator's "estimate" port, [k, b, p_e, p_fd, has, k_std, b_std,
 # p_e_std] per axis, split under its ports' names.

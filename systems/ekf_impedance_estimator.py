@@ -198,8 +198,8 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
                    n21 * m21 + n22 * m22 + n23 * m23 + r * c2 * c2,
                    n21 * m31 + n22 * m32 + n23 * m33 + r * c2 * c3,
                    n31 * m31 + n32 * m32 + n33 * m33 + r * c3 * c3)
-            if not (k >= self.MIN_STIFFNESS and math.isfinite(k + b + pe) and all(map(math.isfinite, new))
-                    and sym3_is_positive_definite(new)):
+            if not (k >= self.MIN_STIFFNESS and math.isfinite(k + b + pe)
+                    and all(map(math.isfinite, new)) and sym3_is_positive_definite(new)):
                 cnt[_DISCARDED] += 1.0  # discarded: x and P hold
                 continue
             est[K_X + i], est[B_X + i], est[PE_X + i] = k, b, pe

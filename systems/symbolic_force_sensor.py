@@ -1,5 +1,6 @@
 """ThresholdedForceSensor's per-sample work as Drake symbolic expressions
-evaluated in C++, its random numbers drawn ahead of time."""
+evaluated in C++, its random numbers drawn ahead of time; make_force_sensor
+picks, of the sensor systems, the one a loop runs."""
 
 import math
 
@@ -15,8 +16,8 @@ from pydrake.trajectories import PiecewisePolynomial
 
 from systems.named_vectors import AXES
 from systems.symbolic_hybrid_controller import is_finite
-from systems.thresholded_force_sensor import (SensorParameters, ThresholdedForceSensor,
-                                              block_draws)
+from systems.thresholded_force_sensor import (IdealThresholdedForceSensor, SensorParameters,
+                                              ThresholdedForceSensor, block_draws)
 
 
 def whole(e):
@@ -271,3 +272,19 @@ class SymbolicForceSensor(Diagram):
         builder.ExportOutput(read_split.get_output_port(0), "measured_force")
         builder.ExportOutput(read_split.get_output_port(1), "contact")
         builder.BuildInto(self)
+
+
+def make_force_sensor(threshold, duration=None, **settings):
+    """The sensor these settings describe (ThresholdedForceSensor's keyword
+    arguments, validated by its constructor): IdealThresholdedForceSensor
+    when every stage but a constant bias is off; with a stateful stage and
+    the run's `duration` (s) given, SymbolicForceSensor (the same readings,
+    evaluated in C++; not for a nonzero offset); else ThresholdedForceSensor."""
+    sensor = ThresholdedForceSensor(threshold, **settings)
+    if sensor.stateful:
+        if duration is not None and settings.get("offset", 0.0) == 0.0:
+            return SymbolicForceSensor(threshold, duration, **settings)
+        return sensor
+    if settings.get("quantum", 0.0) > 0 or settings.get("range", 0.0) > 0:
+        return sensor
+    return IdealThresholdedForceSensor(threshold, settings.get("bias", (0.0, 0.0, 0.0)))

@@ -363,19 +363,3 @@ class IdealThresholdedForceSensor(Diagram):
             input=f, output=[if_then_else(above, b, 0.0) for b in biased]
             + [if_then_else(above, 1.0, 0.0)]), "force", [("measured_force", 3), ("contact", 1)])
 
-
-def make_force_sensor(threshold, duration=None, **settings):
-    """The sensor these settings describe (ThresholdedForceSensor's keyword
-    arguments, validated by its constructor): IdealThresholdedForceSensor
-    when every stage but a constant bias is off; with a stateful stage and
-    the run's `duration` (s) given, SymbolicForceSensor (the same readings,
-    evaluated in C++; not for a nonzero offset); else ThresholdedForceSensor."""
-    sensor = ThresholdedForceSensor(threshold, **settings)
-    if sensor.stateful:
-        if duration is not None and settings.get("offset", 0.0) == 0.0:
-            from systems.symbolic_force_sensor import SymbolicForceSensor
-            return SymbolicForceSensor(threshold, duration, **settings)
-        return sensor
-    if settings.get("quantum", 0.0) > 0 or settings.get("range", 0.0) > 0:
-        return sensor
-    return IdealThresholdedForceSensor(threshold, settings.get("bias", (0.0, 0.0, 0.0)))

@@ -10,12 +10,10 @@ from pydrake.systems.primitives import LogVectorOutput, Multiplexer, TrajectoryS
 from pydrake.trajectories import PiecewisePolynomial
 
 import diagrams.contact_loop as contact_loop
-import systems.thresholded_force_sensor as thresholded
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
-from systems.symbolic_force_sensor import SymbolicForceSensor, round_half_even
-from systems.thresholded_force_sensor import (ThresholdedForceSensor, block_draws,
-                                              make_force_sensor, sample_draws)
+from systems.symbolic_force_sensor import SymbolicForceSensor, make_force_sensor, round_half_even
+from systems.thresholded_force_sensor import ThresholdedForceSensor, block_draws, sample_draws
 
 DURATION = 0.1
 
@@ -87,7 +85,7 @@ def test_noisy_closed_loop_logs_equal_the_python_sensors(monkeypatch):
                              "simulation_duration: 1.0}")
     _, cxx_logs, _ = simulate(scenario)
     monkeypatch.setattr(contact_loop, "make_force_sensor",
-                        lambda threshold, duration, **settings: thresholded.make_force_sensor(
+                        lambda threshold, duration, **settings: make_force_sensor(
                             threshold, **settings))
     _, python_logs, _ = simulate(scenario)
     for key in python_logs:

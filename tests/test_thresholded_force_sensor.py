@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from systems.thresholded_force_sensor import (IdealThresholdedForceSensor,
-                                              ThresholdedForceSensor, make_force_sensor)
+from systems.symbolic_force_sensor import make_force_sensor
+from systems.thresholded_force_sensor import IdealThresholdedForceSensor, ThresholdedForceSensor
 
 # Both implementations of the noise-free sensor: the Python LeafSystem and
 # its C++-evaluated twin, which make_force_sensor picks when nothing but a
