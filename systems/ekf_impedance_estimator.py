@@ -21,12 +21,12 @@ _Q_K, _Q_B, _Q_PE, _P0_K, _P0_B, _P0_PE = (
     field_index(EkfParameters, name) for name in (
         "process_noise_k", "process_noise_b", "process_noise_p_e",
         "initial_covariance_k", "initial_covariance_b", "initial_covariance_p_e"))
-# State group 1: the covariance of x = [k, b, p_e] per axis.
+# State group 2: the covariance of x = [k, b, p_e] per axis.
 EkfCovariance, _COV_AXIS = per_axis_view("EkfCovariance", SYM3_ENTRIES)
-# State group 2: p and p' of the last sample used.
+# State group 3: p and p' of the last sample used.
 EkfLastUsed = namedview("EkfLastUsed", axis_fields("p", "v"))
 _P_X, _V_X = (field_index(EkfLastUsed, f"{name}_x") for name in ("p", "v"))
-# State group 3.
+# State group 4.
 EkfCounters = namedview("EkfCounters", ["updates", "skipped", "discarded", "rejected"])
 _UPDATES, _SKIPPED, _DISCARDED, _REJECTED = (
     field_index(EkfCounters, name) for name in EkfCounters.get_fields())
@@ -79,11 +79,12 @@ class EkfImpedanceEstimator(ImpedanceEstimatorBase):
       finite, or whose P is not positive definite, is discarded (the
       estimate holds).
 
-    Discrete state groups beyond the base's estimate (which holds x):
-      1 covariance (18), EkfCovariance: per axis (P11, P12, P13, P22, P23,
+    Discrete state groups beyond the base's (0 the estimate, which holds x,
+    1 the started axes):
+      2 covariance (18), EkfCovariance: per axis (P11, P12, P13, P22, P23,
         P33) of x.
-      2 last_used (6), EkfLastUsed: p and p' of the last sample used (3 + 3).
-      3 counters (4), EkfCounters: [updates, samples skipped for no motion,
+      3 last_used (6), EkfLastUsed: p and p' of the last sample used (3 + 3).
+      4 counters (4), EkfCounters: [updates, samples skipped for no motion,
         steps discarded, rejected non-finite samples].
     Parameters (one vector), EkfParameters: process_noise (3: (N/m)^2,
       (N s/m)^2, m^2 per sample), noise_variance R (N^2), initial_covariance

@@ -18,13 +18,13 @@ _MU0, _MU_MIN, _MU_MAX = 1e-2, 1e-12, 1e12  # Levenberg-Marquardt damping
 HuntCrossleyParameters = namedview("HuntCrossleyParameters", [
     "n_min", "n_max", "max_surface_depth", "min_position_excitation", "iterations",
     "min_samples", "min_position_step", "viscous_damping", "n0"])
-# State group 1: the model per axis, and each entry's place in an axis's five.
+# State group 2: the model per axis, and each entry's place in an axis's five.
 _MODEL_ENTRIES = ("k", "n", "lam", "b", "p_e")
 HuntCrossleyModel, _MODEL_AXIS = per_axis_view("HuntCrossleyModel", _MODEL_ENTRIES)
 _N, _PE = (_MODEL_ENTRIES.index(entry) for entry in ("n", "p_e"))
-# State group 2, per axis: the window's rows F, p, p'.
+# State group 3, per axis: the window's rows F, p, p'.
 _F_ROW, _P_ROW, _V_ROW = 0, 1, 2
-# State group 3: per axis the sign sigma, the Marquardt damping mu, the
+# State group 4: per axis the sign sigma, the Marquardt damping mu, the
 # number of samples in the window and the first contact position.
 HuntCrossleyAxes = namedview("HuntCrossleyAxes", axis_fields(
     "sigma", "mu", "samples", "p_first"))
@@ -32,7 +32,7 @@ _SIGMA_X, _MU_X, _SAMPLES_X, _P_FIRST_X = (
     field_index(HuntCrossleyAxes, f"{name}_x")
     for name in ("sigma", "mu", "samples", "p_first"))
 _SAMPLES = axis_slice(HuntCrossleyAxes, "samples")
-# State group 4.
+# State group 5.
 HuntCrossleyCounters = namedview("HuntCrossleyCounters", [
     "steps_accepted", "steps_rejected", "held", "rejected"])
 _ACCEPTED, _STEP_REJECTED, _HELD, _REJECTED = (
@@ -117,15 +117,15 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
       virtual_desired_position = p_e + sigma (sigma F_d / k)^(1/n): where
         the static force equals F_d (for n = 1 it is the base's
         p_e + F_d / k; F_d pulling out of the surface gives p_e).
-      k, n, lam and b themselves: `model(context)` (state group 1).
+      k, n, lam and b themselves: `model(context)` (state group 2).
 
-    Discrete state groups beyond the base's estimate:
-      1 model (15), HuntCrossleyModel: per axis [k (N/m^n), n,
+    Discrete state groups beyond the base's (0 the estimate, 1 the started axes):
+      2 model (15), HuntCrossleyModel: per axis [k (N/m^n), n,
         lam (N s/m^(n+1)), b (N s/m), p_e (m)].
-      2 window (9 * window): per axis rows [F, p, p'] x window, newest last.
-      3 axis (12), HuntCrossleyAxes: [sigma (3), Marquardt damping mu (3),
+      3 window (9 * window): per axis rows [F, p, p'] x window, newest last.
+      4 axis (12), HuntCrossleyAxes: [sigma (3), Marquardt damping mu (3),
         samples in the window (3), first contact position (3)].
-      4 counters (4), HuntCrossleyCounters: [steps accepted, steps
+      5 counters (4), HuntCrossleyCounters: [steps accepted, steps
         rejected, fits held for too little motion, rejected non-finite
         samples].
     Parameters (one vector), HuntCrossleyParameters: n_min, n_max,

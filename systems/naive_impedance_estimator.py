@@ -12,7 +12,7 @@ from systems.impedance_fit import HAS_X, K_X, PE_X
 from systems.named_vectors import field_index, vector
 
 NaiveParameters = namedview("NaiveParameters", ["min_penetration"])
-# State group 1.
+# State group 2.
 NaiveCounters = namedview("NaiveCounters", ["updates", "held", "rejected"])
 _MIN_PENETRATION = field_index(NaiveParameters, "min_penetration")
 _UPDATES, _HELD, _REJECTED = (field_index(NaiveCounters, name)
@@ -55,8 +55,8 @@ class NaiveImpedanceEstimator(ImpedanceEstimatorBase):
     stiffness accordingly. During motion the damping force b p' is also
     read as stiffness.
 
-    Discrete state groups beyond the base's estimate:
-      1 counters (3), NaiveCounters: [stiffness updates, samples held below
+    Discrete state groups beyond the base's (0 the estimate, 1 the started axes):
+      2 counters (3), NaiveCounters: [stiffness updates, samples held below
         min_penetration (or with k <= 0), rejected non-finite samples].
     Parameters (one vector), NaiveParameters: min_penetration (m).
     """

@@ -20,13 +20,13 @@ RlsParameters = namedview("RlsParameters", [
     "forgetting_factor", "noise_variance", "initial_covariance_k",
     "initial_covariance_b", "initial_covariance_c", "min_position_change",
     "min_velocity_change", "min_information", "max_normalized_trace"])
-# State group 1: theta = [k, b, c] per axis; group 2: its covariance.
+# State group 2: theta = [k, b, c] per axis; group 3: its covariance.
 RlsTheta, _THETA_AXIS = per_axis_view("RlsTheta", ("k", "b", "c"))
 RlsCovariance, _COV_AXIS = per_axis_view("RlsCovariance", SYM3_ENTRIES)
-# State group 3: the first contact position and the last sample used.
+# State group 4: the first contact position and the last sample used.
 RlsReference = namedview("RlsReference", axis_fields("p0", "p", "v"))
 _P0_X, _P_X, _V_X = (field_index(RlsReference, f"{name}_x") for name in ("p0", "p", "v"))
-# State group 4.
+# State group 5.
 RlsCounters = namedview("RlsCounters", ["updates", "skipped", "discarded", "rejected"])
 _UPDATES, _SKIPPED, _DISCARDED, _REJECTED = (
     field_index(RlsCounters, name) for name in RlsCounters.get_fields())
@@ -83,13 +83,13 @@ class RlsImpedanceEstimator(ImpedanceEstimatorBase):
     Output: k, b, p_e from theta while k > 0; a theta with k <= 0 is kept
       as the least-squares state but not published (the estimate holds).
 
-    Discrete state groups beyond the base's estimate:
-      1 theta (9), RlsTheta: per axis [k, b, c] (c relative to p0, as above).
-      2 covariance (18), RlsCovariance: per axis (P11, P12, P13, P22, P23,
+    Discrete state groups beyond the base's (0 the estimate, 1 the started axes):
+      2 theta (9), RlsTheta: per axis [k, b, c] (c relative to p0, as above).
+      3 covariance (18), RlsCovariance: per axis (P11, P12, P13, P22, P23,
         P33) of theta.
-      3 reference (9), RlsReference: [p0 (3), p and p' of the last sample
+      4 reference (9), RlsReference: [p0 (3), p and p' of the last sample
         used (3 + 3)].
-      4 counters (4), RlsCounters: [updates, samples skipped (no motion or
+      5 counters (4), RlsCounters: [updates, samples skipped (no motion or
         no information), updates discarded or not published, rejected
         non-finite samples].
     Parameters (one vector), RlsParameters: forgetting_factor,
