@@ -260,6 +260,20 @@ def fit_quadratic(prm, a, g, c, z0, h0, fresh, min_stiffness, gate=None, first=F
     return (z, hi, rho, max(c + j, 0.0)), it, 0
 
 
+def fit_axis(prm, a, g, c, z0, h0, fresh, min_stiffness, gate=None, first=False, held=None):
+    """An axis's fit: with held = (n, dof, noise2), fit_held_damping's fit
+    of k alone where it applies, else fit_quadratic's (the other arguments
+    theirs). Returns (fit, iterations, rejected)."""
+    rejected = 0
+    if held is not None:
+        fit, rejected = fit_held_damping(prm, a, g, c, z0[1], h0, *held, min_stiffness)
+        if fit is not None:
+            return fit, 0, rejected
+    fit, iterations, also = fit_quadratic(prm, a, g, c, z0, h0, fresh, min_stiffness, gate,
+                                          first)
+    return fit, iterations, rejected + also
+
+
 # -- the standard errors -------------------------------------------------------
 
 def lag_one_inflation(k, b, s, lag):
@@ -466,18 +480,12 @@ def windowed_update(prm, est, h, cnt, window, touching, masks, min_stiffness):
         fi, pi, vi = gram[F_ROW + i], gram[P_ROW + i], gram[V_ROW + i]
         c, g = fi[F_ROW + i] / n, (fi[P_ROW + i] / n, fi[V_ROW + i] / n)
         a = (pi[P_ROW + i] / n, pi[V_ROW + i] / n, vi[V_ROW + i] / n)
-        hax = h[3 * i:3 * i + 3]
         first = est[HAS_X + i] == 0.0
-        fit, it = None, 0
-        if first:
-            fit, rejected = fit_held_damping(prm, a, g, c, est[B_X + i], hax, n, 2.0, noise2,
-                                             min_stiffness)
-            cnt[REJECTED] += rejected
-        if fit is None:
-            fit, it, rejected = fit_quadratic(prm, a, g, c, (est[K_X + i], est[B_X + i]), hax,
-                                              cnt[FITS] == 0.0, min_stiffness,
-                                              (n, 2.0, noise2, max_k_err), first)
-            cnt[REJECTED] += rejected
+        fit, it, rejected = fit_axis(prm, a, g, c, (est[K_X + i], est[B_X + i]),
+                                     h[3 * i:3 * i + 3], cnt[FITS] == 0.0, min_stiffness,
+                                     (n, 2.0, noise2, max_k_err), first,
+                                     (n, 2.0, noise2) if first else None)
+        cnt[REJECTED] += rejected
         total += it
         if fit is None:
             continue  # nothing to identify z from, or a fit rejected: hold
@@ -622,17 +630,12 @@ def cumulative_update(prm, est, h, cnt, stats, f, p, v, touching, min_stiffness)
         if n < 3.0:
             continue  # fewer than three contact samples: nothing to fit yet
         c, g, a = sff / n, (sfp / n, sfv / n), (spp / n, spv / n, svv / n)
-        hax = h[3 * i:3 * i + 3]
-        fit, it = None, 0
-        if not has and (noise2 > 0.0 or n >= 3.0 + MIN_GATE_DOF):
-            fit, rejected = fit_held_damping(prm, a, g, c, est[B_X + i], hax, n, 3.0, noise2,
-                                             min_stiffness)
-            cnt[REJECTED] += rejected
-        if fit is None:
-            fit, it, rejected = fit_quadratic(
-                prm, a, g, c, (est[K_X + i], est[B_X + i]), hax, not has, min_stiffness,
-                None if has or noise2 == 0.0 else (n, 3.0, noise2, max_k_err), not has)
-            cnt[REJECTED] += rejected
+        fit, it, rejected = fit_axis(
+            prm, a, g, c, (est[K_X + i], est[B_X + i]), h[3 * i:3 * i + 3], not has,
+            min_stiffness, None if has or noise2 == 0.0 else (n, 3.0, noise2, max_k_err),
+            not has, (n, 3.0, noise2)
+            if not has and (noise2 > 0.0 or n >= 3.0 + MIN_GATE_DOF) else None)
+        cnt[REJECTED] += rejected
         total += it
         if fit is None:
             continue  # nothing to identify z from, or a fit rejected: hold

@@ -1,8 +1,8 @@
-/* The cumulative mode's per-sample arithmetic of BfgsImpedanceEstimator
- * (systems/bfgs_impedance_estimator.py: _update_cumulative with
- * _fit_held_damping, _fit_k_alone, _fit_quadratic, lag_one_inflation,
- * standard_errors, held_damping_standard_errors; systems/bfgs.py:
- * bfgs_minimize_quadratic), all three axes in one call.
+/* The cumulative mode's per-sample arithmetic (systems/impedance_fit.py:
+ * cumulative_update with change_test, restarted, add_sample,
+ * fit_held_damping, fit_k_alone, fit_quadratic, stiffness_variance,
+ * lag_one_inflation, standard_errors, held_damping_standard_errors;
+ * systems/bfgs.py: bfgs_minimize_quadratic), all three axes in one call.
  *
  * The Python functions are the reference: every expression here is theirs,
  * in the same order of operations, compiled without contraction or
@@ -19,23 +19,23 @@
 #include <errno.h>
 #include <math.h>
 
-/* EstimateState (systems/impedance_estimator_base.py): each quantity's x entry. */
+/* ESTIMATE (systems/impedance_fit.py): each quantity's x entry. */
 enum { K_X = 0, B_X = 3, PE_X = 6, PFD_X = 9, HAS_X = 12, K_STD_X = 15, B_STD_X = 18,
        PE_STD_X = 21, EST_SIZE = 24 };
-/* BfgsParameters. */
+/* PARAMETERS. */
 enum { DELTA1, DELTA2, EPSILON, MAX_ITERATIONS, MIN_DP, MIN_DV, MIN_DECORRELATION,
        NOISE_STD, MAX_K_ERROR, OUTLIER_THRESHOLD, MAX_OUTLIERS, ANCHOR_MEAN,
        REJECT_REPEATED, LOWPASS, CHANGE_SAMPLES, CHANGE_THRESHOLD, PRM_SIZE };
-/* BfgsCounters. */
+/* COUNTERS. */
 enum { CONTACT_SAMPLES = 0, FITS = 3, ITERATIONS, REJECTED, OUTLIERS_IN_A_ROW, RESTARTS,
        CNT_SIZE };
-/* ContactStatistics, within an axis's statistics. */
+/* STATISTICS, within an axis's statistics. */
 enum { N, MEAN_F, MEAN_P, MEAN_V, S_FF, S_FP, S_FV, S_PP, S_PV, S_VV, TEST_SUM, TEST_COUNT,
        RESIDUAL_VARIANCE, LAST_F, LAST_P, LAST_V, L_FF, L_FP, L_FV, L_PP, L_PV, L_VV,
        STATS_SIZE };
-#define H_SIZE 9 /* InverseHessian: (h11, h12, h22) per axis */
+#define H_SIZE 9 /* B^-1: (h11, h12, h22) per axis */
 
-/* The module's constants of bfgs_impedance_estimator.py (checked there). */
+/* impedance_fit.py's constants (checked in cumulative_impedance_estimator.py). */
 #define MIN_TEST_DOF 30.0
 #define AWAITING_FIT (-1.0)
 #define MIN_GATE_DOF 10.0
@@ -240,7 +240,7 @@ static long bfgs_quadratic(Ctx *x, const double a[3], const double g[2], double 
     return it;
 }
 
-/* _fit_k_alone: k = (g1 - a12 b) / a11 with b held; 1 with the fit, 0 if
+/* fit_k_alone: k = (g1 - a12 b) / a11 with b held; 1 with the fit, 0 if
  * none (rejected: counted). */
 static int fit_k_alone(Ctx *x, const double a[3], const double g[2], double c, double b,
                        const double h0[3], double *cnt, Fit *fit)
@@ -264,7 +264,7 @@ static int fit_k_alone(Ctx *x, const double a[3], const double g[2], double c, d
     return 1;
 }
 
-/* _fit_held_damping. */
+/* fit_held_damping. */
 static int fit_held_damping(Ctx *x, const double *prm, const double a[3], const double g[2],
                             double c, double b, const double h0[3], double *cnt, double n,
                             double dof, double noise2, Fit *fit)
@@ -290,7 +290,7 @@ static int fit_held_damping(Ctx *x, const double *prm, const double a[3], const 
     return lhs <= p2(x, max_k_err * fit->k);
 }
 
-/* _fit_quadratic (gate: n, dof, noise2, max_k_err when use_gate); returns
+/* fit_quadratic (gate: n, dof, noise2, max_k_err when use_gate); returns
  * 1 with a fit, else 0; *iterations the BFGS iterations. */
 static int fit_quadratic(Ctx *x, const double *prm, const double a[3], const double g[2],
                          double c, double k0, double b0, const double h0[3], int fresh,
@@ -437,7 +437,7 @@ static void held_damping_standard_errors(Ctx *x, double sigma2, double n, double
     out[2] = sq(x, dv(x, sigma2 * f[2], anchor_samples * k * k) + gk * gk * vk);
 }
 
-/* _update_cumulative's loop over the axes; returns the BFGS iterations. */
+/* cumulative_update's loop over the axes; returns the BFGS iterations. */
 static long update(Ctx *x, const double *prm, double *est, double *h, double *cnt,
                    double *stats, const double *f, const double *p, const double *v,
                    const int *touching)
@@ -627,9 +627,9 @@ static int write_list(PyObject *list, const double *values, Py_ssize_t size)
 
 PyDoc_STRVAR(update_doc,
 "update(prm, est, h, cnt, stats, f, p, v, touching, min_stiffness) -> iterations\n\n"
-"BfgsImpedanceEstimator._update_cumulative's arithmetic, the same to the bit: prm\n"
-"(BfgsParameters), est (EstimateState), h (InverseHessian), cnt (BfgsCounters)\n"
-"and stats (ContactStatistics) are lists, est, h, cnt and stats updated in place;\n"
+"systems.impedance_fit.cumulative_update's arithmetic, the same to the bit: prm\n"
+"(PARAMETERS), est (ESTIMATE per axis), h (B^-1 per axis), cnt (COUNTERS)\n"
+"and stats (STATISTICS per axis) are lists, est, h, cnt and stats updated in place;\n"
 "f, p, v the sample's three axes; touching three truths. Returns the BFGS\n"
 "iterations (the sum over the axes).");
 
