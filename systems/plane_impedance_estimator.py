@@ -20,12 +20,13 @@ The normal minimises
 
 (l = min_slide), by Gauss-Newton on the two tilts of n and (alpha, beta),
 from the last fit, every sample. Along the published normal the 1-D law
-F_n = -n.F = k x + b x' + c, x = -n.p, is fitted by the paper's estimator
-in its cumulative mode (systems/impedance_fit.py: BFGS with the Wolfe search
-on the least-squares cost, the gate and the standard errors): its statistics are the second
-moments of [F, p, v] over the contact samples projected on the normal, so a
-new normal re-projects all the data at once. Everything is a function of
-those moments and of the sum of u u': O(1) per sample.
+F_n = -n.F = k x + b x' + c, x = -n.p, is fitted as the paper's estimator
+fits it in its cumulative mode (systems/impedance_fit.py: BFGS with the
+Wolfe search on the least-squares cost, the gate and the standard errors):
+its statistics are the second moments of [F, p, v] over the contact samples
+projected on the normal, so a new normal re-projects all the data at once.
+Everything is a function of those moments and of the sum of u u': O(1) per
+sample.
 
 With forgetting_time tau > 0 the moments and the sum of u u' are weighted
 exponentially, each sample by lambda^age, lambda = exp(-period / tau), so
