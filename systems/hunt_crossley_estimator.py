@@ -8,8 +8,8 @@ import numpy as np
 from pydrake.common.containers import namedview
 from pydrake.systems.framework import BasicVector
 
-from systems.impedance_estimator_base import (B_X, HAS_X, K_X, PE_X, PFD_X,
-                                              ImpedanceEstimatorBase)
+from systems.impedance_estimator_base import ImpedanceEstimatorBase, virtual_desired_positions
+from systems.impedance_fit import B_X, HAS_X, K_X, PE_X, PFD_X
 from systems.named_vectors import axis_fields, axis_slice, field_index, per_axis_view, vector
 
 _TINY_X = 1e-12  # m, the smallest penetration a residual is evaluated at
@@ -18,13 +18,13 @@ _MU0, _MU_MIN, _MU_MAX = 1e-2, 1e-12, 1e12  # Levenberg-Marquardt damping
 HuntCrossleyParameters = namedview("HuntCrossleyParameters", [
     "n_min", "n_max", "max_surface_depth", "min_position_excitation", "iterations",
     "min_samples", "min_position_step", "viscous_damping", "n0"])
-# State group 1: the model per axis, and each entry's place in an axis's five.
+# State group 2: the model per axis, and each entry's place in an axis's five.
 _MODEL_ENTRIES = ("k", "n", "lam", "b", "p_e")
 HuntCrossleyModel, _MODEL_AXIS = per_axis_view("HuntCrossleyModel", _MODEL_ENTRIES)
 _N, _PE = (_MODEL_ENTRIES.index(entry) for entry in ("n", "p_e"))
-# State group 2, per axis: the window's rows F, p, p'.
+# State group 3, per axis: the window's rows F, p, p'.
 _F_ROW, _P_ROW, _V_ROW = 0, 1, 2
-# State group 3: per axis the sign sigma, the Marquardt damping mu, the
+# State group 4: per axis the sign sigma, the Marquardt damping mu, the
 # number of samples in the window and the first contact position.
 HuntCrossleyAxes = namedview("HuntCrossleyAxes", axis_fields(
     "sigma", "mu", "samples", "p_first"))
@@ -32,7 +32,7 @@ _SIGMA_X, _MU_X, _SAMPLES_X, _P_FIRST_X = (
     field_index(HuntCrossleyAxes, f"{name}_x")
     for name in ("sigma", "mu", "samples", "p_first"))
 _SAMPLES = axis_slice(HuntCrossleyAxes, "samples")
-# State group 4.
+# State group 5.
 HuntCrossleyCounters = namedview("HuntCrossleyCounters", [
     "steps_accepted", "steps_rejected", "held", "rejected"])
 _ACCEPTED, _STEP_REJECTED, _HELD, _REJECTED = (
@@ -117,15 +117,15 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
       virtual_desired_position = p_e + sigma (sigma F_d / k)^(1/n): where
         the static force equals F_d (for n = 1 it is the base's
         p_e + F_d / k; F_d pulling out of the surface gives p_e).
-      k, n, lam and b themselves: `model(context)` (state group 1).
+      k, n, lam and b themselves: `model(context)` (state group 2).
 
-    Discrete state groups beyond the base's estimate:
-      1 model (15), HuntCrossleyModel: per axis [k (N/m^n), n,
+    Discrete state groups beyond the base's (0 the estimate, 1 the started axes):
+      2 model (15), HuntCrossleyModel: per axis [k (N/m^n), n,
         lam (N s/m^(n+1)), b (N s/m), p_e (m)].
-      2 window (9 * window): per axis rows [F, p, p'] x window, newest last.
-      3 axis (12), HuntCrossleyAxes: [sigma (3), Marquardt damping mu (3),
+      3 window (9 * window): per axis rows [F, p, p'] x window, newest last.
+      4 axis (12), HuntCrossleyAxes: [sigma (3), Marquardt damping mu (3),
         samples in the window (3), first contact position (3)].
-      4 counters (4), HuntCrossleyCounters: [steps accepted, steps
+      5 counters (4), HuntCrossleyCounters: [steps accepted, steps
         rejected, fits held for too little motion, rejected non-finite
         samples].
     Parameters (one vector), HuntCrossleyParameters: n_min, n_max,
@@ -172,6 +172,7 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             HuntCrossleyAxes, sigma=1.0, mu=_MU0, samples=0.0, p_first=0.0)))
         self._counters = int(self.DeclareDiscreteState(
             np.zeros(len(HuntCrossleyCounters.get_fields()))))
+        self._rejected = _REJECTED
         # _valid[c]: which window columns hold the last c samples (a constant).
         self._valid = (np.arange(self._w)[None, :]
                        >= self._w - np.arange(self._w + 1)[:, None]).astype(float)
@@ -182,29 +183,19 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
 
     # -- the periodic update -------------------------------------------------
 
-    def _update(self, context, discrete_state):
-        contact = self._contact.Eval(context)[0] > 0.5
+    def _free_motion(self, context, discrete_state):
         axis = discrete_state.value(self._axes)
-        if not contact:
-            if axis[_SAMPLES].any():  # contact lost: the windows start afresh
-                a = axis.copy()
-                a[_SAMPLES] = 0.0
-                discrete_state.set_value(self._axes, a)
-            return
-        sample = self._finite_sample(context, discrete_state, self._counters, _REJECTED)
-        if sample is None:
-            return
-        f, x, fd = sample
-        cnt = discrete_state.value(self._counters).tolist()
-        prm = context.get_numeric_parameter(0).value().tolist()
-        est = discrete_state.value(self._estimate).tolist()
+        if axis[_SAMPLES].any():  # contact lost: the windows start afresh
+            a = axis.copy()
+            a[_SAMPLES] = 0.0
+            discrete_state.set_value(self._axes, a)
+
+    def _contact_update(self, discrete_state, prm, est, started, cnt, f, x, fd):
         th = discrete_state.value(self._model).tolist()
-        ax = axis.tolist()
+        ax = discrete_state.value(self._axes).tolist()
         w = self._w
         win = discrete_state.value(self._window).reshape(3, 3, w)
         newest = win[:, _P_ROW, -1].tolist()  # the newest window entry's position
-        started = discrete_state.value(self._started).tolist()
-        newly_started = False  # an axis starts at this sample: the state changes
         p, v = x[:3], x[3:]
         max_depth, min_step = prm[self.MAX_DEPTH], prm[self.MIN_STEP]
         fit, appended = [False] * 3, []
@@ -229,7 +220,6 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
                     th[_MODEL_AXIS[i]] = k0, n0, b0 / x0 ** n0, 0.0, p[i] - s * x0
                 ax[_SIGMA_X + i], ax[_MU_X + i], ax[_P_FIRST_X + i] = s, _MU0, p[i]
                 est[PE_X + i], started[i] = p[i] - s * x0, 1.0
-                newly_started = True
                 continue
             fit[i] = ax[_SAMPLES_X + i] >= prm[self.MIN_SAMPLES]
         if appended:  # shift the window in place, newest last
@@ -244,8 +234,6 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             for i in range(3):  # a fit stored: the axis has an estimate
                 if th[_MODEL_AXIS[i]] != before[_MODEL_AXIS[i]]:
                     est[HAS_X + i] = 1.0
-        if newly_started:
-            discrete_state.set_value(self._started, np.array(started))
         for i in range(3):
             if f[i] == 0.0 or started[i] == 0.0:
                 continue
@@ -255,17 +243,16 @@ class HuntCrossleyEstimator(ImpedanceEstimatorBase):
             k_eff, b_eff = n * k * xn / xi, lam * xn + b  # dF/dp, dF/dp'
             if k_eff >= self.MIN_STIFFNESS and math.isfinite(k_eff + b_eff):
                 est[K_X + i], est[B_X + i], est[PE_X + i] = k_eff, b_eff, pe
-        self._store_estimate(context, discrete_state, est)
         # p_fd where the static force k x^n equals F_d (see docstring).
-        out = discrete_state.get_mutable_vector(self._estimate)
+        virtual_desired_positions(est, fd)
         for i in range(3):
             if started[i] != 0.0:
                 k, n, _, _, pe = th[_MODEL_AXIS[i]]
                 s = ax[_SIGMA_X + i]
-                out.SetAtIndex(PFD_X + i, pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n))
+                est[PFD_X + i] = pe + s * (max(s * fd[i], 0.0) / k) ** (1.0 / n)
         discrete_state.set_value(self._model, np.array(th))
         discrete_state.set_value(self._axes, np.array(ax))
-        discrete_state.set_value(self._counters, np.array(cnt))
+        return True
 
     def _fit(self, window, prm, th, ax, cnt, fit):
         """Levenberg-Marquardt steps on (n, p_e) with (k, lam, b) projected
