@@ -365,7 +365,7 @@ def _run(scenario, task):
         "settling_after_detection_s": [_after(c, det) for c in s["force_settling_time_s"]],
         "force_final": s["force_final"],
         "force_desired": s["force_desired"],
-        "contact_losses_after_detection": s["contact_losses_after_detection"],
+        "reading_drops": s["reading_drops"],
         "sim_wall_time_s": wall,
     }
     if task.get("offline"):
@@ -523,7 +523,7 @@ def aggregate(records: Iterable[Mapping]) -> dict[tuple, dict]:
             for key in ("convergence_after_detection_s", "force_overshoot",
                         "settling_after_detection_s"):
                 row[key] = _stats([x for r in ok for x in r[key]])
-            row["contact_losses"] = sum(sum(r["contact_losses_after_detection"]) for r in ok)
+            row["contact_losses"] = sum(sum(r["reading_drops"]) for r in ok)
             row["k_within_3_std"] = _coverage(ok)
             cost = costs.get((sc, est))
             row["us_per_update"] = ({"median": cost["median_us"], "p90": cost["p90_us"],

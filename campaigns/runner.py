@@ -259,7 +259,7 @@ def run_trial(seed: int, base: str | None = None, base_text: str | None = None,
             "force_final": summary["force_final"],
             "force_desired": summary["force_desired"],
             "detection_time_s": summary["detection_time_s"][0],
-            "contact_losses_after_detection": summary["contact_losses_after_detection"],
+            "reading_drops": summary["reading_drops"],
             "force_overshoot": summary["force_overshoot"],
             "sim_wall_time_s": wall,
         })

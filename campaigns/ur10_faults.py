@@ -158,7 +158,7 @@ def evaluate(summary: dict, logs: dict, params: dict, tolerances: dict = TOLERAN
     TOLERANCES_NOTE. NaN readings are allowed only where the trial asked
     for NaN dropouts."""
     errors = final_errors(summary)
-    errors["contact_losses"] = np.asarray(summary["contact_losses_after_detection"], float)
+    errors["contact_losses"] = np.asarray(summary["reading_drops"], float)
     n = len(errors["contact_losses"])
     limits = {key: np.full(n, float(tolerances[key]))
               for key in ("k_relative", "p_e_m", "force_relative", "contact_losses")}

@@ -2,19 +2,25 @@
 the point-mass plant and its thresholded force sensor, with named ports.
 
 The station is the seam between the robot and the loop that runs it
-(diagrams/contact_loop.py: the estimator, the hybrid controller, the
-protective stop, the desired trajectory and force, the loggers), which sees
-only the ports below. A driver of a real robot taking a force command and
+(diagrams/loop.py: the task's estimator, controller and reference, the
+protective stop, the desired force, the loggers), which sees only the ports
+below. A driver of a real robot taking a force command and
 reading back its state and a force sensor could stand in for it with the
 same ports; the loop would not change. `true_force` is the simulation's
 own: a real robot has no such output, and the loop does not read it (it is
 logged)."""
 
+import numpy as np
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-from diagrams.contact_loop import scenario_force_sensor
+from diagrams.force_sensor import scenario_force_sensor
+from diagrams.surfaces import plane_truth
 from systems.point_mass_plant import PointMassPlant
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
+
+# What the loop logs of the point-mass station: name -> its output port.
+LOGGED = {"state": "measured_state", "true_force": "true_force",
+          "measured_force": "measured_force"}
 
 
 class PointMassStation(Diagram):
@@ -42,11 +48,20 @@ class PointMassStation(Diagram):
         force is not above beta).
       contact (1): 1 while the sensor reads a force above beta, else 0.
       true_force (3): the environment's force F_e (what the sensor reads).
-    Attributes: plant, force_sensor; axes (the task axes, all three);
-      truth ({"k", "b", "p_e"}: lists over axes, the environment's).
+    The interface every station has (diagrams/stations.py): axes (the
+      axes its environment acts on, all three); truth ({"k", "b", "p_e"}:
+      lists over axes, the environment's; with the tilted plane also its
+      "normal" and "below", diagrams.surfaces.plane_truth); q0 (the start
+      position); start_tool_position (the same, where the tool starts in
+      the station's frame); camera_target (the surface under the start);
+      R_SW (the station's frame in world: the world's); world_down_axes
+      (none); command (its command input, "control_force"); log_period
+      (the scenario's); logged (LOGGED); surface_normal (the tilted plane's
+      unit normal, else None); add_truth_systems, true_contact_force,
+      true_normals, surface_offsets. Also plant, force_sensor.
 
     With tilted_plane.enabled the plant is the TiltedPlanePlant instead
-    (`tilted_plane_plant`; its truth diagrams.tilted_plane.plane_truth's).
+    (`tilted_plane_plant`).
     """
 
     def __init__(self, scenario):
@@ -59,8 +74,8 @@ class PointMassStation(Diagram):
             surface_position=env.surface_position, mass=pm.mass,
             viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
             initial_velocity=pm.initial_velocity, time_step=pm.time_step))
-        self.force_sensor = builder.AddNamedSystem("force_sensor",
-                                                   scenario_force_sensor(scenario))
+        self.force_sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(
+            scenario.sensor, scenario.simulation_duration))
         builder.Connect(self.plant.GetOutputPort("contact_force"),
                         self.force_sensor.GetInputPort("force"))
         builder.ExportInput(self.plant.GetInputPort("control_force"), "control_force")
@@ -73,8 +88,39 @@ class PointMassStation(Diagram):
         self.truth = {"k": list(env.stiffness), "b": list(env.damping),
                       "p_e": list(env.surface_position)}
         if scenario.tilted_plane.enabled:
-            from diagrams.tilted_plane import plane_truth
-            self.truth = plane_truth(scenario)
+            plane = plane_truth(scenario.tilted_plane, pm.initial_position)
+            self.truth = {**plane, "p_e": plane["below"]}
+        self.q0 = np.asarray(pm.initial_position, float)
+        self.start_tool_position = self.q0.copy()
+        self.camera_target = list(self.truth["p_e"])
+        self.R_SW = np.eye(3)
+        self.world_down_axes = ()
+        self.command = "control_force"
+        self.log_period = scenario.log_period
+        self.logged = {name: ("station", port) for name, port in LOGGED.items()}
+        t = scenario.tilted_plane
+        self.surface_normal = self.truth.get("normal")
+        self._plane_point = np.asarray(t.point, float) if t.enabled else None
+
+    def true_contact_force(self, logs) -> np.ndarray:
+        """The true contact force on the environment at every logged sample
+        (the station's frame): the plant's, true_force."""
+        return np.asarray(logs["true_force"], float)
+
+    def true_normals(self, logs) -> np.ndarray:
+        """The tilted plane's unit normal (world, out of it) at every logged
+        sample."""
+        return np.tile(np.asarray(self.surface_normal, float), (len(logs["time"]), 1))
+
+    def surface_offsets(self, normals) -> np.ndarray:
+        """The tilted plane's offset n.p0 along each unit normal (rows)."""
+        return np.asarray(normals, float) @ self._plane_point
+
+    def add_truth_systems(self, builder: DiagramBuilder) -> dict:
+        """The systems beside this station (in `builder`) that compute its
+        truth for the logs, and their signals {name: (system, port)}: none,
+        the plant's contact force is its true_force."""
+        return {}
 
     def initialize(self, root_context: Context) -> None:
         """Set the plant's initial [p, p'] in a Context of any diagram

@@ -1,14 +1,18 @@
-"""Logs of a run turned into the results contract (summary.json) and figures."""
+"""Logs of a run turned into the results contract (summary.json): the
+measures and the verdict, in the task's frame (diagrams/tasks.py: per axis,
+or along the normal of a plane). One judge and one set of measures serve
+every task; they read the frame signals (task_force, task_contact,
+task_force_measured, ...) that collect_logs adds to the logs."""
 
+import math
 import warnings
-from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 from pydrake.systems.framework import Context
 
-from diagrams.closed_loop import ClosedLoop
+from diagrams.loop import ESTIMATE_LAYOUT, ClosedLoop
 from diagrams.scenario import AXES
+from diagrams.tasks import angle_deg, first_contact
 from systems.protective_stop import LIMITS
 
 # Tolerances of convergence_time_s (also the core tests' tolerances).
@@ -21,18 +25,21 @@ FORCE_FLOOR = 0.01  # N, the band's floor (an axis whose F_d is 0)
 SETTLE_WINDOW = 1.0  # s: a settled run holds the band over the run's last second
 # A contact is established once the reading's norm exceeds this many times
 # beta: before that a noisy reading at a force still near beta falls back
-# under it (first-touch chatter, reported), which is no bounce.
+# under it (first-touch chatter, reported).
 ESTABLISHED = 2.0
 # Every measured sample of that second lies within the band plus this many
 # standard deviations of the sensor's noise (and half its quantum).
 NOISE_SIGMAS = 5.0
+# The plane measures' slide force is judged from this long after the slide
+# starts (its start settling), s.
+SLIDE_SETTLE = 0.2
 
 # How a run can end (summary.json's "verdict") and the exit code
 # scripts/simulate.py gives each.
 VERDICTS = {
-    "settled": 0,  # every force axis within FORCE_BAND of F_d over the last second
+    "settled": 0,  # the task force within FORCE_BAND of F_d over the last second
     "not_settled": 4,  # the run completed, the force did not settle
-    "bounced": 4,  # contact lost after detection
+    "bounced": 4,  # the true contact lost after the first contact
     "no_contact": 4,  # the sensor never read a force above beta
     "protective_stop": 3,  # a safety limit tripped and ended the run
     "diverged": 1,  # the loop's signals left every physical range
@@ -45,41 +52,73 @@ LIMIT_WORDS = {"max_force": ("the measured force's norm", "N"),
                "max_penetration": ("the penetration past the surface", "m")}
 
 
-def collect_logs(station: ClosedLoop, context: Context) -> dict[str, np.ndarray]:
+def collect_logs(closed: ClosedLoop, context: Context) -> dict[str, np.ndarray]:
     """{name: samples x dims} of every logged signal on the loop's sample
     times, plus "time", from a Context of the closed loop's diagram
-    (`station`, diagrams.run.build_station's). The estimator's signals,
-    piecewise constant between their updates, are held onto those times
-    (exactly)."""
-    from diagrams.contact_loop import ESTIMATE_LAYOUT
-    loop = station.loop_logger.FindLog(context)
+    (diagrams.run.build_station's), and the task's frame signals
+    (diagrams/tasks.py). The estimator's signals, piecewise constant between
+    their updates, are held onto those times (exactly)."""
+    loop = closed.loop_logger.FindLog(context)
     time = loop.sample_times()
     logs = {"time": time}
     data, start = loop.data().T, 0
-    for name in station.loop_logged:
-        size = station.diagram.GetOutputPort(name).size()  # exported under its name
+    for name in closed.loop_logged:
+        size = closed.diagram.GetOutputPort(name).size()  # exported under its name
         logs[name] = data[:, start:start + size].copy()
         start += size
-    log = station.estimate_logger.FindLog(context)
+    log = closed.estimate_logger.FindLog(context)
     # Logged at t_k before the update at t_k: held over (t_{k-1}, t_k].
     idx = np.minimum(np.searchsorted(log.sample_times(), time, side="left"),
                      log.num_samples() - 1)
     estimate = log.data().T[idx]
     for i, name in enumerate(ESTIMATE_LAYOUT):
         logs[name] = estimate[:, 3 * i:3 * i + 3].copy()
-    stop = station.diagram.GetSubsystemByName("protective_stop")
+    stop = closed.diagram.GetSubsystemByName("protective_stop")
     # [tripped, time, limit (1-based), value] at the end: not a time series.
     logs["protective_stop"] = stop.GetOutputPort("status").Eval(
         stop.GetMyContextFromRoot(context)).copy()
+    with np.errstate(all="ignore"):  # a diverged run's signals as they are
+        logs.update(closed.task.frame_signals(logs, closed.station))
     return logs
 
 
-def judge(scenario, logs, axes, detection, losses, failure=None, chatter=None):
+def falling_edges(on, start=0):
+    """Per column, how many times `on` (samples x columns, bool) goes from
+    true to false from sample `start` on."""
+    on = np.asarray(on, bool)[start:]
+    return np.count_nonzero(on[:-1] & ~on[1:], axis=0).tolist()
+
+
+def contact_counts(scenario, logs, detection):
+    """(contact_losses, reading_drops, chatter) per task direction from the
+    first contact sample `detection` (None: zeros): the true contact lost
+    (task_contact back to 0), the thresholded reading back to zero (under
+    beta), and of those drops the ones before the contact was established
+    (the reading's norm past ESTABLISHED beta)."""
+    m = logs["task_force"].shape[1]
+    if detection is None:
+        return [0] * m, [0] * m, [0] * m
+    losses = falling_edges(logs["task_contact"] > 0.5, detection)
+    reading = logs["task_force_measured"][detection:] != 0.0
+    drops = falling_edges(reading)
+    strong = np.linalg.norm(np.nan_to_num(logs["measured_force"][detection:]), axis=1) > (
+        ESTABLISHED * scenario.sensor.threshold)
+    established = int(np.argmax(strong)) if strong.any() else len(strong)
+    chatter = falling_edges(reading[:established + 1]) if established else [0] * m
+    return losses, drops, chatter
+
+
+def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
     """(verdict, verdict_reason): how the run ended, one of VERDICTS, and a
-    sentence with the numbers. `detection` is the index of the first contact
-    sample (None: none), `losses` the contact losses per axis after it,
-    `chatter` those of them before the contact was established (ESTABLISHED),
-    `failure` (verdict, message) when the run could not go on."""
+    sentence with the numbers, in the task's frame (its direction `names`).
+    `detection` is the index of the first contact sample (None: none),
+    `losses` the true contact losses per direction after it, `chatter` the
+    reading's drops before the contact was established (ESTABLISHED,
+    noted), `failure` (verdict, message) when the run could not go on. A
+    settled run's reading along the loop's directions (task_force_measured:
+    the estimated normal on a plane) averages within FORCE_BAND of F_d over
+    the last SETTLE_WINDOW and every sample stays within the band plus
+    NOISE_SIGMAS of the sensor's noise."""
     chatter = chatter or [0] * len(losses)
     if failure is not None:
         return failure
@@ -96,11 +135,9 @@ def judge(scenario, logs, axes, detection, losses, failure=None, chatter=None):
         return "no_contact", (
             f"the sensor never read a force above beta = {scenario.sensor.threshold:g} N "
             f"in {t[-1]:.4g} s")
-    names = [AXES[i] for i in axes]
-    bounces = [n - c for n, c in zip(losses, chatter)]
-    if any(bounces):
-        return "bounced", "contact was lost after it was established (" + ", ".join(
-            f"{n} times on {a}" for n, a in zip(bounces, names) if n) + ")"
+    if any(losses):
+        return "bounced", "the true contact was lost after the first contact (" + ", ".join(
+            f"{n} times along {a}" for n, a in zip(losses, names) if n) + ")"
     chatter_note = "" if not any(chatter) else (
         f" (at first touch the reading fell back under beta {sum(chatter)} times before it "
         f"exceeded {ESTABLISHED:g} beta)")
@@ -112,24 +149,25 @@ def judge(scenario, logs, axes, detection, losses, failure=None, chatter=None):
     # regulates what its sensor reads, and no controller can remove the
     # sensor's own bias (the true force's offset is reported beside it).
     last = t >= t[-1] - SETTLE_WINDOW
-    fd = np.asarray(scenario.controller.desired_force, float)[axes]
+    fd = desired_force(scenario, names)
     band = np.maximum(FORCE_BAND * np.abs(fd), FORCE_FLOOR)
     sc = scenario.sensor
-    allowance = band + NOISE_SIGMAS * np.asarray(sc.noise_std, float)[axes] + sc.quantum / 2
+    allowance = band + NOISE_SIGMAS * noise_along(sc.noise_std, names) + sc.quantum / 2
     with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # an axis of NaN readings only
-        measured = logs["measured_force"][last][:, axes]
+        warnings.simplefilter("ignore", RuntimeWarning)  # a direction of NaN readings only
+        measured = logs["task_force_measured"][last]
         mean_error = np.abs(np.nanmean(measured, axis=0) - fd)
         sample_error = np.nanmax(np.abs(measured - fd), axis=0)
-    true_error = np.abs(logs["true_force"][last][:, axes].mean(axis=0) - fd)
+    true_error = np.abs(logs["task_force"][last].mean(axis=0) - fd)
 
     def pct(error, i):
         return f"{100 * error[i] / max(abs(fd[i]), FORCE_FLOOR):.3g} %"
     worst_true = int(np.argmax(true_error / band))
     true_note = (f"the true force averaged {true_error[worst_true]:.3g} N "
-                 f"({pct(true_error, worst_true)}) off F_d on {names[worst_true]}")
-    bad_mean = [i for i in range(len(axes)) if not mean_error[i] <= band[i]]
-    bad_sample = [i for i in range(len(axes)) if not sample_error[i] <= allowance[i]]
+                 f"({pct(true_error, worst_true)}) off F_d along {names[worst_true]}"
+                 + frame_note(logs))
+    bad_mean = [i for i in range(len(names)) if not mean_error[i] <= band[i]]
+    bad_sample = [i for i in range(len(names)) if not sample_error[i] <= allowance[i]]
     if bad_mean:
         i = bad_mean[0]
         return "not_settled", (
@@ -141,14 +179,47 @@ def judge(scenario, logs, axes, detection, losses, failure=None, chatter=None):
         return "not_settled", (
             f"over the last {SETTLE_WINDOW:g} s a measured F_{names[i]} sample was "
             f"{sample_error[i]:.3g} N off F_d = {fd[i]:g} N, beyond the "
-            f"{100 * FORCE_BAND:g} % band plus the sensor's noise ({allowance[i]:.3g} N)")
+            f"{100 * FORCE_BAND:g} % band plus the sensor's noise ({allowance[i]:.3g} N); "
+            f"{true_note}")
     worst = int(np.argmax(mean_error / band))
     return "settled", (
         f"over the last {SETTLE_WINDOW:g} s the measured force averaged within "
-        f"{100 * FORCE_BAND:g} % of F_d on every axis (worst {names[worst]}: "
+        f"{100 * FORCE_BAND:g} % of F_d along every direction (worst {names[worst]}: "
         f"{mean_error[worst]:.3g} N, {pct(mean_error, worst)}) and stayed within the band "
-        f"plus the sensor's noise, no contact loss once established{chatter_note}; "
-        f"{true_note}")
+        f"plus the sensor's noise, no contact loss{chatter_note}; {true_note}")
+
+
+def desired_force(scenario, names) -> np.ndarray:
+    """F_d along the task's directions: per axis the controller's, along a
+    plane's normal its norm."""
+    fd = np.asarray(scenario.controller.desired_force, float)
+    if list(names) == ["n"]:
+        return np.array([float(np.linalg.norm(fd))])
+    return fd[[AXES.index(a) for a in names]]
+
+
+def noise_along(noise_std, names) -> np.ndarray:
+    """The sensor's noise standard deviation along the task's directions
+    (along a normal of unknown direction, its norm: the most it can be)."""
+    noise = np.asarray(noise_std, float)
+    if list(names) == ["n"]:
+        return np.array([float(np.linalg.norm(noise))])
+    return noise[[AXES.index(a) for a in names]]
+
+
+def frame_note(logs) -> str:
+    """What a plane task's verdict adds: the final normal's error."""
+    if "normal_error_deg" not in logs:
+        return ""
+    return (f"; the normal {logs['normal_error_deg'][-1, 0]:.3g} deg from the truth (standard "
+            f"error {math.degrees(logs['surface_normal_std'][-1, 0]):.3g} deg)")
+
+
+def _nanmean(values) -> list:
+    """The columns' means over their finite samples (NaN where none is)."""
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanmean(values, axis=0).tolist()
 
 
 def _first_time_after_which(time, ok):
@@ -159,17 +230,18 @@ def _first_time_after_which(time, ok):
     return float(time[0] if len(bad) == 0 else time[min(bad[-1] + 1, len(time) - 1)])
 
 
-def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2),
+def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=AXES,
               truth: dict | None = None, failure: tuple[str, str] | None = None,
               source: str | None = None, scenario_text: str | None = None) -> dict:
-    """The summary.json dictionary of a run (schema in the README), on the
-    task axes `axes` (indices into x, y, z) with the environment's `truth`
-    {k, b, p_e} given per reported axis (default: the scenario's
-    environment section). `failure`: (verdict, message) of a run that could
-    not go on (see `judge`). `source` (the scenario's name or file as given,
-    default `name`) and `scenario_text` (the overrides, or None) say where
-    the scenario came from."""
-    axes = list(axes)
+    """The summary.json dictionary of a run (schema in the README), along
+    the task's directions `axes` (their names: "x", "y", "z", or "n" along a
+    plane's normal; diagrams.loop.ClosedLoop.axes) with the truth along them
+    (`truth`, ClosedLoop.truth; default: the scenario's environment
+    section). `failure`: (verdict, message) of a run that could not go on
+    (see `judge`). `source` (the scenario's name or file as given, default
+    `name`) and `scenario_text` (the overrides, or None) say where the
+    scenario came from."""
+    names = [AXES[a] if isinstance(a, int) else a for a in axes]
     if truth is None:
         env = scenario.environment
         truth = {"k": env.stiffness, "b": env.damping, "p_e": env.surface_position}
@@ -177,18 +249,15 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
     k_true = np.asarray(truth["k"], float)
     b_true = np.asarray(truth["b"], float)
     pe_true = np.asarray(truth["p_e"], float)
-    fd = np.asarray(scenario.controller.desired_force, float)[axes]
-    p = logs["state"][:, axes]
-    f_true = logs["true_force"][:, axes]
-    measured = logs["measured_force"]
-    # A NaN reading (a sensor dropout) is no information: not a detection.
-    in_contact = np.linalg.norm(np.nan_to_num(measured), axis=1) > 0.0
-    detected = np.flatnonzero(in_contact)
-    det = int(detected[0]) if len(detected) else None
-    k, b, pe = (logs[key][:, axes] for key in ("stiffness", "damping", "surface_position"))
-    has = logs["has_estimate"][:, axes] > 0.5
+    fd = desired_force(scenario, names)
+    p = logs["task_position"]
+    f_true = logs["task_force"]
+    det = first_contact(logs)
+    k, b, pe = (logs[key] for key in ("task_stiffness", "task_damping",
+                                      "task_surface_position"))
+    has = logs["task_has_estimate"] > 0.5
     conv, overshoot, settle = [], [], []
-    for i in range(len(axes)):
+    for i in range(len(names)):
         ok = (has[:, i] & (np.abs(k[:, i] - k_true[i]) <= K_TOLERANCE * k_true[i])
               & (np.abs(b[:, i] - b_true[i]) <= max(B_TOLERANCE * b_true[i], B_FLOOR))
               & (np.abs(pe[:, i] - pe_true[i]) <= PE_TOLERANCE))
@@ -199,17 +268,8 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
                              else 0.0)
         band = np.abs(f_true[:, i] - fd[i]) <= FORCE_BAND * abs(fd[i])
         settle.append(_first_time_after_which(t, band) if det is not None else None)
-    losses = [0] * len(axes)  # per axis: a nonzero reading followed by a zero one
-    chatter = [0] * len(axes)  # those before the contact was established
-    if det is not None:
-        touching = measured[det:][:, axes] != 0.0
-        lost = touching[:-1] & ~touching[1:]
-        losses = np.count_nonzero(lost, axis=0).tolist()
-        strong = np.linalg.norm(np.nan_to_num(measured[det:]), axis=1) > (
-            ESTABLISHED * scenario.sensor.threshold)
-        established = int(np.argmax(strong)) if strong.any() else len(strong)
-        chatter = np.count_nonzero(lost[:established], axis=0).tolist()
-    verdict, reason = judge(scenario, logs, axes, det, losses, failure, chatter)
+    losses, drops, chatter = contact_counts(scenario, logs, det)
+    verdict, reason = judge(scenario, logs, names, det, losses, failure, chatter)
     tripped, when, limit, value = logs["protective_stop"]
     stop = None
     if tripped > 0.5:
@@ -217,24 +277,25 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
                 "time_s": float(when)}
     sim_time = max(float(t[-1]), stop["time_s"]) if stop else float(
         scenario.simulation_duration)
-    final = {key: logs[key][-1, axes].tolist() for key in
+    final = {key: logs[f"task_{key}"][-1].tolist() for key in
              ("stiffness", "damping", "surface_position", "virtual_desired_position",
               "stiffness_std", "damping_std", "surface_position_std")}
-    return {
+    last = t >= t[-1] - SETTLE_WINDOW
+    summary = {
         "scenario": name,
         "scenario_source": name if source is None else source,
         "scenario_text": scenario_text,
         "verdict": verdict,
         "verdict_reason": reason,
         "protective_stop": stop,
-        "axes": [AXES[i] for i in axes],
+        "axes": names,
         "estimator": scenario.estimator.type,
         "estimator_mode": scenario.estimator.mode,
         "sim_time_s": sim_time,
         "wall_time_s": wall_time_s,
         "realtime_factor": sim_time / wall_time_s if wall_time_s > 0 else None,
-        "detection_time_s": [float(t[det]) if det is not None else None] * len(axes),
-        "detection_position": p[det].tolist() if det is not None else [None] * len(axes),
+        "detection_time_s": [float(t[det]) if det is not None else None] * len(names),
+        "detection_position": p[det].tolist() if det is not None else [None] * len(names),
         "estimate": {"k": final["stiffness"], "b": final["damping"],
                      "p_e": final["surface_position"],
                      "p_fd": final["virtual_desired_position"],
@@ -247,223 +308,79 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=(0, 1, 2
         "convergence_time_s": conv,
         "force_desired": fd.tolist(),
         "force_final": f_true[-1].tolist(),
+        "force_final_mean": f_true[last].mean(axis=0).tolist(),
+        "force_measured_mean": _nanmean(logs["task_force_measured"][last]),
         "force_overshoot": overshoot,
         "force_settling_time_s": settle,
-        "contact_losses_after_detection": losses,
+        "contact_losses": losses,
+        "reading_drops": drops,
         "max_stiffness_estimate": k[has.any(axis=1)].max(axis=0).tolist()
         if has.any() else k_true.tolist(),
         "tolerances": {"k_relative": K_TOLERANCE, "b_relative": B_TOLERANCE,
                        "b_absolute_floor": B_FLOOR, "p_e_m": PE_TOLERANCE,
                        "force_band_relative": FORCE_BAND},
     }
+    if names == ["n"]:
+        summary["estimate"]["normal"] = logs["estimated_normal"][-1].tolist()
+        summary["estimate"]["normal_std"] = float(logs["surface_normal_std"][-1, 0])
+        summary["truth"]["normal"] = logs["true_normal"][-1].tolist()
+        summary["station_frame"] = {
+            "force_final": logs["true_force"][-1].tolist(),
+            "detection_position": logs["state"][det, :3].tolist() if det is not None
+            else [None] * 3,
+            "surface_position": logs["surface_position"][-1].tolist()}
+    return summary
 
 
-# Figure sizes: inches per task-axis column and per row of panels.
-FIGURE_COLUMN_WIDTH = 4.6
-FIGURE_ROW_HEIGHT = 2.4
-
-
-def _fit_title(fig, text: str) -> None:
-    """The figure's title, wrapped onto as many lines as keep it inside the
-    figure's width (measured on the renderer)."""
-    import textwrap
-    renderer = fig.canvas.get_renderer()
-    title = fig.suptitle(text)
-    width = len(text)
-    while width > 12:
-        extent = title.get_window_extent(renderer=renderer)
-        if extent.width <= 0.96 * fig.bbox.width:
-            return
-        width = max(12, int(width * 0.96 * fig.bbox.width / extent.width) - 1)
-        title.set_text(textwrap.fill(text, width))
-
-
-def _finite(values, where=None):
-    """The values with every non-finite one, and every one where `where` is
-    false, as NaN (not drawn); and whether a value was non-finite."""
-    values = np.asarray(values, float)
-    bad = ~np.isfinite(values)
-    shown = ~bad if where is None else ~bad & where
-    return np.where(shown, values, np.nan), bool(bad.any())
-
-
-def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
-            world_down_axes: Sequence[str] = ()) -> dict[str, "matplotlib.figure.Figure"]:
-    """{file name: matplotlib Figure} of write_figures, drawn but not saved."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.ticker import MaxNLocator
-
-    t = logs["time"]
-    det = summary["detection_time_s"][0]
-    names = summary["axes"]
-    columns = [AXES.index(a) for a in names]
-    n = len(names)
-    has = logs["has_estimate"] > 0.5
-    # p_fd = p_e + F_d / k means something once an estimate is accepted (has).
-    if det is not None:
-        t0 = max(float(t[0]), det - zoom_s / 6)
-        zoom = (t >= t0) & (t <= t0 + zoom_s)
-        window = (t0, min(t0 + zoom_s, float(t[-1])))
-    else:
-        zoom, window = None, None
-    truth = summary["truth"]
-    out, noted = {}, set()
-
-    def down(ax_name):
-        return ax_name in world_down_axes
-
-    def position(ax_name, values):
-        """mm, a world height on a world-down axis (pressing reads as down)."""
-        return (-1e3 if down(ax_name) else 1e3) * np.asarray(values, float)
-
-    def position_label(ax_name):
-        return (f"tip height, world {ax_name} [mm]" if down(ax_name)
-                else f"{ax_name} [mm]")
-
-    def force_label(ax_name):
-        return f"F_{ax_name}, pushing down [N]" if down(ax_name) else f"F_{ax_name} [N]"
-
-    def plot(ax, x, y, *args, where=None, **kw):
-        """y where `where` holds; a note on the axes when a sample is not finite."""
-        y, clipped = _finite(y, where)
-        ax.plot(x, y, *args, **kw)
-        if clipped and ax not in noted:
-            ax.text(0.01, 0.02, "non-finite samples (NaN readings, divergence) not drawn",
-                    transform=ax.transAxes, fontsize=7, color="r")
-            noted.add(ax)
-
-    def mark_window(ax):
-        if window is not None:
-            ax.axvspan(*window, color="0.85", lw=0, label="zoomed below")
-
-    def no_contact(ax):
-        ax.text(0.5, 0.5, "no contact: nothing to zoom on", transform=ax.transAxes,
-                ha="center", va="center", fontsize=9)
-        ax.set_axis_off()
-
-    def legend(fig):
-        """One legend for the figure, below its panels (the panels stay clear);
-        at most 5 time ticks a panel (their labels do not run together)."""
-        entries = {}
-        for ax in fig.axes:
-            ax.xaxis.set_major_locator(MaxNLocator(5))
-            for handle, label in zip(*ax.get_legend_handles_labels()):
-                entries.setdefault(label, handle)
-        if entries:
-            fig.legend(entries.values(), entries.keys(), loc="outside lower center",
-                       ncols=min(len(entries), 4 if n == 1 else 8), fontsize=8)
-
-    def mark_stop(ax, zoomed=False):
-        """The protective stop's time (in a zoomed panel, if within its window)."""
-        stop = summary.get("protective_stop")
-        if stop and not (zoomed and not window[0] <= stop["time_s"] <= window[1]):
-            ax.axvline(stop["time_s"], color="m", ls="-.", lw=0.8,
-                       label=f"protective stop ({stop['limit']})")
-
-    def new(rows, title):
-        fig, axes = plt.subplots(rows, n, figsize=(FIGURE_COLUMN_WIDTH * n + 0.6,
-                                                   FIGURE_ROW_HEIGHT * rows + 0.9),
-                                 squeeze=False, layout="constrained")
-        _fit_title(fig, f"{summary['scenario']}: {title}")
-        return fig, axes
-
-    fig, axes = new(4, f"stiffness and damping estimates ({summary['estimator']}, "
-                       f"{summary['estimator_mode']}): the whole run, and zoomed on the "
-                       "first contact")
-    for j, (ax_name, i) in enumerate(zip(names, columns)):
-        for pair, (key, sym, unit) in enumerate((("stiffness", "k", "N/m"),
-                                                 ("damping", "b", "N s/m"))):
-            for row, part in ((2 * pair, None), (2 * pair + 1, zoom)):
-                ax = axes[row, j]
-                if row % 2 and part is None:
-                    no_contact(ax)
-                    continue
-                sel = slice(None) if part is None else part
-                if part is None:
-                    mark_window(ax)
-                plot(ax, t[sel], logs[key][sel, i], label="estimated")
-                ax.axhline(truth[sym][j], color="k", ls="--", lw=0.8, label="true")
-                if det is not None:
-                    ax.axvline(det, color="r", ls=":", lw=0.8, label="detection")
-                mark_stop(ax, part is not None)
-                ax.set_title(f"{sym}_{ax_name}: " + ("whole run" if part is None
-                                                     else "first contact"), fontsize=9)
-                ax.set_ylabel(f"{sym}_{ax_name} [{unit}]")
-                ax.set_xlabel("t [s]")
-    legend(fig)
-    out["estimates.png"] = fig
-
-    fig, axes = new(2, "surface position p_e and virtual desired position p_fd: the whole "
-                       "run, and zoomed on the first contact")
-    for j, (ax_name, i) in enumerate(zip(names, columns)):
-        p = logs["state"][:, i]
-        pe, pfd = logs["surface_position"][:, i], logs["virtual_desired_position"][:, i]
-        for row, part in ((0, None), (1, zoom)):
-            ax = axes[row, j]
-            if row and part is None:
-                no_contact(ax)
-                continue
-            sel = slice(None) if part is None else part
-            if part is None:
-                mark_window(ax)
-            plot(ax, t[sel], position(ax_name, p[sel]), color="0.6", label="p, the tool")
-            plot(ax, t[sel], position(ax_name, pe[sel]), where=has[sel, i],
-                 label="p_e estimated")
-            plot(ax, t[sel], position(ax_name, pfd[sel]), where=has[sel, i],
-                 label="p_fd (once k is fitted)")
-            ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls="--", lw=0.8,
-                       label="true p_e")
-            ax.axhline(position(ax_name, truth["p_fd"][j]), color="k", ls=":", lw=0.8,
-                       label="true p_fd")
-            if det is not None:
-                ax.plot([det], [position(ax_name, summary["detection_position"][j])], "rx",
-                        label="detection")
-            mark_stop(ax, part is not None)
-            ax.set_title(f"{ax_name}: " + ("whole run" if part is None
-                                           else "first contact"), fontsize=9)
-            ax.set_xlabel("t [s]")
-            ax.set_ylabel(position_label(ax_name))
-    legend(fig)
-    out["surface_position.png"] = fig
-
-    fig, axes = new(2, "position and force tracking")
-    for j, (ax_name, i) in enumerate(zip(names, columns)):
-        ax = axes[0, j]
-        plot(ax, t, position(ax_name, logs["state"][:, i]), label="p, the tool")
-        plot(ax, t, position(ax_name, logs["virtual_desired_position"][:, i]), "--",
-             where=has[:, i], label="p_fd (once k is fitted)")
-        ax.axhline(position(ax_name, truth["p_e"][j]), color="k", ls=":", lw=0.8,
-                   label="surface")
-        ax.set_ylabel(position_label(ax_name))
-        ax.set_xlabel("t [s]")
-        mark_stop(ax)
-        ax = axes[1, j]
-        plot(ax, t, logs["true_force"][:, i], color="C2", label="F true")
-        plot(ax, t, logs["measured_force"][:, i], ":", color="0.25", label="F measured")
-        ax.axhline(summary["force_desired"][j], color="k", ls="--", lw=0.8, label="F_d")
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel(force_label(ax_name))
-        mark_stop(ax)
-    legend(fig)
-    out["tracking.png"] = fig
+def plane_measures(task, logs, truth) -> dict:
+    """A plane task's measures from a run's frame signals: the surface's
+    tilt, the final normal's angle to the truth (deg) and its standard error
+    (deg), k's relative error; from the first contact: the contact time,
+    the true normal force's largest relative deviation from F_d over the
+    slide (from SLIDE_SETTLE after it starts to its end) and its mean, the
+    contact losses along the normal, the distance slid (the slide's
+    progress at the end), when the geometric normal was accepted after the
+    contact; where the true normal turns (a curved surface) the angle it
+    turned through over the slide and the estimate's worst and mean error
+    over it."""
+    n = logs["true_normal"]
+    error = logs["normal_error_deg"][:, 0]
+    out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, n[-1][2])))),
+           "normal_error_deg": float(error[-1]),
+           "normal_std_deg": float(math.degrees(logs["surface_normal_std"][-1, 0])),
+           "k_error": float(logs["task_stiffness"][-1, 0] / truth["k"][0] - 1.0)}
+    det = first_contact(logs)
+    if det is None:
+        return {**out, "contact": False}
+    time, fn = logs["time"], logs["task_force"][:, 0]
+    fd = float(np.linalg.norm(task.scenario.controller.desired_force))
+    t_c = time[det]
+    start, end = task.slide_window(t_c)
+    sliding = (time >= start + SLIDE_SETTLE) & (time <= end)
+    whole = (time >= start) & (time <= end)
+    accepted = np.flatnonzero(logs["has_surface_normal"][:, 0] > 0.5)
+    after = time >= t_c + 0.05
+    out.update({
+        "contact": True, "contact_time_s": float(t_c),
+        "slide_force_max_error": float(np.max(np.abs(fn[sliding] / fd - 1.0)))
+        if sliding.any() else math.nan,
+        "slide_force_max_error_from_start": float(np.max(np.abs(fn[whole] / fd - 1.0)))
+        if whole.any() else math.nan,
+        "slide_force_mean": float(np.mean(fn[sliding])) if sliding.any() else math.nan,
+        "contact_losses": int(np.sum(np.diff((fn[after] > 0).astype(int)) < 0)),
+        "normal_accepted_after_s": float(time[accepted[0]] - t_c)
+        if accepted.size else math.nan,
+        "slid_m": float(logs["slide_progress"][-1, 0]),
+        "slide_time_s": None if start > time[-1] else [float(start),
+                                                       float(min(end, time[-1]))]})
+    if np.ptp(n, axis=0).max() > 0:  # the true normal turns: a curved surface
+        p = logs["state"][:, :3]
+        out.update({
+            "slid_m": float(np.linalg.norm(p[-1] - p[det])),
+            "normal_turn_deg": float(angle_deg(n[whole][0], n[whole][-1])[0])
+            if whole.any() else math.nan,
+            "slide_normal_error_max_deg": float(np.max(error[whole])) if whole.any()
+            else math.nan,
+            "slide_normal_error_mean_deg": float(np.mean(error[whole])) if whole.any()
+            else math.nan})
     return out
-
-
-def write_figures(logs: dict, summary: dict, out_dir: str | Path, zoom_s: float = 0.06,
-                  world_down_axes: Sequence[str] = ()) -> list[Path]:
-    """PNG figures showing what the paper's Figs. 3-5 and 6-8 (simulations)
-    or 10-11 and 13-14 (experiments) show, on the summary's axes: the
-    estimates and the surface position over the whole run and zoomed on
-    [detection - zoom_s / 6, detection + zoom_s], the tracking over the whole
-    run. p_fd is drawn once k is fitted. The axes named in world_down_axes
-    point down in the world (the UR10's task z): their positions are plotted
-    as world heights, so that pressing reads as down. Returns their paths."""
-    import matplotlib.pyplot as plt
-    paths = []
-    for name, fig in figures(logs, summary, zoom_s, world_down_axes).items():
-        paths.append(Path(out_dir) / name)
-        fig.savefig(paths[-1], dpi=110)
-        plt.close(fig)
-    return paths

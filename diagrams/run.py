@@ -10,11 +10,17 @@ import time
 from pathlib import Path
 
 import numpy as np
+from pydrake.common.yaml import yaml_dump_typed
 from pydrake.systems.analysis import Simulator
 
-from diagrams.closed_loop import ClosedLoop, build_closed_loop
-from diagrams.results import collect_logs, summarize, write_figures
-from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, plane_task, validate
+from diagrams.figures import write_figures
+from diagrams.loop import ClosedLoop, build_closed_loop
+from diagrams.meshcat_drawing import draw_plane_estimate, frame_tool_and_surface, start_meshcat
+from diagrams.results import collect_logs, plane_measures, summarize
+from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, validate
+
+__all__ = ["SimulationError", "build_station", "run", "scenario_name", "simulate",
+           "start_meshcat", "write_scenario"]
 
 
 def _progress(fraction, started, stream):
@@ -34,8 +40,8 @@ def _progress(fraction, started, stream):
 
 def build_station(scenario: Scenario, meshcat=None) -> ClosedLoop:
     """The closed loop of the station the scenario's `station` names (a
-    sub-diagram "station" and the loop around it, diagrams/closed_loop.py);
-    with a Meshcat, shown there (the UR10)."""
+    sub-diagram "station" and the loop of its task around it,
+    diagrams/loop.py); with a Meshcat, shown there (the UR10)."""
     return build_closed_loop(scenario, meshcat=meshcat)
 
 
@@ -69,20 +75,23 @@ def _divergence(station, context, nan_readings):
     return None
 
 
-def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
-    """Build and simulate; returns (station, logs, wall_time_s).
+def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
+             closed: ClosedLoop | None = None):
+    """Build and simulate (or simulate `closed`, a closed loop of the
+    scenario built otherwise: diagrams.loop.assemble); returns (station,
+    logs, wall_time_s), station the ClosedLoop.
     progress: a text stream for a progress bar, or None. With a Meshcat the
     run is shown live, and with record also recorded for playback. The run
     ends early when the protective stop trips (logs["protective_stop"] says
     so). If the Simulator stops or the loop diverges (checked after every
-    chunk), raises SimulationError (one line) with the logs so far. A UR10
+    chunk), raises SimulationError (one line) with the logs so far. A
     plane-task recording also draws the estimated normal and tangent plane
-    at the tool (diagrams.tilted_plane.draw_plane_estimate)."""
-    station = build_station(scenario, meshcat=meshcat)
+    at the tool (diagrams.meshcat_drawing.draw_plane_estimate)."""
+    station = closed or build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     station.initialize(simulator.get_mutable_context())
     if meshcat is not None:
-        frame_tool_and_surface(meshcat, station)
+        frame_tool_and_surface(meshcat, station.station)
         if record:
             meshcat.StartRecording(set_visualizations_while_recording=True)
     started = time.perf_counter()
@@ -129,26 +138,10 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False):
     logs = collect_logs(station, context)
     if meshcat is not None and record:
         meshcat.StopRecording()
-        if scenario.station == "ur10" and plane_task(scenario):
-            from diagrams.tilted_plane import draw_plane_estimate
-            draw_plane_estimate(meshcat, logs)
+        if station.task.frame == "plane":
+            draw_plane_estimate(meshcat, logs, station.station.R_SW)
         meshcat.PublishRecording()
     return station, logs, wall
-
-
-def start_meshcat(host="localhost", port=None):
-    """A Meshcat server (on localhost unless asked otherwise)."""
-    from pydrake.geometry import Meshcat, MeshcatParams
-    params = MeshcatParams(host=host)
-    if port is not None:
-        params.port = port
-    return Meshcat(params)
-
-
-def frame_tool_and_surface(meshcat, station):
-    """Point the camera at the probe's tip and the surface beneath it."""
-    target = np.asarray(station.camera_target, float)
-    meshcat.SetCameraPose(target + [0.45, -0.55, 0.25], target)
 
 
 def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike | None = None,
@@ -174,18 +167,24 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
                                        record=record)
     except SimulationError as e:
         if out_dir is not None:  # keep what was simulated
-            summary = summarize(scenario, name, e.logs, e.wall_time_s, e.station.axes,
-                                e.station.truth, failure=(e.verdict, str(e)), **origin)
+            summary = _summarize(scenario, name, e.station, e.logs, e.wall_time_s,
+                                 failure=(e.verdict, str(e)), **origin)
             summary["sim_time_s"] = e.time_s
             summary["failure"] = str(e)
             _write(out_dir, scenario, e.logs, summary, e.station, None)
         raise
-    summary = summarize(scenario, name, logs, wall, station.axes, station.truth, **origin)
-    if plane_task(scenario):
-        from diagrams.tilted_plane import judge_plane  # judged along the estimated normal
-        summary.update(judge_plane(scenario, logs, summary))
+    summary = _summarize(scenario, name, station, logs, wall, **origin)
     if out_dir is not None:
         _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
+    return summary
+
+
+def _summarize(scenario, name, closed, logs, wall, **kw):
+    """summarize in the closed loop's task frame; a plane task's run also
+    carries the plane's measures ("tilted_plane": diagrams.results.plane_measures)."""
+    summary = summarize(scenario, name, logs, wall, closed.axes, closed.truth, **kw)
+    if closed.task.frame == "plane":
+        summary["tilted_plane"] = plane_measures(closed.task, logs, summary["truth"])
     return summary
 
 
@@ -201,7 +200,6 @@ def write_scenario(path: str | os.PathLike, scenario: Scenario, name: str,
     where it came from and keeps `name` (read back by `scenario_name`). A
     relative model file path is made absolute, so that the file reruns from
     any directory."""
-    from pydrake.common.yaml import yaml_dump_typed
     model = scenario.ur10.environment_model
     if model.endswith(MODEL_FILE_SUFFIXES) and os.path.isfile(model):
         scenario = dataclasses.replace(scenario, ur10=dataclasses.replace(
@@ -249,12 +247,13 @@ def _write(out_dir, scenario, logs, summary, station, meshcat):
         with np.errstate(all="ignore"):  # a diverged run's logs are plotted as they are
             summary["figures"] = [p.name for p in write_figures(
                 logs, summary, out, zoom_s=max(0.06, 100 * scenario.estimator.period),
-                # the UR10's task z is world down: its figures plot world heights
-                world_down_axes=("z",) if scenario.station == "ur10" else ())]
+                # an axis down in the world (the UR10's task z), or a plane's
+                # depth: its figures plot heights
+                world_down_axes=station.task.world_down)]
     else:
         summary["figures"] = []
     if meshcat is not None:
-        frame_tool_and_surface(meshcat, station)
+        frame_tool_and_surface(meshcat, station.station)
         (out / "replay.html").write_text(meshcat.StaticHtml())
         summary["replay"] = "replay.html"
     with open(out / "summary.json", "w") as f:

@@ -11,15 +11,18 @@ import math
 import os
 from pathlib import Path
 
+import yaml  # pyyaml ships with drake
 from pydrake.common.yaml import yaml_load_typed
 
+from diagrams.controllers import guarded_approach_speeds, max_target_bandwidth
 from diagrams.estimators import ESTIMATORS, make_estimator
+from diagrams.surfaces import plane_tilt, slides_along_plane, surface_tilt
 from systems.bfgs_impedance_estimator import ANCHORS as BFGS_ANCHORS
 from systems.bfgs_impedance_estimator import MODES as BFGS_MODES
 from systems.hybrid_controller import GAIN_SCHEDULES
+from systems.thresholded_force_sensor import DROPOUT_MODES
 
 CONTACT_SWITCHES = ("flag", "hold")
-from systems.thresholded_force_sensor import DROPOUT_MODES
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
 AXES = ("x", "y", "z")
@@ -312,7 +315,7 @@ class Ur10Config:
     surface_friction: float = field(0.0, "Coulomb's mu between the probe and the "
                                     "environment (both geometries' friction; 0: the "
                                     "models')", "", CUSTOM)
-    plane_loop: bool = field(False, "run the plane task (diagrams/tilted_plane.py): the "
+    plane_loop: bool = field(False, "run the plane task (diagrams/tasks.py PlaneTask): the "
                              "plane estimator, the controller in its estimated frame, "
                              "speedl in 3-D translation; approach along world down, press "
                              "with |controller.desired_force| along the estimated normal for "
@@ -502,7 +505,6 @@ CROSS_FIELD_CHECKS = (
 def parse_yaml(text):
     """YAML text as Python data (safe), parsed by libyaml where pyyaml has
     it: the pure-Python parser cost a short run a fifth of its time."""
-    import yaml  # pyyaml ships with drake
     return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
@@ -569,7 +571,6 @@ def _check_shape(data, schema, path):
 def _load(text, child_name=None, defaults=None, data=None):
     """A Scenario from YAML text (its entry child_name), over defaults;
     data: the text already parsed."""
-    import yaml  # pyyaml ships with drake
     if data is None:
         try:
             data = parse_yaml(text)
@@ -599,7 +600,6 @@ def _named(name, inheriting=()):
 
 
 def _load_named(name, inheriting):
-    import yaml  # pyyaml ships with drake
     text, entries = _scenarios_file()
     entry = entries[name]
     base = entry.get("base") if isinstance(entry, dict) else None
@@ -751,12 +751,9 @@ def _check_reachable(s):
 
 def _check_gain_schedule(s):
     """The controller's gain schedule and guarded approach (systems/gain_schedule.py)."""
-    from systems import gain_schedule as gs
     c = s.controller
-    period, mode, latency, implicit = schedule_model(s)
-    w_max = gs.max_bandwidth(period, c.damping_ratio, mode, latency, implicit)
     _check_number("controller.target_bandwidth", c.target_bandwidth, lo=0.0,
-                  hi=gs.STABILITY_MARGIN * w_max)
+                  hi=max_target_bandwidth(s))
     if s.station == "point_mass" and (c.gain_schedule == "estimate" or c.guarded_approach):
         for i, k in enumerate(s.environment.stiffness):
             if k > c.max_expected_stiffness:
@@ -778,59 +775,9 @@ def _check_gain_schedule(s):
                                 f"for a guarded approach (got {c.kd[i]!r})")
 
 
-def schedule_model(s: Scenario) -> tuple[float, str, int, bool]:
-    """(T, mode, latency, implicit) of the sampled contact loop the gain
-    schedule is designed for: period 0 is the plant's step, a force command
-    with no latency; period > 0 is one period of latency, on the UR10 the
-    speed-control mode's velocity command."""
-    c = s.controller
-    if c.period > 0:
-        return (c.period, "speed" if s.station == "ur10" else "force", 1,
-                bool(c.implicit_damping))
-    return s.plant.time_step, "force", 0, False
-
-
-def approach_speed(s: Scenario) -> float:
-    """The UR10's free-motion speed toward the surface: ur10.approach_speed,
-    limited with the guarded approach to what keeps the impact bound below
-    F_d (guarded_approach_speeds)."""
-    if s.controller.guarded_approach:
-        return min(s.ur10.approach_speed, guarded_approach_speeds(s)[2])
-    return s.ur10.approach_speed
-
-
-def guarded_approach_speeds(s: Scenario) -> list[float]:
-    """Per axis, the approach speed that keeps the impact bound
-    beta + k_max v (T + latency + t_b) at most (1 - margin) F_d (inf where
-    F_d = 0: no contact is sought); T is the slower of the sensor's and the
-    schedule's sampling periods, the latency one controller period when
-    period > 0, t_b the braking time of the loop before an estimate (with
-    gain_schedule "paper" 0: the bound at the first reading)."""
-    from systems import gain_schedule as gs
-    c = s.controller
-    period, mode, latency, implicit = schedule_model(s)
-    T = max(period, s.sensor.period)
-    braking = 0.0
-    if c.gain_schedule == "estimate":
-        w = c.target_bandwidth or gs.default_bandwidth(period, c.damping_ratio, mode,
-                                                       latency, implicit)
-        braking = gs.braking_time(gs.pre_estimate_bandwidth(
-            w, c.max_expected_stiffness, c.mass), c.damping_ratio)
-    return [gs.guarded_approach_speed(fd, s.sensor.threshold, c.max_expected_stiffness, T,
-                                      latency * period, c.guarded_approach_margin, braking)
-            if fd > 0 else math.inf for fd in c.desired_force]
-
-
 # The steepest plane the tilted-plane task takes (deg), as far as its tests
 # and docs/tilted_plane.md go.
 MAX_TILT = 30.0
-
-
-def plane_tilt(t: "TiltedPlaneConfig") -> float:
-    """The tilted plane's tilt (deg): its normal's angle from world up."""
-    from systems.tilted_plane_plant import plane_normal
-    n = plane_normal(t.roll, t.pitch, t.yaw)
-    return math.degrees(math.acos(min(1.0, max(-1.0, float(n[2])))))
 
 
 def _check_tilted_plane(s):
@@ -850,11 +797,7 @@ def _check_tilted_plane(s):
     if tilt > MAX_TILT:
         raise ScenarioError(f"tilted_plane.roll, tilted_plane.pitch: the tilt must be in "
                             f"[0, {MAX_TILT:g}] deg (got {tilt:.4g})")
-    import numpy as np
-    from systems.tilted_plane_plant import plane_normal
-    d = np.asarray(t.slide_direction, float)
-    n = plane_normal(t.roll, t.pitch, t.yaw)
-    if not np.linalg.norm(d - n * (n @ d)) >= 0.5 * np.linalg.norm(d) > 0:
+    if not slides_along_plane(t):
         raise ScenarioError("tilted_plane.slide_direction: must be within 60 deg of the plane "
                             f"(got {t.slide_direction!r})")
     c, e = s.controller, s.estimator
@@ -882,27 +825,8 @@ MIN_FORGETTING_PERIODS = 10
 SURFACE_FRICTION = (0.2, 0.5)
 
 
-def surface_rotation(u: "Ur10Config"):
-    """The UR10 surface frame's rotation in world (ur10.surface_rpy_deg), a
-    pydrake RotationMatrix."""
-    from pydrake.math import RollPitchYaw, RotationMatrix
-    return RotationMatrix(RollPitchYaw([math.radians(a) for a in u.surface_rpy_deg]))
-
-
-def surface_tilt(u: "Ur10Config") -> float:
-    """The UR10 surface's tilt (deg): its frame's z axis's angle from world up."""
-    z = surface_rotation(u).matrix()[2, 2]
-    return math.degrees(math.acos(min(1.0, max(-1.0, float(z)))))
-
-
-def slide_heading(u: "Ur10Config") -> list[float]:
-    """ur10.slide_heading_deg as a world direction, [cos h, sin h, 0]."""
-    h = math.radians(u.slide_heading_deg)
-    return [math.cos(h), math.sin(h), 0.0]
-
-
 def plane_task(s: Scenario) -> bool:
-    """Whether the scenario runs the plane task (diagrams/tilted_plane.py):
+    """Whether the scenario runs the plane task (diagrams/tasks.py PlaneTask):
     the point mass's tilted_plane.enabled or the UR10's ur10.plane_loop."""
     return s.tilted_plane.enabled if s.station == "point_mass" else s.ur10.plane_loop
 

@@ -6,9 +6,9 @@ and its own servo, with named ports (in the manner of the manipulation
 course's MakeHardwareStation and Drake's examples/hardware_sim).
 
 The station is the seam between the robot and the loop that runs it
-(diagrams/contact_loop.py: the estimator, the hybrid controller, the
-protective stop, the desired trajectory and force, the loggers), which
-sees only its ports: it sends a task-frame speed (UR's speedl) to
+(diagrams/loop.py: the task's estimator, controller and reference, the
+protective stop, the desired force, the loggers), which sees only its
+ports: it sends a task-frame speed (UR's speedl) to
 `velocity_command` and reads `measured_state`, `measured_force` and
 `contact`. A driver of the real arm (a speedl stream out, the joint state,
 the tool's forward kinematics and the tared wrist sensor in) could stand in
@@ -21,11 +21,16 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 
-from diagrams.contact_loop import scenario_force_sensor
+from diagrams.controllers import approach_speed
+from diagrams.force_sensor import scenario_force_sensor
 from diagrams.hydroelastic_law import ball_press_law, face_side, press_law
-from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed, surface_rotation
+from diagrams.scenario import MODEL_FILE_SUFFIXES
+from diagrams.surfaces import surface_rotation
 from models import model_file, offline_parser
+from systems.contact_force_on_body import ContactForceOnBody
+from systems.cylinder_normal import CylinderNormal
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
 from systems.tared_wrist_force import TaredWristForce
@@ -34,6 +39,9 @@ from systems.tool_frame_state import ToolFrameState
 # The task frame A: x along world x, z along world -z (down, into the
 # surface), so positions and forces along A's z read like the paper's p and F.
 R_AW = np.diag([1.0, -1.0, -1.0])
+# What the loop logs of the UR10 station: name -> its output port.
+LOGGED = {"state": "measured_state", "true_force": "true_force",
+          "measured_force": "measured_force"}
 # The reference configuration: tool straight down (models/README.md).
 Q_DOWN = np.array([0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0])
 
@@ -293,10 +301,15 @@ class Ur10Station(Diagram):
     normal in world, out of it, at the surface point); probe (the probe
     body); camera_target (world point to frame: the surface under the tip);
     cylinder_axis (a cylinder environment's axis in world, (point, unit
-    direction), else None) and p_probe_ball (a ball probe's centre on the
-    probe body, else None): with both, the true normal under the probe is
-    the cylinder's radius through the ball's centre
-    (systems/cylinder_normal.py).
+    direction), else None), cylinder_radius (m, else None) and p_probe_ball
+    (a ball probe's centre on the probe body, else None): with both, the
+    true normal under the probe is the cylinder's radius through the ball's
+    centre (systems/cylinder_normal.py; `curved`). Beside the interface
+    every station has (diagrams/stations.py): R_SW (the task frame A in
+    world: R_AW), world_down_axes (["z"]: A's z points down), command
+    ("velocity_command"), log_period (the controller's period), logged
+    (LOGGED), surface_normal (the surface's unit normal in world at the
+    surface point), add_truth_systems.
     """
 
     def __init__(self, scenario, meshcat=None):
@@ -395,7 +408,8 @@ class Ur10Station(Diagram):
                         tool_state.GetInputPort("body_poses"))
         builder.Connect(plant.get_body_spatial_velocities_output_port(),
                         tool_state.GetInputPort("body_spatial_velocities"))
-        sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(scenario))
+        sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(
+            scenario.sensor, scenario.simulation_duration))
         builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
         # The speed command reaches the joint servo one plant step after the
         # samplers' period starts (the computation's latency).
@@ -450,7 +464,7 @@ class Ur10Station(Diagram):
         # A cylinder's axis (world: a point, the unit direction), whose radius
         # through the ball's centre is the true normal under a ball probe;
         # and the ball's centre on the probe body. None otherwise.
-        self.cylinder_axis, self.p_probe_ball = None, None
+        self.cylinder_axis, self.cylinder_radius, self.p_probe_ball = None, None, None
         inspector = scene_graph.model_inspector()
         (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
         if isinstance(inspector.GetShape(env_id), Cylinder):
@@ -459,9 +473,59 @@ class Ur10Station(Diagram):
                 inspector.GetPoseInFrame(env_id)
             self.cylinder_axis = (X_WG.translation().tolist(),
                                   X_WG.rotation().matrix()[:, 2].tolist())
+            self.cylinder_radius = float(inspector.GetShape(env_id).radius())
         if u.probe_tip == "ball":
             self.p_probe_ball = plant.GetFrameByName("ball_centre", tool) \
                 .GetFixedPoseInBodyFrame().translation().tolist()
+        self.curved = self.cylinder_axis is not None and self.p_probe_ball is not None
+        self.surface_normal = X_WS.rotation().matrix()[:, 2].tolist()
+        self.R_SW = R_AW
+        self.world_down_axes = ("z",)
+        self.command = "velocity_command"
+        self.log_period = cc.period
+        self.logged = {name: ("station", port) for name, port in LOGGED.items()}
+
+    def add_truth_systems(self, builder: DiagramBuilder) -> dict:
+        """Add the systems beside this station (already in `builder`) that
+        compute its truth for the logs, none of which feeds the loop, and
+        return their signals {name: (system, port)}: the contact force on
+        the probe from the plant's contact results ("contact_force_world",
+        world) and the surface's unit normal ("contact_normal_world", world,
+        out of it: the surface's; on a cylinder pressed with a ball probe
+        the cylinder's normal through the ball's centre, CylinderNormal)."""
+        force = builder.AddNamedSystem("contact_force", ContactForceOnBody(
+            self.plant, self.probe))
+        builder.Connect(self.GetOutputPort("contact_results"),
+                        force.GetInputPort("contact_results"))
+        logged = {"contact_force_world": ("contact_force", "force")}
+        if self.curved:
+            normal = builder.AddNamedSystem("contact_normal", CylinderNormal(
+                self.plant, self.probe, self.p_probe_ball, *self.cylinder_axis))
+            builder.Connect(self.GetOutputPort("body_poses"), normal.GetInputPort("body_poses"))
+            return {**logged, "contact_normal_world": ("contact_normal", "normal")}
+        builder.AddNamedSystem("contact_normal", ConstantVectorSource(
+            np.asarray(self.surface_normal, float)))
+        return {**logged, "contact_normal_world": ("contact_normal", "y0")}
+
+    def true_contact_force(self, logs) -> np.ndarray:
+        """The true contact force of the probe on the environment at every
+        logged sample, in A (from contact_force_world, the environment's on
+        the probe in world)."""
+        return -np.asarray(logs["contact_force_world"], float) @ self.R_SW.T
+
+    def true_normals(self, logs) -> np.ndarray:
+        """The surface's true unit normal under the probe (world, out of it)
+        at every logged sample (contact_normal_world)."""
+        return np.asarray(logs["contact_normal_world"], float)
+
+    def surface_offsets(self, normals) -> np.ndarray:
+        """The offset n.p0 (m, world) of the surface's tangent plane with each
+        unit normal (rows): the plane's through the surface point; on a
+        cylinder the tangent plane's with that normal, n.a + R."""
+        normals = np.asarray(normals, float)
+        if self.curved:
+            return normals @ np.asarray(self.cylinder_axis[0], float) + self.cylinder_radius
+        return normals @ np.asarray(self.camera_target, float)
 
     def initialize(self, root_context: Context) -> None:
         """Set the arm's start velocities (qdot0) in a Context of any diagram

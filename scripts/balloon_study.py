@@ -57,7 +57,7 @@ def measure(name, text=""):
         "detection_speed": float(np.interp(det, t, logs["state"][:, 5])),
         "estimated_surface": s["estimate"]["p_e"][0] - surface,
         "has_estimate": bool(s["estimate"]["has_estimate"][0]),
-        "losses": s["contact_losses_after_detection"][0],
+        "losses": s["reading_drops"][0],
         "loss_force": float(f[after][lost].max()) if len(lost) else None,
         "last_loss": float(t[after][lost].max() - det) if len(lost) else None,
         "depth_final": float(logs["state"][-1, 2] - surface),

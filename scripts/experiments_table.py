@@ -41,7 +41,7 @@ def row(name, s, lateral):
             f"{e['b'][0]:.4g}, p_e {1e3 * e['p_e'][0]:.1f} mm | t = {det:.2f} s, "
             f"{past:.1f} mm past the surface | {s['force_final'][0]:.2f} N | "
             f"{100 * s['force_overshoot'][0]:.1f} % | "
-            f"{s['contact_losses_after_detection'][0]} | {lateral:.2f} N | {s['verdict']} |")
+            f"{s['reading_drops'][0]} | {lateral:.2f} N | {s['verdict']} |")
 
 
 def lateral_std(out):

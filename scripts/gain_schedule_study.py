@@ -261,7 +261,7 @@ def write_page(path, argv, points, duration, wall, results, ks, named, scenario,
         stop = " (protective stop)" if s.get("verdict") == "protective_stop" else ""
         named_rows.append(
             f"| {name} | {schedule} | {s['verdict']} | {fmt(s['force_overshoot'], 100)} %{stop} | "
-            f"{fmt(s['contact_losses_after_detection'], 1, '{:.0f}')} | "
+            f"{fmt(s['reading_drops'], 1, '{:.0f}')} | "
             f"{fmt(s['force_settling_time_s'], 1, '{:.4f}')} | "
             f"{fmt(s['convergence_time_s'], 1, '{:.4f}')} | "
             f"{fmt(s['estimate']['k'], 1, '{:.6g}')} | {fmt(s['estimate']['b'], 1, '{:.4g}')} |")
@@ -456,7 +456,7 @@ def main():
     named = named_runs()
     for name, schedule, _, s in named:
         print(f"{name} [{schedule}]: overshoot {fmt(s['force_overshoot'], 100)} %, "
-              f"losses {s['contact_losses_after_detection']}, "
+              f"losses {s['reading_drops']}, "
               f"converged {s['convergence_time_s']}", flush=True)
     wall = time.perf_counter() - started
     Path(args.doc).parent.mkdir(parents=True, exist_ok=True)

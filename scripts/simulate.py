@@ -2,11 +2,14 @@
 """Run one scenario and report.
 
   python scripts/simulate.py SCENARIO [--scenario_text YAML] [--out DIR]
+  python scripts/simulate.py SCENARIO [--scenario_text YAML] --graphviz FILE
 
 SCENARIO is a name from diagrams/scenarios.yaml or a path to a YAML file.
 With --out, writes DIR/summary.json, DIR/log.npz, PNG figures and
 DIR/scenario.yaml, the resolved scenario: `simulate.py DIR/scenario.yaml`
 reruns the run bit for bit (and reports the original scenario's name).
+With --graphviz, writes the closed loop's diagram (GetGraphvizString) to
+FILE and does not simulate.
 
 The last line printed is the run's verdict. Exit codes: 0 settled; 4 the run
 completed but did not settle (not_settled, bounced, no_contact); 3 protective
@@ -21,7 +24,8 @@ import tempfile
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 from diagrams.results import VERDICTS  # noqa: E402
-from diagrams.run import SimulationError, run, scenario_name, start_meshcat  # noqa: E402
+from diagrams.run import (SimulationError, build_station, run, scenario_name,  # noqa: E402
+                          start_meshcat)
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
 
@@ -45,6 +49,9 @@ def main(argv: list[str] | None = None) -> int:
                              "folder whose path is printed); then, on a terminal, keep "
                              "serving until Enter or end of input (without a terminal on "
                              "stdin it does not wait)")
+    parser.add_argument("--graphviz", metavar="FILE", default=None,
+                        help="write the closed loop's diagram as Graphviz (dot) text to FILE "
+                             "and exit without simulating")
     parser.add_argument("--meshcat_host", default="localhost",
                         help="the interface Meshcat listens on (default localhost)")
     args = parser.parse_args(argv)
@@ -54,6 +61,21 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     name = scenario_name(args.scenario)
+    if args.graphviz is not None:
+        try:
+            dot = build_station(scenario).diagram.GetGraphvizString()
+        except (ReachError, ModelFileError) as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
+        try:
+            with open(args.graphviz, "w") as f:
+                f.write(dot)
+        except OSError as e:
+            print(f"error: --graphviz: cannot write {args.graphviz}: {e.strerror}",
+                  file=sys.stderr)
+            return 2
+        print(f"{name}: the diagram is in {args.graphviz}")
+        return 0
     meshcat = None
     if args.meshcat:
         if scenario.station != "ur10":
@@ -90,15 +112,28 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
           f"({summary['realtime_factor']:.1f}x real time), estimator "
           f"{summary['estimator']} ({summary['estimator_mode']})")
+    axes = ", ".join(summary["axes"])
     print(f"  detection at t = {_fmt(summary['detection_time_s'][:1])} s, "
-          f"p = {_fmt(summary['detection_position'], 1e3)} mm")
+          f"p = {_fmt(summary['detection_position'], 1e3)} mm (along {axes}; "
+          + ("the depth along the true normal, into the surface)" if axes == "n"
+             else "the station's frame)"))
     print(f"  k   = {_fmt(est['k'])} N/m      (true {_fmt(truth['k'])})")
     print(f"  b   = {_fmt(est['b'])} N s/m    (true {_fmt(truth['b'])})")
     print(f"  p_e = {_fmt(est['p_e'], 1e3)} mm   (true {_fmt(truth['p_e'], 1e3)})")
     print(f"  p_fd= {_fmt(est['p_fd'], 1e3)} mm   (true {_fmt(truth['p_fd'], 1e3)})")
-    print(f"  converged at t = {_fmt(summary['convergence_time_s'])} s; final force "
-          f"{_fmt(summary['force_final'])} N (desired {_fmt(summary['force_desired'])}), "
-          f"overshoot {_fmt(summary['force_overshoot'], 100, 3)} %")
+    along = " along the true normal n" if summary["axes"] == ["n"] else ""
+    print(f"  converged at t = {_fmt(summary['convergence_time_s'])} s; final task force"
+          f"{along} {_fmt(summary['force_final_mean'])} N (the last second's mean; desired "
+          f"{_fmt(summary['force_desired'])}), overshoot "
+          f"{_fmt(summary['force_overshoot'], 100, 3)} %")
+    print(f"  contact losses {summary['contact_losses']}, reading drops under beta "
+          f"{summary['reading_drops']}")
+    plane = summary.get("tilted_plane")
+    if plane and plane.get("contact"):
+        print(f"  normal {plane['normal_error_deg']:.3g} deg from the truth (standard error "
+              f"{plane['normal_std_deg']:.3g} deg), slid {1e3 * plane['slid_m']:.1f} mm; "
+              f"the station frame's final force {_fmt(summary['station_frame']['force_final'])}"
+              " N")
     if args.out:
         print(f"  results: {os.path.join(args.out, 'summary.json')}, scenario.yaml, log.npz, "
               + ", ".join(summary["figures"] + [summary.get("replay")] * ("replay" in summary)))

@@ -31,7 +31,8 @@ import numpy as np  # noqa: E402
 from diagrams.provenance import page_header  # noqa: E402
 from diagrams.results import summarize  # noqa: E402
 from diagrams.run import SimulationError, simulate  # noqa: E402
-from diagrams.scenario import ScenarioError, approach_speed, load_scenario  # noqa: E402
+from diagrams.controllers import approach_speed  # noqa: E402
+from diagrams.scenario import ScenarioError, load_scenario  # noqa: E402
 from systems import gain_schedule as gs  # noqa: E402
 
 SETTLED = 0.05  # worst |F - F_d| / F_d over the last second
@@ -65,7 +66,7 @@ def measure(scenario):
     det = int(np.argmax(detected)) if detected.any() else len(t)
     losses = int(np.count_nonzero((f[det:-1] > 0.0) & (f[det + 1:] <= 0.0)))
     return (worst, summary["force_overshoot"][0], losses, summary["verdict"],
-            summary["contact_losses_after_detection"][0])
+            summary["reading_drops"][0])
 
 
 def plot_worst(plt, path, series, xlabel, title):

@@ -36,312 +36,18 @@ import math
 import os
 import sys
 import time
-from pathlib import Path
-
-import numpy as np
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.provenance import page_header  # noqa: E402
-from diagrams.scenario import load_scenario  # noqa: E402
-from diagrams.tilted_plane import angle_deg, plane_truth, run_paper_loop, run_task  # noqa: E402,E501
-
-SCENARIO = "point_mass_tilted_plane"
-UP = [0.0, 0.0, 1.0]
-FIGURE = "tilted_plane.png"
+from campaigns.studies import tilted_plane as study  # noqa: E402
+from campaigns.studies.tilted_plane import (CURVED_FORGETTING, CURVED_HEADER,  # noqa: E402
+                                            UR10_HEADER, UR10_HEADINGS, UR10_SCENARIO,
+                                            UR10_TILTS, CURVED_SCENARIO)
 
 
-# The noisy column's sensor: white noise per axis (N), stated to the estimator.
-NOISE = 0.2
-
-
-def rows(tilts):
-    """One table row per tilt: the estimated frame noise-free and with
-    sensor noise, then the axis-aligned frame downhill and uphill."""
-    out = []
-    noisy = (f"sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, {NOISE!r}]}}, "
-             f"estimator: {{force_noise_std: {NOISE!r}}}, ")
-    for tilt in tilts:
-        cells = [f"{tilt:g}"]
-        for label, frame, direction, extra in (
-                ("estimated", None, 1.0, ""), ("estimated, noisy", None, 1.0, noisy),
-                ("world up, downhill", UP, 1.0, ""), ("world up, uphill", UP, -1.0, "")):
-            s = load_scenario(SCENARIO, f"{{{extra}tilted_plane: {{pitch: {tilt!r}, "
-                                        f"slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
-            m = run_task(s, assumed_normal=frame)
-            text = (f"{m['slide_force_max_error']:.2%}, {m['slide_force_mean']:.3f} N, "
-                    f"{m['contact_losses']}, {1e3 * m['slid_m']:.1f} mm")
-            if frame is None:
-                text = (f"{m['normal_error_deg']:.2g} deg (std {m['normal_std_deg']:.2g}, "
-                        f"at {m['normal_accepted_after_s']:.3f} s), {m['k_error']:+.3%}, "
-                        + text)
-            else:
-                text += f", k_z {m['axis_k'][2]:.4g} N/m"
-            cells.append(text)
-            print(f"tilt {tilt:g} {label}: {text}", flush=True)
-        m = run_paper_loop(load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}}}}}"))
-        text = (f"{m['fn']:.3f} N, drift {1e3 * m['drift_m']:.3g} mm, speed "
-                f"{1e3 * m['speed']:.3g} mm/s, k_z {m['k_z']:.4g} N/m"
-                + ("" if m["has_z"] else " (prior)"))
-        cells.append(text)
-        print(f"tilt {tilt:g} the paper's loop: {text}", flush=True)
-        out.append(cells)
-    return out
-
-
-UR10_SCENARIO = "ur10_tilted_plate"
-# The UR10's slide headings (deg): with the plate pitched, 0 is downhill
-# (the normal leans toward +x), 180 uphill, 90 across the slope.
-UR10_HEADINGS = (0.0, 180.0, 90.0)
-# The UR10's tilts on the page (deg), and its figure.
-UR10_TILTS = (0.0, 10.0, 20.0, 30.0)
-UR10_FIGURE = "ur10_tilted_plate.png"
-
-
-def ur10_rows(tilts, headings=UR10_HEADINGS):
-    """One table row per (tilt, heading) of ur10_tilted_plate, the plate
-    pitched by the tilt: the normal's error and standard error, k's error,
-    the true normal force's worst deviation over the slide (from its start,
-    and from 0.2 s after it as on the point mass), its mean, the contact
-    losses, the distance slid, when the geometric normal was accepted."""
-    from diagrams.tilted_plane import run_ur10_task
-    out = []
-    for tilt in tilts:
-        for heading in headings:
-            s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, "
-                                             f"0.0], slide_heading_deg: {heading!r}}}}}")
-            m = run_ur10_task(s)
-            if not m["contact"]:
-                cells = [f"{tilt:g}", f"{heading:g}", "no contact"]
-            else:
-                cells = [f"{tilt:g}", f"{heading:g}", f"{m['normal_error_deg']:.2g} deg",
-                         f"{m['normal_std_deg']:.2g} deg", f"{m['k_error']:+.2%}",
-                         f"{m['slide_force_max_error_from_start']:.2%}",
-                         f"{m['slide_force_max_error']:.2%}",
-                         f"{m['slide_force_mean']:.2f} N", f"{m['contact_losses']}",
-                         f"{1e3 * m['slid_m']:.1f} mm",
-                         f"{m['normal_accepted_after_s']:.2f} s",
-                         "yes" if m["protective_stop"] else "no"]
-            print(" | ".join(cells), flush=True)
-            out.append(cells)
-    return out
-
-
-UR10_HEADER = ("| tilt [deg] | heading [deg] | normal error | its std | k error | slide force "
-               "worst (from the start) | worst (from +0.2 s) | mean | losses | slid | normal "
-               "accepted after contact | stop |\n|---|---|---|---|---|---|---|---|---|---|---|"
-               "---|")
-
-
-CURVED_SCENARIO = "ur10_curved_surface"
-# The estimator's forgetting times on the curved surface's table (s; 0: none).
-CURVED_FORGETTING = (0.2, 0.1, 0.5, 0.0)
-CURVED_FIGURE = "ur10_curved_surface.png"
-CURVED_HEADER = ("| forgetting time [s] | normal turned over the slide | normal error over the "
-                 "slide: worst, mean | at the end (its std) | normal accepted after contact | "
-                 "slide force worst (from the start) | worst (from +0.2 s) | mean | losses | "
-                 "slid (chord) | k at the end (truth's secant, tangent) | stop |\n"
-                 "|---|---|---|---|---|---|---|---|---|---|---|---|")
-
-
-def curved_rows(forgetting=CURVED_FORGETTING):
-    """One table row per forgetting time of ur10_curved_surface: the angle
-    the true normal turned through over the slide, the estimated normal's
-    error against the true one under the probe over the slide and at the
-    end, the true normal force's worst deviation over the slide (from its
-    start and from 0.2 s after it), its mean, the contact losses, the
-    distance slid, k at the end and whether the protective stop tripped."""
-    from diagrams.tilted_plane import run_ur10_task
-    out = []
-    for tau in forgetting:
-        s = load_scenario(CURVED_SCENARIO, f"{{ur10: {{forgetting_time: {tau!r}}}}}")
-        m = run_ur10_task(s, keep_logs=True)
-        law = m["truth"]["law"]
-        if not m["contact"]:
-            cells = [f"{tau:g}", "no contact"]
-        else:
-            k = m["logs"]["stiffness"][-1, 0]
-            cells = [f"{tau:g}", f"{m['normal_turn_deg']:.3g} deg",
-                     f"{m['slide_normal_error_max_deg']:.2g}, "
-                     f"{m['slide_normal_error_mean_deg']:.2g} deg",
-                     f"{m['normal_error_deg']:.2g} deg ({m['normal_std_deg']:.2g})",
-                     f"{m['normal_accepted_after_s']:.2f} s",
-                     f"{m['slide_force_max_error_from_start']:.2%}",
-                     f"{m['slide_force_max_error']:.2%}", f"{m['slide_force_mean']:.2f} N",
-                     f"{m['contact_losses']}", f"{1e3 * m['slid_m']:.1f} mm",
-                     f"{k:.4g} N/m ({m['truth']['k'][0]:.4g}, {law['tangent']:.4g})",
-                     "yes" if m["protective_stop"] else "no"]
-        print(" | ".join(cells), flush=True)
-        out.append(cells)
-    return out
-
-
-def _plot_case(top, bottom, t, error, std, normal_force, tangential, fd, slide, title,
-               band=None, floor=1e-6):
-    """One case's column: the estimated normal's error and its standard error
-    (deg, log scale) on `top`, the true normal and tangential force on
-    `bottom` (F_d dotted, F_d +- band dashed), the slide [start, end] in grey."""
-    top.semilogy(t, np.maximum(error, floor), label="estimated normal's error")
-    top.semilogy(t, np.maximum(std, floor), "--", label="its standard error")
-    top.set_ylabel("deg")
-    top.set_title(title, fontsize=9)
-    bottom.plot(t, normal_force, label="true normal force")
-    bottom.plot(t, tangential, label="true tangential (friction) force")
-    bottom.axhline(fd, color="k", lw=0.6, ls=":", label="F_d")
-    for level in ((1.0 - band) * fd, (1.0 + band) * fd) if band else ():
-        bottom.axhline(level, color="k", lw=0.6, ls="--")
-    for x in slide:
-        top.axvline(x, color="0.6", lw=0.6)
-        bottom.axvline(x, color="0.6", lw=0.6)
-    bottom.set_xlabel("t [s] (grey: the slide" + (f"; dashed: F_d +- {band:.0%})" if band
-                                                  else ")"))
-    bottom.set_ylabel("N")
-    bottom.legend(fontsize=7)
-
-
-def _slide(m, settle_time, distance, speed):
-    start = m["contact_time_s"] + settle_time
-    return start, start + distance / speed
-
-
-def curved_figure(path):
-    """The estimated normal's error against the true normal under the probe
-    and its standard error, the true normal's tilt, and the true normal and
-    tangential force on the probe, against time, on ur10_curved_surface."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from diagrams.tilted_plane import run_ur10_task, true_normal_force
-    s = load_scenario(CURVED_SCENARIO)
-    m = run_ur10_task(s, keep_logs=True)
-    logs = m["logs"]
-    t, normals, force = logs["time"], logs["contact_normal_world"], logs["contact_force_world"]
-    error = angle_deg(logs["surface_normal_world"], normals)
-    fn = true_normal_force(logs, m["truth"])
-    tangential = np.linalg.norm(force - fn[:, None] * normals, axis=1)
-    on = t >= m["contact_time_s"]
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
-    u = s.ur10
-    _plot_case(top, bottom, t[on], error[on], np.degrees(logs["surface_normal_std"][on, 0]),
-               fn[on], tangential[on], float(np.linalg.norm(s.controller.desired_force)),
-               _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
-               f"UR10, ball probe across a compliant cylinder (R {m['truth']['law']['R']:g} m, "
-               f"r {m['truth']['law']['r']:g} m), mu {u.surface_friction:g}, forgetting "
-               f"{u.forgetting_time:g} s", band=0.1, floor=1e-3)
-    top.set_ylim(1e-2, 1e2)
-    tilt = top.twinx()
-    tilt.plot(t[on], np.degrees(np.arctan2(normals[on, 0], normals[on, 2])), color="0.5",
-              lw=0.8, label="true normal's angle from world up (right)")
-    tilt.set_ylabel("true normal's angle [deg]")
-    top.legend(fontsize=7, loc="upper right")
-    tilt.legend(fontsize=7, loc="lower left")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def curved_section(table, figure_path, doc):
-    """The page's section on ur10_curved_surface (lines)."""
-    s = load_scenario(CURVED_SCENARIO)
-    u = s.ur10
-    return [
-        "", "## The UR10 across a curved surface", "",
-        f"`{CURVED_SCENARIO}` (docs/design.md, \"A curved surface\"): the ball-ended probe "
-        f"(models/tool_ball.sdf) across a compliant horizontal cylinder "
-        f"(models/compliant_cylinder.sdf), mu {u.surface_friction:g}, F_d = "
-        f"{max(s.controller.desired_force):g} N; after the press ({u.settle_time:g} s) a "
-        f"{1e3 * u.slide_distance:g} mm slide at {u.slide_speed:g} m/s across the axis, over "
-        "the top; the scenario's sensor. The normal's error is against the true normal under "
-        "the probe (the cylinder's radius through the ball's centre) at each sample; the "
-        "slide force: the true normal force's worst deviation from F_d over the slide from "
-        "its start, and from 0.2 s after it; losses: contact losses after the first contact; "
-        "stop: the protective stop tripped. The forgetting time: the estimator's moments' "
-        f"(the scenario's {u.forgetting_time:g} s; 0: none).", "", CURVED_HEADER,
-        *("| " + " | ".join(r) + " |" for r in table),
-        "", "The normal's error and the true force's components against time on the curved "
-        "surface:", "",
-        f"![UR10 curved surface]({os.path.relpath(figure_path, Path(doc).parent)})"]
-
-
-def ur10_figure(path, tilts=(15.0, 30.0)):
-    """The estimated normal's error and its standard error, and the true
-    normal and tangential force on the probe, against time, one column per
-    tilt of ur10_tilted_plate (heading 0, downhill)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from diagrams.tilted_plane import run_ur10_task, true_normal_force
-    fig, axes = plt.subplots(2, len(tilts), figsize=(5.5 * len(tilts), 6), sharex="col",
-                             squeeze=False)
-    for j, tilt in enumerate(tilts):
-        s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, 0.0]}}}}")
-        m = run_ur10_task(s, keep_logs=True)
-        logs = m["logs"]
-        n = np.asarray(m["truth"]["normal"])
-        fn = true_normal_force(logs, m["truth"])
-        on = logs["time"] >= m["contact_time_s"]
-        top, bottom = axes[0, j], axes[1, j]
-        u = s.ur10
-        _plot_case(top, bottom, logs["time"][on], angle_deg(logs["surface_normal_world"], n)[on],
-                   np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
-                   np.linalg.norm(logs["contact_force_world"] - fn[:, None] * n, axis=1)[on],
-                   float(np.linalg.norm(s.controller.desired_force)),
-                   _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
-                   f"UR10, plate pitched {tilt:g} deg, mu {u.surface_friction:g}", band=0.05)
-        top.axhline(1.0, color="r", lw=0.8, label="1 deg")
-        top.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def honesty(seeds, tilt=15.0):
-    """(RMS normal error, mean standard error, RMS k error, mean k standard
-    error relative) over sensor-noise seeds at one tilt, noisy as NOISE."""
-    errors, stds = [], []
-    for seed in range(seeds):
-        s = load_scenario(SCENARIO, f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
-                                    f"{NOISE!r}], seed: {seed}}}, estimator: "
-                                    f"{{force_noise_std: {NOISE!r}}}, tilted_plane: "
-                                    f"{{pitch: {tilt!r}}}}}")
-        m = run_task(s)
-        errors.append(m["normal_error_deg"])
-        stds.append(m["normal_std_deg"])
-        print(f"seed {seed}: normal error {m['normal_error_deg']:.3g} deg, standard error "
-              f"{m['normal_std_deg']:.3g} deg, k error {m['k_error']:+.3%}", flush=True)
-    rms = math.sqrt(sum(e * e for e in errors) / len(errors))
-    return rms, sum(stds) / len(stds)
-
-
-def figure(path, cases):
-    """The normal's error and the true force's components against time, one
-    column per case (label, scenario text) of point_mass_tilted_plane."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, len(cases), figsize=(5.5 * len(cases), 6), sharex="col",
-                             squeeze=False)
-    for j, (label, text) in enumerate(cases):
-        s = load_scenario(SCENARIO, text)
-        m = run_task(s, keep_logs=True)
-        logs, n = m["logs"], np.asarray(plane_truth(s)["normal"])
-        force = logs["true_force"]
-        fn = -(force @ n)
-        on = logs["time"] >= m["contact_time_s"]
-        top, bottom = axes[0, j], axes[1, j]
-        p = s.tilted_plane
-        _plot_case(top, bottom, logs["time"][on], angle_deg(logs["surface_normal"], n)[on],
-                   np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
-                   np.linalg.norm(force + fn[:, None] * n, axis=1)[on],
-                   float(np.linalg.norm(s.controller.desired_force)),
-                   _slide(m, p.settle_time, p.slide_distance, p.slide_speed), label)
-        top.axhline(1.0, color="r", lw=0.8, label="1 deg")
-        top.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+def _table(header, table):
+    print(header)
+    print("\n".join("| " + " | ".join(r) + " |" for r in table))
 
 
 def main(argv=None):
@@ -369,101 +75,28 @@ def main(argv=None):
     args = parser.parse_args(argv)
     started = time.perf_counter()
     if args.curved:
-        table = curved_rows()
-        print(CURVED_HEADER)
-        print("\n".join("| " + " | ".join(r) + " |" for r in table))
+        _table(CURVED_HEADER, study.curved_rows())
         if args.curved_figure:
-            curved_figure(args.curved_figure)
+            study.curved_figure(args.curved_figure)
         return 0
     if args.ur10:
-        table = ur10_rows(args.tilts)
-        print(UR10_HEADER)
-        print("\n".join("| " + " | ".join(r) + " |" for r in table))
+        _table(UR10_HEADER, study.ur10_rows(args.tilts))
         if args.ur10_figure:
-            ur10_figure(args.ur10_figure)
+            study.ur10_figure(args.ur10_figure)
         return 0
-    table = rows(args.tilts)
-    if args.doc:
-        Path(args.figures).mkdir(parents=True, exist_ok=True)
-        figure(Path(args.figures) / FIGURE, [
-            ("15 deg, sensor noise 0.2 N", f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
-             f"{NOISE!r}]}}, estimator: {{force_noise_std: {NOISE!r}}}, tilted_plane: "
-             "{pitch: 15.0}}"),
-            ("30 deg, noise-free", "{tilted_plane: {pitch: 30.0}}")])
-    rms, std = honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
-    ur10_table = ur10_rows(args.ur10_tilts) if args.doc and args.ur10_tilts else []
-    if ur10_table:
-        ur10_figure(Path(args.figures) / UR10_FIGURE)
-    curved_table = curved_rows() if args.doc else []
-    if curved_table:
-        curved_figure(Path(args.figures) / CURVED_FIGURE)
-    if args.doc:
-        s = load_scenario(SCENARIO)
-        t = s.tilted_plane
-        command = " ".join(["scripts/tilted_plane_study.py",
-                            *(sys.argv[1:] if argv is None else argv)])
-        lines = page_header("The tilted plane: finding the normal, pressing along it, "
-                            "sliding", command, time.perf_counter() - started)
-        lines += [
-            f"`{SCENARIO}`: k = {t.stiffness:g} N/m, b = {t.damping:g} N s/m, mu = "
-            f"{t.friction:g}, the plane pitched by the tilt; approach along world down at "
-            f"{t.approach_speed:g} m/s, press with F_d = "
-            f"{max(s.controller.desired_force):g} N for {t.settle_time:g} s, slide "
-            f"{1e3 * t.slide_distance:g} mm at {t.slide_speed:g} m/s along world x projected "
-            "on the controller's plane. The loop is never told the tilt. Slide force: the "
-            "true normal force's worst deviation from F_d and its mean from 0.2 s after "
-            "the slide starts to its end; losses: contact losses after the first contact.",
-            "",
-            "Estimated frame: the plane estimator and the controller in its frame "
-            "(docs/design.md, \"A tilted plane\"). World up: the same controller with its "
-            "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
-            "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m). "
-            "The paper's loop: diagrams/contact_loop.py as it stands (the per-axis estimator, "
-            "the hybrid controller switching all three axes to force control at contact, F_d "
-            "= [0, 0, 10] N) on the plane mirrored into its convention (ahead along +z), "
-            "pressing for the whole run; drift: the contact point's motion in the plane since "
-            "the first contact; speed: at the run's end.",
-            "",
-            f"Noisy: the sensor's white noise {NOISE:g} N per axis (seed 0), stated to the "
-            "estimator (force_noise_std). The normal's time: when the geometric estimate "
-            "was accepted, after the first contact (the slide starts at "
-            f"{t.settle_time:g} s).",
-            "",
-            "| tilt [deg] | estimated frame: normal error (std, at), k error, slide force "
-            "worst, mean, losses, slid | estimated frame, noisy: the same | world up, "
-            "downhill: slide force worst, mean, losses, slid, k_z | world up, uphill: the "
-            "same | the paper's loop, press only: normal force (last 1 s), drift, final "
-            "speed, k_z |",
-            "|---|---|---|---|---|---|"]
-        lines += ["| " + " | ".join(r) + " |" for r in table]
-        if args.seeds > 0:
-            lines += ["", f"The normal's standard error against its error, {args.seeds} "
-                      f"sensor-noise seeds ({NOISE:g} N) at 15 deg: RMS error {rms:.3g} deg, "
-                      f"mean standard error {std:.3g} deg (ratio {rms / std:.2f})."]
-        lines += ["", "The estimated normal's error and the true force's components against "
-                  "time, from the first contact (the slide between the grey lines):", "",
-                  f"![tilted plane]({os.path.relpath(Path(args.figures) / FIGURE, Path(args.doc).parent)})"]
-        if ur10_table:
-            u = load_scenario(UR10_SCENARIO).ur10
-            lines += [
-                "", "## The UR10 on a tilted plate", "",
-                f"`{UR10_SCENARIO}` (docs/design.md, \"The tilted plate on the UR10\"): the "
-                f"aluminium plate pitched by the tilt, mu {u.surface_friction:g}, F_d = "
-                f"{max(load_scenario(UR10_SCENARIO).controller.desired_force):g} N; after "
-                f"the press ({u.settle_time:g} s) a {1e3 * u.slide_distance:g} mm slide at "
-                f"{u.slide_speed:g} m/s with heading 0 (downhill), 180 (uphill) and 90 (across "
-                "the slope); the scenario's sensor (noise, bias walk, low-pass, 100 Hz). The "
-                "normal's error at the run's end; the slide force: the true normal force's "
-                "worst deviation from F_d over the slide from its start, and from 0.2 s after "
-                "it; losses: contact losses after the first contact; stop: the protective "
-                "stop tripped.", "", UR10_HEADER]
-            lines += ["| " + " | ".join(r) + " |" for r in ur10_table]
-            lines += ["", "The normal's error and the true force's components against time "
-                      "on the UR10, downhill, at 15 and 30 deg:", "",
-                      f"![UR10 tilted plate]({os.path.relpath(Path(args.figures) / UR10_FIGURE, Path(args.doc).parent)})"]
-        if curved_table:
-            lines += curved_section(curved_table, Path(args.figures) / CURVED_FIGURE, args.doc)
-        Path(args.doc).write_text("\n".join(lines) + "\n")
+    table = study.rows(args.tilts)
+    rms, std = study.honesty(args.seeds) if args.seeds > 0 else (math.nan, math.nan)
+    if not args.doc:
+        return 0
+    ur10_table = study.ur10_rows(args.ur10_tilts) if args.ur10_tilts else []
+    curved_table = study.curved_rows()
+    study.write_figures(args.figures, ur10=bool(ur10_table), curved=True)
+    command = " ".join(["scripts/tilted_plane_study.py",
+                        *(sys.argv[1:] if argv is None else argv)])
+    text = study.page(args.doc, args.figures, command, time.perf_counter() - started, table,
+                      args.seeds, rms, std, ur10_table, curved_table)
+    with open(args.doc, "w") as f:
+        f.write(text)
     return 0
 
 

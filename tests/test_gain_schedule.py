@@ -164,7 +164,7 @@ def test_bad_schedule_settings_are_refused_in_one_line(text, field):
 
 
 def test_guarded_approach_on_the_ur10_limits_its_approach_speed():
-    from diagrams.scenario import approach_speed, guarded_approach_speeds
+    from diagrams.controllers import approach_speed, guarded_approach_speeds
     plain = load_scenario("ur10_aluminium_plate")
     assert approach_speed(plain) == plain.ur10.approach_speed
     guarded = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}}")
@@ -219,7 +219,7 @@ def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):
     from diagrams.run import run
     summary = run(load_scenario(name, text), name, progress=None)
     assert summary["verdict"] == "settled", summary["verdict_reason"]
-    assert summary["contact_losses_after_detection"] == [0]
+    assert summary["reading_drops"] == [0]
     assert summary["force_overshoot"][0] <= overshoot
 
 

@@ -43,7 +43,7 @@ def test_sim1_forces_settle_at_the_desired_force(sim1):
     s = sim1[0]
     np.testing.assert_allclose(s["force_final"], s["force_desired"], rtol=0.02)
     assert all(t is not None for t in s["force_settling_time_s"])
-    assert s["contact_losses_after_detection"] == [0, 0, 0]
+    assert s["reading_drops"] == [0, 0, 0]
 
 
 def test_sim1_detects_contact_past_the_surface(sim1):
@@ -59,7 +59,7 @@ def test_sim2_identifies_k_b_and_the_surface(sim2):
 def test_sim2_detects_contact_at_the_surface(sim2):
     np.testing.assert_allclose(sim2["detection_position"], sim2["truth"]["p_e"], atol=1e-4)
     np.testing.assert_allclose(sim2["force_final"], sim2["force_desired"], rtol=0.02)
-    assert sim2["contact_losses_after_detection"] == [0, 0, 0]
+    assert sim2["reading_drops"] == [0, 0, 0]
 
 
 def test_sim2_stiffness_estimate_of_z_never_exceeds_100_04(sim2):

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from diagrams.results import figures
+from diagrams.figures import figures
 from diagrams.run import run, scenario_name, write_scenario
 from diagrams.scenario import load_scenario
 
@@ -83,6 +83,7 @@ RUNS = {  # key: (scenario, overrides)
     "sim1": ("paper_sim1", "{simulation_duration: 1.6}"),
     "stop": ("paper_sim1", "{safety: {max_penetration: 0.001}}"),
     "plate": ("ur10_aluminium_plate", "{simulation_duration: 1.5}"),
+    "plane": ("point_mass_tilted_plane", "{simulation_duration: 1.5}"),
 }
 
 
@@ -92,12 +93,13 @@ def drawn(request, tmp_path_factory):
     out = tmp_path_factory.mktemp(request.param)
     scenario = load_scenario(name, text)
     summary = run(scenario, name, out, progress=None)
+    plane = {"normal.png"} if request.param == "plane" else set()
     assert set(summary["figures"]) == {"estimates.png", "surface_position.png",
-                                       "tracking.png"}
+                                       "tracking.png"} | plane
     summary = json.loads((out / "summary.json").read_text())
     with np.load(out / "log.npz") as log:
         logs = {key: log[key] for key in log.files}
-    down = ("z",) if scenario.station == "ur10" else ()
+    down = ("z",) if scenario.station == "ur10" else ("n",) if plane else ()
     figs = figures(logs, summary, max(0.06, 100 * scenario.estimator.period), down)
     for fig in figs.values():
         fig.canvas.draw()
@@ -153,10 +155,10 @@ def test_the_whole_run_and_the_first_contact_are_shown(drawn):
 
 def test_p_fd_is_drawn_only_once_k_is_fitted(drawn):
     _, logs, summary, figs = drawn
-    k, t = logs["stiffness"], logs["time"]
+    k, t = logs["task_stiffness"], logs["time"]
     for name in ("surface_position.png", "tracking.png"):
         for ax in figs[name].axes:
-            axis = "xyz".index(summary["axes"][ax.get_subplotspec().colspan.start])
+            axis = ax.get_subplotspec().colspan.start
             fitted = np.flatnonzero(k[:, axis] != k[0, axis])  # the prior held until then
             for line in ax.get_lines():
                 if line.get_label().startswith("p_fd"):
@@ -169,6 +171,9 @@ def test_p_fd_is_drawn_only_once_k_is_fitted(drawn):
 def test_the_ur10_task_z_is_plotted_as_a_world_height(drawn):
     which, logs, summary, figs = drawn
     ax = figs["tracking.png"].axes[0]
+    if which == "plane":
+        assert ax.get_ylabel() == "height along n [mm]"
+        return
     if which != "plate":
         assert ax.get_ylabel() == "x [mm]"
         return

@@ -306,7 +306,7 @@ def _ur10_summary(k=9425.0, p_e=-0.42, force=50.0, losses=0, detection=0.36):
     return {"axes": ["z"], "estimate": {"k": [k], "b": [18.0], "p_e": [p_e]},
             "truth": {"k": [9425.0], "b": [18.85], "p_e": [-0.42]},
             "force_final": [force], "force_desired": [50.0],
-            "contact_losses_after_detection": [losses], "detection_time_s": [detection]}
+            "reading_drops": [losses], "detection_time_s": [detection]}
 
 
 def _ur10_logs(nan_reading=False):

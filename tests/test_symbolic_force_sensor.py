@@ -9,7 +9,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-import diagrams.contact_loop as contact_loop
+import diagrams.force_sensor as force_sensor
 import systems.thresholded_force_sensor as thresholded
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
@@ -86,7 +86,7 @@ def test_noisy_closed_loop_logs_equal_the_python_sensors(monkeypatch):
                              "dropout_probability: 0.02, dropout_mode: nan}, "
                              "simulation_duration: 1.0}")
     _, cxx_logs, _ = simulate(scenario)
-    monkeypatch.setattr(contact_loop, "make_force_sensor",
+    monkeypatch.setattr(force_sensor, "make_force_sensor",
                         lambda threshold, duration, **settings: thresholded.make_force_sensor(
                             threshold, **settings))
     _, python_logs, _ = simulate(scenario)

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-import diagrams.contact_loop as contact_loop
+import diagrams.tasks as tasks
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
 from systems.hybrid_controller import HybridController
@@ -98,7 +98,7 @@ def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text):
     Python HybridController: every logged signal identical."""
     scenario = load_scenario(name, text)
     _, cxx_logs, _ = simulate(scenario)
-    monkeypatch.setattr(contact_loop, "make_hybrid_controller",
+    monkeypatch.setattr(tasks, "make_hybrid_controller",
                         lambda **options: HybridController(**options))
     _, python_logs, _ = simulate(scenario)
     assert set(cxx_logs) == set(python_logs)

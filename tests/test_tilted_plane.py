@@ -12,7 +12,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from diagrams.scenario import ScenarioError, load_scenario
-from diagrams.tilted_plane import run_task
+from campaigns.studies.tilted_plane import run_task
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
 from tests.estimator_harness import FD, EstimatorHarness
@@ -336,7 +336,7 @@ def test_a_tilted_plane_field_without_the_plane_names_itself():
 
 
 def test_the_papers_loop_on_a_tilted_plane_loses_k_and_beyond_the_friction_cone_slides_off():
-    from diagrams.tilted_plane import run_paper_loop
+    from campaigns.studies.tilted_plane import run_paper_loop
     text = "{simulation_duration: 1.5, tilted_plane: {pitch: %r}}"
     flat = run_paper_loop(load_scenario("point_mass_tilted_plane", text % 0.0))
     assert flat["has_z"] and flat["k_z"] == pytest.approx(1e4, rel=1e-3)

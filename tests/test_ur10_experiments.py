@@ -76,13 +76,13 @@ def test_plate_force_within_5_percent_2_s_after_detection_and_no_bounce(plate):
     after = log["time"] >= det + 2.0
     assert after.any()
     np.testing.assert_allclose(log["true_force"][after, 2], 50.0, rtol=0.05)
-    assert s["contact_losses_after_detection"] == [0]
+    assert s["reading_drops"] == [0]
 
 
 def test_linear_balloon_is_detected_at_its_surface_and_settles(balloon_linear):
     s = balloon_linear
     assert s["force_final"][0] == pytest.approx(10.0, rel=0.05)
-    assert s["contact_losses_after_detection"] == [0]
+    assert s["reading_drops"] == [0]
     assert s["verdict"] == "settled", s["verdict_reason"]
     # The damping force at first touch (20.7 N s/m x 0.03 m/s = 0.62 N) is
     # above beta = 0.5 N: detection is within a millimetre of the surface.
@@ -103,7 +103,7 @@ def test_balloon_is_detected_past_its_surface_and_settles_at_10_newtons(balloon)
     det = int(np.argmax(log["measured_force"][:, 2] != 0.0))
     touching = log["measured_force"][det:, 2] != 0.0
     lost = np.flatnonzero(touching[:-1] & ~touching[1:]) + det + 1
-    assert len(lost) == s["contact_losses_after_detection"][0]
+    assert len(lost) == s["reading_drops"][0]
     assert np.all(log["true_force"][lost, 2] < 1.0)
 
 

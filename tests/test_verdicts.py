@@ -15,7 +15,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from diagrams.estimators import ESTIMATORS
-from diagrams.results import FORCE_BAND, NOISE_SIGMAS, SETTLE_WINDOW, VERDICTS, judge
+from diagrams.results import (FORCE_BAND, FORCE_FLOOR, NOISE_SIGMAS, SETTLE_WINDOW, VERDICTS,
+                              judge)
 from diagrams.run import SimulationError, run
 from diagrams.scenario import ScenarioError, load_scenario
 from systems.protective_stop import (LIMITS, ProtectiveStopMonitor, penetration,
@@ -41,6 +42,7 @@ def synthetic_logs(force, dt=1e-3, stop=(0.0, 0.0, 0.0, 0.0)):
     f = np.zeros((len(force), 3))
     f[:, 2] = force
     return {"time": dt * np.arange(len(force)), "measured_force": f, "true_force": f.copy(),
+            "task_force_measured": f[:, 2:].copy(), "task_force": f[:, 2:].copy(),
             "protective_stop": np.asarray(stop, float)}
 
 
@@ -51,20 +53,20 @@ def plate():
 
 def test_judge_settled_within_the_band_over_the_last_second(plate):
     force = np.r_[np.zeros(100), np.full(1500, 50.0 * (1 + 0.9 * FORCE_BAND))]
-    verdict, reason = judge(plate, synthetic_logs(force), [2], 100, [0])
+    verdict, reason = judge(plate, synthetic_logs(force), ["z"], 100, [0])
     assert verdict == "settled", reason
 
 
 def test_judge_not_settled_outside_the_band(plate):
     force = np.r_[np.zeros(100), np.full(1500, 50.0 * (1 + 1.1 * FORCE_BAND))]
-    verdict, reason = judge(plate, synthetic_logs(force), [2], 100, [0])
+    verdict, reason = judge(plate, synthetic_logs(force), ["z"], 100, [0])
     assert verdict == "not_settled" and "averaged 1.1 N (2.2 %) off F_d = 50 N" in reason
 
 
 def test_judge_not_settled_by_one_sample_beyond_band_and_noise(plate):
     force = np.r_[np.zeros(100), np.full(1500, 50.0)]
     force[-10] = 50.0 * (1 + 1.5 * FORCE_BAND)  # noise-free sensor: no allowance
-    verdict, reason = judge(plate, synthetic_logs(force), [2], 100, [0])
+    verdict, reason = judge(plate, synthetic_logs(force), ["z"], 100, [0])
     assert verdict == "not_settled" and "sample" in reason
 
 
@@ -72,37 +74,37 @@ def test_judge_allows_the_sensors_stated_noise():
     noisy = load_scenario("ur10_aluminium_plate", "{sensor: {noise_std: [0, 0, 0.15]}}")
     force = np.r_[np.zeros(100), np.full(1500, 50.0)]
     force[-10] = 50.0 + 0.9 * (FORCE_BAND * 50.0 + NOISE_SIGMAS * 0.15)
-    assert judge(noisy, synthetic_logs(force), [2], 100, [0])[0] == "settled"
+    assert judge(noisy, synthetic_logs(force), ["z"], 100, [0])[0] == "settled"
 
 
 def test_judge_too_short_a_contact_is_not_settled(plate):
     force = np.r_[np.zeros(100), np.full(int(SETTLE_WINDOW * 1000) - 10, 50.0)]
-    verdict, reason = judge(plate, synthetic_logs(force), [2], 100, [0])
+    verdict, reason = judge(plate, synthetic_logs(force), ["z"], 100, [0])
     assert verdict == "not_settled" and "too late to judge" in reason
 
 
 def test_judge_order_failure_stop_no_contact_bounce(plate):
     force = np.r_[np.zeros(100), np.full(1500, 50.0)]
     logs = synthetic_logs(force, stop=(1.0, 0.5, 1.0, 190.0))
-    assert judge(plate, logs, [2], 100, [0], failure=("diverged", "x"))[0] == "diverged"
-    verdict, reason = judge(plate, logs, [2], 100, [0])
+    assert judge(plate, logs, ["z"], 100, [0], failure=("diverged", "x"))[0] == "diverged"
+    verdict, reason = judge(plate, logs, ["z"], 100, [0])
     assert verdict == "protective_stop"
     assert "190 N at t = 0.5 s, past safety.max_force = 180 N" in reason
     logs = synthetic_logs(force)
-    assert judge(plate, logs, [2], None, [0])[0] == "no_contact"
-    verdict, reason = judge(plate, logs, [2], 100, [3])
-    assert verdict == "bounced" and "3 times on z" in reason
+    assert judge(plate, logs, ["z"], None, [0])[0] == "no_contact"
+    verdict, reason = judge(plate, logs, ["z"], 100, [3])
+    assert verdict == "bounced" and "3 times along z" in reason
 
 
 def test_first_touch_chatter_is_no_bounce(plate):
     """Readings that fall back under beta before the contact is established
-    (the reading above ESTABLISHED beta) are reported, not judged a bounce;
-    a loss after it is."""
+    (the reading above ESTABLISHED beta) while the true contact holds are
+    reported, not judged a bounce; a true contact loss is."""
     force = np.r_[np.zeros(100), np.full(1500, 50.0)]
     logs = synthetic_logs(force)
-    verdict, reason = judge(plate, logs, [2], 100, [2], chatter=[2])
+    verdict, reason = judge(plate, logs, ["z"], 100, [0], chatter=[2])
     assert verdict == "settled" and "fell back under beta 2 times" in reason
-    assert judge(plate, logs, [2], 100, [3], chatter=[2])[0] == "bounced"
+    assert judge(plate, logs, ["z"], 100, [1], chatter=[2])[0] == "bounced"
 
 
 def test_every_verdict_has_an_exit_code():
@@ -179,7 +181,7 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
     ("{desired_trajectory: {polynomial: [[0.0], [0.0], [0.0]]}, simulation_duration: 0.5}",
      "no_contact", 4, "never read a force above beta = 5 N"),
     ("{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}, simulation_duration: 1.5, "
-     + WIDE + "}", "bounced", 4, "contact was lost after it was established"),
+     + WIDE + "}", "bounced", 4, "the true contact was lost after the first contact"),
     ("{safety: {max_penetration: 0.001}}", "protective_stop", 3,
      "past safety.max_penetration = 0.001 m"),
     ("{controller: {kd: [1.0e5, 1.0e5, 1.0e5]}, " + WIDE + "}", "diverged", 1,
@@ -348,6 +350,37 @@ def check_accepted_input(name, text, out):
     assert written["verdict"] == summary["verdict"]
     with np.load(out / "log.npz") as log:
         assert len(log["time"]) >= 1
+    check_verdict_agrees_with_its_numbers(scenario, written)
+
+
+def check_verdict_agrees_with_its_numbers(scenario, summary):
+    """The verdict says what the summary's own numbers say: settled, the
+    measured task force's last-second mean within the band of F_d along
+    every direction, no contact loss and a contact a second before the end;
+    bounced, a contact loss; not settled, none; no contact, no detection; a
+    protective stop, its record; a failure, its message."""
+    verdict, losses = summary["verdict"], summary["contact_losses"]
+    detected = summary["detection_time_s"][0] is not None
+    if verdict in ("diverged", "solver_failure"):
+        assert summary["failure"]
+        return
+    if verdict == "protective_stop":
+        assert summary["protective_stop"] is not None
+        return
+    assert summary["protective_stop"] is None
+    if verdict == "no_contact":
+        assert not detected and sum(losses) == 0
+        return
+    assert detected
+    if verdict == "bounced":
+        assert sum(losses) > 0
+        return
+    assert sum(losses) == 0
+    if verdict == "settled":
+        assert summary["sim_time_s"] - summary["detection_time_s"][0] >= SETTLE_WINDOW
+        for mean, fd in zip(summary["force_measured_mean"], summary["force_desired"]):
+            assert abs(mean - fd) <= max(FORCE_BAND * abs(fd), FORCE_FLOOR) * (1 + 1e-9), \
+                (mean, fd)
 
 
 def _stop_status(system, inputs, alert=None):

@@ -1,0 +1,52 @@
+"""The surfaces' geometry a scenario states: the point mass's tilted plane
+(its tilted_plane section) and the UR10's surface pose (its ur10 section),
+as the stations, the tasks and the validation read them."""
+
+import math
+
+import numpy as np
+from pydrake.math import RollPitchYaw, RotationMatrix
+
+from systems.tilted_plane_plant import plane_normal
+
+
+def plane_tilt(t) -> float:
+    """The tilted plane's tilt (deg): its normal's angle from world up."""
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    return math.degrees(math.acos(min(1.0, max(-1.0, float(n[2])))))
+
+
+def slides_along_plane(t) -> bool:
+    """Whether the tilted plane's slide_direction lies within 60 deg of the
+    plane."""
+    d = np.asarray(t.slide_direction, float)
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    return bool(np.linalg.norm(d - n * (n @ d)) >= 0.5 * np.linalg.norm(d) > 0)
+
+
+def plane_truth(t, start) -> dict:
+    """The tilted plane's truth (its tilted_plane section `t`): k, b (per
+    axis, equal), the unit normal (world, out of the plane), and the point
+    where the vertical line through `start` meets the plane ("below")."""
+    n = plane_normal(t.roll, t.pitch, t.yaw)
+    start = np.asarray(start, float)
+    below = start + np.array([0.0, 0.0, 1.0]) * (n @ (np.asarray(t.point) - start)) / n[2]
+    return {"k": [t.stiffness] * 3, "b": [t.damping] * 3, "normal": n.tolist(),
+            "below": below.tolist()}
+
+
+def surface_rotation(u) -> RotationMatrix:
+    """The UR10 surface frame's rotation in world (ur10.surface_rpy_deg)."""
+    return RotationMatrix(RollPitchYaw([math.radians(a) for a in u.surface_rpy_deg]))
+
+
+def surface_tilt(u) -> float:
+    """The UR10 surface's tilt (deg): its frame's z axis's angle from world up."""
+    z = surface_rotation(u).matrix()[2, 2]
+    return math.degrees(math.acos(min(1.0, max(-1.0, float(z)))))
+
+
+def slide_heading(u) -> list[float]:
+    """ur10.slide_heading_deg as a world direction, [cos h, sin h, 0]."""
+    h = math.radians(u.slide_heading_deg)
+    return [math.cos(h), math.sin(h), 0.0]
