@@ -130,8 +130,10 @@ class ClosedLoop:
     sub-diagram "station", with the interface of diagrams/stations.py), its
     task (diagrams/tasks.py), the logger of its loop signals
     (`loop_logged`, multiplexed in that order, each also exported under its
-    name), the logger of the estimator's estimate port; `axes` (the task's
-    direction names) and `truth` (along them) are the task's."""
+    name), the logger of the estimator's estimate port; `axes` (indices
+    into x, y, z) are the station's, `directions` (their names, or "n"
+    along a plane's normal) and `truth` (along them) the task's: what
+    diagrams.results.summarize reports."""
     diagram: Diagram
     station: Diagram
     task: object
@@ -141,6 +143,10 @@ class ClosedLoop:
 
     @property
     def axes(self) -> list:
+        return list(self.station.axes)
+
+    @property
+    def directions(self) -> list:
         return list(self.task.directions)
 
     @property

@@ -171,22 +171,28 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
     if bad_mean:
         i = bad_mean[0]
         return "not_settled", (
-            f"over the last {SETTLE_WINDOW:g} s the measured F_{names[i]} averaged "
-            f"{mean_error[i]:.3g} N ({pct(mean_error, i)}) off F_d = {fd[i]:g} N, outside "
+            f"over the last {SETTLE_WINDOW:g} s the measured F_{names[i]}{_estimated(names)} "
+            f"averaged {mean_error[i]:.3g} N ({pct(mean_error, i)}) off F_d = {fd[i]:g} N, outside "
             f"the {100 * FORCE_BAND:g} % band; {true_note}")
     if bad_sample:
         i = bad_sample[0]
         return "not_settled", (
-            f"over the last {SETTLE_WINDOW:g} s a measured F_{names[i]} sample was "
-            f"{sample_error[i]:.3g} N off F_d = {fd[i]:g} N, beyond the "
+            f"over the last {SETTLE_WINDOW:g} s a measured F_{names[i]}{_estimated(names)} "
+            f"sample was {sample_error[i]:.3g} N off F_d = {fd[i]:g} N, beyond the "
             f"{100 * FORCE_BAND:g} % band plus the sensor's noise ({allowance[i]:.3g} N); "
             f"{true_note}")
     worst = int(np.argmax(mean_error / band))
+    where = ("along the estimated normal" if list(names) == ["n"] else "on every axis")
     return "settled", (
-        f"over the last {SETTLE_WINDOW:g} s the measured force averaged within "
-        f"{100 * FORCE_BAND:g} % of F_d along every direction (worst {names[worst]}: "
+        f"over the last {SETTLE_WINDOW:g} s the measured force {where} averaged within "
+        f"{100 * FORCE_BAND:g} % of F_d (worst {names[worst]}: "
         f"{mean_error[worst]:.3g} N, {pct(mean_error, worst)}) and stayed within the band "
         f"plus the sensor's noise, no contact loss{chatter_note}; {true_note}")
+
+
+def _estimated(names) -> str:
+    """How a reason names the measured force along a plane's normal."""
+    return " (along the estimated normal)" if list(names) == ["n"] else ""
 
 
 def desired_force(scenario, names) -> np.ndarray:
@@ -235,7 +241,8 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=AXES,
               source: str | None = None, scenario_text: str | None = None) -> dict:
     """The summary.json dictionary of a run (schema in the README), along
     the task's directions `axes` (their names: "x", "y", "z", or "n" along a
-    plane's normal; diagrams.loop.ClosedLoop.axes) with the truth along them
+    plane's normal, diagrams.loop.ClosedLoop.directions; per axis also their
+    indices, ClosedLoop.axes) with the truth along them
     (`truth`, ClosedLoop.truth; default: the scenario's environment
     section). `failure`: (verdict, message) of a run that could not go on
     (see `judge`). `source` (the scenario's name or file as given, default

@@ -182,7 +182,7 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
 def _summarize(scenario, name, closed, logs, wall, **kw):
     """summarize in the closed loop's task frame; a plane task's run also
     carries the plane's measures ("tilted_plane": diagrams.results.plane_measures)."""
-    summary = summarize(scenario, name, logs, wall, closed.axes, closed.truth, **kw)
+    summary = summarize(scenario, name, logs, wall, closed.directions, closed.truth, **kw)
     if closed.task.frame == "plane":
         summary["tilted_plane"] = plane_measures(closed.task, logs, summary["truth"])
     return summary

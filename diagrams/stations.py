@@ -13,13 +13,11 @@ the loop (diagrams/loop.py) connects to, and the same interface:
 from diagrams.point_mass_station import PointMassStation
 from diagrams.ur10_station import Ur10Station
 
-STATIONS = {"point_mass": PointMassStation, "ur10": Ur10Station}
-
-
 def make_station(scenario, meshcat=None):
     """The station the scenario's `station` names; with a Meshcat, the UR10
-    is shown there (its own visualizers). Raises the UR10 station's errors
-    (ReachError, ModelFileError, ForceCapacityError)."""
+    is shown there (its own visualizers; the point mass has no 3-D model).
+    Raises the UR10 station's errors (ReachError, ModelFileError,
+    ForceCapacityError)."""
     if scenario.station == "ur10":
         return Ur10Station(scenario, meshcat)
-    return STATIONS[scenario.station](scenario)
+    return PointMassStation(scenario)

@@ -39,7 +39,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
-from diagrams.scenario import AXES, TiltedPlaneConfig
+from diagrams.scenario import AXES, TiltedPlaneConfig, plane_task
 from diagrams.surfaces import slide_heading
 from systems.contact_latch import ContactLatch
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
@@ -255,7 +255,7 @@ class PlaneTask:
         n = np.asarray(station.surface_normal, float)
         offset = station.surface_offsets(n[None, :])[0]
         self.truth = {**{key: value for key, value in truth.items() if key != "p_e"},
-                      "k": [truth["k"][0]], "b": [truth["b"][0]], "p_e": [float(offset)],
+                      "k": [truth["k"][0]], "b": [truth["b"][0]], "p_e": [-float(offset)],
                       "normal": n.tolist()}
 
     def make_estimator(self, offset):
@@ -365,6 +365,4 @@ def make_task(scenario, station):
     """The scenario's task on `station`: the plane task with the point
     mass's tilted_plane.enabled or the UR10's ur10.plane_loop, else the
     paper's per-axis task."""
-    plane = scenario.tilted_plane.enabled if scenario.station == "point_mass" \
-        else scenario.ur10.plane_loop
-    return PlaneTask(scenario, station) if plane else AxisTask(scenario, station)
+    return PlaneTask(scenario, station) if plane_task(scenario) else AxisTask(scenario, station)

@@ -4,6 +4,7 @@ estimated normal, the depth along it and the normal's error; contact
 losses (the true force back to zero) apart from the reading's drops under
 beta; and the loop is one for every station and task."""
 
+import ast
 import json
 import subprocess
 import sys
@@ -131,7 +132,7 @@ def test_one_loop_for_every_station_and_task(name):
     for system in ("station", "estimator", "controller", "desired_trajectory",
                    "desired_force", "protective_stop"):
         closed.diagram.GetSubsystemByName(system)
-    assert closed.axes == (["n"] if plane else [["x", "y", "z"], ["z"]][
+    assert closed.directions == (["n"] if plane else [["x", "y", "z"], ["z"]][
         scenario.station == "ur10"])
     assert ("surface_normal" in closed.loop_logged) == plane
     for attribute in ("q0", "camera_target", "truth", "axes", "R_SW", "command",
@@ -152,3 +153,57 @@ def test_simulate_writes_the_diagrams_graphviz_without_simulating(tmp_path):
                           capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
     assert proc.stderr.count("\n") == 1 and "--graphviz" in proc.stderr
+
+
+def _project_imports(path):
+    """The project modules (diagrams, campaigns, systems, models) a file
+    imports anywhere in it."""
+    tree = ast.parse(path.read_text())
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            found |= {node.module, *(f"{node.module}.{a.name}" for a in node.names)}
+        elif isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+    return {name for name in found if name.split(".")[0] in FLOORS}
+
+
+FLOORS = {"systems": 0, "models": 0, "diagrams": 1, "campaigns": 2}
+
+
+def test_no_import_circle_and_no_floor_imports_a_higher_one():
+    modules = {}
+    for floor in FLOORS:
+        for path in (ROOT / floor).rglob("*.py"):
+            name = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+            modules[name.removesuffix(".__init__")] = path
+    graph = {name: {m for m in _project_imports(path) if m in modules and m != name}
+             for name, path in modules.items()}
+    for name, deps in graph.items():
+        for dep in deps:
+            assert FLOORS[dep.split(".")[0]] <= FLOORS[name.split(".")[0]], (name, dep)
+    done, path = set(), []
+
+    def visit(name):
+        assert name not in path or name.startswith("systems."), path + [name]
+        if name in done or name in path:
+            return
+        path.append(name)
+        for dep in sorted(graph[name]):
+            visit(dep)
+        path.pop()
+        done.add(name)
+    for name in sorted(graph):
+        if not name.startswith("systems."):
+            visit(name)
+
+
+def test_the_scenario_schema_imports_no_system_but_its_constants():
+    imported = _project_imports(ROOT / "diagrams" / "scenario.py")
+    systems = {name for name in imported if name.startswith("systems.")}
+    assert systems <= {"systems.bfgs_impedance_estimator",
+                       "systems.bfgs_impedance_estimator.ANCHORS",
+                       "systems.bfgs_impedance_estimator.MODES", "systems.hybrid_controller",
+                       "systems.hybrid_controller.GAIN_SCHEDULES",
+                       "systems.thresholded_force_sensor",
+                       "systems.thresholded_force_sensor.DROPOUT_MODES"}, systems

@@ -229,7 +229,7 @@ def test_a_run_of_the_scenario_is_judged_along_the_estimated_normal():
     assert np.linalg.norm(n) == pytest.approx(1.0)
     assert math.degrees(math.acos(min(1.0, n @ summary["truth"]["normal"]))) < 1.0
     assert 0.0 <= summary["estimate"]["normal_std"] < math.radians(1.0)  # noise-free: 0
-    start, end = summary["slide_time_s"]
+    start, end = summary["tilted_plane"]["slide_time_s"]
     assert plane["contact_time_s"] < start < end <= 2.0
 
 

@@ -134,7 +134,7 @@ def test_the_normal_force_stays_within_10_percent_over_the_whole_slide(curved_ru
     m = summary["tilted_plane"]
     assert logs["protective_stop"][0] == 0.0
     assert m["normal_turn_deg"] > 10.0  # the normal under the probe turns
-    start, end = summary["slide_time_s"]
+    start, end = summary["tilted_plane"]["slide_time_s"]
     assert end - start == pytest.approx(s.ur10.slide_distance / s.ur10.slide_speed)
     sliding = (logs["time"] >= start) & (logs["time"] <= end)
     assert sliding.sum() > 400
@@ -163,7 +163,7 @@ def test_the_results_carry_the_turning_normal(curved_run):
     assert written["truth"]["k"][0] == pytest.approx(
         50.0 / written["truth"]["law"]["press_depth"])
     # Before the slide the probe sits 7.5 deg before the top; after it, past the top.
-    start, end = written["slide_time_s"]
+    start, end = written["tilted_plane"]["slide_time_s"]
     tilt = np.degrees(np.arctan2(normals[:, 0], normals[:, 2]))
     assert tilt[np.searchsorted(logs["time"], start)] < -5.0
     assert tilt[-1] > 5.0

@@ -141,7 +141,7 @@ def test_the_normal_k_and_the_normal_force_meet_the_targets(tilted_run):
     # The true normal force over the whole slide, from its first sample.
     n = np.asarray(summary["truth"]["normal"])
     fn = logs["contact_force_world"] @ n
-    start, end = summary["slide_time_s"]
+    start, end = summary["tilted_plane"]["slide_time_s"]
     sliding = (logs["time"] >= start) & (logs["time"] <= end)
     assert sliding.sum() > 100
     assert np.max(np.abs(fn[sliding] / 50.0 - 1.0)) < 0.05
@@ -159,7 +159,7 @@ def test_the_results_carry_the_normals_and_the_true_contact_force(tilted_run):
     estimate = np.asarray(written["estimate"]["normal"])
     assert np.linalg.norm(estimate) == pytest.approx(1.0)
     assert 0 < written["estimate"]["normal_std"] < math.radians(1.0)
-    start, end = written["slide_time_s"]
+    start, end = written["tilted_plane"]["slide_time_s"]
     assert end - start == pytest.approx(s.ur10.slide_distance / s.ur10.slide_speed)
     samples = len(logs["time"])
     for key in ("contact_force_world", "contact_normal_world", "surface_normal_world",

@@ -402,8 +402,8 @@ def page(doc, figures, command, wall_time_s, table, seeds, rms, std, ur10_table,
         "(docs/design.md, \"A tilted plane\"). World up: the same controller with its "
         "frame fixed to world up, the paper's axis-aligned assumption, the paper's "
         "per-axis cumulative BFGS beside it (its z stiffness; the prior is 1000 N/m). "
-        "The paper's loop: the per-axis task (diagrams/tasks.py AxisTask) as it stands (the per-axis estimator, "
-        "the hybrid controller switching all three axes to force control at contact, F_d "
+        "The paper's loop: the per-axis task (diagrams/tasks.py AxisTask) as it stands "
+        "(the per-axis estimator, the hybrid controller switching all three axes to force control at contact, F_d "
         "= [0, 0, 10] N) on the plane mirrored into its convention (ahead along +z), "
         "pressing for the whole run; drift: the contact point's motion in the plane since "
         "the first contact; speed: at the run's end.",
@@ -444,7 +444,8 @@ def page(doc, figures, command, wall_time_s, table, seeds, rms, std, ur10_table,
         lines += ["| " + " | ".join(r) + " |" for r in ur10_table]
         lines += ["", "The normal's error and the true force's components against time "
                   "on the UR10, downhill, at 15 and 30 deg:", "",
-                  f"![UR10 tilted plate]({os.path.relpath(Path(figures) / UR10_FIGURE, Path(doc).parent)})"]
+                  f"![UR10 tilted plate]"
+                  f"({os.path.relpath(Path(figures) / UR10_FIGURE, Path(doc).parent)})"]
     if curved_table:
         lines += curved_section(curved_table, Path(figures) / CURVED_FIGURE, doc)
     return "\n".join(lines) + "\n"
