@@ -156,13 +156,15 @@ def trial_overrides(params: dict, base_scenario: Any, seed: int) -> dict:
 def evaluate(summary: dict, logs: dict, params: dict, tolerances: dict = TOLERANCES) -> tuple:
     """(errors, limits, nan_signals, reasons) of a trial on its task axes:
     TOLERANCES_NOTE. NaN readings are allowed only where the trial asked
-    for NaN dropouts."""
+    for NaN dropouts (the reading and the reading along the task's axes,
+    task_force_measured)."""
     errors = final_errors(summary)
     errors["contact_losses"] = np.asarray(summary["reading_drops"], float)
     n = len(errors["contact_losses"])
     limits = {key: np.full(n, float(tolerances[key]))
               for key in ("k_relative", "p_e_m", "force_relative", "contact_losses")}
-    allowed = ("measured_force",) if params.get("fault") == "dropouts_nan" else ()
+    allowed = ("measured_force", "task_force_measured") \
+        if params.get("fault") == "dropouts_nan" else ()
     errors, limits, nan_signals, reasons = judge(
         errors, limits, non_finite_signals(logs, allowed), axes="".join(summary["axes"]))
     if any(t is None for t in summary["detection_time_s"]):
