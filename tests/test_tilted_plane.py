@@ -12,7 +12,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from diagrams.scenario import ScenarioError, load_scenario
-from diagrams.tilted_plane import run_task
+from campaigns.studies.tilted_plane import run_task
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
 from tests.estimator_harness import FD, EstimatorHarness
@@ -229,7 +229,7 @@ def test_a_run_of_the_scenario_is_judged_along_the_estimated_normal():
     assert np.linalg.norm(n) == pytest.approx(1.0)
     assert math.degrees(math.acos(min(1.0, n @ summary["truth"]["normal"]))) < 1.0
     assert 0.0 <= summary["estimate"]["normal_std"] < math.radians(1.0)  # noise-free: 0
-    start, end = summary["slide_time_s"]
+    start, end = summary["tilted_plane"]["slide_time_s"]
     assert plane["contact_time_s"] < start < end <= 2.0
 
 
@@ -336,7 +336,7 @@ def test_a_tilted_plane_field_without_the_plane_names_itself():
 
 
 def test_the_papers_loop_on_a_tilted_plane_loses_k_and_beyond_the_friction_cone_slides_off():
-    from diagrams.tilted_plane import run_paper_loop
+    from campaigns.studies.tilted_plane import run_paper_loop
     text = "{simulation_duration: 1.5, tilted_plane: {pitch: %r}}"
     flat = run_paper_loop(load_scenario("point_mass_tilted_plane", text % 0.0))
     assert flat["has_z"] and flat["k_z"] == pytest.approx(1e4, rel=1e-3)
