@@ -10,8 +10,9 @@ range and the few choices that must agree across sections (which
 environment a station carries, which task an environment takes, which
 estimator a task's frame needs), raising ScenarioError with one line
 naming the field. What follows from several sections (the gain schedule's
-stable bandwidths, the guarded approach's speed) lives beside the code that
-uses it and is checked there before a run starts."""
+stable bandwidths, the guarded approach's speed, a surface's tilt) lives
+beside the code that uses it (diagrams/controllers.py, diagrams/surfaces.py)
+and is read from there."""
 
 import copy
 import dataclasses as dc
@@ -27,6 +28,8 @@ from diagrams.schema import sections  # noqa: F401  (the scenario's structs, for
 from systems.bfgs_impedance_estimator import ANCHORS
 from systems.hybrid_controller import GAIN_SCHEDULES
 from systems.thresholded_force_sensor import DROPOUT_MODES
+from diagrams.controllers import guarded_approach_speeds, max_target_bandwidth
+from diagrams.surfaces import plane_tilt, slides_along_plane, surface_tilt
 from systems.tilted_plane_plant import plane_normal
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
@@ -68,6 +71,8 @@ PLATE_MIN_MODULUS = PLATE_MIN_STIFFNESS * 0.1 / (math.pi * 1e-4)
 class PointMass:
     """Eq. (1): the end effector as a point mass on three axes, the
     paper's simulations."""
+    # What the controller commands at a period > 0 (diagrams/controllers.py).
+    command: typing.ClassVar[str] = "force"
     # Lighter than 10 g, the sampled loops' gains are far out of their range.
     mass: float = field(1.0, "M of eq. (1)", "kg", Allowed(1e-2, 1e4))
     viscous_friction: list[float] = field([0.0] * 3, "b per axis (the paper's is 0)",
@@ -84,6 +89,8 @@ class Ur10:
     a MultibodyPlant with hydroelastic contact, driven through speedl. Its
     environment is a `SurfaceModel`; it is never told where the surface is
     (the start pose is placed from the truth, start_gap above it)."""
+    # What the controller commands (speedl's velocity).
+    command: typing.ClassVar[str] = "speed"
     time_step: float = field(2.5e-3, "the plant's (and the joint servo's) step", "s",
                              Allowed(0.0, 0.01, lo_open=True))
     contact_approximation: str = field("sap", "Drake's discrete contact approximation: sap "
@@ -187,6 +194,11 @@ class Press:
     approach: typing.Union[Trajectory, Straight] = field(
         Trajectory(), "the free motion toward the surface: `!Trajectory` on the point mass, "
         "`!Straight` on the UR10")
+
+    @property
+    def approach_speed(self) -> float | None:
+        """A straight approach's speed (None for a trajectory)."""
+        return self.approach.speed if isinstance(self.approach, Straight) else None
 
 
 @dc.dataclass
@@ -552,10 +564,11 @@ CROSS_SECTION_CHECKS = (
     "[`delta1`, 1); a peer's own ranges checked by its constructor.",
     f"`log_period` at least `simulation_duration` / {MAX_LOG_SAMPLES:.0e}.",
     "`safety.period` 0 or at least 1e-6 s.",
-    "`controller.max_expected_stiffness` at least every `!Surfaces` stiffness with the "
-    "`estimate` schedule or the guarded approach; `controller.target_bandwidth` at most 0.8 "
-    "of the largest stable bandwidth at the loop's period (checked with the loop, before the "
-    "run; on the UR10 the model's k when the station is built).",
+    "`controller.target_bandwidth` at most 0.8 of the largest stable bandwidth at the loop's "
+    "period; `controller.max_expected_stiffness` at least every `!Surfaces` stiffness with "
+    "the `estimate` schedule or the guarded approach (on the UR10 the model's k, checked when "
+    "the station is built; the guarded approach limits the UR10's approach speed there, "
+    "docs/controller.md).",
     "On the `!Ur10` station: the x and y components of `controller.desired_force` 0 with "
     "`!Press` (the loop is 1-D along the task z axis), `controller.period` > 0, "
     "`station.hold_gain` at most 1 / `controller.period`; `!SurfaceModel`'s `modulus` and "
@@ -641,11 +654,6 @@ def overridden(scenario: Scenario, scenario_text: str | None) -> Scenario:
 
 # -- validation -------------------------------------------------------------
 
-def tilt_deg(rpy_deg) -> float:
-    """A surface's tilt (deg): its normal's angle from world up."""
-    return math.degrees(math.acos(min(1.0, max(-1.0, float(plane_normal(*rpy_deg)[2])))))
-
-
 def _requires(path, value, allowed, because):
     if not isinstance(value, allowed):
         names = " or ".join(tag(a) for a in (allowed if isinstance(allowed, tuple)
@@ -726,15 +734,35 @@ def _check_reachable(s: Scenario) -> None:
         raise ScenarioError(
             f"log_period: must be at least simulation_duration / {MAX_LOG_SAMPLES:.0e} = "
             f"{s.simulation_duration / MAX_LOG_SAMPLES:g} s (got {s.log_period!r})")
+
+
+def _check_gain_schedule(s: Scenario) -> None:
+    """The controller's gain schedule and guarded approach
+    (diagrams/controllers.py, systems/gain_schedule.py)."""
     c = s.controller
-    if isinstance(s.environment, Surfaces) and (c.gain_schedule == "estimate"
-                                                or c.guarded_approach):
+    check_number("controller.target_bandwidth", c.target_bandwidth, lo=0.0,
+                 hi=max_target_bandwidth(s))
+    per_axis = isinstance(s.environment, Surfaces)
+    if per_axis and (c.gain_schedule == "estimate" or c.guarded_approach):
         for i, k in enumerate(s.environment.stiffness):
             if k > c.max_expected_stiffness:
                 raise ScenarioError(
                     f"controller.max_expected_stiffness: must be at least the stiffest "
                     f"environment, environment.stiffness[{i}] = {k:g} N/m "
                     f"(got {c.max_expected_stiffness!r})")
+    if not c.guarded_approach:
+        return
+    speeds = guarded_approach_speeds(s)
+    point_mass = isinstance(s.station, PointMass)
+    for i in (range(3) if point_mass else (2,)):
+        if c.desired_force[i] > 0 and not speeds[i] > 0:
+            raise ScenarioError(
+                f"controller.guarded_approach_margin: (1 - margin) desired_force[{i}] "
+                f"must exceed sensor.threshold = {s.sensor.threshold:g} N for a guarded "
+                f"approach (got {c.guarded_approach_margin!r})")
+        if point_mass and c.desired_force[i] > 0 and not c.kd[i] > 0:
+            raise ScenarioError(f"controller.kd[{i}]: must be a finite number in (0, inf) "
+                                f"for a guarded approach (got {c.kd[i]!r})")
 
 
 def _check_ur10(s: Scenario) -> None:
@@ -763,7 +791,7 @@ def _check_ur10(s: Scenario) -> None:
     if u.probe_tip == "ball" and u.probe_face_side != 0:
         raise ScenarioError("station.probe_face_side: must be 0 with probe_tip ball (the "
                             f"ball has no face; got {u.probe_face_side!r})")
-    tilt = tilt_deg(m.rpy_deg)
+    tilt = surface_tilt(m)
     if tilt > MAX_TILT:
         raise ScenarioError(f"environment.rpy_deg: the tilt (the surface's normal from world "
                             f"up) must be in [0, {MAX_TILT:g}] deg (got {tilt:.4g} from "
@@ -791,20 +819,16 @@ def _check_plane_task(s: Scenario) -> None:
     t, c = s.task, s.controller
     if isinstance(s.environment, TiltedPlane):
         e = s.environment
-        tilt = tilt_deg([e.roll, e.pitch, e.yaw])
+        tilt = plane_tilt(e)
         if tilt > MAX_TILT:
             raise ScenarioError(f"environment.roll, environment.pitch: the tilt must be in "
                                 f"[0, {MAX_TILT:g}] deg (got {tilt:.4g})")
-        rpy = [e.roll, e.pitch, e.yaw]
+        normal = plane_normal(e.roll, e.pitch, e.yaw)
     else:
-        rpy = s.environment.rpy_deg
-    n = [float(x) for x in plane_normal(*rpy)]
-    d = t.slide_direction
-    along = sum(a * b for a, b in zip(n, d))
-    tangential = math.sqrt(max(0.0, sum(x * x for x in d) - along * along))
-    if not tangential >= 0.5 * math.sqrt(sum(x * x for x in d)) > 0:
+        normal = plane_normal(*s.environment.rpy_deg)
+    if not slides_along_plane(t.slide_direction, normal):
         raise ScenarioError("task.slide_direction: must be within 60 deg of the plane "
-                            f"(got {d!r})")
+                            f"(got {t.slide_direction!r})")
     needs = [("controller.gain_schedule", c.gain_schedule, "paper"),
              ("controller.guarded_approach", c.guarded_approach, False)]
     if isinstance(s.station, PointMass):
@@ -830,6 +854,7 @@ def validate(s: Scenario) -> None:
                  hi=0.5 / r.period)  # up to Nyquist
     _check_combination(s)
     _check_estimator(s)
+    _check_gain_schedule(s)
     if isinstance(s.task, Press) and isinstance(s.task.approach, Trajectory):
         _check_trajectory(s.task.approach)
     if isinstance(s.station, Ur10):

@@ -275,6 +275,26 @@ def schema_rows(schema, path=""):
                f.metadata.get("doc", ""))
 
 
+def _as_data(value, schema):
+    """A config as plain YAML data, every variant with its tag."""
+    if dc.is_dataclass(value):
+        data = {f.name: _as_data(getattr(value, f.name), f.type) for f in dc.fields(value)}
+        if variants(schema):
+            data["_tag"] = tag(value)
+        return data
+    if isinstance(value, list):
+        return [_as_data(x, None) for x in value]
+    if isinstance(value, dict):
+        return {k: _as_data(v, None) for k, v in value.items()}
+    return value
+
+
+def dump(config) -> str:
+    """The config as YAML, every field and every variant's tag (what `load`
+    reads back equal; floats round-trip exactly)."""
+    return yaml_dump(_as_data(config, type(config)))
+
+
 def differing_fields(config, reference) -> list[str]:
     """The names of the fields of `config` whose values differ from
     `reference`'s (a struct of the same type)."""

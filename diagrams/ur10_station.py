@@ -6,9 +6,9 @@ and its own servo, with named ports (in the manner of the manipulation
 course's MakeHardwareStation and Drake's examples/hardware_sim).
 
 The station is the seam between the robot and the loop that runs it
-(diagrams/contact_loop.py: the estimator, the hybrid controller, the
-protective stop, the desired trajectory and force, the loggers), which
-sees only its ports: it sends a task-frame speed (UR's speedl) to
+(diagrams/loop.py: the task's estimator, controller and reference, the
+protective stop, the desired force, the loggers), which sees only its
+ports: it sends a task-frame speed (UR's speedl) to
 `velocity_command` and reads `measured_state`, `measured_force` and
 `contact`. A driver of the real arm (a speedl stream out, the joint state,
 the tool's forward kinematics and the tared wrist sensor in) could stand in
@@ -21,11 +21,16 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
 from pydrake.multibody.tree import JacobianWrtVariable, PdControllerGains
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 
-from diagrams.contact_loop import scenario_force_sensor
+from diagrams.controllers import approach_speed
+from diagrams.force_sensor import scenario_force_sensor
 from diagrams.hydroelastic_law import ball_press_law, face_side, press_law
-from diagrams.scenario import MODEL_FILE_SUFFIXES, approach_speed, surface_rotation
+from diagrams.scenario import MODEL_FILE_SUFFIXES, PressAndSlide
+from diagrams.surfaces import surface_rotation
 from models import model_file, offline_parser
+from systems.contact_force_on_body import ContactForceOnBody
+from systems.cylinder_normal import CylinderNormal
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
 from systems.tared_wrist_force import TaredWristForce
@@ -34,6 +39,9 @@ from systems.tool_frame_state import ToolFrameState
 # The task frame A: x along world x, z along world -z (down, into the
 # surface), so positions and forces along A's z read like the paper's p and F.
 R_AW = np.diag([1.0, -1.0, -1.0])
+# What the loop logs of the UR10 station: name -> its output port.
+LOGGED = {"state": "measured_state", "true_force": "true_force",
+          "measured_force": "measured_force"}
 # The reference configuration: tool straight down (models/README.md).
 Q_DOWN = np.array([0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0])
 
@@ -102,7 +110,7 @@ def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
             plant.world_frame(), plant.world_frame())
         q = q + damped_pseudoinverse_solve(J, error, 1e-3)
     raise ReachError(
-        f"ur10.surface_position: the tool cannot reach {np.round(p_WT, 4).tolist()} "
+        f"environment.surface_position: the tool cannot reach {np.round(p_WT, 4).tolist()} "
         f"(residual {np.linalg.norm(error):.3g}); keep the surface within about 1.2 m of "
         "the base and below the shoulder")
 
@@ -220,22 +228,22 @@ class Ur10Station(Diagram):
     """The UR10 (models/ur10.sdf) with the tool (models/tool.sdf: wrist
     sensor and probe) against the scenario's environment model, in a
     MultibodyPlant with hydroelastic contact, with the robot's sensors and
-    servo, built from a UR10 scenario (its ur10, controller and sensor
+    servo, built from a UR10 scenario (its station, environment, task, controller and sensor
     sections): "plant" and "scene_graph"; "wrist_force" (TaredWristForce:
     the wrist's force on the probe, tared, in the task frame A);
     "force_sensor" (the thresholded sensor on that force); "tool_state"
     (ToolFrameState: the tip's [p, p'] in A); and the servo: "speedl"
     (SpeedlDifferentialIK: the speed command to joint setpoints every
     controller period), "gravity_compensation" and the plant's joint PD
-    (ur10.joint_stiffness, joint_damping). With a Meshcat, also its
+    (station.joint_stiffness, joint_damping). With a Meshcat, also its
     visualizer and contact visualizer.
 
-    The environment's "surface" frame is welded at ur10.surface_position,
-    turned by ur10.surface_rpy_deg about that point, and the arm starts with
+    The environment's "surface" frame is welded at environment.surface_position,
+    turned by environment.rpy_deg about that point, and the arm starts with
     the tool turned by the same rotation, so that the probe's flat face is
-    parallel to the surface; with ur10.probe_tip "ball" the tool is
+    parallel to the surface; with station.probe_tip "ball" the tool is
     models/tool_ball.sdf and starts vertical (the ball's force follows the
-    surface's normal). ur10.surface_friction, when set, becomes both the
+    surface's normal). environment.friction, when set, becomes both the
     environment's and the probe's Coulomb friction (so the contact's).
 
     .. pydrake_system::
@@ -258,7 +266,7 @@ class Ur10Station(Diagram):
       velocity_command (3): the tool's speed in A (speedl's), sampled every
         controller period one plant step after the period starts (the
         computation's latency); its z component only, all three with
-        ur10.plane_loop (SpeedlSampler's translational mode).
+        a `!PressAndSlide` task (SpeedlSampler's translational mode).
     Output ports:
       measured_state (6): the tip's [p, p'] in A.
       measured_force (3), contact (1): the thresholded sensor's reading and
@@ -289,19 +297,25 @@ class Ur10Station(Diagram):
     vanishes), "capacity"; and "law": the force law's shape, E, A, the
     face's side, depth, H (box) or R (sphere), the press depth x_F, the
     tangent stiffness there and the tangent law's surface depth; with a
-    turned surface or ur10.plane_loop also "normal", the surface's unit
+    turned surface or a `!PressAndSlide` task also "normal", the surface's unit
     normal in world, out of it, at the surface point); probe (the probe
     body); camera_target (world point to frame: the surface under the tip);
     cylinder_axis (a cylinder environment's axis in world, (point, unit
-    direction), else None) and p_probe_ball (a ball probe's centre on the
-    probe body, else None): with both, the true normal under the probe is
-    the cylinder's radius through the ball's centre
-    (systems/cylinder_normal.py).
+    direction), else None), cylinder_radius (m, else None) and p_probe_ball
+    (a ball probe's centre on the probe body, else None): with both, the
+    true normal under the probe is the cylinder's radius through the ball's
+    centre (systems/cylinder_normal.py; `curved`). Beside the interface
+    every station has (diagrams/stations.py): R_SW (the task frame A in
+    world: R_AW), world_down_axes (["z"]: A's z points down), command
+    ("velocity_command"), log_period (the controller's period), logged
+    (LOGGED), surface_normal (the surface's unit normal in world at the
+    surface point), add_truth_systems.
     """
 
     def __init__(self, scenario, meshcat=None):
         Diagram.__init__(self)
-        u, cc = scenario.ur10, scenario.controller
+        u, m, cc = scenario.station, scenario.environment, scenario.controller
+        plane = isinstance(scenario.task, PressAndSlide)
         if not cc.period > 0:
             raise ValueError("controller.period: must be > 0 on the UR10 (its control "
                              "period)")
@@ -313,19 +327,19 @@ class Ur10Station(Diagram):
         arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
         tool_name = "tool" if u.probe_tip == "flat" else "tool_ball"
         tool = add_model(parser, model_file(tool_name), f"models/{tool_name}.sdf")
-        env = add_model(parser, environment_file(u.environment_model),
-                        "ur10.environment_model")
+        env = add_model(parser, environment_file(m.model),
+                        "environment.model")
         if not plant.HasFrameNamed("surface", env):
-            raise ModelFileError(f"ur10.environment_model: {u.environment_model} has no "
+            raise ModelFileError(f"environment.model: {m.model} has no "
                                  "frame named 'surface' (the top of its compliant body)")
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
         plant.WeldFrames(plant.GetFrameByName("flange", arm),
                          plant.GetFrameByName("sensor_frame", tool))
-        # The surface frame turned by ur10.surface_rpy_deg about the surface point.
-        tilted = any(a != 0 for a in u.surface_rpy_deg)
-        R_WS = surface_rotation(u) if tilted else None
-        X_WS = RigidTransform(R_WS, np.asarray(u.surface_position, float)) if tilted \
-            else RigidTransform(np.asarray(u.surface_position, float))
+        # The surface frame turned by environment.rpy_deg about the surface point.
+        tilted = any(a != 0 for a in m.rpy_deg)
+        R_WS = surface_rotation(m) if tilted else None
+        X_WS = RigidTransform(R_WS, np.asarray(m.surface_position, float)) if tilted \
+            else RigidTransform(np.asarray(m.surface_position, float))
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env), X_WS)
         # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
         arm_actuators = [i for i in plant.GetJointActuatorIndices()
@@ -337,18 +351,18 @@ class Ur10Station(Diagram):
         probe = plant.GetBodyByName("probe", tool)
         if u.probe_face_side > 0:
             set_probe_face_side(plant, scene_graph, probe, u.probe_face_side)
-        if u.environment_modulus > 0:
-            set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
-        elif u.environment_stiffness > 0:  # (validation excludes both)
+        if m.modulus > 0:
+            set_hydroelastic_modulus(plant, scene_graph, env_body, m.modulus)
+        elif m.stiffness > 0:  # (validation excludes both)
             set_environment_stiffness(plant, scene_graph, env_body, probe,
-                                      u.environment_stiffness, cc.desired_force[2])
-        if u.surface_friction > 0:
+                                      m.stiffness, cc.desired_force[2])
+        if m.friction > 0:
             for body in (env_body, probe):
-                set_coulomb_friction(plant, scene_graph, body, u.surface_friction)
+                set_coulomb_friction(plant, scene_graph, body, m.friction)
         plant.Finalize()
 
         tip = plant.GetFrameByName("tip", tool)
-        surface = np.asarray(u.surface_position, float)
+        surface = np.asarray(m.surface_position, float)
         # The probe's flat face parallel to the surface (a rigid face meeting it
         # at an angle would touch on its rim, and Drake's hydroelastic force on a
         # rigid face is along the face's own normal, not the surface's); a ball
@@ -370,7 +384,7 @@ class Ur10Station(Diagram):
         if not cc.desired_force[2] <= limit:
             raise ForceCapacityError(
                 f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
-                f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (at "
+                f"{m.model} model's capacity of {truth['capacity']:.4g} N (at "
                 f"{1e3 * truth['law'].depth:.3g} mm deep; pressed harder the probe goes "
                 f"through) (got {cc.desired_force[2]!r})")
         # The schedule's gains before an estimate, and the guarded approach,
@@ -380,7 +394,7 @@ class Ur10Station(Diagram):
                 truth["tangent"] > cc.max_expected_stiffness * (1.0 + 1e-9):
             raise StiffnessLimitError(
                 f"controller.max_expected_stiffness: must be at least the "
-                f"{u.environment_model} model's k = {truth['tangent']:.4g} N/m "
+                f"{m.model} model's k = {truth['tangent']:.4g} N/m "
                 f"(got {cc.max_expected_stiffness!r})")
 
         wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
@@ -395,13 +409,14 @@ class Ur10Station(Diagram):
                         tool_state.GetInputPort("body_poses"))
         builder.Connect(plant.get_body_spatial_velocities_output_port(),
                         tool_state.GetInputPort("body_spatial_velocities"))
-        sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(scenario))
+        sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(
+            scenario.sensor, scenario.simulation_duration))
         builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
         # The speed command reaches the joint servo one plant step after the
         # samplers' period starts (the computation's latency).
         speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
             plant, arm, tip, R_AW, q0, period=cc.period, offset=u.time_step,
-            hold_gain=u.hold_gain, qdot0=qdot0, translational=u.plane_loop))
+            hold_gain=u.hold_gain, qdot0=qdot0, translational=plane))
         gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
             plant, arm, q0, cc.period))
         builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
@@ -443,14 +458,14 @@ class Ur10Station(Diagram):
                       "law": {**law.truth_fields(),
                               **{key: truth[key] for key in (
                                   "press_depth", "tangent", "tangent_surface_depth")}}}
-        if tilted or u.plane_loop:  # the surface's unit normal (world, out of it)
+        if tilted or plane:  # the surface's unit normal (world, out of it)
             self.truth["normal"] = X_WS.rotation().matrix()[:, 2].tolist()
         self.probe = probe
         self.camera_target = surface.tolist()
         # A cylinder's axis (world: a point, the unit direction), whose radius
         # through the ball's centre is the true normal under a ball probe;
         # and the ball's centre on the probe body. None otherwise.
-        self.cylinder_axis, self.p_probe_ball = None, None
+        self.cylinder_axis, self.cylinder_radius, self.p_probe_ball = None, None, None
         inspector = scene_graph.model_inspector()
         (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
         if isinstance(inspector.GetShape(env_id), Cylinder):
@@ -459,9 +474,59 @@ class Ur10Station(Diagram):
                 inspector.GetPoseInFrame(env_id)
             self.cylinder_axis = (X_WG.translation().tolist(),
                                   X_WG.rotation().matrix()[:, 2].tolist())
+            self.cylinder_radius = float(inspector.GetShape(env_id).radius())
         if u.probe_tip == "ball":
             self.p_probe_ball = plant.GetFrameByName("ball_centre", tool) \
                 .GetFixedPoseInBodyFrame().translation().tolist()
+        self.curved = self.cylinder_axis is not None and self.p_probe_ball is not None
+        self.surface_normal = X_WS.rotation().matrix()[:, 2].tolist()
+        self.R_SW = R_AW
+        self.world_down_axes = ("z",)
+        self.command = "velocity_command"
+        self.log_period = cc.period
+        self.logged = {name: ("station", port) for name, port in LOGGED.items()}
+
+    def add_truth_systems(self, builder: DiagramBuilder) -> dict:
+        """Add the systems beside this station (already in `builder`) that
+        compute its truth for the logs, none of which feeds the loop, and
+        return their signals {name: (system, port)}: the contact force on
+        the probe from the plant's contact results ("contact_force_world",
+        world) and the surface's unit normal ("contact_normal_world", world,
+        out of it: the surface's; on a cylinder pressed with a ball probe
+        the cylinder's normal through the ball's centre, CylinderNormal)."""
+        force = builder.AddNamedSystem("contact_force", ContactForceOnBody(
+            self.plant, self.probe))
+        builder.Connect(self.GetOutputPort("contact_results"),
+                        force.GetInputPort("contact_results"))
+        logged = {"contact_force_world": ("contact_force", "force")}
+        if self.curved:
+            normal = builder.AddNamedSystem("contact_normal", CylinderNormal(
+                self.plant, self.probe, self.p_probe_ball, *self.cylinder_axis))
+            builder.Connect(self.GetOutputPort("body_poses"), normal.GetInputPort("body_poses"))
+            return {**logged, "contact_normal_world": ("contact_normal", "normal")}
+        builder.AddNamedSystem("contact_normal", ConstantVectorSource(
+            np.asarray(self.surface_normal, float)))
+        return {**logged, "contact_normal_world": ("contact_normal", "y0")}
+
+    def true_contact_force(self, logs) -> np.ndarray:
+        """The true contact force of the probe on the environment at every
+        logged sample, in A (from contact_force_world, the environment's on
+        the probe in world)."""
+        return -np.asarray(logs["contact_force_world"], float) @ self.R_SW.T
+
+    def true_normals(self, logs) -> np.ndarray:
+        """The surface's true unit normal under the probe (world, out of it)
+        at every logged sample (contact_normal_world)."""
+        return np.asarray(logs["contact_normal_world"], float)
+
+    def surface_offsets(self, normals) -> np.ndarray:
+        """The offset n.p0 (m, world) of the surface's tangent plane with each
+        unit normal (rows): the plane's through the surface point; on a
+        cylinder the tangent plane's with that normal, n.a + R."""
+        normals = np.asarray(normals, float)
+        if self.curved:
+            return normals @ np.asarray(self.cylinder_axis[0], float) + self.cylinder_radius
+        return normals @ np.asarray(self.camera_target, float)
 
     def initialize(self, root_context: Context) -> None:
         """Set the arm's start velocities (qdot0) in a Context of any diagram
