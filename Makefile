@@ -3,10 +3,10 @@
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make docs (every results
-# page in docs/ but the comparison and the campaigns; about 30 min), make
-# benchmark, make compare
+# page in docs/ but the comparison and the campaigns; about 20 min on 2
+# cores, each page states its own time), make benchmark, make compare
 # (the estimator comparison, docs/estimator_comparison.md, and the k error
-# against time on sim 2; about 90 min),
+# against time on sim 2; about 90 min on 2 cores),
 # make campaigns (the Monte Carlo campaigns' results pages in docs/; about
 # 7 min on 2 cores).
 PYTHON ?= python3

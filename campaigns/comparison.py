@@ -12,7 +12,7 @@ relative errors of k and b, the absolute error of p_e, and the closed
 loop's force overshoot and settling time after detection (2 % band) with
 that estimator feeding p_fd. The estimator's microseconds per update are
 measured once per estimator and scenario (`cost` tasks, through
-`diagrams.benchmarks.estimator_update_cost`), not per seed.
+`campaigns.studies.benchmarks.estimator_update_cost`), not per seed.
 
 Noise levels (NOISE_LEVELS): "0" is the sensor without any random element
 (white noise and bias random walk off): deterministic, run once. "sigma"
@@ -321,7 +321,7 @@ def run_task(task: Mapping) -> dict:
         from diagrams.scenario import load_scenario
         scenario = load_scenario(task["scenario"], task["text"])
         if task["kind"] == "cost":
-            from diagrams.benchmarks import estimator_update_cost
+            from campaigns.studies.benchmarks import estimator_update_cost
             record.update(estimator_update_cost(scenario))
             record["status"] = "ok"
         else:

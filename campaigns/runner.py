@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, TextIO
 
 import numpy as np
 
-from diagrams.provenance import code_version, describe_commit  # noqa: F401 (public here)
+from campaigns.provenance import code_version, describe_commit  # noqa: F401 (public here)
 
 if TYPE_CHECKING:
     from diagrams.scenario import Scenario

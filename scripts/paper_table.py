@@ -6,121 +6,16 @@
 Runs paper_sim1 and paper_sim2 in three estimator modes (about a minute)
 and prints the tables; with --figures, also writes sim 1's figures (the
 default, cumulative mode) to DIR; with --doc, writes the page docs/paper_simulations.md is
-(`make paper-doc` writes both into docs/).
+(`make docs` writes both into docs/).
 """
 
 import argparse
 import os
-import shutil
 import sys
-import tempfile
-import time
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.provenance import page_header  # noqa: E402
-from diagrams.run import run  # noqa: E402
-from diagrams.scenario import load_scenario  # noqa: E402
-
-# The estimator modes compared (the scenarios' default first) and their
-# overrides: the windowed and literal modes at 1 ms, each window 20 ms long.
-MODES = {"cumulative": "{}",
-         "windowed": "{estimator: {mode: windowed, period: 1.0e-3}}",
-         "paper_literal": "{estimator: {mode: paper_literal, period: 1.0e-3}}"}
-
-# What the paper reports (its Section 4), as text.
-PAPER = {
-    "paper_sim1": {
-        "k": "10000, 20000, 50000 (converge)", "b": "10, 10, 20 (converge)",
-        "p_e": "50, 10, 20 mm at about t = 1.005 s", "p_fd": "51, 11, 21 mm",
-        "detection": "after t = 1 s, past the surface", "force": "tracks 10, 20, 50 N",
-    },
-    "paper_sim2": {
-        "k": "500, 200, 100 (k_z <= 100.04)", "b": "10, 10, 20 (converge)",
-        "p_e": "= detection position (the surface)", "p_fd": "60, 15, 40 mm",
-        "detection": "at the surface", "force": "tracks 5, 1, 2 N",
-    },
-}
-
-
-def _v(values, scale=1.0, fmt="{:.5g}"):
-    return ", ".join("-" if v is None else fmt.format(scale * v) for v in values)
-
-
-def rows(name, s):
-    det = s["detection_time_s"][0]
-    conv = [None if c is None or det is None else 1e3 * (c - det)
-            for c in s["convergence_time_s"]]
-    depth = [1e3 * (d - t) for d, t in zip(s["detection_position"], s["truth"]["p_e"])]
-    return [
-        ("k [N/m]", _v(s["estimate"]["k"]) + f" (max {_v(s['max_stiffness_estimate'])})"),
-        ("b [N s/m]", _v(s["estimate"]["b"])),
-        ("p_e [mm]", _v(s["estimate"]["p_e"], 1e3, "{:.4f}")),
-        ("p_fd [mm]", _v(s["estimate"]["p_fd"], 1e3, "{:.4f}")),
-        ("detection", f"t = {det:.4f} s, {_v(depth, 1, '{:.3f}')} mm past the surface"),
-        ("converged (k 1 %, b 5 %, p_e 0.1 mm)", f"{_v(conv, 1, '{:.1f}')} ms after detection"),
-        ("final force [N]", _v(s["force_final"], 1, "{:.4f}")),
-        ("force overshoot", _v(s["force_overshoot"], 100, "{:.1f}") + " %"),
-        ("verdict", s["verdict"]),
-    ]
-
-
-def tables(results):
-    """The Markdown tables, one per simulation, of the paper beside the modes."""
-    lines = []
-    for name in ("paper_sim1", "paper_sim2"):
-        lines += [f"**{name}** (x, y, z)", "",
-                  "| quantity | paper | cumulative (default) | windowed | paper_literal |",
-                  "|---|---|---|---|---|"]
-        paper = PAPER[name]
-        keys = ["k", "b", "p_e", "p_fd", "detection", None, "force", None, None]
-        columns = [rows(name, results[name, mode]) for mode in MODES]
-        for key, *cells in zip(keys, *columns):
-            lines.append(f"| {cells[0][0]} | {paper.get(key, '') if key else ''} | "
-                         + " | ".join(value for _, value in cells) + " |")
-        lines.append("")
-    return lines
-
-
-def _span(values):
-    """'a' or 'a-b' (one decimal) for the smallest and largest of values."""
-    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
-    return lo if lo == hi else f"{lo}-{hi}"
-
-
-def page(results, command, wall, figures):
-    """docs/paper_simulations.md."""
-    sim1 = results["paper_sim1", "cumulative"]
-    det = sim1["detection_time_s"][0]
-    conv = [1e3 * (c - det) for c in sim1["convergence_time_s"] if c is not None]
-    window = results["paper_sim1", "windowed"]
-    conv_w = [1e3 * (c - det) for c in window["convergence_time_s"] if c is not None]
-    lines = page_header("The paper's simulations, reproduced", command, wall) + [
-        "Both simulations of the paper (Section 4) on the point-mass loop, in three estimator "
-        "modes: `cumulative` (the default: the paper's BFGS on the whole contact's cost, "
-        "sampling every sensor reading), `windowed` (the "
-        "same on the last 20 samples, every 1 ms) and `paper_literal` (Algorithm 1 as "
-        "printed, every 1 ms); docs/design.md derives them. The paper's column is what it "
-        "reports.", ""] + tables(results) + [
-        "What the tables show. Noise-free, the cumulative estimator identifies k, b and p_e "
-        f"{_span(conv)} ms after detection on sim 1 (its first fit, with no noise stated, "
-        "waits for 13 samples, ten degrees of freedom of its residual; the windowed one "
-        f"{_span(conv_w)} ms), and p_fd is the "
-        "paper's; on sim 1 the sensor detects contact past the surface (the damping force at "
-        "contact is below beta) and the estimated p_e is the surface, not the detection "
-        "position; on sim 2 detection is at the surface. The force overshoot on sim 1's x and "
-        f"y ({100 * sim1['force_overshoot'][0]:.1f} and {100 * sim1['force_overshoot'][1]:.1f} %) "
-        "comes from the paper's fixed gains, whatever the estimate: with the estimate exact, "
-        "p_fd is within a millimetre of p, so b_v is small and the damping left on those axes "
-        "is mostly b_f = 1 N s/m. `controller.gain_schedule: estimate` (docs/controller.md) "
-        "removes it. The literal mode settles on (k, b, p_e) triples that explain the current "
-        "force but not the surface; the force still tracks F_d (docs/design.md). With the "
-        "experiments' sensor noise (0.15 N) on these runs, the cumulative estimate ends "
-        "within the error of an offline fit of the whole log, the windowed one several times "
-        "farther (docs/estimator_comparison.md).", ""]
-    if figures:
-        lines += [f"![sim 1 {f}](figures/paper_sim1_{f})" for f in figures] + [""]
-    return "\n".join(lines)
+from campaigns.studies.paper_simulations import study  # noqa: E402
 
 
 def main():
@@ -128,29 +23,11 @@ def main():
     parser.add_argument("--figures", help="write sim 1's figures here")
     parser.add_argument("--doc", help="write the page here (e.g. docs/paper_simulations.md)")
     args = parser.parse_args()
-    tmp = tempfile.mkdtemp()
-    results = {}
-    started = time.perf_counter()
-    for name in ("paper_sim1", "paper_sim2"):
-        for mode, text in MODES.items():
-            scenario = load_scenario(name, text)
-            out = os.path.join(tmp, f"{name}_{mode}")
-            results[name, mode] = run(scenario, name, out, progress=None)
-            print(f"ran {name} ({mode})", file=sys.stderr)
-    print("\n".join(tables(results)))
-    if args.doc:
-        command = "scripts/paper_table.py" + (f" --figures {args.figures}" if args.figures
-                                              else "") + f" --doc {args.doc}"
-        figures = results["paper_sim1", "cumulative"]["figures"] if args.figures else []
-        with open(args.doc, "w") as f:
-            f.write(page(results, command, time.perf_counter() - started, figures))
-        print(f"wrote {args.doc}", file=sys.stderr)
-    if args.figures:
-        os.makedirs(args.figures, exist_ok=True)
-        src = os.path.join(tmp, "paper_sim1_cumulative")
-        for f in results["paper_sim1", "cumulative"]["figures"]:
-            shutil.copy(os.path.join(src, f), os.path.join(args.figures, f"paper_sim1_{f}"))
-    shutil.rmtree(tmp)
+    command = "scripts/paper_table.py" + (f" --figures {args.figures}" if args.figures
+                                          else "") + f" --doc {args.doc}"
+    lines = study(args.figures, args.doc, command,
+                  lambda line: print(line, file=sys.stderr))
+    print("\n".join(lines))
     return 0
 
 

@@ -1,17 +1,16 @@
 #!/usr/bin/env python3
 """Monte Carlo robustness campaigns: the point-mass loop, or the UR10 under sensor faults.
 
-  python scripts/sweep.py --trials N --seed S --out DIR [--workers W]
-                          [--scheduler ADDRESS] [--base SCENARIO]
-                          [--campaign point_mass|ur10_faults] [--duration SECONDS]
-                          [--doc PAGE]
+  python scripts/sweep.py --trials N --seed S --out DIR [--workers W] [--scheduler ADDRESS]
+                          [--base SCENARIO] [--campaign point_mass|ur10_faults]
+                          [--duration SECONDS] [--doc PAGE]
   python scripts/sweep.py --rerun SEED [--out DIR] [--base SCENARIO] [--campaign NAME]
 
 --campaign point_mass (the default): random environments, noise and beta on
 the point-mass loop (campaigns/point_mass.py says what is drawn and judged,
-and why). --campaign ur10_faults: ur10_aluminium_plate with a random plate,
-noise, bias and one sensor fault (campaigns/ur10_faults.py).
---duration SECONDS replaces the base's simulated time (a quick campaign).
+and why); ur10_faults: ur10_aluminium_plate with a random plate, noise, bias
+and one sensor fault (campaigns/ur10_faults.py). --duration SECONDS replaces
+the base's simulated time (a quick campaign).
 
 Each finished trial is written to DIR/trials/NNNNN.json at once (atomically);
 rerunning the same command skips those, so an interrupted campaign resumes
@@ -23,8 +22,8 @@ stating the command, the commit and the date. --rerun SEED runs one trial by
 its seed and prints its result (with --out, with that directory's campaign
 and base, and whether it reproduces the recorded one).
 
-Trials run in local processes (--workers, default the number of CPUs), or on
-a Dask distributed cluster with --scheduler ADDRESS (needs dask[distributed]).
+Trials run in local processes (--workers, default the number of CPUs), or on a
+Dask distributed cluster with --scheduler ADDRESS (needs dask[distributed]).
 """
 
 import argparse

@@ -8,7 +8,7 @@ and the balloon's sphere under a face wider than its contact patch."""
 import numpy as np
 import pytest
 
-from diagrams.calibration import calibrate, probe_rig
+from campaigns.studies.calibration import calibrate, probe_rig
 from diagrams.ur10_station import hydroelastic_truth
 
 

@@ -6,8 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from diagrams.run import simulate
-from diagrams.scenario import ScenarioError, load_scenario
+from campaigns.studies.gain_schedule import contact_loop_matrix
+from diagrams.run import build_station, run, simulate
+from diagrams.scenario import (ScenarioError, approach_speed, guarded_approach_speeds,
+                               load_scenario)
+from diagrams.ur10_station import StiffnessLimitError
 from systems import gain_schedule as gs
 
 M, T = 1.0, 2e-4
@@ -34,7 +37,6 @@ def test_stiff_surface_gets_a_force_gain_below_one():
 
 
 def test_drake_linearize_agrees_with_the_closed_loop_eigenvalues():
-    from diagrams.contact_linearization import contact_loop_matrix
     k, b, pe, fd = 2e4, 10.0, 0.01, 20.0
     kp2, b_sem = gs.design_gains(k, b, M, 2000.0, 1.0)
     A = contact_loop_matrix(k, b, M, T, kp2, b_sem, fd, pe, tolerance=1e-9)
@@ -164,7 +166,6 @@ def test_bad_schedule_settings_are_refused_in_one_line(text, field):
 
 
 def test_guarded_approach_on_the_ur10_limits_its_approach_speed():
-    from diagrams.scenario import approach_speed, guarded_approach_speeds
     plain = load_scenario("ur10_aluminium_plate")
     assert approach_speed(plain) == plain.ur10.approach_speed
     guarded = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}}")
@@ -216,7 +217,6 @@ def test_scheduled_point_mass_settles_without_losing_contact(text):
      0.05),
 ])
 def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):
-    from diagrams.run import run
     summary = run(load_scenario(name, text), name, progress=None)
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert summary["contact_losses_after_detection"] == [0]
@@ -224,8 +224,6 @@ def test_scheduled_ur10_settles_without_losing_contact(name, text, overshoot):
 
 
 def test_a_ur10_environment_stiffer_than_the_schedule_expects_is_refused():
-    from diagrams.run import build_station
-    from diagrams.ur10_station import StiffnessLimitError
     scenario = load_scenario("ur10_aluminium_plate", "{controller: {gain_schedule: estimate, "
                              "max_expected_stiffness: 1.0e3}}")
     with pytest.raises(StiffnessLimitError, match=r"^controller\.max_expected_stiffness: must "

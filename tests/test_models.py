@@ -12,6 +12,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from campaigns.studies.calibration import probe_rig, run_rig
+from diagrams.scenario import ScenarioError, load_scenario
+from diagrams.ur10_station import hydroelastic_truth, press_law_of
 from models import offline_parser
 from pydrake.geometry import (Box, Cylinder, HydroelasticContactRepresentation, Mesh,
                               ReadObjToTriangleSurfaceMesh, Role, Sphere)
@@ -351,8 +354,6 @@ def test_balloon_is_a_compliant_sphere_pressed_at_its_top():
     """The balloon's one collision geometry is the documented compliant
     sphere, "surface" its top point, z up; under the 0.25 m face its law
     puts 0.5 N about a centimetre deep and 10 N within half its capacity."""
-    from diagrams.calibration import probe_rig
-    from diagrams.ur10_station import hydroelastic_truth
     rig = probe_rig("balloon", face_side=BALLOON_FACE_SIDE)
     plant, inspector = rig.plant, rig.scene_graph.model_inspector()
     body = plant.GetBodyByName("balloon", rig.environment)
@@ -457,10 +458,9 @@ def test_arm_with_tool_presses_plate_statically():
 def press_free_probe(name, added_mass, t_end=1.5):
     """The tool alone, tip down, on a frictionless vertical guide above the
     environment's surface, pressed by gravity (plus an added mass) and let
-    settle under SAP (diagrams.calibration's rig). Returns time histories of
+    settle under SAP (campaigns.studies.calibration's rig). Returns time histories of
     depth, depth rate and the contact force on the tool, and the pressing
     weight."""
-    from diagrams.calibration import probe_rig, run_rig
     rig = probe_rig(name, "sap", added_mass=added_mass)
     context = rig.plant.CreateDefaultContext()
     weight = rig.plant.CalcTotalMass(context, [rig.tool]) * GRAVITY
@@ -493,8 +493,6 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
     (H = 100 mm): at the lowest stiffness the scenario accepts that is still
     300 N, and the scenario's bounds on the modulus and the stiffness are
     the same k."""
-    from diagrams.scenario import ScenarioError, load_scenario
-    from diagrams.ur10_station import press_law_of
     _, plant, scene_graph, (tool, plate) = make_plant("tool", "aluminium_plate")
     plant.Finalize()
     law = press_law_of(plant, scene_graph, plant.GetBodyByName("plate", plate),
@@ -517,7 +515,6 @@ def test_plate_holds_300_newtons_and_gives_way_past_its_capacity():
     """Pressed with 300 N (the guide's drive, with the tool's weight) the
     probe settles at F / k, inside the 100 mm layer; pressed with more than
     k H it goes through."""
-    from diagrams.calibration import probe_rig, run_rig
     k, H = ENVIRONMENTS["aluminium_plate"][2] * TIP_AREA / 0.1, 0.1
     rig = probe_rig("aluminium_plate", "sap", drive=300.0)
     _, depth, rate, force = run_rig(rig, 1.0, initial_depth=0.0)

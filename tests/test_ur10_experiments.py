@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from diagrams.replay_image import chromium
-from diagrams.replay_image import screenshot as render
+from campaigns.studies.replay_image import chromium
+from campaigns.studies.replay_image import screenshot as render
 from diagrams.run import run, start_meshcat
 from diagrams.scenario import ScenarioError, load_scenario
 from diagrams.ur10_station import ReachError, Ur10Station

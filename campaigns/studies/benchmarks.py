@@ -1,4 +1,5 @@
-"""Speed measurements behind scripts/benchmark.py: figures, not timed tests."""
+"""Speed measurements behind the speed study (campaigns/studies/speed.py):
+figures, not timed tests."""
 
 import cProfile
 import pstats
@@ -12,6 +13,7 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
 from diagrams.run import simulate
+from diagrams.scenario import overridden
 from systems.point_mass_plant import PointMassPlant
 from systems.thresholded_force_sensor import IdealThresholdedForceSensor
 
@@ -33,7 +35,6 @@ def loop_bounds(scenario, repeats=5):
     and the Simulator). The two variants' loops do less (no stop; no
     estimate, p_fd from the prior), not the same run faster: they are
     bounds on what removing each Python part can give, not results."""
-    from diagrams.scenario import overridden
     once = 1.0
     variants = {"without the stop's check": overridden(
                     scenario, f"{{safety: {{period: {once!r}}}}}"),

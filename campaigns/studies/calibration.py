@@ -9,11 +9,13 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
-from pydrake.multibody.tree import FixedOffsetFrame, PdControllerGains, PrismaticJoint
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import (FixedOffsetFrame, PdControllerGains, PrismaticJoint,
+                                   SpatialInertia)
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
+from pydrake.trajectories import PiecewisePolynomial
 
 from diagrams.ur10_station import (hydroelastic_truth, set_environment_stiffness,
                                    set_probe_face_side)
@@ -69,7 +71,6 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
         "guide_slider", guide, plant.GetFrameByName("sensor_frame", tool), [0, 0, 1]))
     actuator = plant.AddJointActuator("guide_actuator", slider)
     if added_mass:
-        from pydrake.multibody.tree import SpatialInertia
         weight = plant.AddRigidBody("added_mass", tool, SpatialInertia.SolidCylinderWithMass(
             added_mass, 0.03, 0.03, [0, 0, 1]))
         plant.WeldFrames(plant.GetBodyByName("sensor", tool).body_frame(),
@@ -92,8 +93,6 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
     source = builder.AddSystem(ConstantVectorSource([float(force)]))
     builder.Connect(source.get_output_port(), plant.get_actuation_input_port(tool))
     if isinstance(drive, tuple):
-        from pydrake.systems.primitives import TrajectorySource
-        from pydrake.trajectories import PiecewisePolynomial
         ramp = PiecewisePolynomial.FirstOrderHold(
             [0.0, 100.0], np.array([[drive[0], drive[0] + 100.0 * drive[1]],
                                     [drive[1], drive[1]]]))
@@ -105,7 +104,6 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
 def _tip_in_sensor_frame():
     """Distance from the tool's sensor frame to its tip along the tool's z
     (from a plant holding the tool alone)."""
-    from pydrake.multibody.plant import MultibodyPlant
     plant = MultibodyPlant(0.0)
     tool = offline_parser(plant).AddModels(model_file("tool"))[0]
     plant.Finalize()
@@ -199,3 +197,26 @@ def calibrate(environment_model, forces, speeds, approximation="sap", stiffness=
     b = dissipation * (truth["tangent"] if approximation == "sap" else press)
     return {"k": k, "tangent": tangent, "b": b, "law_error": law_error, "dissipation": dissipation,
             "truth": truth, "static": {"force": f_static.tolist(), "depth": x_static.tolist()}}
+
+
+# model: (forces N, speeds m/s, the probe's face side m, as the scenario sets it)
+CASES = {"aluminium_plate": ([10.0, 30.0, 50.0], [0.01, 0.03, 0.05], 0.0),
+         "balloon_box": ([2.0, 5.0, 10.0], [0.01, 0.03, 0.05], 0.0),
+         "balloon": ([0.5, 2.0, 5.0, 10.0], [0.01, 0.03, 0.05], 0.25)}
+TABLE_HEADER = (f"{'environment':<16} {'law err':>8} {'k fitted':>9} {'k truth':>9} "
+                f"{'tangent':>9} {'truth':>9} {'b fitted':>9} {'b truth':>8}   "
+                "(forces N; speeds m/s; depths at the forces mm)")
+
+
+def calibration_rows(models=tuple(CASES), approximation="sap"):
+    """One line per environment model (CASES) as it is calibrated: the law's
+    error, the fitted secant k, tangent and damping b beside the law's
+    truth, and the settled depths at the forces."""
+    for name in models:
+        forces, speeds, face = CASES[name]
+        r = calibrate(name, forces, speeds, approximation, face_side=face)
+        t = r["truth"]
+        depths = ", ".join(f"{1e3 * x:.2f}" for x in r["static"]["depth"])
+        yield (f"{name:<16} {100 * r['law_error']:7.2f}% {r['k']:9.1f} {t['k']:9.1f} "
+               f"{r['tangent']:9.1f} {t['tangent']:9.1f} {r['b']:9.2f} {t['b']:8.2f}   "
+               f"({forces}; {speeds}; {depths})")

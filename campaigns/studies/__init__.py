@@ -1,0 +1,1 @@
+"""Studies: each a function that its docs page's script and the tests call."""
