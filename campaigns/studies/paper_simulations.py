@@ -71,19 +71,8 @@ def tables(results):
     return lines
 
 
-def _span(values):
-    """'a' or 'a-b' (one decimal) for the smallest and largest of values."""
-    lo, hi = f"{min(values):.1f}", f"{max(values):.1f}"
-    return lo if lo == hi else f"{lo}-{hi}"
-
-
 def page(results, command, wall, figures):
     """docs/paper_simulations.md."""
-    sim1 = results["paper_sim1", "cumulative"]
-    det = sim1["detection_time_s"][0]
-    conv = [1e3 * (c - det) for c in sim1["convergence_time_s"] if c is not None]
-    window = results["paper_sim1", "windowed"]
-    conv_w = [1e3 * (c - det) for c in window["convergence_time_s"] if c is not None]
     lines = page_header("The paper's simulations, reproduced", command, wall) + [
         "Both simulations of the paper (Section 4) on the point-mass loop, in three estimator "
         "modes: `cumulative` (the default: the paper's BFGS on the whole contact's cost, "
@@ -91,22 +80,8 @@ def page(results, command, wall, figures):
         "same on the last 20 samples, every 1 ms) and `paper_literal` (Algorithm 1 as "
         "printed, every 1 ms); docs/design.md derives them. The paper's column is what it "
         "reports.", ""] + tables(results) + [
-        "What the tables show. Noise-free, the cumulative estimator identifies k, b and p_e "
-        f"{_span(conv)} ms after detection on sim 1 (its first fit, with no noise stated, "
-        "waits for 13 samples, ten degrees of freedom of its residual; the windowed one "
-        f"{_span(conv_w)} ms), and p_fd is the "
-        "paper's; on sim 1 the sensor detects contact past the surface (the damping force at "
-        "contact is below beta) and the estimated p_e is the surface, not the detection "
-        "position; on sim 2 detection is at the surface. The force overshoot on sim 1's x and "
-        f"y ({100 * sim1['force_overshoot'][0]:.1f} and {100 * sim1['force_overshoot'][1]:.1f} %) "
-        "comes from the paper's fixed gains, whatever the estimate: with the estimate exact, "
-        "p_fd is within a millimetre of p, so b_v is small and the damping left on those axes "
-        "is mostly b_f = 1 N s/m. `controller.gain_schedule: estimate` (docs/controller.md) "
-        "removes it. The literal mode settles on (k, b, p_e) triples that explain the current "
-        "force but not the surface; the force still tracks F_d (docs/design.md). With the "
-        "experiments' sensor noise (0.15 N) on these runs, the cumulative estimate ends "
-        "within the error of an offline fit of the whole log, the windowed one several times "
-        "farther (docs/estimator_comparison.md).", ""]
+        "What the tables show, and why: docs/design.md, \"The paper's simulations, measured\".",
+        ""]
     if figures:
         lines += [f"![sim 1 {f}](figures/paper_sim1_{f})" for f in figures] + [""]
     return "\n".join(lines)

@@ -185,11 +185,9 @@ def study(scenario_name="ur10_aluminium_plate", points=11,
                   f"F_d from {min(desired_forces):g} to {max(desired_forces):g} N on plates of "
                   + ", ".join(f"{k:.0e}" for k in FORCE_STIFFNESSES)
                   + " N/m, with the paper's gains and with the schedule and the guarded "
-                  "approach (`max_expected_stiffness` as above). The guarded approach's speed "
-                  "is ((1 - margin) F_d - beta) / (k_max (T + latency + t_b)): with F_d near "
-                  "beta and k_max far above the plate it crawls, and after contact a soft "
-                  "plate's force rises only at k v per second, so the softest plate's row at the "
-                  "smallest F_d may not settle within the scenario's duration after contact.", "",
+                  "approach (`max_expected_stiffness` as above; why the softest plate's row at "
+                  "the smallest F_d may not settle: docs/design.md, \"The force branch's gain "
+                  "schedule\").", "",
                   "| F_d [N] | " + " | ".join(f"{label}, k = {k:.0e}"
                                              for label, k in forces) + " |",
                   "|---|" + "---|" * len(forces)]
