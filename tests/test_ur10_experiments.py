@@ -12,7 +12,8 @@ import pytest
 
 from campaigns.studies.replay_image import chromium
 from campaigns.studies.replay_image import screenshot as render
-from diagrams.run import run, start_meshcat
+from diagrams.results import summarize
+from diagrams.run import run, simulate, start_meshcat
 from diagrams.scenario import ScenarioError, load_scenario
 from diagrams.ur10_station import ReachError, Ur10Station
 
@@ -29,8 +30,6 @@ def plate(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def balloon():
-    from diagrams.results import summarize
-    from diagrams.run import simulate
     scenario = load_scenario("ur10_balloon")
     station, logs, wall = simulate(scenario)  # (no files, no replay)
     return summarize(scenario, "ur10_balloon", logs, wall, station.axes, station.truth), logs
