@@ -66,6 +66,10 @@ from typing import Any, Iterable, Mapping, TextIO
 
 import numpy as np
 
+from campaigns.studies.benchmarks import estimator_update_cost
+from diagrams.results import summarize
+from diagrams.run import SimulationError, simulate
+from diagrams.scenario import load_scenario
 from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
                               one_line_error, read_json, run_jobs, write_json_atomic,
                               write_text_atomic)
@@ -124,7 +128,6 @@ WIDE_SAFETY = {"max_force": 1.0e6, "max_tip_speed": 100.0, "max_penetration": 10
 
 @lru_cache(maxsize=None)
 def _base(scenario_name):
-    from diagrams.scenario import load_scenario
     return load_scenario(scenario_name)
 
 
@@ -318,10 +321,8 @@ def run_task(task: Mapping) -> dict:
     started = time.perf_counter()
     record = {"task": task, "status": "crash"}
     try:
-        from diagrams.scenario import load_scenario
         scenario = load_scenario(task["scenario"], task["text"])
         if task["kind"] == "cost":
-            from campaigns.studies.benchmarks import estimator_update_cost
             record.update(estimator_update_cost(scenario))
             record["status"] = "ok"
         else:
@@ -343,8 +344,6 @@ class VerdictError(RuntimeError):
 
 
 def _run(scenario, task):
-    from diagrams.results import summarize
-    from diagrams.run import SimulationError, simulate
     try:
         station, logs, wall = simulate(scenario)
     except SimulationError as e:  # a crash record that keeps the run's verdict
@@ -840,8 +839,6 @@ def k_error_trace(scenario_name: str, estimator: str, noise: str, seed: int) -> 
     """One run of the comparison's settings: the time after detection (s)
     and per task axis the relative k error |k - k_true| / k_true on the
     estimator's samples, NaN while no estimate is accepted."""
-    from diagrams.scenario import load_scenario
-    from diagrams.run import simulate
     scenario = load_scenario(scenario_name, run_overrides(scenario_name, estimator, noise,
                                                           seed))
     station, logs, _ = simulate(scenario)

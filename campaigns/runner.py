@@ -41,14 +41,14 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, TextIO
+from typing import Any, Callable, Iterable, Mapping, TextIO
 
 import numpy as np
 
 from campaigns.provenance import code_version, describe_commit  # noqa: F401 (public here)
-
-if TYPE_CHECKING:
-    from diagrams.scenario import Scenario
+from diagrams.results import summarize
+from diagrams.run import SimulationError, simulate
+from diagrams.scenario import Scenario, ScenarioError, load_scenario, parse_yaml
 
 SWEEP_VERSION = 1
 CAMPAIGN_NAMES = ("point_mass", "ur10_faults")  # modules of this package
@@ -131,7 +131,6 @@ def trial_seed(seed: int, index: int) -> int:
 
 
 def _base_scenario(base, base_text):
-    from diagrams.scenario import load_scenario
     return load_scenario(base, base_text)
 
 
@@ -149,7 +148,6 @@ def trial_scenario_text(seed: int, base: str | None = None, base_text: str | Non
     with the trial's draws merged in (None: the campaign's base)."""
     import yaml  # pyyaml ships with drake
 
-    from diagrams.scenario import parse_yaml
     c = get_campaign(campaign)
     base, base_text = resolve_base(c, base, base_text)
     base_scenario = _base_scenario(base, base_text)
@@ -161,7 +159,6 @@ def trial_scenario_text(seed: int, base: str | None = None, base_text: str | Non
 def trial_scenario(seed: int, base: str | None = None, base_text: str | None = None,
                    campaign: str | Campaign = DEFAULT_CAMPAIGN) -> Scenario:
     """The validated Scenario of the trial with this seed."""
-    from diagrams.scenario import load_scenario
     base, base_text = resolve_base(campaign, base, base_text)
     return load_scenario(base, trial_scenario_text(seed, base, base_text, campaign))
 
@@ -231,8 +228,6 @@ def run_trial(seed: int, base: str | None = None, base_text: str | None = None,
     if campaign != DEFAULT_CAMPAIGN:
         record["campaign"] = campaign if isinstance(campaign, str) else campaign.name
     try:
-        from diagrams.run import SimulationError, simulate
-        from diagrams.results import summarize
         c = get_campaign(campaign)
         base, base_text = resolve_base(c, base, base_text)
         record["base"] = base
@@ -318,7 +313,6 @@ def rerun(seed: int, out_dir: str | os.PathLike | None = None, campaign: str | N
     campaign and base (its sweep.json) unless given, and with its recorded
     result of that seed to compare. Raises SweepError when the campaign
     given is not the directory's, or the trial's scenario does not load."""
-    from diagrams.scenario import ScenarioError
     name = campaign or DEFAULT_CAMPAIGN
     base_text, recorded = None, None
     if out_dir:
@@ -578,7 +572,6 @@ def run_campaign(trials: int, seed: int, out_dir: str | os.PathLike, workers: in
     c = get_campaign(campaign)
     if scheduler:
         _require_dask()
-    from diagrams.scenario import ScenarioError
     base, base_text = resolve_base(c, base, base_text)
     if duration is not None:
         base_text = with_duration(base_text, duration)
