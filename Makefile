@@ -1,4 +1,5 @@
-# Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers, gcc):
+# Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers,
+# gcc and g++):
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
@@ -19,10 +20,13 @@ export MPLBACKEND := Agg
 
 .PHONY: demo paper docs test benchmark compare campaigns clean
 
-$(STAMP): pyproject.toml setup.py systems/_native/cumulative.c
+# The compiled systems (setup.py) link the installed drake wheel: drake (the
+# version pyproject.toml pins) goes in first, then a build that sees it.
+$(STAMP): pyproject.toml setup.py $(wildcard systems/_native/*.c systems/_native/*.cc systems/_native/*.h)
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet --upgrade pip setuptools
+	$(PY) -m pip install --quiet "$$(sed -n 's/^ *"\(drake==[^"]*\)",*$$/\1/p' pyproject.toml)"
+	$(PY) -m pip install --quiet --no-build-isolation -e '.[test]'
 	touch $(STAMP)
 
 demo: $(STAMP)

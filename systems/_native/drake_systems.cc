@@ -1,0 +1,109 @@
+// The compiled systems' Python module, systems._drake_systems: C++
+// LeafSystem<double>s built against the installed pydrake's libdrake.so
+// (their Python faces are in systems/compiled.py). One translation unit
+// for every system: the Drake headers are parsed once.
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "point_mass_plant.h"
+#include "reference_loop.h"
+
+namespace py = pybind11;
+using drake::systems::LeafSystem;
+
+namespace impedance {
+namespace {
+
+ZeroOrderHold ToHold(const std::array<double, 6>& m) {
+  return {m[0], m[1], m[2], m[3], m[4], m[5]};
+}
+
+std::array<double, 3> Row3(const std::vector<double>& x, const char* name) {
+  if (x.size() != 3) throw std::invalid_argument(std::string(name) + " must have 3 entries");
+  return {x[0], x[1], x[2]};
+}
+
+// RunReferenceLoop on numpy arrays; returns the final [p, v].
+std::vector<double> ReferenceLoop(const std::vector<std::vector<double>>& gains,
+                                  const Eigen::MatrixXd& c, const Eigen::MatrixXd& c1,
+                                  const Eigen::MatrixXd& c2, double dt, double mass,
+                                  double beta, long steps, std::vector<double> p,
+                                  std::vector<double> v) {
+  LoopGains g{};
+  double* fields[] = {g.k, g.b, g.pe, g.kp1, g.kd, g.kp2, g.bf, g.lam, g.bvmax, g.fd};
+  if (gains.size() != 10 || p.size() != 3 || v.size() != 3) {
+    throw std::invalid_argument("reference_loop: 10 gain vectors, p and v of 3 entries");
+  }
+  for (int j = 0; j < 10; ++j) {
+    const auto row = Row3(gains[j], "each gain vector");
+    std::copy(row.begin(), row.end(), fields[j]);
+  }
+  const int degree = static_cast<int>(c.cols());
+  if (c.rows() != 3 || c1.rows() != 3 || c2.rows() != 3 || degree < 3 ||
+      c1.cols() != degree - 1 || c2.cols() != degree - 2) {
+    throw std::invalid_argument("reference_loop: coefficient arrays of shape (3, n), "
+                                "(3, n - 1), (3, n - 2), n >= 3");
+  }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor cr = c, c1r = c1, c2r = c2;
+  {
+    py::gil_scoped_release release;
+    RunReferenceLoop(g, cr.data(), c1r.data(), c2r.data(), degree, dt, mass, beta, steps,
+                     p.data(), v.data());
+  }
+  p.insert(p.end(), v.begin(), v.end());
+  return p;
+}
+
+}  // namespace
+}  // namespace impedance
+
+PYBIND11_MODULE(_drake_systems, m) {
+  using namespace impedance;
+  m.doc() = "C++ LeafSystems of the impedance-estimation loop (systems/compiled.py).";
+  m.attr("DRAKE_HEADERS_VERSION") = DRAKE_HEADERS_VERSION;
+  py::module::import("pydrake.systems.framework");
+
+  py::class_<PointMassPlant, LeafSystem<double>>(m, "PointMassPlant")
+      .def(py::init([](const std::vector<double>& stiffness, const std::vector<double>& damping,
+                       const std::vector<double>& surface_position, double mass,
+                       const std::vector<double>& viscous_friction,
+                       const std::vector<double>& initial_position,
+                       const std::vector<double>& initial_velocity, double time_step,
+                       const std::array<std::array<double, 6>, 3>& pressing,
+                       const std::array<std::array<double, 6>, 3>& free) {
+             return std::make_unique<PointMassPlant>(
+                 Row3(stiffness, "stiffness"), Row3(damping, "damping"),
+                 Row3(surface_position, "surface_position"), mass,
+                 Row3(viscous_friction, "viscous_friction"),
+                 Row3(initial_position, "initial_position"),
+                 Row3(initial_velocity, "initial_velocity"), time_step,
+                 std::array<ZeroOrderHold, 3>{ToHold(pressing[0]), ToHold(pressing[1]),
+                                              ToHold(pressing[2])},
+                 std::array<ZeroOrderHold, 3>{ToHold(free[0]), ToHold(free[1]),
+                                              ToHold(free[2])});
+           }),
+           py::arg("stiffness"), py::arg("damping"), py::arg("surface_position"),
+           py::arg("mass"), py::arg("viscous_friction"), py::arg("initial_position"),
+           py::arg("initial_velocity"), py::arg("time_step"), py::arg("pressing"),
+           py::arg("free"))
+      .def("initialize_context", &PointMassPlant::initialize_context, py::arg("context"))
+      .def_property_readonly("time_step", &PointMassPlant::time_step)
+      .def_property_readonly("mass", &PointMassPlant::mass)
+      .def_property_readonly("stiffness", &PointMassPlant::stiffness)
+      .def_property_readonly("damping", &PointMassPlant::damping)
+      .def_property_readonly("surface_position", &PointMassPlant::surface_position)
+      .def_property_readonly("viscous_friction", &PointMassPlant::viscous_friction)
+      .def_property_readonly("initial_state", &PointMassPlant::initial_state);
+
+  m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
+        py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
+        py::arg("p"), py::arg("v"),
+        "The benchmark's point-mass loop as a plain C++ loop (reference_loop.h); "
+        "returns the final [p, v].");
+}

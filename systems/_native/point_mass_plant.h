@@ -1,0 +1,98 @@
+// The paper's simulation plant, eq. (1): a point mass on three uncoupled
+// axes, each pressing on its own unilateral Kelvin-Voigt surface (eq. (2)),
+// as a C++ LeafSystem. Its reference is systems/point_mass_plant.py, a
+// SymbolicVectorSystem of the same equations; this system evaluates them in
+// the order Drake's symbolic form does (kelvin_voigt.h), so that the two
+// agree to the bit.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "drake/systems/framework/leaf_system.h"
+
+#include "kelvin_voigt.h"
+
+namespace impedance {
+
+class PointMassPlant final : public drake::systems::LeafSystem<double> {
+ public:
+  PointMassPlant(const std::array<double, 3>& stiffness, const std::array<double, 3>& damping,
+                 const std::array<double, 3>& surface_position, double mass,
+                 const std::array<double, 3>& viscous_friction,
+                 const std::array<double, 3>& initial_position,
+                 const std::array<double, 3>& initial_velocity, double time_step,
+                 const std::array<ZeroOrderHold, 3>& pressing,
+                 const std::array<ZeroOrderHold, 3>& free)
+      : time_step_(time_step), mass_(mass), stiffness_(stiffness), damping_(damping),
+        surface_position_(surface_position), viscous_friction_(viscous_friction) {
+    if (!(time_step > 0)) throw std::invalid_argument("time_step must be > 0");
+    if (!(mass > 0)) throw std::invalid_argument("mass must be > 0");
+    for (int i = 0; i < 3; ++i) {
+      axes_[i] = AxisStep(stiffness[i], damping[i], viscous_friction[i], mass, time_step,
+                          pressing[i], free[i]);
+      initial_state_[i] = initial_position[i];
+      initial_state_[3 + i] = initial_velocity[i];
+    }
+    this->DeclareVectorInputPort("control_force", 3);
+    state_index_ = this->DeclareDiscreteState(6);
+    this->DeclarePeriodicDiscreteUpdateEvent(time_step, 0.0, &PointMassPlant::Step);
+    this->DeclareVectorOutputPort("state", 6, &PointMassPlant::CalcState,
+                                  {this->xd_ticket()});
+    this->DeclareVectorOutputPort("contact_force", 3, &PointMassPlant::CalcContactForce,
+                                  {this->xd_ticket()});
+  }
+
+  // Sets the initial [p, p'] in this plant's Context.
+  void initialize_context(drake::systems::Context<double>* context) const {
+    context->get_mutable_discrete_state(state_index_)
+        .SetFromVector(Eigen::Map<const Eigen::VectorXd>(initial_state_.data(), 6));
+  }
+
+  double time_step() const { return time_step_; }
+  double mass() const { return mass_; }
+  const std::array<double, 3>& stiffness() const { return stiffness_; }
+  const std::array<double, 3>& damping() const { return damping_; }
+  const std::array<double, 3>& surface_position() const { return surface_position_; }
+  const std::array<double, 3>& viscous_friction() const { return viscous_friction_; }
+  std::vector<double> initial_state() const {
+    return {initial_state_.begin(), initial_state_.end()};
+  }
+
+ private:
+  drake::systems::EventStatus Step(const drake::systems::Context<double>& context,
+                                   drake::systems::DiscreteValues<double>* next) const {
+    const auto& x = context.get_discrete_state(state_index_).value();
+    const auto& u = this->get_input_port(0).Eval(context);
+    auto out = next->get_mutable_value(state_index_);
+    for (int i = 0; i < 3; ++i) {
+      const double pe = surface_position_[i];
+      const auto [d, v] = axes_[i](x[i], pe, x[3 + i], u[i]);
+      out[i] = pe + d;
+      out[3 + i] = v;
+    }
+    return drake::systems::EventStatus::Succeeded();
+  }
+
+  void CalcState(const drake::systems::Context<double>& context,
+                 drake::systems::BasicVector<double>* out) const {
+    out->SetFromVector(context.get_discrete_state(state_index_).value());
+  }
+
+  void CalcContactForce(const drake::systems::Context<double>& context,
+                        drake::systems::BasicVector<double>* out) const {
+    const auto& x = context.get_discrete_state(state_index_).value();
+    for (int i = 0; i < 3; ++i) {
+      (*out)[i] = KelvinVoigtForce(stiffness_[i], damping_[i], surface_position_[i], x[i],
+                                   x[3 + i]);
+    }
+  }
+
+  double time_step_, mass_;
+  std::array<double, 3> stiffness_, damping_, surface_position_, viscous_friction_;
+  std::array<double, 6> initial_state_{};
+  std::array<AxisStep, 3> axes_{};
+  drake::systems::DiscreteStateIndex state_index_;
+};
+
+}  // namespace impedance

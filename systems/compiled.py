@@ -1,0 +1,69 @@
+"""The loop's systems compiled in C++ (systems/_native/, the module
+systems._drake_systems built against the installed drake wheel by
+setup.py), each with the ports, state, parameters and periodic events of the
+Python system it mirrors, which is its reference (tests/test_compiled_*.py):
+one line swaps one in, e.g. `from systems.compiled import PointMassPlant`.
+
+Drake's C++ ABI is that of one commit: importing this module checks that
+the installed drake is the one the module's headers came from and refuses
+with one line naming both otherwise.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pydrake
+
+from systems.point_mass_plant import zoh_matrices
+
+_HEADERS = Path(__file__).resolve().parent / "_native" / "third_party" / "drake" / "VERSION.TXT"
+
+
+def _drake_version(path):
+    return " ".join(path.read_text().split()[:2])
+
+
+def _load():
+    installed = _drake_version(Path(pydrake.__file__).parent / "doc" / "drake" / "VERSION.TXT")
+    headers = _drake_version(_HEADERS)
+    refusal = (f"systems.compiled: the installed drake is {installed} but the compiled systems' "
+               f"headers are {headers}")
+    if installed != headers:
+        raise ImportError(f"{refusal}: install the drake the headers name, or refresh them "
+                          "(systems/_native/vendor.sh) and rebuild (pip install "
+                          "--no-build-isolation -e .)")
+    try:
+        from systems import _drake_systems
+    except ImportError as error:
+        raise ImportError(f"systems.compiled: systems._drake_systems does not load against "
+                          f"drake {installed} ({error}): rebuild it (pip install "
+                          "--no-build-isolation -e .)") from None
+    if _drake_systems.DRAKE_HEADERS_VERSION != installed:
+        raise ImportError(f"systems.compiled: systems._drake_systems was built against drake "
+                          f"{_drake_systems.DRAKE_HEADERS_VERSION} but the installed drake is "
+                          f"{installed}: rebuild it (pip install --no-build-isolation -e .)")
+    return _drake_systems
+
+
+_native = _load()
+reference_loop = _native.reference_loop
+
+
+def PointMassPlant(stiffness, damping, surface_position, mass=1.0,  # noqa: N802
+                   viscous_friction=(0.0, 0.0, 0.0), initial_position=(0.0, 0.0, 0.0),
+                   initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4):
+    """systems.point_mass_plant.PointMassPlant's plant (same arguments, ports
+    control_force in, state and contact_force out, the same
+    initialize_context) as one C++ LeafSystem: the discrete state [p, p'] (6)
+    advanced every time_step by the same axis steps, from the same
+    zero-order-hold matrices (zoh_matrices, computed here)."""
+    stiffness, damping, friction = ([float(a) for a in x]
+                                    for x in (stiffness, damping, viscous_friction))
+    with np.errstate(all="ignore"):  # a bad mass or step is refused by the plant
+        pressing = [zoh_matrices(k, b + c, mass, time_step)
+                    for k, b, c in zip(stiffness, damping, friction)]
+        free = [zoh_matrices(0.0, c, mass, time_step) for c in friction]
+    return _native.PointMassPlant(
+        stiffness, damping, [float(p) for p in surface_position], float(mass), friction,
+        [float(p) for p in initial_position], [float(v) for v in initial_velocity],
+        float(time_step), pressing, free)
