@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pydrake
 
+import systems.hybrid_controller as hybrid
+import systems.thresholded_force_sensor as thresholded
 from systems.point_mass_plant import zoh_matrices
 
 _HEADERS = Path(__file__).resolve().parent / "_native" / "third_party" / "drake" / "VERSION.TXT"
@@ -47,6 +49,17 @@ def _load():
 
 _native = _load()
 reference_loop = _native.reference_loop
+# Samples of draws handed to a compiled sensor at a time.
+DRAW_BLOCK = 2048
+# The compiled systems' vectors are their references' namedviews, field for field.
+for _fields, _view in ((_native.SENSOR_PARAMETER_FIELDS, thresholded.SensorParameters),
+                       (_native.SENSOR_STATE_FIELDS, thresholded.SensorState),
+                       (_native.CONTROLLER_PARAMETER_FIELDS, hybrid.ControllerParameters),
+                       (_native.SCHEDULE_PARAMETER_FIELDS, hybrid.ScheduleParameters),
+                       (_native.CONTROLLER_STATE_FIELDS, hybrid.ControllerState)):
+    if list(_fields) != list(_view.get_fields()):
+        raise ImportError(f"systems.compiled: the compiled {_view.__name__} fields are not "
+                          f"the Python system's: rebuild systems._drake_systems")
 
 
 def PointMassPlant(stiffness, damping, surface_position, mass=1.0,  # noqa: N802
@@ -67,3 +80,46 @@ def PointMassPlant(stiffness, damping, surface_position, mass=1.0,  # noqa: N802
         stiffness, damping, [float(p) for p in surface_position], float(mass), friction,
         [float(p) for p in initial_position], [float(v) for v in initial_velocity],
         float(time_step), pressing, free)
+
+
+def ThresholdedForceSensor(threshold, **settings):  # noqa: N802
+    """systems.thresholded_force_sensor.ThresholdedForceSensor (same
+    arguments, validated by it; ports force in, measured_force and contact
+    out; the same SensorParameters parameter, SensorState state and delay
+    line, periodic and initialisation events) as one C++ LeafSystem. The
+    draws are sample_draws', handed over DRAW_BLOCK samples at a time
+    (block_draws)."""
+    reference = thresholded.ThresholdedForceSensor(threshold, **settings)
+    period = reference.period
+    return _native.ThresholdedForceSensor(
+        reference.CreateDefaultContext().get_numeric_parameter(0).value(), period,
+        float(settings.get("offset", 0.0)),
+        thresholded.lowpass_coefficient(settings.get("lowpass_cutoff_hz", 0.0), period),
+        int(settings.get("delay_samples", 0)), settings.get("dropout_mode", "stale") == "nan",
+        reference.stateful, _draws, DRAW_BLOCK)
+
+
+def _draws(seed, start, count):
+    return thresholded.block_draws(int(seed), start, count)
+
+
+def HybridController(**options):  # noqa: N802
+    """systems.hybrid_controller.HybridController (same keyword arguments,
+    validated by it; the same ports, ControllerParameters and
+    ScheduleParameters parameters, ControllerState state and periodic event
+    with period > 0) as one C++ LeafSystem. With gain_schedule "estimate"
+    the force branch's gains are the reference's axis_gains, asked only
+    when an axis's estimate changes. The reference's gain_schedule,
+    schedule_mode and schedule_latency are attributes."""
+    reference = hybrid.HybridController(**options)
+    context = reference.CreateDefaultContext()
+    initial = (context.get_discrete_state(0).value() if reference.period > 0
+               else np.zeros(0))
+    system = _native.HybridController(
+        context.get_numeric_parameter(0).value(), context.get_numeric_parameter(1).value(),
+        reference.period, float(options.get("offset", 0.0)), initial,
+        reference.axis_gains if reference.gain_schedule == "estimate" else None)
+    system.gain_schedule = reference.gain_schedule
+    system.schedule_mode = reference.schedule_mode
+    system.schedule_latency = reference.schedule_latency
+    return system

@@ -7,11 +7,14 @@
 #include <vector>
 
 #include <pybind11/eigen.h>
+#include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "hybrid_controller.h"
 #include "point_mass_plant.h"
 #include "reference_loop.h"
+#include "thresholded_force_sensor.h"
 
 namespace py = pybind11;
 using drake::systems::LeafSystem;
@@ -69,7 +72,7 @@ PYBIND11_MODULE(_drake_systems, m) {
   m.attr("DRAKE_HEADERS_VERSION") = DRAKE_HEADERS_VERSION;
   py::module::import("pydrake.systems.framework");
 
-  py::class_<PointMassPlant, LeafSystem<double>>(m, "PointMassPlant")
+  py::class_<PointMassPlant, LeafSystem<double>>(m, "PointMassPlant", py::dynamic_attr())
       .def(py::init([](const std::vector<double>& stiffness, const std::vector<double>& damping,
                        const std::vector<double>& surface_position, double mass,
                        const std::vector<double>& viscous_friction,
@@ -100,6 +103,28 @@ PYBIND11_MODULE(_drake_systems, m) {
       .def_property_readonly("surface_position", &PointMassPlant::surface_position)
       .def_property_readonly("viscous_friction", &PointMassPlant::viscous_friction)
       .def_property_readonly("initial_state", &PointMassPlant::initial_state);
+
+  py::class_<ThresholdedForceSensor, LeafSystem<double>>(m, "ThresholdedForceSensor",
+                                                      py::dynamic_attr())
+      .def(py::init<const Eigen::VectorXd&, double, double, double, int, bool, bool,
+                    ThresholdedForceSensor::Draws, long>(),
+           py::arg("parameters"), py::arg("period"), py::arg("offset"), py::arg("alpha"),
+           py::arg("delay_samples"), py::arg("nan_dropouts"), py::arg("stateful"),
+           py::arg("draws"), py::arg("block"))
+      .def_property_readonly("period", &ThresholdedForceSensor::period)
+      .def_property_readonly("stateful", &ThresholdedForceSensor::stateful);
+  m.attr("SENSOR_PARAMETER_FIELDS") = SensorParameterFields();
+  m.attr("SENSOR_STATE_FIELDS") = SensorStateFields();
+
+  py::class_<HybridController, LeafSystem<double>>(m, "HybridController", py::dynamic_attr())
+      .def(py::init<const Eigen::VectorXd&, const Eigen::VectorXd&, double, double,
+                    const Eigen::VectorXd&, HybridController::AxisGains>(),
+           py::arg("gains"), py::arg("schedule"), py::arg("period"), py::arg("offset"),
+           py::arg("initial_state"), py::arg("axis_gains"))
+      .def_property_readonly("period", &HybridController::period);
+  m.attr("CONTROLLER_PARAMETER_FIELDS") = ControllerParameterFields();
+  m.attr("SCHEDULE_PARAMETER_FIELDS") = ScheduleParameterFields();
+  m.attr("CONTROLLER_STATE_FIELDS") = ControllerStateFields();
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
