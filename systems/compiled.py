@@ -9,14 +9,17 @@ the installed drake is the one the module's headers came from and refuses
 with one line naming both otherwise.
 """
 
+import time
 from pathlib import Path
 
 import numpy as np
 import pydrake
+from pydrake.symbolic import Variable
 
 import systems.hybrid_controller as hybrid
+import systems.point_mass_plant as point_mass_plant
 import systems.thresholded_force_sensor as thresholded
-from systems.point_mass_plant import zoh_matrices
+from systems.named_vectors import AXES
 
 _HEADERS = Path(__file__).resolve().parent / "_native" / "third_party" / "drake" / "VERSION.TXT"
 
@@ -62,24 +65,28 @@ for _fields, _view in ((_native.SENSOR_PARAMETER_FIELDS, thresholded.SensorParam
                           f"the Python system's: rebuild systems._drake_systems")
 
 
-def PointMassPlant(stiffness, damping, surface_position, mass=1.0,  # noqa: N802
-                   viscous_friction=(0.0, 0.0, 0.0), initial_position=(0.0, 0.0, 0.0),
-                   initial_velocity=(0.0, 0.0, 0.0), time_step=2e-4):
-    """systems.point_mass_plant.PointMassPlant's plant (same arguments, ports
-    control_force in, state and contact_force out, the same
-    initialize_context) as one C++ LeafSystem: the discrete state [p, p'] (6)
-    advanced every time_step by the same axis steps, from the same
-    zero-order-hold matrices (zoh_matrices, computed here)."""
-    stiffness, damping, friction = ([float(a) for a in x]
-                                    for x in (stiffness, damping, viscous_friction))
-    with np.errstate(all="ignore"):  # a bad mass or step is refused by the plant
-        pressing = [zoh_matrices(k, b + c, mass, time_step)
-                    for k, b, c in zip(stiffness, damping, friction)]
-        free = [zoh_matrices(0.0, c, mass, time_step) for c in friction]
-    return _native.PointMassPlant(
-        stiffness, damping, [float(p) for p in surface_position], float(mass), friction,
-        [float(p) for p in initial_position], [float(v) for v in initial_velocity],
-        float(time_step), pressing, free)
+def PointMassPlant(*args, **kwargs):  # noqa: N802
+    """systems.point_mass_plant.PointMassPlant (same arguments, validated by
+    it; ports control_force in, state and contact_force out; the same
+    initialize_context and attributes) as one C++ LeafSystem: the discrete
+    state [p, p'] (6) advanced every time_step by the same axis steps, from
+    the same zero-order-hold matrices (zoh_matrices) and, for the steps that
+    enter or leave contact, the same expressions (axis_step)."""
+    reference = point_mass_plant.PointMassPlant(*args, **kwargs)
+    k, b, pe, c = (reference.stiffness, reference.damping, reference.surface_position,
+                   reference.viscous_friction)
+    mass, h = reference.mass, reference.time_step
+    variables = [[Variable(f"{q}_{axis}") for q in ("p", "v", "F_c")] for axis in AXES]
+    steps = [point_mass_plant.axis_step(p - pe[i], v, f, k[i], b[i], c[i], mass, h)
+             for i, (p, v, f) in enumerate(variables)]
+    plant = _native.PointMassPlant(
+        k, b, pe, mass, c, reference.initial_state[:3].tolist(),
+        reference.initial_state[3:].tolist(), h,
+        [point_mass_plant.zoh_matrices(k[i], b[i] + c[i], mass, h) for i in range(3)],
+        [point_mass_plant.zoh_matrices(0.0, c[i], mass, h) for i in range(3)],
+        variables, [[pe[i] + d1, v1] for i, (d1, v1) in enumerate(steps)])
+    plant.initial_state = reference.initial_state
+    return plant
 
 
 def ThresholdedForceSensor(threshold, **settings):  # noqa: N802
@@ -123,3 +130,30 @@ def HybridController(**options):  # noqa: N802
     system.schedule_mode = reference.schedule_mode
     system.schedule_latency = reference.schedule_latency
     return system
+
+
+def reference_loop_run(scenario):
+    """The speed benchmark's point-mass loop (numpy_reference_loop's
+    equations and order: the plant, the thresholded sensor, the controller
+    with the true p_fd, no estimator) over the scenario's duration as the
+    plain C++ loop reference_loop: the physical limit of those equations.
+    Returns (wall time in s, the final [p, p'])."""
+    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+                       scenario.sensor)
+    gains = [np.broadcast_to(np.asarray(x, float), (3,)).tolist() for x in (
+        env.stiffness, env.damping, env.surface_position, cc.kp1, cc.kd, cc.kp2, cc.bf,
+        cc.virtual_damping_gain, cc.max_virtual_damping, cc.desired_force)]
+    degree = max([3] + [len(c) for c in scenario.desired_trajectory.polynomial])
+    # Coefficients per axis, highest power first, of p_d and its derivatives.
+    c = np.zeros((3, degree))
+    for i, row in enumerate(scenario.desired_trajectory.polynomial):
+        c[i, degree - len(row):] = np.asarray(row, float)[::-1]
+    powers = np.arange(degree - 1, -1, -1.0)
+    c1 = (c * powers)[:, :-1]
+    c2 = (c1 * powers[1:])[:, :-1]
+    steps = int(round(scenario.simulation_duration / pm.time_step))
+    started = time.perf_counter()
+    state = reference_loop(gains, c, c1, c2, pm.time_step, pm.mass, sc.threshold, steps,
+                           list(map(float, pm.initial_position)),
+                           list(map(float, pm.initial_velocity)))
+    return time.perf_counter() - started, np.array(state)

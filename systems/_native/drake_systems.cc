@@ -70,6 +70,7 @@ PYBIND11_MODULE(_drake_systems, m) {
   using namespace impedance;
   m.doc() = "C++ LeafSystems of the impedance-estimation loop (systems/compiled.py).";
   m.attr("DRAKE_HEADERS_VERSION") = DRAKE_HEADERS_VERSION;
+  py::module::import("pydrake.symbolic");
   py::module::import("pydrake.systems.framework");
 
   py::class_<PointMassPlant, LeafSystem<double>>(m, "PointMassPlant", py::dynamic_attr())
@@ -79,7 +80,14 @@ PYBIND11_MODULE(_drake_systems, m) {
                        const std::vector<double>& initial_position,
                        const std::vector<double>& initial_velocity, double time_step,
                        const std::array<std::array<double, 6>, 3>& pressing,
-                       const std::array<std::array<double, 6>, 3>& free) {
+                       const std::array<std::array<double, 6>, 3>& free,
+                       const std::array<std::array<drake::symbolic::Variable, 3>, 3>& variables,
+                       const std::array<std::array<drake::symbolic::Expression, 2>, 3>& next) {
+             std::array<AxisExpressions, 3> crossing;
+             for (int i = 0; i < 3; ++i) {
+               crossing[i] = {variables[i][0], variables[i][1], variables[i][2], next[i][0],
+                              next[i][1]};
+             }
              return std::make_unique<PointMassPlant>(
                  Row3(stiffness, "stiffness"), Row3(damping, "damping"),
                  Row3(surface_position, "surface_position"), mass,
@@ -89,20 +97,20 @@ PYBIND11_MODULE(_drake_systems, m) {
                  std::array<ZeroOrderHold, 3>{ToHold(pressing[0]), ToHold(pressing[1]),
                                               ToHold(pressing[2])},
                  std::array<ZeroOrderHold, 3>{ToHold(free[0]), ToHold(free[1]),
-                                              ToHold(free[2])});
+                                              ToHold(free[2])},
+                 crossing);
            }),
            py::arg("stiffness"), py::arg("damping"), py::arg("surface_position"),
            py::arg("mass"), py::arg("viscous_friction"), py::arg("initial_position"),
            py::arg("initial_velocity"), py::arg("time_step"), py::arg("pressing"),
-           py::arg("free"))
+           py::arg("free"), py::arg("variables"), py::arg("next"))
       .def("initialize_context", &PointMassPlant::initialize_context, py::arg("context"))
       .def_property_readonly("time_step", &PointMassPlant::time_step)
       .def_property_readonly("mass", &PointMassPlant::mass)
       .def_property_readonly("stiffness", &PointMassPlant::stiffness)
       .def_property_readonly("damping", &PointMassPlant::damping)
       .def_property_readonly("surface_position", &PointMassPlant::surface_position)
-      .def_property_readonly("viscous_friction", &PointMassPlant::viscous_friction)
-      .def_property_readonly("initial_state", &PointMassPlant::initial_state);
+      .def_property_readonly("viscous_friction", &PointMassPlant::viscous_friction);
 
   py::class_<ThresholdedForceSensor, LeafSystem<double>>(m, "ThresholdedForceSensor",
                                                       py::dynamic_attr())

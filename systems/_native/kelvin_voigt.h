@@ -1,24 +1,47 @@
-// One axis of the point-mass plant (eqs. (1) and (2)), in plain C++ doubles:
-// the unilateral Kelvin-Voigt force and the plant's step, free or pressing,
-// split where the step enters or leaves contact. The arithmetic is
+// One axis of the point-mass plant (eqs. (1) and (2)) in plain C++ doubles:
+// the unilateral Kelvin-Voigt force and the exact zero-order-hold step
+// within a regime (free, or pressing). The arithmetic is
 // systems/point_mass_plant.py's, in the order in which Drake evaluates that
-// module's symbolic expressions: a sum is its constant plus its terms, each
-// term times its coefficient, variables first (position, velocity, force),
-// a term whose coefficient is 1 merged into the sum and one whose
-// coefficient is 0 dropped.
+// module's symbolic expressions (DrakeSum).
 #pragma once
 
 #include <algorithm>
+#include <initializer_list>
+#include <optional>
 #include <utility>
 
 namespace impedance {
 
+// c0 + t_1 c_1 + ... + t_n c_n as Drake evaluates a symbolic sum: its
+// constant, then each term times its coefficient, in the sum's order
+// (variables first, by creation: position, velocity, force; then compound
+// terms). A term whose coefficient is 0 is not in the sum, and a lone term
+// with no constant is the product alone.
+inline double DrakeSum(double c0, std::initializer_list<std::pair<double, double>> terms) {
+  int n = 0;
+  for (const auto& term : terms) n += term.second != 0.0;
+  double sum = c0;
+  for (const auto& [t, c] : terms) {
+    if (c == 0.0) continue;
+    if (n == 1 && c0 == 0.0) return c == 1.0 ? t : t * c;
+    sum = sum + t * c;
+  }
+  return sum;
+}
+
+// The penetration d = p - p_e, as Drake holds it: -p_e + p (p itself at p_e = 0).
+inline double Penetration(double p, double pe) { return pe == 0.0 ? p : -pe + p; }
+
+// k d + b v, the surface's force while pressing, with d = p - p_e.
+inline double SpringDamper(double k, double b, double p, double pe, double v) {
+  return pe == 0.0 ? DrakeSum(0.0, {{p, k}, {v, b}})
+                   : DrakeSum(0.0, {{v, b}, {Penetration(p, pe), k}});
+}
+
 // Eq. (2), unilateral: F_e = k (p - p_e) + b p' while penetrating, never
 // pulling.
-inline double KelvinVoigtForce(double stiffness, double damping, double surface_position,
-                               double p, double v) {
-  const double d = -surface_position + p;
-  return d > 0 ? std::max(v * damping + d * stiffness, 0.0) : 0.0;
+inline double KelvinVoigtForce(double k, double b, double pe, double p, double v) {
+  return Penetration(p, pe) > 0 ? std::max(SpringDamper(k, b, p, pe, v), 0.0) : 0.0;
 }
 
 // The exact zero-order-hold step of one regime, [d, v](h) = Phi [d, v] + gamma F
@@ -28,73 +51,43 @@ struct ZeroOrderHold {
 };
 
 // c_d (p - p_e) + c_v v + c_F F, summed as Drake's symbolic sum of those
-// terms is evaluated.
+// terms is: p - p_e merged into the sum when its coefficient is 1 (or when
+// p_e = 0, where it is p).
 inline double LinearInState(double p, double pe, double v, double force, double cd,
                             double cv, double cf) {
-  double sum;
-  if (cd == 1.0) {  // p - p_e merged: -p_e + p + c_v v + c_F F
-    sum = -pe + p;
-    if (cv != 0.0) sum = sum + v * cv;
-    if (cf != 0.0) sum = sum + force * cf;
-    return sum;
-  }
-  sum = 0.0;
-  if (cv != 0.0) sum = sum + v * cv;
-  if (cf != 0.0) sum = sum + force * cf;
-  if (cd != 0.0) sum = sum + (-pe + p) * cd;
-  return sum;
+  if (pe == 0.0) return DrakeSum(0.0, {{p, cd}, {v, cv}, {force, cf}});
+  if (cd == 1.0) return DrakeSum(-pe, {{p, 1.0}, {v, cv}, {force, cf}});
+  return DrakeSum(0.0, {{v, cv}, {force, cf}, {-pe + p, cd}});
 }
 
 class AxisStep {
  public:
   AxisStep() = default;
-  AxisStep(double stiffness, double damping, double friction, double mass, double h,
-           const ZeroOrderHold& pressing, const ZeroOrderHold& free)
-      : k_(stiffness), b_(damping), c_(friction), bc_(damping + friction), mass_(mass),
-        h_(h), pressing_(pressing), free_(free) {}
+  AxisStep(double stiffness, double damping, const ZeroOrderHold& pressing,
+           const ZeroOrderHold& free)
+      : k_(stiffness), b_(damping), pressing_(pressing), free_(free) {}
 
-  // [d, v] after one step from position p (surface at pe), speed v, under
-  // the force held over the step; d is the penetration p - pe.
-  std::pair<double, double> operator()(double p, double pe, double v, double force) const {
-    const double d = -pe + p;
-    const double f0 = v * b_ + d * k_;
-    const double dp = LinearInState(p, pe, v, force, pressing_.m00, pressing_.m01,
-                                    pressing_.g0);
-    const double vp = LinearInState(p, pe, v, force, pressing_.m10, pressing_.m11,
-                                    pressing_.g1);
-    const double df = LinearInState(p, pe, v, force, free_.m00, free_.m01, free_.g0);
-    const double vf = LinearInState(p, pe, v, force, free_.m10, free_.m11, free_.g1);
-    if (Pressing(d, v)) {
-      if (Pressing(dp, vp)) return {dp, vp};
-      // Leaving: pressing for s h, free for the rest.
-      const double s = Crossing(f0, std::min(dp * k_ + vp * b_, 0.0));
-      const auto [dm, vm] = Trapezoid(d, v, force, k_, bc_, s * h_);
-      return Trapezoid(dm, vm, force, 0.0, c_, (1.0 - s) * h_);
-    }
-    if (!Pressing(df, vf)) return {df, vf};
-    // Entering: free for s h, pressing for the rest.
-    const double s = d > 0 ? Crossing(f0, df * k_ + vf * b_) : Crossing(d, df);
-    const auto [dm, vm] = Trapezoid(d, v, force, 0.0, c_, s * h_);
-    return Trapezoid(dm, vm, force, k_, bc_, (1.0 - s) * h_);
+  // The penetration d = p - p_e and the speed after one step from position
+  // p (surface at pe), speed v, under the force held over the step, when
+  // the step stays in one regime (point_mass_plant.axis_step's exact
+  // step); nullopt when it enters or leaves contact.
+  std::optional<std::pair<double, double>> Within(double p, double pe, double v,
+                                                  double force) const {
+    const ZeroOrderHold& z = Pressing(Penetration(p, pe), SpringDamper(k_, b_, p, pe, v))
+                                 ? pressing_ : free_;
+    const double d1 = LinearInState(p, pe, v, force, z.m00, z.m01, z.g0);
+    const double v1 = LinearInState(p, pe, v, force, z.m10, z.m11, z.g1);
+    const bool was_pressing = &z == &pressing_;
+    // k d1 + b v1 (two terms: their order does not change the sum)
+    if (Pressing(d1, DrakeSum(0.0, {{d1, k_}, {v1, b_}})) != was_pressing) return std::nullopt;
+    return std::make_pair(d1, v1);
   }
 
  private:
-  bool Pressing(double d, double v) const { return d > 0 && v * b_ + d * k_ > 0; }
+  // Eq. (2)'s contact regime: inside the surface and pushed by it.
+  static bool Pressing(double d, double spring_damper) { return d > 0 && spring_damper > 0; }
 
-  static double Crossing(double g0, double g1) {
-    return std::min(std::max(g0 / (g0 - g1), 0.0), 1.0);
-  }
-
-  std::pair<double, double> Trapezoid(double d, double v, double force, double k, double b,
-                                      double h) const {
-    const double a = 0.5 * h / mass_;
-    const double r0 = d + 0.5 * h * v;
-    const double r1 = v + a * (2.0 * force - k * d - b * v);
-    const double det = 1.0 + a * b + 0.5 * h * a * k;
-    return {((1.0 + a * b) * r0 + 0.5 * h * r1) / det, (r1 - a * k * r0) / det};
-  }
-
-  double k_ = 0, b_ = 0, c_ = 0, bc_ = 0, mass_ = 1, h_ = 0;
+  double k_ = 0, b_ = 0;
   ZeroOrderHold pressing_{}, free_{};
 };
 
