@@ -17,6 +17,7 @@ import pydrake
 from pydrake.symbolic import Variable
 
 import systems.hybrid_controller as hybrid
+import systems.plane_hybrid_controller as plane
 import systems.point_mass_plant as point_mass_plant
 import systems.thresholded_force_sensor as thresholded
 from systems.named_vectors import AXES
@@ -129,6 +130,23 @@ def HybridController(**options):  # noqa: N802
     system.gain_schedule = reference.gain_schedule
     system.schedule_mode = reference.schedule_mode
     system.schedule_latency = reference.schedule_latency
+    return system
+
+
+def PlaneHybridController(**options):  # noqa: N802
+    """systems.plane_hybrid_controller.PlaneHybridController (same keyword
+    arguments, validated by it; the same ports, discrete state and periodic
+    event with period > 0, the same attributes) as one C++ LeafSystem."""
+    reference = plane.PlaneHybridController(**options)
+    initial = (reference.CreateDefaultContext().get_discrete_state(0).value()[4:7].tolist()
+               if reference.period > 0 else [0.0] * 3)
+    system = _native.PlaneHybridController(
+        reference.mass, reference.kp1, reference.kd, reference.kp2, reference.bf,
+        reference.lam, reference.bv_max, reference.period, reference.implicit_damping,
+        initial, float(options.get("offset", 0.0)))
+    for name in ("mass", "kp1", "kd", "kp2", "bf", "lam", "bv_max", "period",
+                 "implicit_damping"):
+        setattr(system, name, getattr(reference, name))
     return system
 
 

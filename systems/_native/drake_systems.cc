@@ -12,6 +12,7 @@
 #include <pybind11/stl.h>
 
 #include "hybrid_controller.h"
+#include "plane_hybrid_controller.h"
 #include "point_mass_plant.h"
 #include "reference_loop.h"
 #include "thresholded_force_sensor.h"
@@ -133,6 +134,19 @@ PYBIND11_MODULE(_drake_systems, m) {
   m.attr("CONTROLLER_PARAMETER_FIELDS") = ControllerParameterFields();
   m.attr("SCHEDULE_PARAMETER_FIELDS") = ScheduleParameterFields();
   m.attr("CONTROLLER_STATE_FIELDS") = ControllerStateFields();
+
+  py::class_<PlaneHybridController, LeafSystem<double>>(m, "PlaneHybridController",
+                                                        py::dynamic_attr())
+      .def(py::init([](double mass, double kp1, double kd, double kp2, double bf, double lam,
+                       double bv_max, double period, bool implicit_damping,
+                       const std::array<double, 3>& initial_velocity, double offset) {
+             return std::make_unique<PlaneHybridController>(
+                 PlaneHybridController::Gains{mass, kp1, kd, kp2, bf, lam, bv_max}, period,
+                 implicit_damping, initial_velocity, offset);
+           }),
+           py::arg("mass"), py::arg("kp1"), py::arg("kd"), py::arg("kp2"), py::arg("bf"),
+           py::arg("lam"), py::arg("bv_max"), py::arg("period"), py::arg("implicit_damping"),
+           py::arg("initial_velocity"), py::arg("offset"));
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
