@@ -21,6 +21,8 @@ import systems.plane_hybrid_controller as plane
 import systems.point_mass_plant as point_mass_plant
 import systems.thresholded_force_sensor as thresholded
 from systems.named_vectors import AXES
+from systems.protective_stop import MonitorParameters, MonitorState
+from systems.protective_stop import ProtectiveStopMonitor as _PythonMonitor
 
 _HEADERS = Path(__file__).resolve().parent / "_native" / "third_party" / "drake" / "VERSION.TXT"
 
@@ -60,7 +62,9 @@ for _fields, _view in ((_native.SENSOR_PARAMETER_FIELDS, thresholded.SensorParam
                        (_native.SENSOR_STATE_FIELDS, thresholded.SensorState),
                        (_native.CONTROLLER_PARAMETER_FIELDS, hybrid.ControllerParameters),
                        (_native.SCHEDULE_PARAMETER_FIELDS, hybrid.ScheduleParameters),
-                       (_native.CONTROLLER_STATE_FIELDS, hybrid.ControllerState)):
+                       (_native.CONTROLLER_STATE_FIELDS, hybrid.ControllerState),
+                       (_native.MONITOR_STATE_FIELDS, MonitorState),
+                       (_native.MONITOR_PARAMETER_FIELDS, MonitorParameters)):
     if list(_fields) != list(_view.get_fields()):
         raise ImportError(f"systems.compiled: the compiled {_view.__name__} fields are not "
                           f"the Python system's: rebuild systems._drake_systems")
@@ -147,6 +151,22 @@ def PlaneHybridController(**options):  # noqa: N802
     for name in ("mass", "kp1", "kd", "kp2", "bf", "lam", "bv_max", "period",
                  "implicit_damping"):
         setattr(system, name, getattr(reference, name))
+    return system
+
+
+def ProtectiveStopMonitor(max_force, max_tip_speed, max_penetration, period,  # noqa: N802
+                          offset=0.0, axes=(0, 1, 2), deceleration=0.0):
+    """systems.protective_stop.ProtectiveStopMonitor (same arguments,
+    validated by it; the same ports, MonitorParameters parameter,
+    MonitorState state, periodic event and termination message; axes and
+    period attributes) as one C++ LeafSystem: ProtectiveStop builds it when
+    it is that module's ProtectiveStopMonitor."""
+    reference = _PythonMonitor(
+        max_force, max_tip_speed, max_penetration, period, offset, axes, deceleration)
+    system = _native.ProtectiveStopMonitor(
+        reference.CreateDefaultContext().get_numeric_parameter(0).value(), reference.period,
+        float(offset), reference.axes)
+    system.period = reference.period
     return system
 
 

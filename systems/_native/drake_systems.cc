@@ -14,6 +14,7 @@
 #include "hybrid_controller.h"
 #include "plane_hybrid_controller.h"
 #include "point_mass_plant.h"
+#include "protective_stop_monitor.h"
 #include "reference_loop.h"
 #include "thresholded_force_sensor.h"
 
@@ -147,6 +148,14 @@ PYBIND11_MODULE(_drake_systems, m) {
            py::arg("mass"), py::arg("kp1"), py::arg("kd"), py::arg("kp2"), py::arg("bf"),
            py::arg("lam"), py::arg("bv_max"), py::arg("period"), py::arg("implicit_damping"),
            py::arg("initial_velocity"), py::arg("offset"));
+
+  py::class_<ProtectiveStopMonitor, LeafSystem<double>>(m, "ProtectiveStopMonitor",
+                                                        py::dynamic_attr())
+      .def(py::init<const Eigen::VectorXd&, double, double, const std::vector<int>&>(),
+           py::arg("limits"), py::arg("period"), py::arg("offset"), py::arg("axes"))
+      .def_property_readonly("axes", &ProtectiveStopMonitor::axes);
+  m.attr("MONITOR_STATE_FIELDS") = MonitorStateFields();
+  m.attr("MONITOR_PARAMETER_FIELDS") = MonitorParameterFields();
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
