@@ -9,6 +9,7 @@ the installed drake is the one the module's headers came from and refuses
 with one line naming both otherwise.
 """
 
+import importlib
 import time
 from pathlib import Path
 
@@ -24,36 +25,39 @@ from systems.named_vectors import AXES
 from systems.protective_stop import MonitorParameters, MonitorState
 from systems.protective_stop import ProtectiveStopMonitor as _PythonMonitor
 
-_HEADERS = Path(__file__).resolve().parent / "_native" / "third_party" / "drake" / "VERSION.TXT"
+HEADERS_VERSION = (Path(__file__).resolve().parent / "_native" / "third_party" / "drake"
+                   / "VERSION.TXT")
+INSTALLED_VERSION = Path(pydrake.__file__).parent / "doc" / "drake" / "VERSION.TXT"
+REBUILD = "rebuild (pip install --no-build-isolation -e .)"
 
 
-def _drake_version(path):
-    return " ".join(path.read_text().split()[:2])
+def drake_version(path):
+    """'version commit' from a Drake VERSION.TXT."""
+    return " ".join(Path(path).read_text().split()[:2])
 
 
-def _load():
-    installed = _drake_version(Path(pydrake.__file__).parent / "doc" / "drake" / "VERSION.TXT")
-    headers = _drake_version(_HEADERS)
-    refusal = (f"systems.compiled: the installed drake is {installed} but the compiled systems' "
-               f"headers are {headers}")
-    if installed != headers:
-        raise ImportError(f"{refusal}: install the drake the headers name, or refresh them "
-                          "(systems/_native/vendor.sh) and rebuild (pip install "
-                          "--no-build-isolation -e .)")
-    try:
-        from systems import _drake_systems
-    except ImportError as error:
-        raise ImportError(f"systems.compiled: systems._drake_systems does not load against "
-                          f"drake {installed} ({error}): rebuild it (pip install "
-                          "--no-build-isolation -e .)") from None
-    if _drake_systems.DRAKE_HEADERS_VERSION != installed:
-        raise ImportError(f"systems.compiled: systems._drake_systems was built against drake "
-                          f"{_drake_systems.DRAKE_HEADERS_VERSION} but the installed drake is "
-                          f"{installed}: rebuild it (pip install --no-build-isolation -e .)")
-    return _drake_systems
+def drake_mismatch(installed=INSTALLED_VERSION, headers=HEADERS_VERSION):
+    """The one line refusing the compiled systems when the installed drake
+    (its VERSION.TXT) is not the one their headers came from, else None."""
+    installed, headers = drake_version(installed), drake_version(headers)
+    if installed == headers:
+        return None
+    return (f"systems.compiled: the installed drake is {installed} but the compiled systems' "
+            f"headers are {headers}: install the drake the headers name, or refresh them "
+            f"(systems/_native/vendor.sh) and {REBUILD}")
 
 
-_native = _load()
+if drake_mismatch() is not None:
+    raise ImportError(drake_mismatch())
+try:
+    _native = importlib.import_module("systems._drake_systems")
+except ImportError as error:
+    raise ImportError(f"systems.compiled: systems._drake_systems does not load against drake "
+                      f"{drake_version(INSTALLED_VERSION)} ({error}): {REBUILD}") from None
+if _native.DRAKE_HEADERS_VERSION != drake_version(INSTALLED_VERSION):
+    raise ImportError(f"systems.compiled: systems._drake_systems was built against drake "
+                      f"{_native.DRAKE_HEADERS_VERSION} but the installed drake is "
+                      f"{drake_version(INSTALLED_VERSION)}: {REBUILD}")
 reference_loop = _native.reference_loop
 # Samples of draws handed to a compiled sensor at a time.
 DRAW_BLOCK = 2048
