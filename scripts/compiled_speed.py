@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Microseconds per step of the point-mass loop (plant, thresholded sensor,
 hybrid controller with the true p_fd, no estimator: numpy_reference_loop's
-loop) four ways, medians of interleaved repeats in one run: the compiled
+loop) five ways, medians of interleaved repeats in one run: the compiled
 LeafSystems (systems.compiled), the Python LeafSystems they mirror (the
-sensor and the controller; the plant is the symbolic one), the plain C++
-loop (systems.compiled.reference_loop_run) and the numpy loop.
+sensor and the controller; the plant is the symbolic one), the symbolic
+systems evaluated in C++ that the loop runs by default, the plain C++ loop
+(systems.compiled.reference_loop_run) and the numpy loop.
 
   python scripts/compiled_speed.py [SCENARIO] [--duration S] [--repeats N]
 
@@ -30,12 +31,15 @@ from diagrams.scenario import ScenarioError, load_scenario  # noqa: E402
 from systems import compiled  # noqa: E402
 from systems.hybrid_controller import HybridController  # noqa: E402
 from systems.point_mass_plant import PointMassPlant  # noqa: E402
-from systems.thresholded_force_sensor import ThresholdedForceSensor  # noqa: E402
+from systems.symbolic_hybrid_controller import SymbolicHybridController  # noqa: E402
+from systems.thresholded_force_sensor import (IdealThresholdedForceSensor,  # noqa: E402
+                                              ThresholdedForceSensor)
 
 VARIANTS = {
     "compiled LeafSystems": (compiled.PointMassPlant, compiled.ThresholdedForceSensor,
                              compiled.HybridController),
     "Python LeafSystems": (PointMassPlant, ThresholdedForceSensor, HybridController),
+    "symbolic systems": (PointMassPlant, IdealThresholdedForceSensor, SymbolicHybridController),
 }
 
 
