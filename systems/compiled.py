@@ -199,3 +199,15 @@ def reference_loop_run(scenario):
                            list(map(float, pm.initial_position)),
                            list(map(float, pm.initial_velocity)))
     return time.perf_counter() - started, np.array(state)
+
+
+def make_force_sensor(threshold, duration=None, **settings):
+    """thresholded_force_sensor.make_force_sensor's face (the same
+    arguments) for the compiled sensor, whatever its stages: it draws its
+    noise as it goes, so the run's `duration` is not needed."""
+    return ThresholdedForceSensor(threshold, **settings)
+
+
+# symbolic_hybrid_controller.make_hybrid_controller's face: the compiled
+# controller takes every option, a nonzero offset too.
+make_hybrid_controller = HybridController
