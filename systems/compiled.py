@@ -80,7 +80,17 @@ def PointMassPlant(*args, **kwargs):  # noqa: N802
     initialize_context and attributes) as one C++ LeafSystem: the discrete
     state [p, p'] (6) advanced every time_step by the same axis steps, from
     the same zero-order-hold matrices (zoh_matrices) and, for the steps that
-    enter or leave contact, the same expressions (axis_step)."""
+    enter or leave contact, the same expressions (axis_step).
+
+    .. pydrake_system::
+
+        name: PointMassPlant
+        input_ports:
+        - control_force
+        output_ports:
+        - state
+        - contact_force
+    """
     reference = point_mass_plant.PointMassPlant(*args, **kwargs)
     k, b, pe, c = (reference.stiffness, reference.damping, reference.surface_position,
                    reference.viscous_friction)
@@ -104,7 +114,17 @@ def ThresholdedForceSensor(threshold, **settings):  # noqa: N802
     out; the same SensorParameters parameter, SensorState state and delay
     line, periodic and initialisation events) as one C++ LeafSystem. The
     draws are sample_draws', handed over DRAW_BLOCK samples at a time
-    (block_draws)."""
+    (block_draws).
+
+    .. pydrake_system::
+
+        name: ThresholdedForceSensor
+        input_ports:
+        - force
+        output_ports:
+        - measured_force
+        - contact
+    """
     reference = thresholded.ThresholdedForceSensor(threshold, **settings)
     period = reference.period
     return _native.ThresholdedForceSensor(
@@ -126,7 +146,29 @@ def HybridController(**options):  # noqa: N802
     with period > 0) as one C++ LeafSystem. With gain_schedule "estimate"
     the force branch's gains are the reference's axis_gains, asked only
     when an axis's estimate changes. The reference's gain_schedule,
-    schedule_mode and schedule_latency are attributes."""
+    schedule_mode and schedule_latency are attributes.
+
+    .. pydrake_system::
+
+        name: HybridController
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - desired_state
+        - desired_force
+        - virtual_desired_position
+        - has_estimate
+        - estimate_started
+        - stiffness
+        - damping
+        output_ports:
+        - control_force
+        - mode
+        - velocity_command
+
+    (velocity_command with period > 0 only.)
+    """
     reference = hybrid.HybridController(**options)
     context = reference.CreateDefaultContext()
     initial = (context.get_discrete_state(0).value() if reference.period > 0
@@ -144,7 +186,27 @@ def HybridController(**options):  # noqa: N802
 def PlaneHybridController(**options):  # noqa: N802
     """systems.plane_hybrid_controller.PlaneHybridController (same keyword
     arguments, validated by it; the same ports, discrete state and periodic
-    event with period > 0, the same attributes) as one C++ LeafSystem."""
+    event with period > 0, the same attributes) as one C++ LeafSystem.
+
+    .. pydrake_system::
+
+        name: PlaneHybridController
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - desired_state
+        - desired_force
+        - surface_normal
+        - virtual_desired_position
+        - estimate_started
+        output_ports:
+        - control_force
+        - mode
+        - velocity_command
+
+    (velocity_command with period > 0 only.)
+    """
     reference = plane.PlaneHybridController(**options)
     initial = (reference.CreateDefaultContext().get_discrete_state(0).value()[4:7].tolist()
                if reference.period > 0 else [0.0] * 3)
@@ -164,7 +226,26 @@ def ProtectiveStopMonitor(max_force, max_tip_speed, max_penetration, period,  # 
     validated by it; the same ports, MonitorParameters parameter,
     MonitorState state, periodic event and termination message; axes and
     period attributes) as one C++ LeafSystem: ProtectiveStop builds it when
-    it is that module's ProtectiveStopMonitor."""
+    it is that module's ProtectiveStopMonitor.
+
+    .. pydrake_system::
+
+        name: ProtectiveStopMonitor
+        input_ports:
+        - measured_state
+        - measured_force
+        - contact
+        - surface_position
+        - has_estimate
+        - command
+        - alert
+        output_ports:
+        - enable
+        - stop_command
+        - status
+        - monitor_state
+        - limits
+    """
     reference = _PythonMonitor(
         max_force, max_tip_speed, max_penetration, period, offset, axes, deceleration)
     system = _native.ProtectiveStopMonitor(
