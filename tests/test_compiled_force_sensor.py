@@ -5,7 +5,7 @@ every stage, logged at its samples and between them, and over closed loops."""
 import numpy as np
 import pytest
 
-import diagrams.contact_loop as contact_loop
+import diagrams.force_sensor as force_sensor
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
 from systems import compiled
@@ -73,7 +73,7 @@ def test_closed_loop_logs_equal_the_python_sensors(monkeypatch, name, text):
     scenario = load_scenario(name, text)
     logs = []
     for sensor in (ThresholdedForceSensor, compiled.ThresholdedForceSensor):
-        monkeypatch.setattr(contact_loop, "make_force_sensor",
+        monkeypatch.setattr(force_sensor, "make_force_sensor",
                             lambda threshold, duration, sensor=sensor, **settings:
                             sensor(threshold, **settings))
         logs.append(simulate(scenario)[1])

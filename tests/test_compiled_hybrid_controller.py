@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-import diagrams.contact_loop as contact_loop
+import diagrams.tasks as tasks
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
 from systems import compiled
@@ -101,10 +101,10 @@ def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text):
     """The loop with the compiled controller and with the Python one: every
     logged signal identical."""
     scenario = load_scenario(name, text)
-    monkeypatch.setattr(contact_loop, "make_hybrid_controller",
+    monkeypatch.setattr(tasks, "make_hybrid_controller",
                         lambda **options: HybridController(**options))
     _, python_logs, _ = simulate(scenario)
-    monkeypatch.setattr(contact_loop, "make_hybrid_controller", compiled.HybridController)
+    monkeypatch.setattr(tasks, "make_hybrid_controller", compiled.HybridController)
     _, cxx_logs, _ = simulate(scenario)
     assert set(cxx_logs) == set(python_logs)
     for key in python_logs:

@@ -4,9 +4,9 @@ stop's monitor) against the loop as built: every logged signal identical."""
 
 import pytest
 
-import diagrams.contact_loop as contact_loop
+import diagrams.force_sensor as force_sensor
 import diagrams.point_mass_station as point_mass_station
-import diagrams.tilted_plane as tilted_plane
+import diagrams.tasks as tasks
 import systems.protective_stop as protective_stop
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
@@ -17,9 +17,9 @@ from test_compiled_hybrid_controller import same_bits
 def swap_in_compiled(monkeypatch):
     for module, name, system in (
             (point_mass_station, "PointMassPlant", compiled.PointMassPlant),
-            (contact_loop, "make_force_sensor", compiled.make_force_sensor),
-            (contact_loop, "make_hybrid_controller", compiled.make_hybrid_controller),
-            (tilted_plane, "PlaneHybridController", compiled.PlaneHybridController),
+            (force_sensor, "make_force_sensor", compiled.make_force_sensor),
+            (tasks, "make_hybrid_controller", compiled.make_hybrid_controller),
+            (tasks, "PlaneHybridController", compiled.PlaneHybridController),
             (protective_stop, "ProtectiveStopMonitor", compiled.ProtectiveStopMonitor)):
         monkeypatch.setattr(module, name, system)
 

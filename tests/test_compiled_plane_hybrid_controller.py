@@ -6,7 +6,8 @@ implicit damping), and over the tilted-plane tasks' closed loops."""
 import numpy as np
 import pytest
 
-import diagrams.tilted_plane as tilted_plane
+import campaigns.studies.tilted_plane as tilted_plane
+import diagrams.tasks as tasks
 from diagrams.scenario import load_scenario
 from systems import compiled
 from systems.plane_hybrid_controller import PlaneHybridController
@@ -95,7 +96,7 @@ SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_dista
 def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text, run):
     scenario = load_scenario(name, text)
     python = run(scenario, keep_logs=True)["logs"]
-    monkeypatch.setattr(tilted_plane, "PlaneHybridController", compiled.PlaneHybridController)
+    monkeypatch.setattr(tasks, "PlaneHybridController", compiled.PlaneHybridController)
     cxx = run(scenario, keep_logs=True)["logs"]
     assert set(python) == set(cxx)
     for key in python:
