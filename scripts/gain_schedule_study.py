@@ -325,8 +325,13 @@ the small-step reading of the exact zero-order hold, the whole loop force sample
 
 `limit_gains` keeps the designed gains inside these with a margin: `c_x <= 0.8 x 2`, and
 `1 + k_p2` reduced until the conditions hold for a surface 1 / 0.8 = 1.25 times stiffer than
-designed for. At the default bandwidth the force loop tolerates a true `k` up to
-`4 zeta / (w T)` = {4 * c.damping_ratio / (w * T):.0f} times the estimate. `closed_loop_eigenvalues`
+designed for. Where no `1 + k_p2 > 0` holds at that `b_sem` (the environment's own damping
+`(1 + k_p2) b` already past the bound, or `b_sem` past the bound of one period of latency),
+`b_sem` follows `1 + k_p2` instead: the whole damping term at 0.8 times the latency's damping
+bound `D` (what the conditions leave of it as `a -> 0`: `c_x < 2` without latency, `c_x < 1`
+with one period, each `+ c_i` in the speed mode), `b_sem = 0.8 D M / T - (1 + k_p2) b`, and
+`1 + k_p2` the largest that holds there. At the default bandwidth the force loop tolerates
+a true `k` up to `4 zeta / (w T)` = {4 * c.damping_ratio / (w * T):.0f} times the estimate. `closed_loop_eigenvalues`
 gives the exact discrete eigenvalues (the force mode from the plant's exact zero-order-hold
 matrices); the tests check the conditions against them (stable at 0.9 `w_max`, unstable at 1.2
 `w_max`, for `k` from 1e2 to 1e6 N/m). `controller.target_bandwidth` is refused above

@@ -44,11 +44,12 @@ integrator's zero-order hold [T^2 / 2M, T / M]) and their Jury conditions
   force, latency 0:  z^2 - (2 - a/2 - c_x) z + (1 + a/2 - c_x)
                      stable iff  c_x < 2  (damping)  and  a < 2 c_x  (stiffness)
   force, latency 1:  z^3 - 2 z^2 + (1 + c_x + a/2) z + (a/2 - c_x)
+                     (a -> 0: (z - 1)(z^2 - z + c_x), stable iff c_x < 1)
   speed, latency 0:  (1 + c_i) z^2 - (2 + c_i - c_x - a) z + (1 - c_x)
                      stable iff  c_x < 2 + c_i  and  a + 2 c_x < 4 + 2 c_i
   speed, latency 1:  (1 + c_i) z^3 - (2 + c_i) z^2 + (1 + c_x + a) z - c_x
                      (c_x = 0: stable iff a < c_i, the stiffness term below
-                     the implicit damping term)
+                     the implicit damping term; a -> 0: stable iff c_x < 1 + c_i)
 
 `closed_loop_eigenvalues` returns the exact discrete eigenvalues (for the
 force mode from the exact zero-order-hold matrices of the plant with the
@@ -73,6 +74,10 @@ BANDWIDTH_MARGIN = {"force": 0.5, "speed": 0.35}
 # limit_gains keeps the stiffness and damping terms this far inside their
 # stability bounds.
 STABILITY_MARGIN = 0.8
+# The damping term's bound per latency: what the conditions leave of it as the
+# stiffness term a -> 0 (c_x < 2 at latency 0, c_x < 1 at latency 1, each
+# + c_i in the speed mode).
+DAMPING_BOUND = {0: 2.0, 1: 1.0}
 
 
 def design_gains(k, b, mass, bandwidth, damping_ratio):
@@ -180,22 +185,44 @@ def limit_gains(k, b, mass, period, kp2, b_sem, mode="force", latency=0, implici
     """(k_p2, b_sem) limited so that the conditions hold with the stiffness
     term taken 1 / margin times larger (the loop stays stable if the true k
     is up to 1 / margin times the one designed for):
-      damping:   c_x <= margin 2 (the explicit damping term's bound; b_sem reduced);
+      damping:   c_x <= margin 2 (the explicit damping term's bound at
+                 latency 0; b_sem reduced);
       stiffness: jury_stable(characteristic_polynomial(a / margin, c_x, c_i)),
-                 1 + k_p2 reduced (by bisection) until it holds."""
+                 1 + k_p2 reduced (by bisection) until it holds.
+    Where no 1 + k_p2 > 0 holds at that b_sem (the environment's damping
+    (1 + k_p2) b alone past the bound, or b_sem past latency 1's), b_sem
+    follows 1 + k_p2 instead: the whole damping term at margin times the
+    latency's damping bound, c_x + c_i = margin DAMPING_BOUND[latency]
+    (b_sem = margin D M / T - (1 + k_p2) b, so 1 + k_p2 <= margin D M / (T b)),
+    and 1 + k_p2 is the largest that holds there."""
     T, M = float(period), float(mass)
     implicit = implicit and mode == "speed"
     a, c_x, c_i = loop_terms(k, b, M, T, kp2, b_sem, implicit)
-    if not implicit and c_x > margin * 2.0:  # damping term
-        b_sem = max(0.0, margin * 2.0 * M / T - (1.0 + kp2) * b)
+    if not implicit and c_x > margin * DAMPING_BOUND[0]:  # damping term
+        b_sem = max(0.0, margin * DAMPING_BOUND[0] * M / T - (1.0 + kp2) * b)
 
-    def polynomial(one_plus_kp2):
-        a, c_x, c_i = loop_terms(k, b, M, T, one_plus_kp2 - 1.0, b_sem, implicit)
-        return characteristic_polynomial(a / margin, c_x, c_i, latency, mode)
+    def conditions(damping):
+        """The polynomial of 1 + k_p2 with b_sem = damping(1 + k_p2)."""
+        def polynomial(one_plus_kp2):
+            a, c_x, c_i = loop_terms(k, b, M, T, one_plus_kp2 - 1.0, damping(one_plus_kp2),
+                                     implicit)
+            return characteristic_polynomial(a / margin, c_x, c_i, latency, mode)
+        return polynomial
 
-    if not jury_stable(polynomial(1.0 + kp2)):  # stiffness term
-        kp2 = _largest_stable(polynomial, 1.0 + kp2) - 1.0
-    return kp2, b_sem
+    fixed = conditions(lambda one_plus_kp2: b_sem)
+    if jury_stable(fixed(1.0 + kp2)):  # stiffness term
+        return kp2, b_sem
+    one_plus_kp2 = _largest_stable(fixed, 1.0 + kp2)
+    if one_plus_kp2 > 0.0:
+        return one_plus_kp2 - 1.0, b_sem
+    bound = margin * DAMPING_BOUND[latency] * M / T  # b_sem + (1 + k_p2) b at the bound
+
+    def at_bound(one_plus_kp2):
+        return max(0.0, bound - one_plus_kp2 * b)
+
+    one_plus_kp2 = _largest_stable(conditions(at_bound),
+                                   min(1.0 + kp2, bound / b) if b > 0 else 1.0 + kp2)
+    return one_plus_kp2 - 1.0, at_bound(one_plus_kp2)
 
 
 def force_bandwidth(bandwidth, k, b):

@@ -165,29 +165,84 @@ def test_jury_test_agrees_with_the_roots(pair, extra, scale):
     assert gs.jury_stable(coefficients) == bool(np.all(moduli < 1.0))
 
 
-@pytest.mark.xfail(strict=True, reason="limit_gains fixes b_sem before it bisects 1 + k_p2 "
-                   "(clipped to latency 0's c_x <= 2 margin, not revisited as 1 + k_p2 "
-                   "falls): it returns 1 + k_p2 = 0 where gains meeting its conditions exist")
+def meets_the_conditions(k, b, mass, period, kp2, b_sem, mode, latency, implicit=False):
+    """limit_gains's contract: 1 + k_p2 > 0 and the conditions hold with the
+    stiffness term 1 / margin larger."""
+    a, c_x, c_i = gs.loop_terms(k, b, mass, period, kp2, b_sem, implicit)
+    return 1.0 + kp2 > 0.0 and gs.jury_stable(gs.characteristic_polynomial(
+        a / gs.STABILITY_MARGIN, c_x, c_i, latency, mode))
+
+
 @pytest.mark.parametrize("mode, latency, period, feasible", [
     ("force", 0, 2e-4, (7000.0, 2400.0)), ("speed", 1, 0.008, (0.3, 72.0))])
 def test_limited_gains_meet_their_conditions_on_a_damped_surface(mode, latency, period,
                                                                 feasible):
-    """limit_gains's contract: the conditions hold with the stiffness term
-    1 / margin larger. Asked twice the largest stable bandwidth on a
-    slightly damped surface, where such gains exist (`feasible`: 1 + k_p2
-    and b_sem that meet them)."""
+    """Asked twice the largest stable bandwidth on a slightly damped
+    surface, where gains meeting the conditions exist (`feasible`: 1 + k_p2
+    and b_sem that meet them), limit_gains returns such gains: the damping
+    term at margin times the latency's damping bound and the largest
+    1 + k_p2 that holds there."""
     k, b, zeta = 1e4, 1.0, 1.0
-
-    def meets_the_conditions(kp2, b_sem):
-        a, c_x, c_i = gs.loop_terms(k, b, M, period, kp2, b_sem)
-        return 1.0 + kp2 > 0.0 and gs.jury_stable(gs.characteristic_polynomial(
-            a / gs.STABILITY_MARGIN, c_x, c_i, latency, mode))
-
-    assert meets_the_conditions(feasible[0] - 1.0, feasible[1])
+    assert meets_the_conditions(k, b, M, period, feasible[0] - 1.0, feasible[1], mode, latency)
     w = 2.0 * gs.max_bandwidth(period, zeta, mode, latency)
-    assert meets_the_conditions(*gs.limit_gains(k, b, M, period,
-                                                *gs.design_gains(k, b, M, w, zeta), mode,
-                                                latency))
+    kp2, b_sem = gs.limit_gains(k, b, M, period, *gs.design_gains(k, b, M, w, zeta), mode,
+                                latency)
+    assert meets_the_conditions(k, b, M, period, kp2, b_sem, mode, latency)
+    bound = gs.STABILITY_MARGIN * gs.DAMPING_BOUND[latency]
+    assert gs.loop_terms(k, b, M, period, kp2, b_sem)[1] == pytest.approx(bound)
+    larger = 1.001 * (1.0 + kp2)
+    assert not meets_the_conditions(k, b, M, period, larger - 1.0,
+                                    bound * M / period - larger * b, mode, latency)
+
+
+def bisected_at_the_designed_damping(k, b, mass, period, kp2, b_sem, mode, latency, implicit,
+                                     margin=gs.STABILITY_MARGIN):
+    """limit_gains's first step alone, as a reference: b_sem reduced once to
+    c_x <= margin 2, then 1 + k_p2 bisected at that b_sem."""
+    T, M = float(period), float(mass)
+    implicit = implicit and mode == "speed"
+    a, c_x, c_i = gs.loop_terms(k, b, M, T, kp2, b_sem, implicit)
+    if not implicit and c_x > margin * 2.0:
+        b_sem = max(0.0, margin * 2.0 * M / T - (1.0 + kp2) * b)
+
+    def polynomial(one_plus_kp2):
+        a, c_x, c_i = gs.loop_terms(k, b, M, T, one_plus_kp2 - 1.0, b_sem, implicit)
+        return gs.characteristic_polynomial(a / margin, c_x, c_i, latency, mode)
+
+    if not gs.jury_stable(polynomial(1.0 + kp2)):
+        kp2 = gs._largest_stable(polynomial, 1.0 + kp2) - 1.0
+    return kp2, b_sem
+
+
+# The sampled loops a scenario schedules (diagrams.scenario.schedule_model):
+# the point mass at period 0 and > 0, the UR10's speed mode with either damping.
+SCENARIO_LOOPS = [("force", 0, False), ("force", 1, False), ("speed", 1, False),
+                  ("speed", 1, True)]
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+@given(loop=st.sampled_from(SCENARIO_LOOPS), log_period=st.floats(-6.0, 0.0),
+       log_mass=st.floats(-2.0, 4.0), zeta=st.floats(0.1, 10.0),
+       log_k=st.floats(-2.0, 9.0), b=st.one_of(st.just(0.0), st.floats(1e-3, 1e5)),
+       ask=st.one_of(st.floats(1e-3, 0.8), st.floats(0.8, 4.0)))
+def test_limited_gains_that_met_the_conditions_at_the_designed_damping_are_kept(
+        loop, log_period, log_mass, zeta, log_k, b, ask):
+    """Over the schema's range (a target bandwidth up to 0.8 of the largest
+    stable one, at least 1e-3 of it so that the loop's terms stay above the
+    Jury test's rounding; any surface) and beyond it (asked up to 4 times
+    the largest): where 1 + k_p2 bisected at the designed b_sem meets the
+    conditions, limit_gains returns exactly those gains; it meets them
+    everywhere."""
+    mode, latency, implicit = loop
+    period, mass, k = 10.0 ** log_period, 10.0 ** log_mass, 10.0 ** log_k
+    w = ask * gs.max_bandwidth(period, zeta, mode, latency, implicit)
+    designed = gs.design_gains(k, b, mass, w, zeta)
+    kept = bisected_at_the_designed_damping(k, b, mass, period, *designed, mode, latency,
+                                            implicit)
+    limited = gs.limit_gains(k, b, mass, period, *designed, mode, latency, implicit)
+    if meets_the_conditions(k, b, mass, period, *kept, mode, latency, implicit):
+        assert limited == kept
+    assert meets_the_conditions(k, b, mass, period, *limited, mode, latency, implicit)
 
 
 def test_bad_arguments_are_refused():
