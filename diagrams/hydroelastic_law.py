@@ -23,7 +23,12 @@ F = (E / H) pi x^2 (r - x / 3), the cap's volume times E / H; on a cylinder
 of radius R, with the ball's centre a distance R + r - x from the axis,
 F = (E / H) integral over the ball's disc of (R - rho_low)+, rho_low the
 distance from the axis of the ball's lower surface there, along the radius
-through the ball's centre (the cylinder's normal under it)."""
+through the ball's centre (the cylinder's normal under it).
+
+A body without a hydroelastic representation meets the ball in Drake's point
+contact (the contact model's fallback, PointContactLaw): F = k x at the
+penetration x, k the two geometries' point_contact_stiffness in series,
+along the body's normal at the deepest point."""
 
 import dataclasses as dc
 
@@ -180,6 +185,30 @@ class BallPressLaw:
         return {"shape": self.shape, "E": self.E, "A": self.A, "side": self.side,
                 "depth": self.depth, "H": self.size, "r": self.ball_radius,
                 "R": None if np.isinf(self.surface_radius) else self.surface_radius}
+
+
+@dc.dataclass
+class PointContactLaw:
+    """Drake's point contact F(x) = k x at the penetration x, to the depth
+    `depth` (the ball's radius: past its equator the rod would enter)."""
+    k: float
+    depth: float
+    shape = "point"
+
+    def force(self, x: float) -> float:
+        """F(x) (N)."""
+        return self.k * x if x > 0 else 0.0
+
+    def stiffness(self, x: float) -> float:
+        """F'(x) (N/m)."""
+        return self.k if x > 0 else 0.0
+
+    capacity = PressLaw.capacity
+    depth_at = PressLaw.depth_at
+
+    def truth_fields(self) -> dict:
+        """The law as the station's truth states it."""
+        return {"shape": self.shape, "k": self.k, "depth": self.depth}
 
 
 def ball_press_law(body_shape, X_body_surface, E, ball_radius) -> BallPressLaw:

@@ -255,14 +255,14 @@ ur10_tilted_plate:
     kd: [200.0, 200.0, 200.0]
 
 # A compliant horizontal cylinder (models/compliant_cylinder.sdf: R = 0.3 m,
-# E = 5.0e5 Pa) pressed with the ball-ended probe (models/tool_ball.sdf,
+# point contact, k = 5000 N/m) pressed with the ball probe (tool_ball.sdf,
 # r = 0.1 m), mu = 0.3, the loop of ur10_tilted_plate: the cylinder turned
 # about the surface point so that the probe first touches it 7.5 deg before
 # its top; the slide (0.10 m at 0.02 m/s, across the axis) crosses the top,
 # the normal under the probe turning by 14 deg. The plane estimator forgets
 # its moments with a 0.2 s time constant (4 mm of slide) to track the
 # turning normal, accepts the geometric normal at a 3 deg standard error (the
-# ball's nonlinear law leaves residuals of 0.1-0.2 mm) and fits k only while
+# plate's 0.5 deg accepts it after the slide's start) and fits k only while
 # the depth varies by 0.3 mm RMS (during the slide it varies with the normal's
 # lag, not with the law) (docs/design.md, "A curved surface").
 ur10_curved_surface:

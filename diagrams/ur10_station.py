@@ -25,7 +25,7 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 from diagrams.controllers import approach_speed
 from diagrams.force_sensor import scenario_force_sensor
-from diagrams.hydroelastic_law import ball_press_law, face_side, press_law
+from diagrams.hydroelastic_law import PointContactLaw, ball_press_law, face_side, press_law
 from diagrams.scenario import MODEL_FILE_SUFFIXES
 from diagrams.surfaces import surface_rotation
 from models import model_file, offline_parser
@@ -120,12 +120,18 @@ def press_law_of(plant, scene_graph, environment_body, tip_body):
     pressing face (its only collision geometry: an open mesh of that face)
     and the environment's compliant body, pressed along z at its "surface"
     frame; with a ball-ended probe (its only collision geometry a sphere) the
-    BallPressLaw."""
+    BallPressLaw, or the PointContactLaw against a body without a
+    hydroelastic representation (Drake's fallback to point contact)."""
     inspector = scene_graph.model_inspector()
     (env_id,) = plant.GetCollisionGeometriesForBody(environment_body)
     (tip_id,) = plant.GetCollisionGeometriesForBody(tip_body)
     face = inspector.GetShape(tip_id)
     if isinstance(face, Sphere):
+        if not inspector.GetProximityProperties(env_id).HasProperty("hydroelastic",
+                                                                    "compliance_type"):
+            k_env, k_tip = (inspector.GetProximityProperties(g).GetProperty(
+                "material", "point_contact_stiffness") for g in (env_id, tip_id))
+            return PointContactLaw(k_env * k_tip / (k_env + k_tip), face.radius())
         surface = plant.GetFrameByName("surface", environment_body.model_instance())
         p_GS = inspector.GetPoseInFrame(env_id).inverse() @ \
             surface.GetFixedPoseInBodyFrame().translation()
@@ -320,7 +326,7 @@ class Ur10Station(Diagram):
                              "period)")
         builder = DiagramBuilder()
         plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
-            time_step=u.time_step, contact_model="hydroelastic",
+            time_step=u.time_step, contact_model="hydroelastic_with_fallback",
             discrete_contact_approximation=u.contact_approximation), builder)
         parser = offline_parser(plant)
         arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
@@ -350,6 +356,14 @@ class Ur10Station(Diagram):
         probe = plant.GetBodyByName("probe", tool)
         if u.probe_face_side > 0:
             set_probe_face_side(plant, scene_graph, probe, u.probe_face_side)
+        (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
+        if (u.environment_modulus > 0 or u.environment_stiffness > 0) and not \
+                scene_graph.model_inspector().GetProximityProperties(env_id).HasProperty(
+                    "hydroelastic", "compliance_type"):
+            raise ModelFileError(
+                f"ur10.environment_{'modulus' if u.environment_modulus > 0 else 'stiffness'}"
+                f": must be 0 with {u.environment_model}, a point contact (no hydroelastic "
+                "modulus)")
         if u.environment_modulus > 0:
             set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
         elif u.environment_stiffness > 0:  # (validation excludes both)
@@ -466,7 +480,6 @@ class Ur10Station(Diagram):
         # and the ball's centre on the probe body. None otherwise.
         self.cylinder_axis, self.cylinder_radius, self.p_probe_ball = None, None, None
         inspector = scene_graph.model_inspector()
-        (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
         if isinstance(inspector.GetShape(env_id), Cylinder):
             env_surface = plant.GetFrameByName("surface", env)
             X_WG = X_WS @ env_surface.GetFixedPoseInBodyFrame().inverse() @ \

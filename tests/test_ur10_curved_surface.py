@@ -60,11 +60,13 @@ def test_the_ball_law_on_a_flat_surface_is_the_caps_volume_and_the_cylinders_is_
             (cylinder.force(x + h) - cylinder.force(x - h)) / (2 * h), rel=1e-3)
 
 
-def test_drakes_pressure_on_the_ball_follows_the_law_and_the_cylinders_normal():
-    """The pressure integrated over Drake's contact surface between the
-    models' ball and cylinder (no contact solver): the law's force within 2 %
-    at the press and along the cylinder's radius through the ball's centre
-    within 0.05 deg, wherever on the cylinder."""
+def test_drake_meets_the_ball_in_point_contact_along_the_cylinders_normal():
+    """The models' ball and cylinder (no contact solver): the cylinder has no
+    hydroelastic representation, so Drake meets the ball in point contact
+    (no contact patch, whose inclined facets' friction would resist a motion
+    along the normal), its penetration the ball's depth along the cylinder's
+    radius through the ball's centre, wherever on the cylinder; the truth's
+    law is the two point stiffnesses in series."""
     from pydrake.geometry import HydroelasticContactRepresentation
     from pydrake.math import RigidTransform
     from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
@@ -74,7 +76,7 @@ def test_drakes_pressure_on_the_ball_follows_the_law_and_the_cylinders_normal():
     from models import model_file, offline_parser
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
-        time_step=1e-3, contact_model="hydroelastic"), builder)
+        time_step=1e-3, contact_model="hydroelastic_with_fallback"), builder)
     parser = offline_parser(plant)
     tool = parser.AddModels(model_file("tool_ball"))[0]
     drum = parser.AddModels(model_file("compliant_cylinder"))[0]
@@ -82,28 +84,25 @@ def test_drakes_pressure_on_the_ball_follows_the_law_and_the_cylinders_normal():
     probe = plant.GetBodyByName("probe", tool)
     plant.Finalize()
     law = press_law_of(plant, scene_graph, plant.GetBodyByName("cylinder", drum), probe)
-    assert law.shape == "ball_on_cylinder" and law.surface_radius == 0.3
+    assert law.shape == "point" and law.k == pytest.approx(5e3 * 1e8 / (5e3 + 1e8))
+    assert law.force(0.01) == pytest.approx(law.k * 0.01) and law.depth == 0.1
     diagram = builder.Build()
     context = plant.GetMyMutableContextFromRoot(diagram.CreateDefaultContext())
-    (ball,) = plant.GetCollisionGeometriesForBody(probe)
     p_PC = plant.GetFrameByName("ball_centre", tool).GetFixedPoseInBodyFrame().translation()
     x = law.depth_at(50.0)
+    assert x == pytest.approx(50.0 / law.k)
     for angle in (0.0, 3.0, 10.0, 20.0):
         n = np.array([math.sin(math.radians(angle)), 0.0, math.cos(math.radians(angle))])
-        centre = (0.3 + law.ball_radius - x) * n
+        centre = (0.3 + 0.1 - x) * n
         # The tool floats by its sensor body; the probe is 30 mm along its axis.
         plant.SetFreeBodyPose(context, plant.GetBodyByName("sensor", tool),
                               RigidTransform(centre - p_PC - [0.0, 0.0, 0.03]))
         query = plant.get_geometry_query_input_port().Eval(context)
-        force = np.zeros(3)
-        for surface in query.ComputeContactSurfaces(HydroelasticContactRepresentation.kPolygon):
-            mesh, pressure = surface.poly_mesh_W(), surface.poly_e_MN()
-            sign = 1.0 if surface.id_M() == ball else -1.0  # the normal points into M
-            for f in range(mesh.num_faces()):
-                force += sign * mesh.area(f) * pressure.EvaluateCartesian(
-                    f, mesh.element_centroid(f)) * mesh.face_normal(f)
-        assert np.linalg.norm(force) == pytest.approx(50.0, rel=0.02), angle
-        assert math.degrees(math.acos(force @ n / np.linalg.norm(force))) < 0.05, angle
+        surfaces, (pair,) = query.ComputeContactSurfacesWithFallback(
+            HydroelasticContactRepresentation.kPolygon)
+        assert not surfaces
+        assert pair.depth == pytest.approx(x, abs=1e-9), angle
+        assert math.degrees(math.acos(min(1.0, abs(pair.nhat_BA_W @ n)))) < 1e-6, angle
 
 
 def test_the_cylinders_normal_is_its_radius_through_the_point():
@@ -121,9 +120,9 @@ def test_forgetting_bounds_the_estimators_weights_and_none_is_the_default():
 
 @pytest.fixture(scope="module")
 def curved_run(tmp_path_factory):
-    """ur10_curved_surface until just past the slide's end."""
+    """ur10_curved_surface: the press, the slide, at rest again."""
     out = tmp_path_factory.mktemp(NAME)
-    s = load_scenario(NAME, "{simulation_duration: 6.5}")
+    s = load_scenario(NAME)
     summary = run(s, NAME, out_dir=out, progress=None)
     return s, summary, json.loads((out / "summary.json").read_text()), \
         dict(np.load(out / "log.npz"))
@@ -159,7 +158,7 @@ def test_the_results_carry_the_turning_normal(curved_run):
     # The truth's normal is the one under the probe at the run's end.
     assert written["truth"]["normal"] == pytest.approx(normals[-1].tolist())
     assert np.linalg.norm(written["estimate"]["normal"]) == pytest.approx(1.0)
-    assert written["truth"]["law"]["shape"] == "ball_on_cylinder"
+    assert written["truth"]["law"]["shape"] == "point"
     assert written["truth"]["k"][0] == pytest.approx(
         50.0 / written["truth"]["law"]["press_depth"])
     # Before the slide the probe sits 7.5 deg before the top; after it, past the top.
@@ -167,3 +166,27 @@ def test_the_results_carry_the_turning_normal(curved_run):
     tilt = np.degrees(np.arctan2(normals[:, 0], normals[:, 2]))
     assert tilt[np.searchsorted(logs["time"], start)] < -5.0
     assert tilt[-1] > 5.0
+
+
+def test_at_rest_after_the_slide_the_force_holds_still_and_the_run_settles(curved_run):
+    """No friction along the normal at rest (one contact point): the force
+    loop does not hunt, and the verdict, judged over the last second, is
+    settled; the point law's k is estimated within 5 %."""
+    s, summary, _, logs = curved_run
+    assert summary["verdict"] == "settled", summary["verdict_reason"]
+    rest = logs["time"] >= summary["slide_time_s"][1] + 0.2
+    assert rest.sum() >= 30
+    fn = np.sum(logs["contact_force_world"] * logs["contact_normal_world"], axis=1)
+    assert np.ptp(fn[rest]) < 2.0  # the sensor's noise; the facets' friction hunted 7 N
+    assert summary["estimate"]["k"][0] == pytest.approx(summary["truth"]["k"][0], rel=0.05)
+
+
+@pytest.mark.parametrize("text, field", [
+    ("{ur10: {environment_modulus: 1.0e6}}", "ur10.environment_modulus"),
+    ("{ur10: {environment_stiffness: 5000.0}}", "ur10.environment_stiffness"),
+])
+def test_the_point_contact_cylinder_has_no_modulus_to_set(text, field):
+    from diagrams.ur10_station import ModelFileError, Ur10Station
+    with pytest.raises(ModelFileError) as info:
+        Ur10Station(load_scenario(NAME, text))
+    assert str(info.value).startswith(field + ": must be 0"), str(info.value)
