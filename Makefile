@@ -1,12 +1,13 @@
-# Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers, gcc):
+# Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers,
+# gcc and g++):
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make docs (every results
-# page in docs/ but the comparison and the campaigns; about 30 min), make
-# benchmark, make compare
+# page in docs/ but the comparison and the campaigns; about 20 min on 2
+# cores, each page states its own time), make benchmark, make compare
 # (the estimator comparison, docs/estimator_comparison.md, and the k error
-# against time on sim 2; about 90 min),
+# against time on sim 2; about 90 min on 2 cores),
 # make campaigns (the Monte Carlo campaigns' results pages in docs/; about
 # 7 min on 2 cores).
 PYTHON ?= python3
@@ -19,10 +20,13 @@ export MPLBACKEND := Agg
 
 .PHONY: demo paper docs test benchmark compare campaigns clean
 
-$(STAMP): pyproject.toml setup.py systems/_native/cumulative.c
+# The compiled systems (setup.py) link the installed drake wheel: drake (the
+# version pyproject.toml pins) goes in first, then a build that sees it.
+$(STAMP): pyproject.toml setup.py $(wildcard systems/_native/*.c systems/_native/*.cc systems/_native/*.h)
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test]'
+	$(PY) -m pip install --quiet --upgrade pip setuptools
+	$(PY) -m pip install --quiet "$$(sed -n 's/^ *"\(drake==[^"]*\)",*$$/\1/p' pyproject.toml)"
+	$(PY) -m pip install --quiet --no-build-isolation -e '.[test]'
 	touch $(STAMP)
 
 demo: $(STAMP)

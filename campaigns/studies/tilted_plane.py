@@ -14,7 +14,7 @@ import matplotlib
 import numpy as np
 
 from diagrams.loop import assemble
-from diagrams.provenance import page_header
+from campaigns.provenance import page_header
 from diagrams.results import plane_measures
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario, validate
