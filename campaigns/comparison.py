@@ -69,7 +69,7 @@ import numpy as np
 from campaigns.studies.benchmarks import estimator_update_cost
 from diagrams.results import summarize
 from diagrams.run import SimulationError, simulate
-from diagrams.scenario import load_scenario
+from diagrams.scenario import PointMass, Ur10, load_scenario
 from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
                               one_line_error, read_json, run_jobs, write_json_atomic,
                               write_text_atomic)
@@ -79,18 +79,17 @@ SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
 
 # name: (label, estimator section overrides common to every scenario)
 ESTIMATORS = {
-    "bfgs_windowed": ("BFGS windowed",
-                      {"type": "bfgs", "mode": "windowed"}),
+    "bfgs_windowed": ("BFGS windowed", {"_tag": "!BfgsWindowed"}),
     "bfgs_windowed_mean": ("BFGS windowed, anchor mean (fit with an intercept)",
-                           {"type": "bfgs", "mode": "windowed", "anchor": "mean"}),
+                           {"_tag": "!BfgsWindowed", "anchor": "mean"}),
     "bfgs_cumulative": ("BFGS cumulative (whole contact; every scenario's default)",
-                        {"type": "bfgs", "mode": "cumulative"}),
+                        {"_tag": "!BfgsCumulative"}),
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
-                           {"type": "bfgs", "mode": "paper_literal"}),
-    "rls": ("RLS with forgetting", {"type": "rls"}),
-    "ekf": ("EKF on [k, b, p_e]", {"type": "ekf"}),
-    "hunt_crossley": ("Hunt-Crossley (windowed, p_e unknown)", {"type": "hunt_crossley"}),
-    "naive": ("naive (p_e = detection position)", {"type": "naive"}),
+                           {"_tag": "!BfgsPaperLiteral"}),
+    "rls": ("RLS with forgetting", {"_tag": "!Rls"}),
+    "ekf": ("EKF on [k, b, p_e]", {"_tag": "!Ekf"}),
+    "hunt_crossley": ("Hunt-Crossley (windowed, p_e unknown)", {"_tag": "!HuntCrossley"}),
+    "naive": ("naive (p_e = detection position)", {"_tag": "!Naive"}),
     "offline_lbfgsb": ("offline L-BFGS-B over the whole log (no loop)", None),
 }
 OFFLINE = "offline_lbfgsb"
@@ -106,7 +105,7 @@ PEER_PARAMETERS = {
     # Sim 1's z axis (50000 N/m) moves about 1 mm in all and settles within
     # a few samples: with the defaults (1e-5 m span, 1e-6 m steps, 10
     # samples) the fit never starts on that axis (k held at the prior).
-    ("hunt_crossley", "point_mass"): {"min_position_excitation": 1e-6,
+    ("hunt_crossley", "PointMass"): {"min_position_excitation": 1e-6,
                                       "min_position_step": 1e-7, "min_samples": 5},
 }
 
@@ -134,7 +133,7 @@ def _base(scenario_name):
 def sensor_sigma(scenario_name: str) -> list[float]:
     """The white-noise sigma (N, per axis) of level "sigma"."""
     s = _base(scenario_name)
-    if s.station == "ur10":
+    if isinstance(s.station, Ur10):
         return [float(x) for x in s.sensor.noise_std]
     return [PAPER_SIM_SIGMA] * 3
 
@@ -143,14 +142,14 @@ def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
     """The `estimator:` overrides of one entry on one scenario and level."""
     del noise  # no estimator is retuned per noise level (see the module docstring)
     section = dict(ESTIMATORS[estimator][1])
-    if _base(scenario_name).station == "point_mass" and section.get("mode") != "cumulative":
+    if isinstance(_base(scenario_name).station, PointMass) and \
+            section["_tag"] != "!BfgsCumulative":
         # The paper scenarios' cumulative BFGS samples every reading (sim 1) or
         # every fifth (sim 2); the others sample every WINDOWED_PERIOD (their
         # per-update cost at sim 2's 20 us would set its run's length).
         section["period"] = WINDOWED_PERIOD
-    if section["type"] != "bfgs":
-        section["parameters"] = dict(PEER_PARAMETERS.get(
-            (estimator, _base(scenario_name).station), {}))
+    section.update(PEER_PARAMETERS.get(
+        (estimator, type(_base(scenario_name).station).__name__), {}))
     return section
 
 
@@ -634,7 +633,7 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         + (" At σ the UR10 sensor is the scenario's own (with its bias random walk); at 5σ "
            "its white noise is five times as large. Its deterministic imperfections "
            "(low-pass, quantum, range) are on at every level."
-           if any(_base(sc).station == "ur10" for sc in config["scenarios"]) else "")
+           if any(isinstance(_base(sc).station, Ur10) for sc in config["scenarios"]) else "")
         + " The bfgs estimator runs with its defaults for options the scenarios do not set.",
         "",
         f"Wall time: {info['campaign_wall_time_s']:.0f} s for {info['tasks']} tasks "
@@ -670,7 +669,7 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         "bfgs its named fields, e.g. the UR10's force_noise_std 0.15 N), the same at every "
         "noise level; the peers at their defaults except Hunt-Crossley on the simulations "
         + ", ".join(f"{k} = {v:g}" for k, v in PEER_PARAMETERS[
-            ("hunt_crossley", "point_mass")].items())
+            ("hunt_crossley", "PointMass")].items())
         + "; everything else at its default. The EKF starts from the scenario's prior "
         "z0 (" + ", ".join(f"`{sc}` {_base(sc).estimator.z0}" for sc in config["scenarios"])
         + "), from which it is known not to converge on the stiff surfaces (far from the "

@@ -50,7 +50,7 @@ from campaigns.provenance import code_version, describe_commit  # noqa: F401 (pu
 from diagrams.results import summarize
 from diagrams.run import SimulationError, simulate
 from diagrams.scenario import Scenario, ScenarioError, load_scenario
-from diagrams.schema import parse
+from diagrams.schema import SchemaError, parse
 
 SWEEP_VERSION = 1
 CAMPAIGN_NAMES = ("point_mass", "ur10_faults")  # modules of this package
@@ -417,14 +417,13 @@ def _laws(ranges):
 def _same_campaign(have, want):
     """Same campaign, version, seed, base, ranges (their notes aside) and
     base settings (comments and layout of the base text aside)."""
-    import yaml
     try:
         return (manifest_campaign(have) == manifest_campaign(want)
                 and have["version"] == want["version"] and have["seed"] == want["seed"]
                 and have["base"] == want["base"]
                 and _laws(have.get("ranges")) == _laws(want.get("ranges"))
-                and yaml.safe_load(have["base_text"]) == yaml.safe_load(want["base_text"]))
-    except (KeyError, TypeError, AttributeError, yaml.YAMLError):
+                and parse(have["base_text"]) == parse(want["base_text"]))
+    except (KeyError, TypeError, AttributeError, SchemaError):
         return False
 
 

@@ -5,6 +5,7 @@ every task; they read the frame signals (task_force, task_contact,
 task_force_measured, ...) that collect_logs adds to the logs."""
 
 import math
+import os
 import warnings
 
 import numpy as np
@@ -392,3 +393,43 @@ def plane_measures(task, logs, truth) -> dict:
             "slide_normal_error_mean_deg": float(np.mean(error[whole])) if whole.any()
             else math.nan})
     return out
+
+
+def _fmt(values, scale=1.0, digits=4):
+    return "[" + ", ".join("-" if v is None else f"{scale * v:.{digits}g}" for v in values) + "]"
+
+
+def report_lines(summary: dict, name: str, out_dir=None) -> list[str]:
+    """What a run's command line prints of its summary before the verdict:
+    the estimates beside the truth and the task force, in the task's frame."""
+    est, truth, axes = summary["estimate"], summary["truth"], ", ".join(summary["axes"])
+    along = " along the true normal n" if summary["axes"] == ["n"] else ""
+    lines = [
+        f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
+        f"({summary['realtime_factor']:.1f}x real time), estimator {summary['estimator']} "
+        f"({summary['estimator_mode']})",
+        f"  detection at t = {_fmt(summary['detection_time_s'][:1])} s, "
+        f"p = {_fmt(summary['detection_position'], 1e3)} mm (along {axes}; "
+        + ("the depth along the true normal, into the surface)" if axes == "n"
+           else "the station's frame)"),
+        f"  k   = {_fmt(est['k'])} N/m      (true {_fmt(truth['k'])})",
+        f"  b   = {_fmt(est['b'])} N s/m    (true {_fmt(truth['b'])})",
+        f"  p_e = {_fmt(est['p_e'], 1e3)} mm   (true {_fmt(truth['p_e'], 1e3)})",
+        f"  p_fd= {_fmt(est['p_fd'], 1e3)} mm   (true {_fmt(truth['p_fd'], 1e3)})",
+        f"  converged at t = {_fmt(summary['convergence_time_s'])} s; final task force"
+        f"{along} {_fmt(summary['force_final_mean'])} N (the last second's mean; desired "
+        f"{_fmt(summary['force_desired'])}), overshoot "
+        f"{_fmt(summary['force_overshoot'], 100, 3)} %",
+        f"  contact losses {summary['contact_losses']}, reading drops under beta "
+        f"{summary['reading_drops']}"]
+    plane = summary.get("tilted_plane")
+    if plane and plane.get("contact"):
+        lines.append(
+            f"  normal {plane['normal_error_deg']:.3g} deg from the truth (standard error "
+            f"{plane['normal_std_deg']:.3g} deg), slid {1e3 * plane['slid_m']:.1f} mm; the "
+            f"station frame's final force {_fmt(summary['station_frame']['force_final'])} N")
+    if out_dir:
+        lines.append(f"  results: {os.path.join(out_dir, 'summary.json')}, scenario.yaml, "
+                     "log.npz, " + ", ".join(summary["figures"] + [summary.get("replay")]
+                                             * ("replay" in summary)))
+    return lines

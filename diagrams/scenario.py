@@ -29,8 +29,7 @@ from systems.bfgs_impedance_estimator import ANCHORS
 from systems.hybrid_controller import GAIN_SCHEDULES
 from systems.thresholded_force_sensor import DROPOUT_MODES
 from diagrams.controllers import guarded_approach_speeds, max_target_bandwidth
-from diagrams.surfaces import plane_tilt, slides_along_plane, surface_tilt
-from systems.tilted_plane_plant import plane_normal
+from diagrams.surfaces import plane_tilt, slides_along_plane, surface_normal, surface_tilt
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
 AXES = ("x", "y", "z")
@@ -42,7 +41,21 @@ MAX_LOG_SAMPLES = 5_000_000
 # docs/tilted_plane.md go.
 MAX_TILT = 30.0
 
-ScenarioError = SchemaError
+
+
+class ScenarioError(SchemaError):
+    """A scenario a user gave is malformed or out of range: one line,
+    starting with the field's path."""
+
+
+def _as_scenario_error(call, *args):
+    """call(*args), its SchemaError raised as a ScenarioError (one line)."""
+    try:
+        return call(*args)
+    except ScenarioError:
+        raise
+    except SchemaError as e:
+        raise ScenarioError(str(e)) from None
 
 CONTACT_SWITCHES = ("flag", "hold")
 ENVIRONMENT_MODELS = ("aluminium_plate", "balloon", "balloon_box", "compliant_cylinder")
@@ -56,6 +69,12 @@ PROBE_TIP_MODELS = {"flat": ("aluminium_plate", "balloon", "balloon_box"),
                     "ball": ("aluminium_plate", "balloon_box", "compliant_cylinder")}
 # A SurfaceModel's friction, when set (0 keeps the models' friction).
 SURFACE_FRICTION = (0.2, 0.5)
+# The UR10's press-and-slide: its approach speed (as a `!Straight` one's),
+# the slide's length and speed (m, m/s) within the arm's reach from the
+# named plate's start and speedl's range.
+UR10_MAX_APPROACH_SPEED = 0.5
+UR10_MAX_SLIDE = 0.2
+UR10_MAX_SLIDE_SPEED = 0.1
 # A plane estimator's forgetting time, when set: at least this many periods.
 MIN_FORGETTING_PERIODS = 10
 # The aluminium plate's compliant layer (H = 100 mm, the tool's face A = pi
@@ -291,7 +310,7 @@ class BfgsCumulative(_GatedFit):
 
 
 @dc.dataclass
-class BfgsPaperLiteral(_Bfgs):
+class BfgsPaperLiteral(_GatedFit):
     """Algorithm 1 as printed: eq. (8) at the newest sample alone, p_e moved
     by eq. (9) after every step (docs/design.md)."""
 
@@ -570,7 +589,9 @@ CROSS_SECTION_CHECKS = (
     "the station is built; the guarded approach limits the UR10's approach speed there, "
     "docs/controller.md).",
     "On the `!Ur10` station: the x and y components of `controller.desired_force` 0 with "
-    "`!Press` (the loop is 1-D along the task z axis), `controller.period` > 0, "
+    "`!Press` (the loop is 1-D along the task z axis), `controller.period` > 0, a "
+    "`!PressAndSlide`'s approach_speed at most 0.5 m/s, slide_distance at most 0.2 m and "
+    "slide_speed at most 0.1 m/s, "
     "`station.hold_gain` at most 1 / `controller.period`; `!SurfaceModel`'s `modulus` and "
     "`stiffness` not both, a desired force at most half the model's capacity (checked when "
     "the station is built).",
@@ -621,7 +642,7 @@ def _named(name, inheriting=()):
                 raise ScenarioError(f"{name}.base: must name another scenario of "
                                     f"{SCENARIOS_FILE.name}, without a cycle (got {base!r})")
             defaults = _named(base, inheriting + (name,))
-        named[name] = load(Scenario, entry, defaults)
+        named[name] = _as_scenario_error(load, Scenario, entry, defaults)
     return copy.deepcopy(named[name])
 
 
@@ -633,7 +654,7 @@ def load_scenario(scenario: str, scenario_text: str | None = None) -> Scenario:
             text = Path(scenario).read_text()
         except (OSError, UnicodeDecodeError) as e:
             raise ScenarioError(f"scenario: cannot read {scenario!r}: {e}") from None
-        result = load(Scenario, parse(text))
+        result = _as_scenario_error(lambda: load(Scenario, parse(text)))
     elif scenario in scenario_names():
         result = _named(scenario)
     else:
@@ -646,8 +667,8 @@ def overridden(scenario: Scenario, scenario_text: str | None) -> Scenario:
     """A copy of scenario overridden by the YAML string scenario_text (nested
     partial overrides keep the other fields, an untagged variant keeps its
     variant), validated."""
-    result = load(Scenario, parse(scenario_text), scenario) if scenario_text \
-        else copy.deepcopy(scenario)
+    result = _as_scenario_error(lambda: load(Scenario, parse(scenario_text), scenario)) \
+        if scenario_text else copy.deepcopy(scenario)
     validate(result)
     return result
 
@@ -777,6 +798,13 @@ def _check_ur10(s: Scenario) -> None:
         raise ScenarioError("controller.period: must be in (0, 1] on the !Ur10 station "
                             f"(its control period; got {c.period!r})")
     check_number("station.hold_gain", u.hold_gain, lo=0.0, hi=1.0 / c.period)
+    if isinstance(s.task, PressAndSlide):  # what the arm reaches and speedl follows
+        t = s.task
+        check_number("task.approach_speed", t.approach_speed, lo=0.0, lo_open=True,
+                     hi=UR10_MAX_APPROACH_SPEED)
+        check_number("task.slide_distance", t.slide_distance, lo=0.0, hi=UR10_MAX_SLIDE)
+        check_number("task.slide_speed", t.slide_speed, lo=0.0, lo_open=True,
+                     hi=UR10_MAX_SLIDE_SPEED)
     m = s.environment
     if m.model.endswith(MODEL_FILE_SUFFIXES):
         if not os.path.isfile(m.model):
@@ -823,10 +851,7 @@ def _check_plane_task(s: Scenario) -> None:
         if tilt > MAX_TILT:
             raise ScenarioError(f"environment.roll, environment.pitch: the tilt must be in "
                                 f"[0, {MAX_TILT:g}] deg (got {tilt:.4g})")
-        normal = plane_normal(e.roll, e.pitch, e.yaw)
-    else:
-        normal = plane_normal(*s.environment.rpy_deg)
-    if not slides_along_plane(t.slide_direction, normal):
+    if not slides_along_plane(t.slide_direction, surface_normal(s.environment)):
         raise ScenarioError("task.slide_direction: must be within 60 deg of the plane "
                             f"(got {t.slide_direction!r})")
     needs = [("controller.gain_schedule", c.gain_schedule, "paper"),
@@ -845,6 +870,10 @@ def validate(s: Scenario) -> None:
     """Raise ScenarioError naming the first field out of its range: each
     field against the `Allowed` of its schema entry, then the variants that
     must go together, then the checks that involve several sections."""
+    _as_scenario_error(_validate, s)
+
+
+def _validate(s: Scenario) -> None:
     check_fields(s)
     if 0 < s.safety.period < PERIOD.lo:
         raise ScenarioError(f"safety.period: must be 0 or in [{PERIOD.lo:g}, 1] "

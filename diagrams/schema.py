@@ -143,8 +143,15 @@ def _check_shape(data, schema, path, current):
             raise SchemaError(f"{where}: unknown variant {chosen} (allowed: "
                               f"{', '.join(by_tag)})")
         variant = by_tag[chosen]
-        same = current if isinstance(current, variant) else None
+        same = current if type(current) is variant else None
         body = {k: v for k, v in data.items() if k != "_tag"}
+        if same is None and dc.is_dataclass(current):
+            # Another variant: the fields the two share (name and type) carry
+            # over unless given.
+            shared = ({(f.name, str(f.type)) for f in dc.fields(variant)}
+                      & {(f.name, str(f.type)) for f in dc.fields(current)})
+            for name in sorted({n for n, _ in shared} - set(body)):
+                body[name] = _as_data(getattr(current, name), None)
         _check_fields_shape(body, variant, path, same, chosen)
         data.clear()
         data.update(body)
@@ -293,6 +300,15 @@ def dump(config) -> str:
     """The config as YAML, every field and every variant's tag (what `load`
     reads back equal; floats round-trip exactly)."""
     return yaml_dump(_as_data(config, type(config)))
+
+
+def as_variant(config, variant):
+    """A `variant` with the fields it shares with `config` (another variant
+    of the same union; the same name and type) carried over, the rest at
+    its defaults."""
+    types = {f.name: str(f.type) for f in dc.fields(config)}
+    return variant(**{f.name: copy.deepcopy(getattr(config, f.name))
+                      for f in dc.fields(variant) if types.get(f.name) == str(f.type)})
 
 
 def differing_fields(config, reference) -> list[str]:

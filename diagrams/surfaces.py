@@ -35,6 +35,14 @@ def plane_truth(t, start) -> dict:
             "below": below.tolist()}
 
 
+def surface_normal(environment) -> np.ndarray:
+    """The unit normal (world, out of the surface) of a `!TiltedPlane` or of
+    a `!SurfaceModel`'s surface frame (its z axis)."""
+    if hasattr(environment, "rpy_deg"):
+        return surface_rotation(environment).matrix()[:, 2].copy()
+    return plane_normal(environment.roll, environment.pitch, environment.yaw)
+
+
 def surface_rotation(m) -> RotationMatrix:
     """The UR10 surface frame's rotation in world (a `!SurfaceModel`'s rpy_deg)."""
     return RotationMatrix(RollPitchYaw([math.radians(a) for a in m.rpy_deg]))

@@ -39,7 +39,8 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
-from diagrams.scenario import AXES, PressAndSlide, Trajectory
+from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, Trajectory
+from diagrams.schema import as_variant
 from systems.contact_latch import ContactLatch
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
@@ -237,7 +238,7 @@ class PlaneTask:
     With `assumed_normal` (a unit 3-vector) the controller and the slide
     reference work in that fixed frame instead of the estimated one, the
     paper's axis-aligned assumption, and the paper's per-axis estimator
-    (the scenario's estimator section) runs beside the plane estimator on
+    (the plane estimator's fit as a `!BfgsCumulative`) runs beside it on
     the same signals, its stiffness logged as "axis_stiffness"."""
 
     frame = "plane"
@@ -293,7 +294,8 @@ class PlaneTask:
             frame = builder.AddNamedSystem("assumed_normal", ConstantVectorSource(
                 np.asarray(self.assumed_normal, float))).get_output_port()
             axis_estimator = builder.AddNamedSystem(
-                "axis_estimator", make_estimator(self.scenario.estimator, loop.offset))
+                "axis_estimator", make_estimator(
+                    as_variant(self.scenario.estimator, BfgsCumulative), loop.offset))
             for name, port in measured.items():
                 builder.Connect(port, axis_estimator.GetInputPort(name))
             builder.Connect(loop.desired_force.get_output_port(),

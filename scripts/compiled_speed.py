@@ -26,8 +26,8 @@ from pydrake.systems.framework import DiagramBuilder  # noqa: E402
 from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource  # noqa: E402
 
 from diagrams.benchmarks import numpy_reference_loop  # noqa: E402
-from diagrams.contact_loop import desired_trajectory  # noqa: E402
-from diagrams.scenario import ScenarioError, load_scenario  # noqa: E402
+from diagrams.tasks import desired_trajectory  # noqa: E402
+from diagrams.scenario import PointMass, ScenarioError, load_scenario  # noqa: E402
 from systems import compiled  # noqa: E402
 from systems.hybrid_controller import HybridController  # noqa: E402
 from systems.point_mass_plant import PointMassPlant  # noqa: E402
@@ -45,7 +45,7 @@ VARIANTS = {
 
 def loop(scenario, plant_type, sensor_type, controller_type):
     """The diagram of the loop and its plant."""
-    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+    env, pm, cc, sc = (scenario.environment, scenario.station, scenario.controller,
                        scenario.sensor)
     builder = DiagramBuilder()
     plant = builder.AddSystem(plant_type(
@@ -65,7 +65,7 @@ def loop(scenario, plant_type, sensor_type, controller_type):
         source = builder.AddSystem(ConstantVectorSource(np.array(value)))
         builder.Connect(source.get_output_port(), controller.GetInputPort(name))
     trajectory = builder.AddSystem(TrajectorySource(desired_trajectory(
-        scenario.desired_trajectory.polynomial, scenario.simulation_duration + 1.0),
+        scenario.task.approach.polynomial, scenario.simulation_duration + 1.0),
         output_derivative_order=2))
     builder.Connect(trajectory.get_output_port(), controller.GetInputPort("desired_state"))
     builder.Connect(plant.GetOutputPort("contact_force"), sensor.GetInputPort("force"))
@@ -105,10 +105,10 @@ def main(argv=None):
         scenario = load_scenario(args.scenario, f"{{simulation_duration: {args.duration}}}")
     except ScenarioError as error:
         parser.exit(2, f"compiled_speed.py: {error}\n")
-    if scenario.station != "point_mass":
+    if not isinstance(scenario.station, PointMass):
         parser.exit(2, f"compiled_speed.py: scenario must be a point-mass one "
                        f"(got {args.scenario!r}, station {scenario.station})\n")
-    steps = int(round(scenario.simulation_duration / scenario.plant.time_step))
+    steps = int(round(scenario.simulation_duration / scenario.station.time_step))
     walls = {name: [] for name in (*VARIANTS, "plain C++ loop", "numpy loop")}
     finals = {}
     for _ in range(args.repeats):
@@ -123,7 +123,7 @@ def main(argv=None):
             print(f"compiled_speed.py: {name}'s final state differs from the compiled one's",
                   file=sys.stderr)
             return 1
-    print(f"{args.scenario}, {steps} steps of {scenario.plant.time_step * 1e3:g} ms, "
+    print(f"{args.scenario}, {steps} steps of {scenario.station.time_step * 1e3:g} ms, "
           f"median of {args.repeats}, microseconds per step:")
     for name, values in walls.items():
         print(f"  {name:22s} {1e6 * statistics.median(values) / steps:8.3f}")

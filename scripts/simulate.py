@@ -23,15 +23,12 @@ import tempfile
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.results import VERDICTS  # noqa: E402
+from diagrams.results import VERDICTS, report_lines  # noqa: E402
 from diagrams.run import (SimulationError, build_station, run, scenario_name,  # noqa: E402
                           start_meshcat)
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
-from diagrams.scenario import ScenarioError, load_scenario, scenario_names  # noqa: E402
-
-
-def _fmt(values, scale=1.0, digits=4):
-    return "[" + ", ".join("-" if v is None else f"{scale * v:.{digits}g}" for v in values) + "]"
+from diagrams.scenario import ScenarioError, Ur10, load_scenario, scenario_names  # noqa: E402
+from diagrams.schema import tag  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -78,9 +75,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     meshcat = None
     if args.meshcat:
-        if scenario.station != "ur10":
+        if not isinstance(scenario.station, Ur10):
             print("error: --meshcat: this scenario has no 3-D model (station "
-                  f"'{scenario.station}'); use a ur10 scenario", file=sys.stderr)
+                  f"{tag(scenario.station)}); use a !Ur10 scenario", file=sys.stderr)
             return 2
         if args.out is None:  # keep the recording: results go to a temporary folder
             try:
@@ -108,35 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ReachError, ModelFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    est, truth = summary["estimate"], summary["truth"]
-    print(f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
-          f"({summary['realtime_factor']:.1f}x real time), estimator "
-          f"{summary['estimator']} ({summary['estimator_mode']})")
-    axes = ", ".join(summary["axes"])
-    print(f"  detection at t = {_fmt(summary['detection_time_s'][:1])} s, "
-          f"p = {_fmt(summary['detection_position'], 1e3)} mm (along {axes}; "
-          + ("the depth along the true normal, into the surface)" if axes == "n"
-             else "the station's frame)"))
-    print(f"  k   = {_fmt(est['k'])} N/m      (true {_fmt(truth['k'])})")
-    print(f"  b   = {_fmt(est['b'])} N s/m    (true {_fmt(truth['b'])})")
-    print(f"  p_e = {_fmt(est['p_e'], 1e3)} mm   (true {_fmt(truth['p_e'], 1e3)})")
-    print(f"  p_fd= {_fmt(est['p_fd'], 1e3)} mm   (true {_fmt(truth['p_fd'], 1e3)})")
-    along = " along the true normal n" if summary["axes"] == ["n"] else ""
-    print(f"  converged at t = {_fmt(summary['convergence_time_s'])} s; final task force"
-          f"{along} {_fmt(summary['force_final_mean'])} N (the last second's mean; desired "
-          f"{_fmt(summary['force_desired'])}), overshoot "
-          f"{_fmt(summary['force_overshoot'], 100, 3)} %")
-    print(f"  contact losses {summary['contact_losses']}, reading drops under beta "
-          f"{summary['reading_drops']}")
-    plane = summary.get("tilted_plane")
-    if plane and plane.get("contact"):
-        print(f"  normal {plane['normal_error_deg']:.3g} deg from the truth (standard error "
-              f"{plane['normal_std_deg']:.3g} deg), slid {1e3 * plane['slid_m']:.1f} mm; "
-              f"the station frame's final force {_fmt(summary['station_frame']['force_final'])}"
-              " N")
-    if args.out:
-        print(f"  results: {os.path.join(args.out, 'summary.json')}, scenario.yaml, log.npz, "
-              + ", ".join(summary["figures"] + [summary.get("replay")] * ("replay" in summary)))
+    print("\n".join(report_lines(summary, name, args.out)))
     if meshcat is not None:
         _wait_for_enter(meshcat)
     print(f"verdict: {summary['verdict']}: {summary['verdict_reason']}")

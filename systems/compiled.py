@@ -261,15 +261,15 @@ def reference_loop_run(scenario):
     with the true p_fd, no estimator) over the scenario's duration as the
     plain C++ loop reference_loop: the physical limit of those equations.
     Returns (wall time in s, the final [p, p'])."""
-    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+    env, pm, cc, sc = (scenario.environment, scenario.station, scenario.controller,
                        scenario.sensor)
     gains = [np.broadcast_to(np.asarray(x, float), (3,)).tolist() for x in (
         env.stiffness, env.damping, env.surface_position, cc.kp1, cc.kd, cc.kp2, cc.bf,
         cc.virtual_damping_gain, cc.max_virtual_damping, cc.desired_force)]
-    degree = max([3] + [len(c) for c in scenario.desired_trajectory.polynomial])
+    degree = max([3] + [len(c) for c in scenario.task.approach.polynomial])
     # Coefficients per axis, highest power first, of p_d and its derivatives.
     c = np.zeros((3, degree))
-    for i, row in enumerate(scenario.desired_trajectory.polynomial):
+    for i, row in enumerate(scenario.task.approach.polynomial):
         c[i, degree - len(row):] = np.asarray(row, float)[::-1]
     powers = np.arange(degree - 1, -1, -1.0)
     c1 = (c * powers)[:, :-1]

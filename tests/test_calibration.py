@@ -2,7 +2,7 @@
 with known forces and speeds recovers the force law F(x) of
 diagrams/hydroelastic_law.py, its secant k = F / x and tangent F'(x) at the
 largest force, and the damping (sap: tau F'(x)), for the linear boxes (k =
-E A / H, also with the stiffness set as ur10.environment_stiffness sets it)
+E A / H, also with the stiffness set as environment.stiffness sets it)
 and the balloon's sphere under a face wider than its contact patch."""
 
 import numpy as np

@@ -141,20 +141,20 @@ def test_bad_input_exits_2_with_one_line(args, start, tmp_path):
     assert not (tmp_path / "out").exists()
 
 
-# Not covered by tests/test_bad_input.py (which has the unknown estimator type)
+# Not covered by tests/test_bad_input.py (which has the unknown estimator variant)
 # or tests/test_peer_estimators.py (which calls the constructors): the peers'
 # ranges through the scenario layer.
 @pytest.mark.parametrize("text,start", [
-    ("{estimator: {type: rls, parameters: {forgetting_factor: 0.0}}}",
-     "estimator.parameters (rls): forgetting_factor must be in (0, 1]"),
-    ("{estimator: {type: rls, parameters: {forgetting_factor: 1.5}}}",
-     "estimator.parameters (rls): forgetting_factor must be in (0, 1]"),
-    ("{estimator: {type: rls, parameters: {initial_covariance: -1.0}}}",
-     "estimator.parameters (rls): initial_covariance must be 3 finite values > 0"),
-    ("{estimator: {type: ekf, parameters: {noise_variance: -0.01}}}",
-     "estimator.parameters (ekf): noise_variance must be > 0"),
-    ("{estimator: {type: rls, parameters: {forgetting: 0.9}}}",
-     "estimator.parameters: "),
+    ("{estimator: !Rls {forgetting_factor: 0.0}}",
+     "estimator.forgetting_factor: must be a finite number in (0, 1]"),
+    ("{estimator: !Rls {forgetting_factor: 1.5}}",
+     "estimator.forgetting_factor: must be a finite number in (0, 1]"),
+    ("{estimator: !Rls {initial_covariance: [-1.0, 1.0, 1.0]}}",
+     "estimator.initial_covariance[0]: must be a finite number in (0, inf)"),
+    ("{estimator: !Ekf {noise_variance: -0.01}}",
+     "estimator.noise_variance: must be a finite number in (0, inf)"),
+    ("{estimator: !Rls {forgetting: 0.9}}",
+     "estimator.forgetting: unknown field of !Rls"),
 ])
 def test_peer_parameters_out_of_range_name_the_field(text, start):
     with pytest.raises(ScenarioError) as info:

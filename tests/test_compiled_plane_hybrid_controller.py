@@ -86,7 +86,7 @@ def test_bad_options_are_refused_as_by_the_python_controller():
         compiled.PlaneHybridController(**{**GAINS, "mass": 0.0})
 
 
-SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_distance: 0.015}}"
+SHORT = "{simulation_duration: 1.6, task: {settle_time: 0.3, slide_distance: 0.015}}"
 
 
 @pytest.mark.parametrize("name, text, run", [

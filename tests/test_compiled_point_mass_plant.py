@@ -118,13 +118,13 @@ def test_closed_loop_logs_equal_the_symbolic_plants(monkeypatch, name, text):
 def python_float_loop(scenario):
     """numpy_reference_loop's equations in plain Python floats, axis by
     axis, the squared norm summed x, y, z: the final [p, p']."""
-    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+    env, pm, cc, sc = (scenario.environment, scenario.station, scenario.controller,
                        scenario.sensor)
     k, b, pe, kp1, kd, kp2, bf, lam, bvmax, fd = (
         np.broadcast_to(np.asarray(x, float), (3,)).tolist() for x in (
             env.stiffness, env.damping, env.surface_position, cc.kp1, cc.kd, cc.kp2, cc.bf,
             cc.virtual_damping_gain, cc.max_virtual_damping, cc.desired_force))
-    poly = [[float(a) for a in row] for row in scenario.desired_trajectory.polynomial]
+    poly = [[float(a) for a in row] for row in scenario.task.approach.polynomial]
     dt, mass = pm.time_step, pm.mass
     p, v = [float(x) for x in pm.initial_position], [float(x) for x in pm.initial_velocity]
     pfd = [pe[i] + fd[i] / k[i] for i in range(3)]

@@ -56,9 +56,12 @@ def test_an_untagged_override_keeps_the_variant_it_overrides():
     assert slide.task == Slide(distance=0.5)
 
 
-def test_a_tagged_override_of_another_variant_switches_with_its_defaults():
-    slide = loaded("{task: !Slide {distance: 0.5}}")
-    assert loaded("{task: !Press {}}", defaults=slide).task == Press()
+def test_a_tagged_override_of_another_variant_switches_carrying_the_shared_fields():
+    slide = loaded("{task: !Slide {distance: 0.5, force: 3.0}}")
+    assert loaded("{task: !Press {}}", defaults=slide).task == Press(force=3.0)
+    assert loaded("{task: !Press {force: 4.0}}", defaults=slide).task == Press(force=4.0)
+    press = loaded("{task: {force: 5.0}}")
+    assert loaded("{task: !Slide {}}", defaults=press).task == Slide(force=5.0)
     assert loaded("{task: !Slide {force: 2.0}}", defaults=slide).task == \
         Slide(force=2.0, distance=0.5)
 

@@ -116,10 +116,10 @@ def test_a_recorded_run():
     scenario's estimator, compiled and Python."""
     from diagrams.estimators import make_estimator
     from diagrams.run import simulate
-    from diagrams.scenario import load_scenario
+    from diagrams.scenario import BfgsCumulative, load_scenario
     scenario = load_scenario("paper_sim1", "{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3}, "
                              "simulation_duration: 1.2}")
-    assert scenario.estimator.mode == "cumulative"
+    assert isinstance(scenario.estimator, BfgsCumulative)
     _, logs, _ = simulate(scenario)
     step = max(1, int(round(scenario.estimator.period / scenario.log_period)))
     force, state = logs["measured_force"][::step], logs["state"][::step]

@@ -14,6 +14,9 @@ from diagrams.scenario import load_scenario
 FILTER_ONLY = ("noise_std: [0, 0, 0], bias_walk_std: [0, 0, 0], quantum: 0.0, "
                "lowpass_cutoff_hz: {hz}")
 
+# The BFGS variants by mode.
+TAGS = {"windowed": "!BfgsWindowed", "cumulative": "!BfgsCumulative"}
+
 
 def final(name, text=None):
     scenario = load_scenario(name, text)
@@ -58,9 +61,9 @@ def test_regressors_through_the_sensors_lowpass_remove_the_damping_bias():
     """Noise-free with a 20 Hz sensor filter: b 164 % off with the regressors
     unfiltered, within 2 % with them through the same filter."""
     sensor = FILTER_ONLY.format(hz=20.0)
-    plain, _ = final("ur10_aluminium_plate", "{sensor: {%s}, estimator: {mode: cumulative, "
+    plain, _ = final("ur10_aluminium_plate", "{sensor: {%s}, estimator: !BfgsCumulative {"
                      "lowpass_cutoff_hz: 0.0}}" % sensor)
-    matched, _ = final("ur10_aluminium_plate", "{sensor: {%s}, estimator: {mode: cumulative, "
+    matched, _ = final("ur10_aluminium_plate", "{sensor: {%s}, estimator: !BfgsCumulative {"
                        "lowpass_cutoff_hz: 20.0}}" % sensor)
     assert abs(relative(plain, "b")[0]) > 0.5
     assert abs(relative(matched, "b")[0]) < 0.02
@@ -75,17 +78,17 @@ def test_hunt_crossley_contact_accepts_fits_within_15_percent(name, mode):
     fit is accepted and ends within 15 % on k; on the balloon the 20-sample
     window never passes its gate (it holds the prior), the whole contact
     does."""
-    s, _ = final(name, "{estimator: {mode: %s}, ur10: {contact_approximation: lagged}}"
-                 % mode)
+    s, _ = final(name, "{estimator: %s {}, station: {contact_approximation: lagged}}"
+                 % TAGS[mode])
     assert s["estimate"]["has_estimate"] == [True]
     assert abs(relative(s, "k")[0]) < 0.15
 
 
 def test_cumulative_beats_the_window_on_noisy_sim1():
-    text = ("{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3}, estimator: {mode: %s}, "
+    text = ("{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3}, estimator: %s {}, "
             "simulation_duration: 2.0, safety: {max_force: 1.0e9, max_tip_speed: 100, "
             "max_penetration: 10}}")
-    errors = {mode: np.abs(relative(final("paper_sim1", text % mode)[0], "k"))
+    errors = {mode: np.abs(relative(final("paper_sim1", text % TAGS[mode])[0], "k"))
               for mode in ("windowed", "cumulative")}
     # The window ends on whatever its last accepted 20 samples said (y: 5.8 %).
     assert errors["cumulative"].max() < 0.25 * errors["windowed"].max()

@@ -9,8 +9,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from diagrams.estimators import ESTIMATORS
-from diagrams.scenario import EstimatorConfig
+from diagrams import scenario as sc
+from diagrams.estimators import make_estimator
 from estimator_harness import state_is_healthy
 
 FINITE = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False, allow_infinity=False)
@@ -25,9 +25,15 @@ SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
 
 
+VARIANTS = {("bfgs", "windowed"): sc.BfgsWindowed, ("bfgs", "cumulative"): sc.BfgsCumulative,
+            ("bfgs", "paper_literal"): sc.BfgsPaperLiteral, ("rls", "windowed"): sc.Rls,
+            ("ekf", "windowed"): sc.Ekf, ("hunt_crossley", "windowed"): sc.HuntCrossley,
+            ("naive", "windowed"): sc.Naive}
+
+
 def make(kind, mode="windowed", **options):
-    config = EstimatorConfig(type=kind, mode=mode, period=1e-3, **options)
-    est = ESTIMATORS[kind](config, 0.0)
+    config = VARIANTS[kind, mode](period=1e-3, **options)
+    est = make_estimator(config, 0.0)
     context = est.CreateDefaultContext()
     est.GetInputPort("desired_force").FixValue(context, np.array([10.0, 20.0, 50.0]))
     return est, context

@@ -167,10 +167,10 @@ def test_bad_schedule_settings_are_refused_in_one_line(text, field):
 
 def test_guarded_approach_on_the_ur10_limits_its_approach_speed():
     plain = load_scenario("ur10_aluminium_plate")
-    assert approach_speed(plain) == plain.ur10.approach_speed
+    assert approach_speed(plain) == plain.task.approach_speed
     guarded = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}}")
     limit = guarded_approach_speeds(guarded)[2]
-    assert 0 < limit < guarded.ur10.approach_speed and approach_speed(guarded) == limit
+    assert 0 < limit < guarded.task.approach_speed and approach_speed(guarded) == limit
     # The arm approaches at it (the tool's speed along the task z in free motion).
     short = load_scenario("ur10_aluminium_plate", "{controller: {guarded_approach: true}, "
                           "simulation_duration: 0.1}")
@@ -210,7 +210,7 @@ def test_scheduled_point_mass_settles_without_losing_contact(text):
 @pytest.mark.parametrize("name, text, overshoot", [
     # Stiff for the 0.01 s speed loop: the plate at 1.5e4 N/m (the paper's gains
     # leave it near their stability edge), the schedule told it may meet 2e4.
-    ("ur10_aluminium_plate", "{ur10: {environment_stiffness: 1.5e4}, controller: "
+    ("ur10_aluminium_plate", "{environment: {stiffness: 1.5e4}, controller: "
      "{gain_schedule: estimate, max_expected_stiffness: 2.0e4}}", 0.05),
     # Soft: the linear balloon (314 N/m) with a prior of 1e3 N/m.
     ("ur10_balloon_linear", "{controller: {gain_schedule: estimate, max_expected_stiffness: 1.0e3}}",
@@ -233,8 +233,8 @@ def test_a_ur10_environment_stiffer_than_the_schedule_expects_is_refused():
     # round trip k -> E -> k is not exact).
     for k in (3.0e3, 1.0e5, 1.0e6):
         build_station(load_scenario("ur10_aluminium_plate", "{controller: {gain_schedule: "
-                                    f"estimate, max_expected_stiffness: {k!r}}}, ur10: "
-                                    f"{{environment_stiffness: {k!r}}}}}"))
+                                    f"estimate, max_expected_stiffness: {k!r}}}, environment: "
+                                    f"{{stiffness: {k!r}}}}}"))
 
 
 @pytest.mark.parametrize("zeta", [0.7, 1.0, 1.5])

@@ -504,11 +504,10 @@ def test_plate_carries_300_newtons_at_every_settable_stiffness():
     # face reaches the plate before it punches through.
     assert law.depth <= 0.1 + 1e-12
     modulus_bound = PLATE_MIN_STIFFNESS * law.size / law.A
-    for field, bound in (("environment_stiffness", PLATE_MIN_STIFFNESS),
-                         ("environment_modulus", modulus_bound)):
-        load_scenario("ur10_aluminium_plate", f"{{ur10: {{{field}: {bound * 1.0001}}}}}")
-        with pytest.raises(ScenarioError, match=f"ur10.{field}: .*300 N"):
-            load_scenario("ur10_aluminium_plate", f"{{ur10: {{{field}: {bound * 0.9999}}}}}")
+    for field, bound in (("stiffness", PLATE_MIN_STIFFNESS), ("modulus", modulus_bound)):
+        load_scenario("ur10_aluminium_plate", f"{{environment: {{{field}: {bound * 1.0001}}}}}")
+        with pytest.raises(ScenarioError, match=f"environment.{field}: .*300 N"):
+            load_scenario("ur10_aluminium_plate", f"{{environment: {{{field}: {bound * 0.9999}}}}}")
 
 
 def test_plate_holds_300_newtons_and_gives_way_past_its_capacity():

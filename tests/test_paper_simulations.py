@@ -85,7 +85,7 @@ def test_results_contract_is_written(sim1):
 
 
 def test_paper_literal_mode_runs_and_misses_the_truth():
-    s = run(load_scenario("paper_sim1", "{estimator: {mode: paper_literal}}"),
+    s = run(load_scenario("paper_sim1", "{estimator: !BfgsPaperLiteral {}}"),
             "paper_sim1_literal", progress=None)
     assert s["estimator_mode"] == "paper_literal"
     assert all(np.isfinite(s["estimate"]["k"]))

@@ -14,7 +14,7 @@ import pytest
 
 from diagrams.figures import figures
 from diagrams.run import run, scenario_name, write_scenario
-from diagrams.scenario import load_scenario
+from diagrams.scenario import Ur10, load_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 TEXT = "{simulation_duration: 1.1, sensor: {noise_std: [0.1, 0.2, 0.3], seed: 4}}"
@@ -61,8 +61,8 @@ def test_scenario_yaml_holds_every_field_exactly(tmp_path):
     assert scenario_name(str(path)) == "my run"
     text = path.read_text()
     for field in ("simulation_duration:", "threshold:", "stop_deceleration:", "hold_gain:",
-                  "polynomial:", "parameters:"):
-        assert field in text  # defaults too: every field
+                  "speed:", "station: !Ur10", "task: !Press", "estimator: !BfgsCumulative"):
+        assert field in text  # defaults too: every field, every variant's tag
     plain = tmp_path / "mine.yaml"
     plain.write_text("simulation_duration: 0.02\n")
     assert scenario_name(str(plain)) == "mine"
@@ -99,7 +99,7 @@ def drawn(request, tmp_path_factory):
     summary = json.loads((out / "summary.json").read_text())
     with np.load(out / "log.npz") as log:
         logs = {key: log[key] for key in log.files}
-    down = ("z",) if scenario.station == "ur10" else ("n",) if plane else ()
+    down = ("z",) if isinstance(scenario.station, Ur10) else ("n",) if plane else ()
     figs = figures(logs, summary, max(0.06, 100 * scenario.estimator.period), down)
     for fig in figs.values():
         fig.canvas.draw()

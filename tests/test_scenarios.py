@@ -25,7 +25,7 @@ def test_sim2_inherits_sim1_and_overrides_what_the_paper_changes():
     assert s2.controller.kp2 == [1000.0, 500.0, 2000.0]
     assert s2.sensor.threshold == 1.0 and s2.estimator.z0 == [100.0, 0.0]
     assert s2.controller.kp1 == s1.controller.kp1
-    assert s2.desired_trajectory == s1.desired_trajectory
+    assert s2.task == s1.task
 
 
 def test_scenario_file(tmp_path):

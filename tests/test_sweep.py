@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from campaigns import point_mass, runner, ur10_faults
+from diagrams.scenario import Ur10
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "sweep.py"
@@ -63,7 +64,7 @@ def test_trial_scenario_is_validated_and_in_range():
     assert s.controller.kp2 == [29.0] * 3  # the base's gains, not paper_sim1's
     # Every axis reaches its own surface at the same time.
     arrival = [(pe - c[0]) / c[1] for pe, c in
-               zip(s.environment.surface_position, s.desired_trajectory.polynomial)]
+               zip(s.environment.surface_position, s.task.approach.polynomial)]
     assert arrival == pytest.approx([point_mass.CONTACT_TIME - 1e-4] * 3)
 
 
@@ -283,8 +284,8 @@ def test_ur10_draws_are_reproducible_in_range_and_reach_the_scenario():
         seed = runner.trial_seed(5, i)
         p = ur10_faults.draw_trial(seed)
         sc = runner.trial_scenario(seed, campaign="ur10_faults")
-        assert sc.station == "ur10" and sc.ur10.environment_model == "aluminium_plate"
-        assert sc.ur10.environment_modulus == pytest.approx(p["environment_modulus"])
+        assert isinstance(sc.station, Ur10) and sc.environment.model == "aluminium_plate"
+        assert sc.environment.modulus == pytest.approx(p["environment_modulus"])
         assert sc.sensor.seed == seed and sc.sensor.bias == pytest.approx(p["bias"])
         assert sc.sensor.noise_std == pytest.approx([p["noise_scale"] * n
                                                      for n in (0.035, 0.035, 0.15)])

@@ -17,7 +17,7 @@ import pytest
 from diagrams.figures import figures
 from diagrams.loop import build_closed_loop
 from diagrams.results import FORCE_BAND
-from diagrams.scenario import load_scenario
+from diagrams.scenario import Ur10, load_scenario
 from diagrams.stations import make_station
 from diagrams.tasks import AxisTask, PlaneTask, make_task
 
@@ -26,8 +26,8 @@ ROOT = Path(__file__).resolve().parents[1]
 # Plane runs at tilts no test or page tunes for: the plate rolled and
 # pitched, the point mass's plane rolled, pitched and yawed.
 HELD_OUT = {
-    "plate": ("ur10_tilted_plate", "{ur10: {surface_rpy_deg: [-12, 18, 0]}}"),
-    "plane": ("point_mass_tilted_plane", "{tilted_plane: {roll: -20, pitch: 10, yaw: 30}}"),
+    "plate": ("ur10_tilted_plate", "{environment: {rpy_deg: [-12, 18, 0]}}"),
+    "plane": ("point_mass_tilted_plane", "{environment: {roll: -20, pitch: 10, yaw: 30}}"),
 }
 
 
@@ -133,7 +133,7 @@ def test_one_loop_for_every_station_and_task(name):
                    "desired_force", "protective_stop"):
         closed.diagram.GetSubsystemByName(system)
     assert closed.directions == (["n"] if plane else [["x", "y", "z"], ["z"]][
-        scenario.station == "ur10"])
+        isinstance(scenario.station, Ur10)])
     assert ("surface_normal" in closed.loop_logged) == plane
     for attribute in ("q0", "camera_target", "truth", "axes", "R_SW", "command",
                       "log_period", "logged", "world_down_axes", "start_tool_position"):

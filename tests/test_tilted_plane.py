@@ -148,7 +148,7 @@ def test_a_slide_without_contact_data_changes_nothing():
 
 
 # The named scenario, shortened: 0.3 s of press, 15 mm of slide.
-SHORT = "{simulation_duration: 1.6, tilted_plane: {settle_time: 0.3, slide_distance: 0.015, %s}}"
+SHORT = "{simulation_duration: 1.6, task: {settle_time: 0.3, slide_distance: 0.015}, environment: {%s}}"
 
 
 @pytest.mark.parametrize("plane", [
@@ -169,7 +169,7 @@ def test_in_the_axis_aligned_frame_the_per_axis_estimator_loses_k():
     s = load_scenario("point_mass_tilted_plane", SHORT % "pitch: 15.0")
     aligned = run_task(s, assumed_normal=[0.0, 0.0, 1.0])
     # The slide moves p_z with no change of F_z: k_z is driven far off.
-    assert not 0.5 < aligned["axis_k"][2] / s.tilted_plane.stiffness < 2.0
+    assert not 0.5 < aligned["axis_k"][2] / s.environment.stiffness < 2.0
     # F_z is regulated, not F_n: the normal force is off F_d by friction's share.
     assert abs(aligned["slide_force_mean"] / 10.0 - 1.0) > 0.02
     # The plane estimator beside it still finds the normal.
@@ -177,13 +177,13 @@ def test_in_the_axis_aligned_frame_the_per_axis_estimator_loses_k():
 
 
 @pytest.mark.parametrize("text, field", [
-    ("{tilted_plane: {roll: 25.0, pitch: 25.0}}", "tilted_plane.roll, tilted_plane.pitch: "
+    ("{environment: {roll: 25.0, pitch: 25.0}}", "environment.roll, environment.pitch: "
      "the tilt must be in [0, 30] deg"),
-    ("{tilted_plane: {pitch: 35.0}}", "tilted_plane.pitch: must be a finite number in "
+    ("{environment: {pitch: 35.0}}", "environment.pitch: must be a finite number in "
      "[-30, 30]"),
-    ("{tilted_plane: {friction: -0.1}}", "tilted_plane.friction"),
-    ("{tilted_plane: {slide_direction: [0.0, 0.0, 1.0]}}", "tilted_plane.slide_direction"),
-    ("{estimator: {mode: windowed}}", "estimator.mode: must be 'cumulative'"),
+    ("{environment: {friction: -0.1}}", "environment.friction"),
+    ("{task: {slide_direction: [0.0, 0.0, 1.0]}}", "task.slide_direction"),
+    ("{estimator: !BfgsWindowed {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
     ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule: must be 'paper'"),
     ("{controller: {period: 0.001}}", "controller.period: must be 0.0"),
 ])
@@ -198,15 +198,15 @@ def test_bad_tilted_plane_input_names_the_field(text, field):
 def test_the_tilted_plane_is_refused_on_the_ur10():
     with pytest.raises(ScenarioError) as info:
         from diagrams.scenario import validate
-        validate(load_scenario("ur10_aluminium_plate", "{tilted_plane: {pitch: 10.0}}"))
-    assert str(info.value).startswith("tilted_plane: has no effect on the ur10")
+        validate(load_scenario("ur10_aluminium_plate", "{environment: {pitch: 10.0}}"))
+    assert str(info.value).startswith("environment.pitch: unknown field of !SurfaceModel")
 
 
 def test_with_sensor_noise_the_normal_error_is_within_its_standard_error():
     text = (SHORT % "pitch: 20.0")[:-1] + (", sensor: {noise_std: [0.2, 0.2, 0.2], seed: 3}, "
                                            "estimator: {force_noise_std: 0.2}}")
     s = load_scenario("point_mass_tilted_plane", text)
-    assert s.sensor.noise_std == [0.2, 0.2, 0.2] and s.tilted_plane.pitch == 20.0
+    assert s.sensor.noise_std == [0.2, 0.2, 0.2] and s.environment.pitch == 20.0
     m = run_task(s)
     assert 0.0 < m["normal_std_deg"] < 0.5
     assert m["normal_error_deg"] < 3.0 * m["normal_std_deg"]
@@ -331,13 +331,13 @@ def test_random_contact_samples_keep_the_estimator_finite_and_the_normal_unit():
 def test_a_tilted_plane_field_without_the_plane_names_itself():
     with pytest.raises(ScenarioError) as info:
         from diagrams.scenario import validate
-        validate(load_scenario("paper_sim1", "{tilted_plane: {pitch: 10.0}}"))
-    assert str(info.value).startswith("tilted_plane.pitch: has no effect unless")
+        validate(load_scenario("paper_sim1", "{environment: {pitch: 10.0}}"))
+    assert str(info.value).startswith("environment.pitch: unknown field of !Surfaces")
 
 
 def test_the_papers_loop_on_a_tilted_plane_loses_k_and_beyond_the_friction_cone_slides_off():
     from campaigns.studies.tilted_plane import run_paper_loop
-    text = "{simulation_duration: 1.5, tilted_plane: {pitch: %r}}"
+    text = "{simulation_duration: 1.5, environment: {pitch: %r}}"
     flat = run_paper_loop(load_scenario("point_mass_tilted_plane", text % 0.0))
     assert flat["has_z"] and flat["k_z"] == pytest.approx(1e4, rel=1e-3)
     assert flat["fn"] == pytest.approx(10.0, rel=1e-6)

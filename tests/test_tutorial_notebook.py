@@ -25,24 +25,24 @@ from diagrams.scenario import load_scenario
 s = load_scenario("paper_sim1")
 expected = {
     "k_e": s.environment.stiffness, "b_e": s.environment.damping,
-    "p_e": s.environment.surface_position, "mass": s.plant.mass,
-    "initial_position": s.plant.initial_position,
-    "initial_velocity": s.plant.initial_velocity, "time_step": s.plant.time_step,
+    "p_e": s.environment.surface_position, "mass": s.station.mass,
+    "initial_position": s.station.initial_position,
+    "initial_velocity": s.station.initial_velocity, "time_step": s.station.time_step,
     "beta": s.sensor.threshold, "z0": s.estimator.z0, "delta1": s.estimator.delta1,
     "delta2": s.estimator.delta2, "epsilon": s.estimator.epsilon,
     "kp1": s.controller.kp1, "kd": s.controller.kd, "kp2": s.controller.kp2,
     "bf": s.controller.bf, "lam": s.controller.virtual_damping_gain,
     "bv_max": s.controller.max_virtual_damping, "F_d": s.controller.desired_force,
-    "p_d_coefficients": s.desired_trajectory.polynomial, "duration": s.simulation_duration,
+    "p_d_coefficients": s.task.approach.polynomial, "duration": s.simulation_duration,
 }
 differ = {name: (globals()[name], value) for name, value in expected.items()
           if globals()[name] != value}
 assert not differ, differ
 # What the notebook leaves at its defaults or states in its systems' arguments.
-assert s.plant.viscous_friction == [0.0] * 3 and s.sensor.period == s.plant.time_step
+assert s.station.viscous_friction == [0.0] * 3 and s.sensor.period == s.station.time_step
 assert s.sensor.noise_std == [0.0] * 3 and s.sensor.lowpass_cutoff_hz == 0.0
-assert (s.estimator.type, s.estimator.mode, s.estimator.period) == (
-    "bfgs", "cumulative", s.plant.time_step)
+assert (type(s.estimator).__name__, s.estimator.period) == (
+    "BfgsCumulative", s.station.time_step)
 assert (s.controller.period, s.controller.mass, s.controller.gain_schedule,
         s.controller.contact_switch, s.controller.guarded_approach) == (
     0.0, mass, "paper", "flag", False)

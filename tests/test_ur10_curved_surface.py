@@ -20,14 +20,14 @@ NAME = "ur10_curved_surface"
 
 
 @pytest.mark.parametrize("scenario, text, field", [
-    (NAME, "{ur10: {probe_tip: cone}}", "ur10.probe_tip"),
-    (NAME, "{ur10: {forgetting_time: 0.05}}", "ur10.forgetting_time"),  # < 10 periods
-    (NAME, "{ur10: {forgetting_time: -1.0}}", "ur10.forgetting_time"),
-    (NAME, "{ur10: {probe_tip: flat}}", "ur10.probe_tip"),  # a flat face on the cylinder
-    (NAME, "{ur10: {probe_face_side: 0.05}}", "ur10.probe_face_side"),
-    (NAME, "{ur10: {environment_model: balloon}}", "ur10.probe_tip"),
-    (NAME, "{ur10: {surface_rpy_deg: [0.0, -31.0, 0.0]}}", "ur10.surface_rpy_deg"),
-    ("ur10_aluminium_plate", "{ur10: {forgetting_time: 0.5}}", "ur10.forgetting_time"),
+    (NAME, "{station: {probe_tip: cone}}", "station.probe_tip"),
+    (NAME, "{estimator: {forgetting_time: 0.05}}", "estimator.forgetting_time"),  # < 10 periods
+    (NAME, "{estimator: {forgetting_time: -1.0}}", "estimator.forgetting_time"),
+    (NAME, "{station: {probe_tip: flat}}", "station.probe_tip"),  # a flat face on the cylinder
+    (NAME, "{station: {probe_face_side: 0.05}}", "station.probe_face_side"),
+    (NAME, "{environment: {model: balloon}}", "station.probe_tip"),
+    (NAME, "{environment: {rpy_deg: [0.0, -31.0, 0.0]}}", "environment.rpy_deg"),
+    ("ur10_aluminium_plate", "{estimator: {forgetting_time: 0.5}}", "estimator.forgetting_time"),
 ])
 def test_the_curved_surface_fields_are_checked_and_named(scenario, text, field):
     with pytest.raises(ScenarioError) as info:
@@ -39,8 +39,8 @@ def test_the_curved_surface_fields_are_checked_and_named(scenario, text, field):
 
 def test_the_ball_probe_is_valid_on_the_plate_and_the_defaults_keep_the_flat_probe():
     s = load_scenario("ur10_tilted_plate")
-    assert s.ur10.probe_tip == "flat" and s.ur10.forgetting_time == 0.0
-    load_scenario("ur10_tilted_plate", "{ur10: {probe_tip: ball}}")
+    assert s.station.probe_tip == "flat" and s.estimator.forgetting_time == 0.0
+    load_scenario("ur10_tilted_plate", "{station: {probe_tip: ball}}")
 
 
 def test_the_ball_law_on_a_flat_surface_is_the_caps_volume_and_the_cylinders_is_less():
@@ -134,7 +134,7 @@ def test_the_normal_force_stays_within_10_percent_over_the_whole_slide(curved_ru
     assert logs["protective_stop"][0] == 0.0
     assert m["normal_turn_deg"] > 10.0  # the normal under the probe turns
     start, end = summary["tilted_plane"]["slide_time_s"]
-    assert end - start == pytest.approx(s.ur10.slide_distance / s.ur10.slide_speed)
+    assert end - start == pytest.approx(s.task.slide_distance / s.task.slide_speed)
     sliding = (logs["time"] >= start) & (logs["time"] <= end)
     assert sliding.sum() > 400
     fn = np.sum(logs["contact_force_world"] * logs["contact_normal_world"], axis=1)
@@ -174,7 +174,7 @@ def test_at_rest_after_the_slide_the_force_holds_still_and_the_run_settles(curve
     settled; the point law's k is estimated within 5 %."""
     s, summary, _, logs = curved_run
     assert summary["verdict"] == "settled", summary["verdict_reason"]
-    rest = logs["time"] >= summary["slide_time_s"][1] + 0.2
+    rest = logs["time"] >= summary["tilted_plane"]["slide_time_s"][1] + 0.2
     assert rest.sum() >= 30
     fn = np.sum(logs["contact_force_world"] * logs["contact_normal_world"], axis=1)
     assert np.ptp(fn[rest]) < 2.0  # the sensor's noise; the facets' friction hunted 7 N
@@ -182,8 +182,8 @@ def test_at_rest_after_the_slide_the_force_holds_still_and_the_run_settles(curve
 
 
 @pytest.mark.parametrize("text, field", [
-    ("{ur10: {environment_modulus: 1.0e6}}", "ur10.environment_modulus"),
-    ("{ur10: {environment_stiffness: 5000.0}}", "ur10.environment_stiffness"),
+    ("{environment: {modulus: 1.0e6}}", "environment.modulus"),
+    ("{environment: {stiffness: 5000.0}}", "environment.stiffness"),
 ])
 def test_the_point_contact_cylinder_has_no_modulus_to_set(text, field):
     from diagrams.ur10_station import ModelFileError, Ur10Station

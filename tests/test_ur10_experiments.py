@@ -133,7 +133,7 @@ def test_desired_force_beyond_the_balloon_is_refused_with_one_line():
                                              ("ur10_balloon", 300.0)])
 def test_environment_stiffness_sets_k(name, stiffness):
     station = Ur10Station(load_scenario(
-        name, f"{{ur10: {{environment_stiffness: {stiffness}}}}}"))
+        name, f"{{environment: {{stiffness: {stiffness}}}}}"))
     truth = station.truth
     law = truth["law"]
     # The modulus is derived from the geometry (tests/test_calibration.py
@@ -150,25 +150,25 @@ def test_environment_stiffness_sets_k(name, stiffness):
 
 
 @pytest.mark.parametrize("text, message", [
-    ("{ur10: {environment_stiffness: 1.0e4, environment_modulus: 1.0e6}}",
-     "ur10.environment_stiffness: set it or ur10.environment_modulus, not both"),
-    ("{ur10: {environment_stiffness: -1.0}}",
-     r"ur10.environment_stiffness: must be a finite number in \[0, 1e\+07\]"),
-    ("{ur10: {environment_stiffness: 2500.0}}",
-     r"ur10.environment_stiffness: must be 0 \(keep the model's\) or in \[3000, 1e\+07\] "
+    ("{environment: {stiffness: 1.0e4, modulus: 1.0e6}}",
+     "environment.stiffness: set it or environment.modulus, not both"),
+    ("{environment: {stiffness: -1.0}}",
+     r"environment.stiffness: must be a finite number in \[0, 1e\+07\]"),
+    ("{environment: {stiffness: 2500.0}}",
+     r"environment.stiffness: must be 0 \(keep the model's\) or in \[3000, 1e\+07\] "
      r"N/m on the aluminium_plate"),
 ])
 def test_environment_stiffness_is_validated(text, message):
     with pytest.raises(ScenarioError, match=message):
         load_scenario("ur10_aluminium_plate", text)
     # The balloon has no lower bound but zero.
-    load_scenario("ur10_balloon", "{ur10: {environment_stiffness: 100.0}}")
+    load_scenario("ur10_balloon", "{environment: {stiffness: 100.0}}")
 
 
 def test_surface_out_of_reach_is_refused():
-    with pytest.raises(ReachError, match="ur10.surface_position"):
+    with pytest.raises(ReachError, match="environment.surface_position"):
         run(load_scenario("ur10_aluminium_plate",
-                          "{ur10: {surface_position: [3.0, 0.0, 0.4]}, "
+                          "{environment: {surface_position: [3.0, 0.0, 0.4]}, "
                           "simulation_duration: 0.01}"), progress=None)
 
 

@@ -12,20 +12,20 @@ import numpy as np
 import pytest
 
 from diagrams.run import run
-from diagrams.scenario import ScenarioError, load_scenario
+from diagrams.scenario import PressAndSlide, ScenarioError, load_scenario
 from systems.plane_hybrid_controller import PlaneHybridController
 
 NAME = "ur10_tilted_plate"
 
 
 @pytest.mark.parametrize("text, field", [
-    ("{ur10: {surface_rpy_deg: [0.0, 31.0, 0.0]}}", "ur10.surface_rpy_deg"),
-    ("{ur10: {surface_rpy_deg: [25.0, 25.0, 0.0]}}", "ur10.surface_rpy_deg"),  # 35 deg
-    ("{ur10: {surface_friction: 0.6}}", "ur10.surface_friction"),
-    ("{ur10: {surface_friction: 0.1}}", "ur10.surface_friction"),
-    ("{ur10: {slide_speed: 0.0}}", "ur10.slide_speed"),
-    ("{ur10: {slide_distance: 0.5}}", "ur10.slide_distance"),
-    ("{estimator: {type: rls, mode: windowed}}", "estimator.type"),
+    ("{environment: {rpy_deg: [0.0, 31.0, 0.0]}}", "environment.rpy_deg"),
+    ("{environment: {rpy_deg: [25.0, 25.0, 0.0]}}", "environment.rpy_deg"),  # 35 deg
+    ("{environment: {friction: 0.6}}", "environment.friction"),
+    ("{environment: {friction: 0.1}}", "environment.friction"),
+    ("{task: {slide_speed: 0.0}}", "task.slide_speed"),
+    ("{task: {slide_distance: 0.5}}", "task.slide_distance"),
+    ("{estimator: !Rls {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
     ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule"),
 ])
 def test_the_tilted_plate_fields_are_checked_and_named(text, field):
@@ -36,16 +36,16 @@ def test_the_tilted_plate_fields_are_checked_and_named(text, field):
     assert "\n" not in message
 
 
-def test_the_slide_fields_need_the_plane_loop_and_a_tilt_up_to_30_deg_is_valid():
+def test_the_slide_fields_need_the_slide_task_and_a_tilt_up_to_30_deg_is_valid():
     with pytest.raises(ScenarioError) as info:
-        load_scenario("ur10_aluminium_plate", "{ur10: {slide_distance: 0.05}}")
-    assert str(info.value).startswith("ur10.slide_distance"), str(info.value)
-    assert "ur10.plane_loop" in str(info.value)
-    s = load_scenario(NAME, "{ur10: {surface_rpy_deg: [0.0, 30.0, 0.0]}}")
-    assert s.ur10.plane_loop and s.ur10.surface_rpy_deg == [0.0, 30.0, 0.0]
+        load_scenario("ur10_aluminium_plate", "{task: {slide_distance: 0.05}}")
+    assert str(info.value).startswith("task.slide_distance"), str(info.value)
+    assert "unknown field of !Press" in str(info.value)
+    s = load_scenario(NAME, "{environment: {rpy_deg: [0.0, 30.0, 0.0]}}")
+    assert isinstance(s.task, PressAndSlide) and s.environment.rpy_deg == [0.0, 30.0, 0.0]
     # The tilted plate with the paper's 1-D loop is a valid scenario too.
-    load_scenario("ur10_aluminium_plate", "{ur10: {surface_rpy_deg: [0.0, 15.0, 0.0], "
-                  "surface_friction: 0.3}}")
+    load_scenario("ur10_aluminium_plate", "{environment: {rpy_deg: [0.0, 15.0, 0.0], "
+                  "friction: 0.3}}")
 
 
 def _controller_context(controller, normal, force, velocity=(0.0, 0.0, 0.0), contact=1.0):
@@ -123,7 +123,7 @@ def test_speedl_executes_all_three_translations_only_when_asked():
 def tilted_run(tmp_path_factory):
     """A short ur10_tilted_plate run (15 deg, mu 0.3): a 30 mm slide."""
     out = tmp_path_factory.mktemp("ur10_tilted_plate")
-    s = load_scenario(NAME, "{simulation_duration: 3.0, ur10: {slide_distance: 0.03}}")
+    s = load_scenario(NAME, "{simulation_duration: 3.0, task: {slide_distance: 0.03}}")
     summary = run(s, NAME, out_dir=out, progress=None)
     return s, summary, json.loads((out / "summary.json").read_text()), \
         dict(np.load(out / "log.npz")), out
@@ -160,7 +160,7 @@ def test_the_results_carry_the_normals_and_the_true_contact_force(tilted_run):
     assert np.linalg.norm(estimate) == pytest.approx(1.0)
     assert 0 < written["estimate"]["normal_std"] < math.radians(1.0)
     start, end = written["tilted_plane"]["slide_time_s"]
-    assert end - start == pytest.approx(s.ur10.slide_distance / s.ur10.slide_speed)
+    assert end - start == pytest.approx(s.task.slide_distance / s.task.slide_speed)
     samples = len(logs["time"])
     for key in ("contact_force_world", "contact_normal_world", "surface_normal_world",
                 "surface_normal", "surface_normal_std", "has_surface_normal"):

@@ -14,16 +14,19 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from diagrams.estimators import ESTIMATORS
 from diagrams.results import (FORCE_BAND, FORCE_FLOOR, NOISE_SIGMAS, SETTLE_WINDOW, VERDICTS,
                               judge)
 from diagrams.run import SimulationError, run
-from diagrams.scenario import ScenarioError, load_scenario
+from diagrams.scenario import PER_AXIS_ESTIMATORS, ScenarioError, load_scenario
+from diagrams.schema import tag
 from systems.protective_stop import (LIMITS, ProtectiveStopMonitor, penetration,
                                      ramp_down)
 
 ROOT = Path(__file__).resolve().parents[1]
 WIDE = "safety: {max_force: 1.0e9, max_tip_speed: 100, max_penetration: 10}"
+
+# The per-axis estimators a fuzzed press may name, by their tags.
+PER_AXIS_TAGS = [tag(v) for v in PER_AXIS_ESTIMATORS]
 
 
 def cli(scenario, text, out):
@@ -178,7 +181,7 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
 
 @pytest.mark.parametrize("text, verdict, code, reason", [
     ("{simulation_duration: 2.1}", "settled", 0, "averaged within 2 % of F_d"),
-    ("{desired_trajectory: {polynomial: [[0.0], [0.0], [0.0]]}, simulation_duration: 0.5}",
+    ("{task: {approach: {polynomial: [[0.0], [0.0], [0.0]]}}, simulation_duration: 0.5}",
      "no_contact", 4, "never read a force above beta = 5 N"),
     ("{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}, simulation_duration: 1.5, "
      + WIDE + "}", "bounced", 4, "the true contact was lost after the first contact"),
@@ -267,7 +270,7 @@ def point_mass_overrides(draw):
                    "dropout_probability": draw(st.floats(0.0, 0.5)),
                    "dropout_mode": draw(st.sampled_from(["stale", "nan"])),
                    "delay_samples": draw(st.integers(0, 20))},
-        "estimator": {"type": draw(st.sampled_from(sorted(ESTIMATORS))),
+        "estimator": {"_tag": draw(st.sampled_from(PER_AXIS_TAGS)),
                       "period": periods["estimator"],
                       "z0": [draw(log_uniform(1.0, 1e8)), draw(st.floats(0.0, 1e6))]},
         "controller": {"period": draw(st.one_of(st.just(0.0), log_uniform(1e-4, 1e-2))),
@@ -280,16 +283,15 @@ def point_mass_overrides(draw):
                        "max_virtual_damping": draw(three(log_uniform(1.0, 1e4))),
                        "desired_force": fd,
                        "implicit_damping": draw(st.booleans())},
-        "desired_trajectory": {"polynomial": [draw(st.lists(st.floats(-1.0, 1.0),
-                                                            min_size=1, max_size=3))
-                                              for _ in range(3)]},
+        "task": {"approach": {"polynomial": [draw(st.lists(st.floats(-1.0, 1.0),
+                                                             min_size=1, max_size=3))
+                                               for _ in range(3)]}},
         "safety": {"max_force": draw(log_uniform(101.0 * math.sqrt(3), 1e9)),
                    "max_tip_speed": draw(log_uniform(0.01, 100.0)),
                    "max_penetration": draw(log_uniform(1e-4, 10.0))},
     }
-    if over["estimator"]["type"] == "bfgs":
-        over["estimator"].update(mode=draw(st.sampled_from(["windowed", "paper_literal"])),
-                                 anchor=draw(st.sampled_from(["newest", "mean"])),
+    if over["estimator"]["_tag"] == "!BfgsWindowed":
+        over["estimator"].update(anchor=draw(st.sampled_from(["newest", "mean"])),
                                  window=draw(st.integers(3, 60)))
     return json.dumps(over)  # JSON is YAML
 
@@ -311,12 +313,12 @@ def ur10_overrides(draw):
                    "seed": draw(st.integers(0, 1000)),
                    "dropout_probability": draw(st.floats(0.0, 0.5)),
                    "dropout_mode": draw(st.sampled_from(["stale", "nan"]))},
-        "estimator": {"type": draw(st.sampled_from(sorted(ESTIMATORS)))},
+        "estimator": {"_tag": draw(st.sampled_from(PER_AXIS_TAGS))},
         "controller": {"desired_force": [0.0, 0.0, fd],
                        "kp2": draw(three(log_uniform(1e-2, 1e3))),
                        "bf": draw(three(log_uniform(1.0, 1e4)))},
-        "ur10": {"approach_speed": draw(log_uniform(1e-3, 0.3)),
-                 "start_gap": draw(st.floats(0.0, 0.02))},
+        "task": {"approach": {"speed": draw(log_uniform(1e-3, 0.3))}},
+        "station": {"start_gap": draw(st.floats(0.0, 0.02))},
     })
 
 

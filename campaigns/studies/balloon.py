@@ -14,6 +14,7 @@ import numpy as np
 
 from campaigns.provenance import page_header
 from campaigns.studies.calibration import calibrate
+from diagrams.estimators import NAMES
 from diagrams.results import summarize
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario
@@ -24,7 +25,7 @@ PRESS_SPEEDS = [0.01, 0.03, 0.05]  # m/s
 # Runs beside the sphere's seeds (the scenario's own seed, 1): label -> (scenario, text).
 COMPARED = {"box (ur10_balloon_linear)": ("ur10_balloon_linear", ""),
             "sphere, lagged (Hunt-Crossley)": (SCENARIO,
-                                               "{ur10: {contact_approximation: lagged}}")}
+                                               "{station: {contact_approximation: lagged}}")}
 
 
 def measure(name, text=""):
@@ -264,7 +265,7 @@ def study(seeds=6, doc=None, figures=None, command="scripts/balloon_study.py",
             "## The first touch, measured", "",
             f"Runs of `{SCENARIO}` with the scenario's own sensor (0.15 N white noise, bias "
             "walk, 50 Hz low-pass, 0.01 N counts) over sensor seeds, the scenario's "
-            f"estimator (BFGS {scenario.estimator.mode}, Kelvin-Voigt, z0 = "
+            f"estimator (BFGS {NAMES[type(scenario.estimator)][1]}, Kelvin-Voigt, z0 = "
             f"{scenario.estimator.z0}) and controller; depths "
             "past the true surface along the task z (down).", ""] + table + [""] + found + [""]
         lines += [f"![{f}](figures/{f})" for f in figs] + [""]

@@ -105,17 +105,17 @@ def numpy_reference_loop(scenario):
     (Horner, all axes at once), the plant integrated semi-implicitly. The
     reference the Drake diagrams are measured against in the same run (the
     machines are shared and their speed varies)."""
-    env, pm, cc, sc = (scenario.environment, scenario.plant, scenario.controller,
+    env, pm, cc, sc = (scenario.environment, scenario.station, scenario.controller,
                        scenario.sensor)
     k, b, pe = (np.asarray(x, float) for x in (env.stiffness, env.damping,
                                                env.surface_position))
     kp1, kd, kp2, bf, lam, bvmax, fd = (np.asarray(x, float) for x in (
         cc.kp1, cc.kd, cc.kp2, cc.bf, cc.virtual_damping_gain, cc.max_virtual_damping,
         cc.desired_force))
-    degree = max([3] + [len(c) for c in scenario.desired_trajectory.polynomial])
+    degree = max([3] + [len(c) for c in scenario.task.approach.polynomial])
     # Coefficients per axis, highest power first, of p_d and its derivatives.
     c = np.zeros((3, degree))
-    for i, row in enumerate(scenario.desired_trajectory.polynomial):
+    for i, row in enumerate(scenario.task.approach.polynomial):
         c[i, degree - len(row):] = np.asarray(row, float)[::-1]
     powers = np.arange(degree - 1, -1, -1.0)
     c1 = (c * powers)[:, :-1]

@@ -49,8 +49,8 @@ def probe_rig(environment_model, approximation="sap", time_step=1e-3, added_mass
     settled contact force this), or (depth0, speed, stiffness, damping): a
     PD servo driving the depth along depth0 + speed t. `stiffness` (N/m):
     set the environment's (secant) k at `press_force` as
-    ur10.environment_stiffness does; `face_side` (m): the probe's face, as
-    ur10.probe_face_side sets it (0: the tool model's)."""
+    environment.stiffness does; `face_side` (m): the probe's face, as
+    station.probe_face_side sets it (0: the tool model's)."""
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
         time_step=time_step, contact_model="hydroelastic",

@@ -74,7 +74,7 @@ def eigenvalue_figure(scenario, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    c, T, b = scenario.controller, scenario.plant.time_step, 10.0
+    c, T, b = scenario.controller, scenario.station.time_step, 10.0
     w = c.target_bandwidth or gs.default_bandwidth(T, c.damping_ratio)
     ks = np.geomspace(1e2, 1e6, 41)
     fig, ax = plt.subplots(figsize=(7, 4.2))
@@ -215,7 +215,7 @@ def fmt(values, scale=1.0, spec="{:.1f}"):
 
 
 def sweep_table(results, ks, scenario):
-    c, T, beta = scenario.controller, scenario.plant.time_step, scenario.sensor.threshold
+    c, T, beta = scenario.controller, scenario.station.time_step, scenario.sensor.threshold
     lines = ["| k [N/m] | b | axis | impact bound beta + k v T [N] (F_d) | paper: settled, "
              "overshoot, contact losses, reading drops | estimate: settled, overshoot, "
              "contact losses, reading drops |",
@@ -245,7 +245,7 @@ def bound_check(results, scenario):
     """The first reading's force against beta + k v T, and (estimate
     schedule) the peak against the larger of F_d and the bound with the
     braking term, over the sweep."""
-    c, T, beta = scenario.controller, scenario.plant.time_step, scenario.sensor.threshold
+    c, T, beta = scenario.controller, scenario.station.time_step, scenario.sensor.threshold
     w = c.target_bandwidth or gs.default_bandwidth(T, c.damping_ratio)
     braking = gs.braking_time(gs.pre_estimate_bandwidth(w, c.max_expected_stiffness, c.mass),
                               c.damping_ratio)
@@ -293,7 +293,7 @@ measurements show: docs/design.md, "The force branch's gain schedule".
 ![eigenvalues](figures/{FIGURES[0]})
 
 The one-axis loop linearised (Drake `Linearize`): the plant's exact in-contact step under the
-force branch, at its equilibrium, T = {scenario.plant.time_step:g} s,
+force branch, at its equilibrium, T = {scenario.station.time_step:g} s,
 M = {scenario.controller.mass:g} kg.
 
 ## The impact bound, measured

@@ -14,8 +14,8 @@ from diagrams.scenario import load_scenario
 # The estimator modes compared (the scenarios' default first) and their
 # overrides: the windowed and literal modes at 1 ms, each window 20 ms long.
 MODES = {"cumulative": "{}",
-         "windowed": "{estimator: {mode: windowed, period: 1.0e-3}}",
-         "paper_literal": "{estimator: {mode: paper_literal, period: 1.0e-3}}"}
+         "windowed": "{estimator: !BfgsWindowed {period: 1.0e-3}}",
+         "paper_literal": "{estimator: !BfgsPaperLiteral {period: 1.0e-3}}"}
 
 # What the paper reports (its Section 4), as text.
 PAPER = {

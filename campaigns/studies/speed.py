@@ -9,7 +9,7 @@ from campaigns.provenance import page_header
 from campaigns.studies.benchmarks import (estimator_update_cost, loop_bounds,
                                           numpy_reference_loop, python_loop_floor,
                                           realtime_factor, time_by_file)
-from diagrams.scenario import load_scenario, scenario_names
+from diagrams.scenario import PointMass, load_scenario, scenario_names
 
 # The noisy point-mass loop the Monte Carlo campaign runs: paper_sim1 with
 # sensor noise (benchmarked as "paper_sim1 noisy").
@@ -108,7 +108,7 @@ def measure(scenarios, repeats=5):
         print(f"{name:<16} {scenario.simulation_duration:6.1f} "
               f"{rtf['median_wall_time_s']:16.3f} {rtf['realtime_factor']:12.2f} "
               f"{cost['median_us']:22.1f}, {cost['p90_us']:8.1f}", flush=True)
-    points = [n for n, s in scenarios.items() if s.station == "point_mass"]
+    points = [n for n, s in scenarios.items() if isinstance(s.station, PointMass)]
     if points:
         name = points[0]
         walls = [numpy_reference_loop(scenarios[name]) for _ in range(repeats)]
@@ -128,7 +128,7 @@ def measure(scenarios, repeats=5):
             results["loop_bounds"][loop] = bounds
             print(f"  {loop:<20} bounds over the numpy loop: " + ", ".join(
                 f"{key} {value / rtf:.2f}" for key, value in bounds.items()), flush=True)
-        pm = scenarios[name].plant
+        pm = scenarios[name].station
         floor = python_loop_floor(pm.time_step, scenarios[name].simulation_duration,
                                   repeats)
         results["python_loop_floor"] = {"scenario": name, **floor}

@@ -2,7 +2,7 @@
 settle, with the paper's fixed gains and with the gain schedule on the
 estimate? (docs/stiffness_range.md)
 
-Runs the scenario with the plate's stiffness (ur10.environment_stiffness,
+Runs the scenario with the plate's stiffness (environment.stiffness,
 k = E A / H) swept from 3e3 to 1e6 N/m (the plate's 100 mm deep layer
 carries k H, 300 N and more, far above F_d), with the paper's fixed gains,
 with the gain schedule on the estimate (told the stiffest swept k as
@@ -91,12 +91,12 @@ def run_one(scenario_name, label, k, fd=None):
     if fd is not None:
         controller = ", ".join(c for c in (controller, f"desired_force: [0, 0, {fd:g}]") if c)
     text = (f"{{controller: {{{controller}}}, " if controller else "{") + \
-        f"ur10: {{environment_stiffness: {k:.6g}}}}}"
+        f"environment: {{stiffness: {k:.6g}}}}}"
     try:
         scenario = load_scenario(scenario_name, text)
         # Long enough to reach the surface at the (guarded) approach speed
         # and settle for the scenario's time after it.
-        reach = scenario.ur10.start_gap / approach_speed(scenario)
+        reach = scenario.station.start_gap / approach_speed(scenario)
         if reach > 0.5 * scenario.simulation_duration:
             duration = reach + scenario.simulation_duration
             scenario = load_scenario(scenario_name,
@@ -151,7 +151,7 @@ def study(scenario_name="ur10_aluminium_plate", points=11,
     if doc:
         lines = page_header("Where the UR10's speed loop settles", command,
                             time.perf_counter() - started) + [
-            f"`{scenario_name}` with the plate's stiffness swept (`ur10.environment_stiffness`), "
+            f"`{scenario_name}` with the plate's stiffness swept (`environment.stiffness`), "
             "F_d = 50 N at the scenario's 0.03 m/s approach, 0.01 s speed loop. Three "
             "controllers: the paper's fixed gains; `controller.gain_schedule: estimate` "
             f"(`max_expected_stiffness` {STIFFNESS[1]:g} N/m, the stiffest swept); and the "
@@ -176,7 +176,7 @@ def study(scenario_name="ur10_aluminium_plate", points=11,
         for i, k in enumerate(stiffnesses):
             cells = [f"{100 * r[1]:.1f} %, {100 * r[2]:.1f} %, {r[3]}, {r[5]}, {r[4]}"
                      for r in (rows[label][i] for label in SERIES)]
-            bound = gs.impact_force_bound(base.sensor.threshold, k, base.ur10.approach_speed,
+            bound = gs.impact_force_bound(base.sensor.threshold, k, base.task.approach_speed,
                                           period, base.controller.period)
             mark = f"**{bound:.0f}**" if bound > base.controller.desired_force[2] \
                 else f"{bound:.0f}"

@@ -13,11 +13,12 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 
-from diagrams.loop import assemble
 from campaigns.provenance import page_header
+from diagrams.loop import assemble
 from diagrams.results import plane_measures
 from diagrams.run import simulate
-from diagrams.scenario import load_scenario, validate
+from diagrams.scenario import BfgsCumulative, Press, Trajectory, load_scenario, validate
+from diagrams.schema import as_variant
 from diagrams.stations import make_station
 from diagrams.tasks import AxisTask, PlaneTask, first_contact
 
@@ -59,7 +60,7 @@ def run_task(scenario, assumed_normal=None, keep_logs=False) -> dict:
 
 
 def run_ur10_task(scenario, keep_logs=False) -> dict:
-    """Simulate a UR10 plane-task scenario (ur10.plane_loop; validated) and
+    """Simulate a UR10 plane-task scenario (a `!PressAndSlide`; validated) and
     return its plane measures, with whether the protective stop tripped
     ("protective_stop"); with keep_logs also the run's logs ("logs") and the
     task's truth ("truth")."""
@@ -84,15 +85,16 @@ def run_paper_loop(scenario) -> dict:
     last second ("fn"), how far the contact point has moved in the plane
     since the first contact ("drift_m"), the final speed, and the
     estimator's final stiffness on z and whether it has an estimate there."""
-    t, pm = scenario.tilted_plane, scenario.plant
+    t, pm, speed = scenario.environment, scenario.station, scenario.task.approach_speed
     start = [pm.initial_position[0], pm.initial_position[1], -pm.initial_position[2]]
+    polynomial = [[start[0]], [start[1]], [start[2], speed]]
     mirrored = dc.replace(
-        scenario, tilted_plane=dc.replace(t, roll=180.0 + t.roll),
-        plant=dc.replace(pm, initial_position=start,
-                         initial_velocity=[0.0, 0.0, t.approach_speed]))
+        scenario, environment=dc.replace(t, roll=180.0 + t.roll),
+        station=dc.replace(pm, initial_position=start, initial_velocity=[0.0, 0.0, speed]),
+        task=Press(approach=Trajectory(polynomial=polynomial)),
+        estimator=as_variant(scenario.estimator, BfgsCumulative))
     station = make_station(mirrored)
-    task = AxisTask(mirrored, station,
-                    polynomial=[[start[0]], [start[1]], [start[2], t.approach_speed]])
+    task = AxisTask(mirrored, station, polynomial=polynomial)
     _, logs, _ = simulate(mirrored, closed=assemble(mirrored, station, task))
     n = np.asarray(station.truth["normal"])
     time, p = logs["time"], logs["state"][:, :3]
@@ -116,8 +118,8 @@ def rows(tilts):
         for label, frame, direction, extra in (
                 ("estimated", None, 1.0, ""), ("estimated, noisy", None, 1.0, noisy),
                 ("world up, downhill", UP, 1.0, ""), ("world up, uphill", UP, -1.0, "")):
-            s = load_scenario(SCENARIO, f"{{{extra}tilted_plane: {{pitch: {tilt!r}, "
-                                        f"slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
+            s = load_scenario(SCENARIO, f"{{{extra}environment: {{pitch: {tilt!r}}}, task: "
+                                        f"{{slide_direction: [{direction!r}, 0.0, 0.0]}}}}")
             m = run_task(s, assumed_normal=frame)
             text = (f"{m['slide_force_max_error']:.2%}, {m['slide_force_mean']:.3f} N, "
                     f"{m['contact_losses']}, {1e3 * m['slid_m']:.1f} mm")
@@ -129,7 +131,7 @@ def rows(tilts):
                 text += f", k_z {m['axis_k'][2]:.4g} N/m"
             cells.append(text)
             print(f"tilt {tilt:g} {label}: {text}", flush=True)
-        m = run_paper_loop(load_scenario(SCENARIO, f"{{tilted_plane: {{pitch: {tilt!r}}}}}"))
+        m = run_paper_loop(load_scenario(SCENARIO, f"{{environment: {{pitch: {tilt!r}}}}}"))
         text = (f"{m['fn']:.3f} N, drift {1e3 * m['drift_m']:.3g} mm, speed "
                 f"{1e3 * m['speed']:.3g} mm/s, k_z {m['k_z']:.4g} N/m"
                 + ("" if m["has_z"] else " (prior)"))
@@ -157,8 +159,10 @@ def ur10_rows(tilts, headings=UR10_HEADINGS):
     out = []
     for tilt in tilts:
         for heading in headings:
-            s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, "
-                                             f"0.0], slide_heading_deg: {heading!r}}}}}")
+            h = math.radians(heading)
+            s = load_scenario(UR10_SCENARIO, f"{{environment: {{rpy_deg: [0.0, {tilt!r}, 0.0]}}, "
+                                             f"task: {{slide_direction: [{math.cos(h)!r}, "
+                                             f"{math.sin(h)!r}, 0.0]}}}}")
             m = run_ur10_task(s)
             if not m["contact"]:
                 cells = [f"{tilt:g}", f"{heading:g}", "no contact"]
@@ -202,7 +206,7 @@ def curved_rows(forgetting=CURVED_FORGETTING):
     distance slid, k at the end and whether the protective stop tripped."""
     out = []
     for tau in forgetting:
-        s = load_scenario(CURVED_SCENARIO, f"{{ur10: {{forgetting_time: {tau!r}}}}}")
+        s = load_scenario(CURVED_SCENARIO, f"{{estimator: {{forgetting_time: {tau!r}}}}}")
         m = run_ur10_task(s, keep_logs=True)
         law = m["truth"]["law"]
         if not m["contact"]:
@@ -265,13 +269,13 @@ def curved_figure(path):
     tangential = np.linalg.norm(force - fn[:, None] * normals, axis=1)
     on = t >= m["contact_time_s"]
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
-    u = s.ur10
+    u, env, est = s.task, s.environment, s.estimator
     _plot_case(top, bottom, t[on], error[on], np.degrees(logs["surface_normal_std"][on, 0]),
                fn[on], tangential[on], float(np.linalg.norm(s.controller.desired_force)),
                _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
-               f"UR10, ball probe across a compliant cylinder (R {m['truth']['law']['R']:g} m, "
-               f"r {m['truth']['law']['r']:g} m), mu {u.surface_friction:g}, forgetting "
-               f"{u.forgetting_time:g} s", band=0.1, floor=1e-3)
+               f"UR10, ball probe across a compliant cylinder ({m['truth']['law']['shape']} "
+               f"contact, k {m['truth']['k'][0]:g} N/m), mu {env.friction:g}, forgetting "
+               f"{est.forgetting_time:g} s", band=0.1, floor=1e-3)
     top.set_ylim(1e-2, 1e2)
     tilt = top.twinx()
     tilt.plot(t[on], np.degrees(np.arctan2(normals[on, 0], normals[on, 2])), color="0.5",
@@ -287,12 +291,12 @@ def curved_figure(path):
 def curved_section(table, figure_path, doc):
     """The page's section on ur10_curved_surface (lines)."""
     s = load_scenario(CURVED_SCENARIO)
-    u = s.ur10
+    u, env, est = s.task, s.environment, s.estimator
     return [
         "", "## The UR10 across a curved surface", "",
         f"`{CURVED_SCENARIO}` (docs/design.md, \"A curved surface\"): the ball-ended probe "
         f"(models/tool_ball.sdf) across a compliant horizontal cylinder "
-        f"(models/compliant_cylinder.sdf), mu {u.surface_friction:g}, F_d = "
+        f"(models/compliant_cylinder.sdf), mu {env.friction:g}, F_d = "
         f"{max(s.controller.desired_force):g} N; after the press ({u.settle_time:g} s) a "
         f"{1e3 * u.slide_distance:g} mm slide at {u.slide_speed:g} m/s across the axis, over "
         "the top; the scenario's sensor. The normal's error is against the true normal under "
@@ -300,7 +304,7 @@ def curved_section(table, figure_path, doc):
         "slide force: the true normal force's worst deviation from F_d over the slide from "
         "its start, and from 0.2 s after it; losses: contact losses after the first contact; "
         "stop: the protective stop tripped. The forgetting time: the estimator's moments' "
-        f"(the scenario's {u.forgetting_time:g} s; 0: none).", "", CURVED_HEADER,
+        f"(the scenario's {est.forgetting_time:g} s; 0: none).", "", CURVED_HEADER,
         *("| " + " | ".join(r) + " |" for r in table),
         "", "The normal's error and the true force's components against time on the curved "
         "surface:", "",
@@ -314,20 +318,20 @@ def ur10_figure(path, tilts=(15.0, 30.0)):
     fig, axes = plt.subplots(2, len(tilts), figsize=(5.5 * len(tilts), 6), sharex="col",
                              squeeze=False)
     for j, tilt in enumerate(tilts):
-        s = load_scenario(UR10_SCENARIO, f"{{ur10: {{surface_rpy_deg: [0.0, {tilt!r}, 0.0]}}}}")
+        s = load_scenario(UR10_SCENARIO, f"{{environment: {{rpy_deg: [0.0, {tilt!r}, 0.0]}}}}")
         m = run_ur10_task(s, keep_logs=True)
         logs = m["logs"]
         n = np.asarray(m["truth"]["normal"])
         fn = logs["task_force"][:, 0]
         on = logs["time"] >= m["contact_time_s"]
         top, bottom = axes[0, j], axes[1, j]
-        u = s.ur10
+        u, env, est = s.task, s.environment, s.estimator
         _plot_case(top, bottom, logs["time"][on], logs["normal_error_deg"][on, 0],
                    np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
                    np.linalg.norm(logs["contact_force_world"] - fn[:, None] * n, axis=1)[on],
                    float(np.linalg.norm(s.controller.desired_force)),
                    _slide(m, u.settle_time, u.slide_distance, u.slide_speed),
-                   f"UR10, plate pitched {tilt:g} deg, mu {u.surface_friction:g}", band=0.05)
+                   f"UR10, plate pitched {tilt:g} deg, mu {env.friction:g}", band=0.05)
         top.axhline(1.0, color="r", lw=0.8, label="1 deg")
         top.legend(fontsize=7)
     fig.tight_layout()
@@ -342,7 +346,7 @@ def honesty(seeds, tilt=15.0):
     for seed in range(seeds):
         s = load_scenario(SCENARIO, f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
                                     f"{NOISE!r}], seed: {seed}}}, estimator: "
-                                    f"{{force_noise_std: {NOISE!r}}}, tilted_plane: "
+                                    f"{{force_noise_std: {NOISE!r}}}, environment: "
                                     f"{{pitch: {tilt!r}}}}}")
         m = run_task(s)
         errors.append(m["normal_error_deg"])
@@ -428,11 +432,12 @@ def page(doc, figures, command, wall_time_s, table, seeds, rms, std, ur10_table,
               "time, from the first contact (the slide between the grey lines):", "",
               f"![tilted plane]({os.path.relpath(Path(figures) / FIGURE, Path(doc).parent)})"]
     if ur10_table:
-        u = load_scenario(UR10_SCENARIO).ur10
+        u = load_scenario(UR10_SCENARIO).task
+        env = load_scenario(UR10_SCENARIO).environment
         lines += [
             "", "## The UR10 on a tilted plate", "",
             f"`{UR10_SCENARIO}` (docs/design.md, \"The tilted plate on the UR10\"): the "
-            f"aluminium plate pitched by the tilt, mu {u.surface_friction:g}, F_d = "
+            f"aluminium plate pitched by the tilt, mu {env.friction:g}, F_d = "
             f"{max(load_scenario(UR10_SCENARIO).controller.desired_force):g} N; after "
             f"the press ({u.settle_time:g} s) a {1e3 * u.slide_distance:g} mm slide at "
             f"{u.slide_speed:g} m/s with heading 0 (downhill), 180 (uphill) and 90 (across "
@@ -457,9 +462,9 @@ def write_figures(figures, ur10=True, curved=True):
     Path(figures).mkdir(parents=True, exist_ok=True)
     figure(Path(figures) / FIGURE, [
         ("15 deg, sensor noise 0.2 N", f"{{sensor: {{noise_std: [{NOISE!r}, {NOISE!r}, "
-         f"{NOISE!r}]}}, estimator: {{force_noise_std: {NOISE!r}}}, tilted_plane: "
+         f"{NOISE!r}]}}, estimator: {{force_noise_std: {NOISE!r}}}, environment: "
          "{pitch: 15.0}}"),
-        ("30 deg, noise-free", "{tilted_plane: {pitch: 30.0}}")])
+        ("30 deg, noise-free", "{environment: {pitch: 30.0}}")])
     if ur10:
         ur10_figure(Path(figures) / UR10_FIGURE)
     if curved:
