@@ -46,7 +46,7 @@ from typing import Any, Callable, Iterable, Mapping, TextIO
 import numpy as np
 
 from campaigns.provenance import code_version, describe_commit  # noqa: F401 (public here)
-from diagrams.results import summarize
+from diagrams.results import summarize as summarize_run
 from diagrams.run import SimulationError, simulate
 from diagrams.scenario import Scenario, ScenarioError, load_scenario, parse_yaml
 
@@ -238,7 +238,7 @@ def run_trial(seed: int, base: str | None = None, base_text: str | None = None,
         except SimulationError as e:  # the run's verdict, kept with the crash
             record["verdict"] = e.verdict
             raise
-        summary = summarize(scenario, f"sweep_{seed}", logs, wall, station.axes, station.truth)
+        summary = summarize_run(scenario, f"sweep_{seed}", logs, wall, station.axes, station.truth)
         errors, limits, nan_signals, reasons = c.evaluate(summary, logs, scenario,
                                                           record["params"])
         record.update({
