@@ -44,11 +44,13 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, TextIO
 
 import numpy as np
+from pydrake.common.yaml import yaml_dump
 
 from campaigns.provenance import code_version, describe_commit  # noqa: F401 (public here)
 from diagrams.results import summarize as summarize_run
 from diagrams.run import SimulationError, simulate
-from diagrams.scenario import Scenario, ScenarioError, load_scenario, parse_yaml
+from diagrams.scenario import Scenario, ScenarioError, load_scenario
+from diagrams.schema import SchemaError, parse
 
 SWEEP_VERSION = 1
 CAMPAIGN_NAMES = ("point_mass", "ur10_faults")  # modules of this package
@@ -146,14 +148,12 @@ def trial_scenario_text(seed: int, base: str | None = None, base_text: str | Non
                         campaign: str | Campaign = DEFAULT_CAMPAIGN) -> str:
     """The YAML overriding `base` for the trial with this seed: the base text
     with the trial's draws merged in (None: the campaign's base)."""
-    import yaml  # pyyaml ships with drake
-
     c = get_campaign(campaign)
     base, base_text = resolve_base(c, base, base_text)
     base_scenario = _base_scenario(base, base_text)
     over = c.overrides(c.draw(seed), base_scenario, seed)
-    merged = _merge(parse_yaml(base_text) or {}, over)
-    return yaml.safe_dump(merged, default_flow_style=None, sort_keys=False)
+    merged = _merge(parse(base_text) if base_text else {}, over)
+    return yaml_dump(merged)
 
 
 def trial_scenario(seed: int, base: str | None = None, base_text: str | None = None,
@@ -417,14 +417,13 @@ def _laws(ranges):
 def _same_campaign(have, want):
     """Same campaign, version, seed, base, ranges (their notes aside) and
     base settings (comments and layout of the base text aside)."""
-    import yaml
     try:
         return (manifest_campaign(have) == manifest_campaign(want)
                 and have["version"] == want["version"] and have["seed"] == want["seed"]
                 and have["base"] == want["base"]
                 and _laws(have.get("ranges")) == _laws(want.get("ranges"))
-                and yaml.safe_load(have["base_text"]) == yaml.safe_load(want["base_text"]))
-    except (KeyError, TypeError, AttributeError, yaml.YAMLError):
+                and parse(have["base_text"]) == parse(want["base_text"]))
+    except (KeyError, TypeError, AttributeError, SchemaError):
         return False
 
 

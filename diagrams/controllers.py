@@ -15,9 +15,9 @@ def schedule_model(s) -> tuple[float, str, int, bool]:
     speed-control mode's velocity command."""
     c = s.controller
     if c.period > 0:
-        return (c.period, "speed" if s.station == "ur10" else "force", 1,
+        return (c.period, s.station.command, 1,
                 bool(c.implicit_damping))
-    return s.plant.time_step, "force", 0, False
+    return s.station.time_step, "force", 0, False
 
 
 def max_target_bandwidth(s) -> float:
@@ -50,12 +50,14 @@ def guarded_approach_speeds(s) -> list[float]:
 
 
 def approach_speed(s) -> float:
-    """The UR10's free-motion speed toward the surface: ur10.approach_speed,
+    """The UR10's free-motion speed toward the surface: its task's (a
+    `!Straight` approach's speed, or a `!PressAndSlide`'s approach_speed),
     limited with the guarded approach to what keeps the impact bound below
     F_d (guarded_approach_speeds)."""
+    speed = s.task.approach_speed
     if s.controller.guarded_approach:
-        return min(s.ur10.approach_speed, guarded_approach_speeds(s)[2])
-    return s.ur10.approach_speed
+        return min(speed, guarded_approach_speeds(s)[2])
+    return speed
 
 
 def schedule_options(s) -> dict:
@@ -65,7 +67,7 @@ def schedule_options(s) -> dict:
     the point mass; the UR10's approach speed is its own field)."""
     cc = s.controller
     period, mode, _, _ = schedule_model(s)
-    guarded = cc.guarded_approach and s.station == "point_mass"
+    guarded = cc.guarded_approach and s.station.command == "force"
     return dict(gain_schedule=cc.gain_schedule, damping_ratio=cc.damping_ratio,
                 target_bandwidth=cc.target_bandwidth,
                 max_expected_stiffness=cc.max_expected_stiffness, schedule_period=period,

@@ -1,12 +1,17 @@
-"""The estimators a scenario can name, each made from an EstimatorConfig.
+"""The estimator system a scenario's `estimator:` variant names, made from
+that variant's own fields.
 
 Every estimator is an ImpedanceEstimatorBase: the same ports, so any of them
-drops in where the paper's estimator stands. `bfgs` takes the config's named
-fields; the peers take `period`, `z0` and the config's `parameters` mapping
-as keyword arguments (their constructors document them)."""
+drops in where the paper's estimator stands. Each variant's fields are its
+system's keyword arguments (their constructors document them); the plane
+estimator (`!BfgsPlane`) is the plane task's (diagrams/tasks.py)."""
+
+import dataclasses as dc
 
 from pydrake.systems.primitives import Demultiplexer
 
+from diagrams.scenario import (BfgsCumulative, BfgsPaperLiteral, BfgsPlane, BfgsWindowed,
+                               Ekf, HuntCrossley, Naive, Rls)
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
 from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
@@ -14,44 +19,31 @@ from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.naive_impedance_estimator import NaiveImpedanceEstimator
 from systems.rls_impedance_estimator import RlsImpedanceEstimator
 
-
-def _bfgs(config, offset):
-    return BfgsImpedanceEstimator(
-        period=config.period, z0=config.z0, delta1=config.delta1,
-        delta2=config.delta2, epsilon=config.epsilon, mode=config.mode,
-        window=config.window, max_iterations=config.max_iterations,
-        min_position_excitation=config.min_position_excitation,
-        min_velocity_excitation=config.min_velocity_excitation,
-        min_decorrelation=config.min_decorrelation,
-        force_noise_std=config.force_noise_std,
-        max_stiffness_error=config.max_stiffness_error, offset=offset,
-        outlier_threshold=config.outlier_threshold,
-        max_consecutive_outliers=config.max_consecutive_outliers,
-        anchor=config.anchor, reject_repeated_readings=config.reject_repeated_readings,
-        lowpass_cutoff_hz=config.lowpass_cutoff_hz, change_samples=config.change_samples,
-        change_false_alarm=config.change_false_alarm)
-
-
-def _peer(cls):
-    def make(config, offset):
-        return cls(period=config.period, z0=config.z0, offset=offset,
-                   **dict(config.parameters))
-    return make
-
-
-ESTIMATORS = {
-    "bfgs": _bfgs,
-    "rls": _peer(RlsImpedanceEstimator),
-    "ekf": _peer(EkfImpedanceEstimator),
-    "hunt_crossley": _peer(HuntCrossleyEstimator),
-    "naive": _peer(NaiveImpedanceEstimator),
+# Each per-axis variant's system (the BFGS variants: the paper's estimator in
+# that mode).
+SYSTEMS = {
+    BfgsWindowed: lambda **kw: BfgsImpedanceEstimator(mode="windowed", **kw),
+    BfgsCumulative: lambda **kw: BfgsImpedanceEstimator(mode="cumulative", **kw),
+    BfgsPaperLiteral: lambda **kw: BfgsImpedanceEstimator(mode="paper_literal", **kw),
+    Rls: RlsImpedanceEstimator,
+    Ekf: EkfImpedanceEstimator,
+    HuntCrossley: HuntCrossleyEstimator,
+    Naive: NaiveImpedanceEstimator,
 }
 
 
+# What results call each variant's estimator and its mode (None for a peer).
+NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulative"),
+         BfgsPaperLiteral: ("bfgs", "paper_literal"), BfgsPlane: ("bfgs", "plane"),
+         Rls: ("rls", None), Ekf: ("ekf", None), HuntCrossley: ("hunt_crossley", None),
+         Naive: ("naive", None)}
+
+
 def make_estimator(config, offset=0.0):
-    """The estimator system a scenario's `estimator:` section describes,
+    """The estimator system a per-axis `estimator:` variant describes,
     sampling at `offset` past multiples of its period."""
-    return ESTIMATORS[config.type](config, offset)
+    kwargs = {f.name: getattr(config, f.name) for f in dc.fields(config)}
+    return SYSTEMS[type(config)](offset=offset, **kwargs)
 
 
 def add_estimate_fields(builder, estimator, name="estimate_fields"):

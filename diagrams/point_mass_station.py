@@ -14,6 +14,7 @@ import numpy as np
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.force_sensor import scenario_force_sensor
+from diagrams.scenario import TiltedPlane
 from diagrams.surfaces import plane_truth
 from systems.point_mass_plant import PointMassPlant
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
@@ -60,15 +61,16 @@ class PointMassStation(Diagram):
       unit normal, else None); add_truth_systems, true_contact_force,
       true_normals, surface_offsets. Also plant, force_sensor.
 
-    With tilted_plane.enabled the plant is the TiltedPlanePlant instead
-    (`tilted_plane_plant`).
+    On a `!TiltedPlane` environment the plant is the TiltedPlanePlant
+    instead (`tilted_plane_plant`).
     """
 
     def __init__(self, scenario):
         Diagram.__init__(self)
-        env, pm = scenario.environment, scenario.plant
+        env, pm = scenario.environment, scenario.station
         builder = DiagramBuilder()
-        tilted = tilted_plane_plant(scenario) if scenario.tilted_plane.enabled else None
+        plane = isinstance(env, TiltedPlane)
+        tilted = tilted_plane_plant(env, pm) if plane else None
         self.plant = builder.AddNamedSystem("plant", tilted or PointMassPlant(
             stiffness=env.stiffness, damping=env.damping,
             surface_position=env.surface_position, mass=pm.mass,
@@ -85,11 +87,12 @@ class PointMassStation(Diagram):
         builder.ExportOutput(self.plant.GetOutputPort("contact_force"), "true_force")
         builder.BuildInto(self)
         self.axes = [0, 1, 2]
-        self.truth = {"k": list(env.stiffness), "b": list(env.damping),
-                      "p_e": list(env.surface_position)}
-        if scenario.tilted_plane.enabled:
-            plane = plane_truth(scenario.tilted_plane, pm.initial_position)
-            self.truth = {**plane, "p_e": plane["below"]}
+        if plane:
+            truth = plane_truth(env, pm.initial_position)
+            self.truth = {**truth, "p_e": truth["below"]}
+        else:
+            self.truth = {"k": list(env.stiffness), "b": list(env.damping),
+                          "p_e": list(env.surface_position)}
         self.q0 = np.asarray(pm.initial_position, float)
         self.start_tool_position = self.q0.copy()
         self.camera_target = list(self.truth["p_e"])
@@ -98,9 +101,8 @@ class PointMassStation(Diagram):
         self.command = "control_force"
         self.log_period = scenario.log_period
         self.logged = {name: ("station", port) for name, port in LOGGED.items()}
-        t = scenario.tilted_plane
         self.surface_normal = self.truth.get("normal")
-        self._plane_point = np.asarray(t.point, float) if t.enabled else None
+        self._plane_point = np.asarray(env.point, float) if plane else None
 
     def true_contact_force(self, logs) -> np.ndarray:
         """The true contact force on the environment at every logged sample
@@ -128,10 +130,9 @@ class PointMassStation(Diagram):
         self.plant.initialize_context(self.plant.GetMyMutableContextFromRoot(root_context))
 
 
-def tilted_plane_plant(scenario) -> TiltedPlanePlant:
-    """The point mass against the scenario's tilted plane (its tilted_plane
-    and plant sections)."""
-    t, pm = scenario.tilted_plane, scenario.plant
+def tilted_plane_plant(t, pm) -> TiltedPlanePlant:
+    """The point mass (a `!PointMass` station `pm`) against a `!TiltedPlane`
+    environment `t`."""
     return TiltedPlanePlant(
         normal=plane_normal(t.roll, t.pitch, t.yaw), point=t.point, stiffness=t.stiffness,
         damping=t.damping, friction=t.friction, stiction_speed=t.stiction_speed,

@@ -10,14 +10,14 @@ import time
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_dump_typed
+from diagrams.schema import dump
 from pydrake.systems.analysis import Simulator
 
 from diagrams.figures import write_figures
 from diagrams.loop import ClosedLoop, build_closed_loop
 from diagrams.meshcat_drawing import draw_plane_estimate, frame_tool_and_surface, start_meshcat
 from diagrams.results import collect_logs, plane_measures, summarize
-from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, validate
+from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, SurfaceModel, Ur10, validate
 
 __all__ = ["SimulationError", "build_station", "run", "scenario_name", "simulate",
            "start_meshcat", "write_scenario"]
@@ -159,7 +159,7 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
     the failure)."""
     validate(scenario)  # a Scenario built in Python gets the same checks as a file
     origin = {"source": name if source is None else source, "scenario_text": scenario_text}
-    record = out_dir is not None and scenario.station == "ur10"
+    record = out_dir is not None and isinstance(scenario.station, Ur10)
     if record and meshcat is None:
         meshcat = start_meshcat()
     try:
@@ -200,10 +200,11 @@ def write_scenario(path: str | os.PathLike, scenario: Scenario, name: str,
     where it came from and keeps `name` (read back by `scenario_name`). A
     relative model file path is made absolute, so that the file reruns from
     any directory."""
-    model = scenario.ur10.environment_model
-    if model.endswith(MODEL_FILE_SUFFIXES) and os.path.isfile(model):
-        scenario = dataclasses.replace(scenario, ur10=dataclasses.replace(
-            scenario.ur10, environment_model=os.path.abspath(model)))
+    env = scenario.environment
+    if isinstance(env, SurfaceModel) and env.model.endswith(MODEL_FILE_SUFFIXES) and \
+            os.path.isfile(env.model):
+        scenario = dataclasses.replace(scenario, environment=dataclasses.replace(
+            env, model=os.path.abspath(env.model)))
 
     def one_line(text):
         return " ".join(str(text).split())
@@ -213,7 +214,7 @@ def write_scenario(path: str | os.PathLike, scenario: Scenario, name: str,
               "# Rerun it with: scripts/simulate.py THIS_FILE [--out DIR]",
               f"# name: {one_line(name)}"]
     path = Path(path)
-    path.write_text("\n".join(header) + "\n" + yaml_dump_typed(scenario))
+    path.write_text("\n".join(header) + "\n" + dump(scenario))
     return path
 
 

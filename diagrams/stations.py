@@ -11,13 +11,15 @@ the loop (diagrams/loop.py) connects to, and the same interface:
   surface_offsets(normals)."""
 
 from diagrams.point_mass_station import PointMassStation
+from diagrams.scenario import Ur10
 from diagrams.ur10_station import Ur10Station
+
 
 def make_station(scenario, meshcat=None):
     """The station the scenario's `station` names; with a Meshcat, the UR10
     is shown there (its own visualizers; the point mass has no 3-D model).
     Raises the UR10 station's errors (ReachError, ModelFileError,
     ForceCapacityError)."""
-    if scenario.station == "ur10":
+    if isinstance(scenario.station, Ur10):
         return Ur10Station(scenario, meshcat)
     return PointMassStation(scenario)

@@ -1,6 +1,7 @@
 """The surfaces' geometry a scenario states: the point mass's tilted plane
-(its tilted_plane section) and the UR10's surface pose (its ur10 section),
-as the stations, the tasks and the validation read them."""
+(a `!TiltedPlane` environment) and the UR10's surface pose (a
+`!SurfaceModel`'s rpy_deg), as the stations, the tasks and the validation
+read them."""
 
 import math
 
@@ -16,16 +17,15 @@ def plane_tilt(t) -> float:
     return math.degrees(math.acos(min(1.0, max(-1.0, float(n[2])))))
 
 
-def slides_along_plane(t) -> bool:
-    """Whether the tilted plane's slide_direction lies within 60 deg of the
-    plane."""
-    d = np.asarray(t.slide_direction, float)
-    n = plane_normal(t.roll, t.pitch, t.yaw)
+def slides_along_plane(direction, normal) -> bool:
+    """Whether a slide direction lies within 60 deg of the plane whose unit
+    normal is `normal`."""
+    d, n = np.asarray(direction, float), np.asarray(normal, float)
     return bool(np.linalg.norm(d - n * (n @ d)) >= 0.5 * np.linalg.norm(d) > 0)
 
 
 def plane_truth(t, start) -> dict:
-    """The tilted plane's truth (its tilted_plane section `t`): k, b (per
+    """The tilted plane's truth (a `!TiltedPlane` environment `t`): k, b (per
     axis, equal), the unit normal (world, out of the plane), and the point
     where the vertical line through `start` meets the plane ("below")."""
     n = plane_normal(t.roll, t.pitch, t.yaw)
@@ -35,18 +35,20 @@ def plane_truth(t, start) -> dict:
             "below": below.tolist()}
 
 
-def surface_rotation(u) -> RotationMatrix:
-    """The UR10 surface frame's rotation in world (ur10.surface_rpy_deg)."""
-    return RotationMatrix(RollPitchYaw([math.radians(a) for a in u.surface_rpy_deg]))
+def surface_normal(environment) -> np.ndarray:
+    """The unit normal (world, out of the surface) of a `!TiltedPlane` or of
+    a `!SurfaceModel`'s surface frame (its z axis)."""
+    if hasattr(environment, "rpy_deg"):
+        return surface_rotation(environment).matrix()[:, 2].copy()
+    return plane_normal(environment.roll, environment.pitch, environment.yaw)
 
 
-def surface_tilt(u) -> float:
+def surface_rotation(m) -> RotationMatrix:
+    """The UR10 surface frame's rotation in world (a `!SurfaceModel`'s rpy_deg)."""
+    return RotationMatrix(RollPitchYaw([math.radians(a) for a in m.rpy_deg]))
+
+
+def surface_tilt(m) -> float:
     """The UR10 surface's tilt (deg): its frame's z axis's angle from world up."""
-    z = surface_rotation(u).matrix()[2, 2]
+    z = surface_rotation(m).matrix()[2, 2]
     return math.degrees(math.acos(min(1.0, max(-1.0, float(z)))))
-
-
-def slide_heading(u) -> list[float]:
-    """ur10.slide_heading_deg as a world direction, [cos h, sin h, 0]."""
-    h = math.radians(u.slide_heading_deg)
-    return [math.cos(h), math.sin(h), 0.0]

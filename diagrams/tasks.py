@@ -39,8 +39,8 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
-from diagrams.scenario import AXES, TiltedPlaneConfig, plane_task
-from diagrams.surfaces import slide_heading
+from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, Trajectory
+from diagrams.schema import as_variant
 from systems.contact_latch import ContactLatch
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
@@ -90,7 +90,9 @@ class AxisTask:
         self.truth = dict(station.truth)
         self.world_down = tuple(station.world_down_axes)
         self.controller_options = dict(controller_options or {})
-        self.polynomial = polynomial or scenario.desired_trajectory.polynomial
+        approach = scenario.task.approach
+        self.polynomial = polynomial or (approach.polynomial if isinstance(
+            approach, Trajectory) else None)
         if polynomial is None and station.command == "velocity_command":
             # Free motion: approach along z at the commanded speed from the start pose.
             p0, speed = station.start_tool_position, approach_speed(scenario)
@@ -182,28 +184,28 @@ class PlaneTaskConfig:
 
 
 def plane_task_config(scenario, station) -> PlaneTaskConfig:
-    """The scenario's plane task: its tilted_plane section on the point mass;
-    on the UR10 its ur10 section in the task frame A (the station's R_SW),
-    from the station's start, with the estimator's min_slide_speed and
-    min_slide at the tilted_plane section's defaults."""
-    if scenario.station == "point_mass":
-        t = scenario.tilted_plane
-        return PlaneTaskConfig(list(station.start_tool_position),
-                               [0.0, 0.0, -t.approach_speed], [0.0, 0.0, 1.0],
-                               t.settle_time, t.slide_direction, t.slide_distance,
-                               t.slide_speed, t.min_slide_speed, t.min_slide, t.max_normal_std)
-    u, t = scenario.ur10, TiltedPlaneConfig()
+    """The scenario's plane task (its `!PressAndSlide` task and `!BfgsPlane`
+    estimator) in the station's frame: on the point mass the world's; on
+    the UR10 the task frame A (the station's R_SW) from the station's
+    start, approaching along its z at the (guarded) approach speed and
+    holding the slide's end point."""
+    t, e = scenario.task, scenario.estimator
+    start = list(station.start_tool_position)
+    if station.command == "control_force":
+        return PlaneTaskConfig(start, [0.0, 0.0, -t.approach_speed], [0.0, 0.0, 1.0],
+                               t.settle_time, list(t.slide_direction), t.slide_distance,
+                               t.slide_speed, e.min_slide_speed, e.min_slide, e.max_normal_std,
+                               forgetting_time=e.forgetting_time)
     R = station.R_SW
-    return PlaneTaskConfig(station.start_tool_position.tolist(),
-                           [0.0, 0.0, approach_speed(scenario)],
-                           (R @ [0.0, 0.0, 1.0]).tolist(), u.settle_time,
-                           (R @ slide_heading(u)).tolist(), u.slide_distance, u.slide_speed,
-                           t.min_slide_speed, t.min_slide, u.max_normal_std, hold_end=True,
-                           forgetting_time=u.forgetting_time)
+    return PlaneTaskConfig(start, [0.0, 0.0, approach_speed(scenario)],
+                           (R @ [0.0, 0.0, 1.0]).tolist(), t.settle_time,
+                           (R @ t.slide_direction).tolist(), t.slide_distance, t.slide_speed,
+                           e.min_slide_speed, e.min_slide, e.max_normal_std, hold_end=True,
+                           forgetting_time=e.forgetting_time)
 
 
 def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
-    """The plane estimator from an estimator section and the plane task,
+    """The plane estimator from a `!BfgsPlane` estimator and the plane task,
     started from the normal opposite the approach."""
     e, t = estimator, config
     return PlaneImpedanceEstimator(
@@ -236,7 +238,7 @@ class PlaneTask:
     With `assumed_normal` (a unit 3-vector) the controller and the slide
     reference work in that fixed frame instead of the estimated one, the
     paper's axis-aligned assumption, and the paper's per-axis estimator
-    (the scenario's estimator section) runs beside the plane estimator on
+    (the plane estimator's fit as a `!BfgsCumulative`) runs beside it on
     the same signals, its stiffness logged as "axis_stiffness"."""
 
     frame = "plane"
@@ -292,7 +294,8 @@ class PlaneTask:
             frame = builder.AddNamedSystem("assumed_normal", ConstantVectorSource(
                 np.asarray(self.assumed_normal, float))).get_output_port()
             axis_estimator = builder.AddNamedSystem(
-                "axis_estimator", make_estimator(self.scenario.estimator, loop.offset))
+                "axis_estimator", make_estimator(
+                    as_variant(self.scenario.estimator, BfgsCumulative), loop.offset))
             for name, port in measured.items():
                 builder.Connect(port, axis_estimator.GetInputPort(name))
             builder.Connect(loop.desired_force.get_output_port(),
@@ -362,7 +365,8 @@ class PlaneTask:
 
 
 def make_task(scenario, station):
-    """The scenario's task on `station`: the plane task with the point
-    mass's tilted_plane.enabled or the UR10's ur10.plane_loop, else the
-    paper's per-axis task."""
-    return PlaneTask(scenario, station) if plane_task(scenario) else AxisTask(scenario, station)
+    """The scenario's task on `station`: the plane task for a
+    `!PressAndSlide`, else the paper's per-axis task."""
+    if isinstance(scenario.task, PressAndSlide):
+        return PlaneTask(scenario, station)
+    return AxisTask(scenario, station)

@@ -26,7 +26,7 @@ from pydrake.systems.primitives import ConstantVectorSource
 from diagrams.controllers import approach_speed
 from diagrams.force_sensor import scenario_force_sensor
 from diagrams.hydroelastic_law import PointContactLaw, ball_press_law, face_side, press_law
-from diagrams.scenario import MODEL_FILE_SUFFIXES
+from diagrams.scenario import MODEL_FILE_SUFFIXES, PressAndSlide
 from diagrams.surfaces import surface_rotation
 from models import model_file, offline_parser
 from systems.contact_force_on_body import ContactForceOnBody
@@ -110,7 +110,7 @@ def solve_start_configuration(plant, instance, tool_frame, p_WT, q_seed=Q_DOWN,
             plant.world_frame(), plant.world_frame())
         q = q + damped_pseudoinverse_solve(J, error, 1e-3)
     raise ReachError(
-        f"ur10.surface_position: the tool cannot reach {np.round(p_WT, 4).tolist()} "
+        f"environment.surface_position: the tool cannot reach {np.round(p_WT, 4).tolist()} "
         f"(residual {np.linalg.norm(error):.3g}); keep the surface within about 1.2 m of "
         "the base and below the shoulder")
 
@@ -234,22 +234,22 @@ class Ur10Station(Diagram):
     """The UR10 (models/ur10.sdf) with the tool (models/tool.sdf: wrist
     sensor and probe) against the scenario's environment model, in a
     MultibodyPlant with hydroelastic contact, with the robot's sensors and
-    servo, built from a UR10 scenario (its ur10, controller and sensor
+    servo, built from a UR10 scenario (its station, environment, task, controller and sensor
     sections): "plant" and "scene_graph"; "wrist_force" (TaredWristForce:
     the wrist's force on the probe, tared, in the task frame A);
     "force_sensor" (the thresholded sensor on that force); "tool_state"
     (ToolFrameState: the tip's [p, p'] in A); and the servo: "speedl"
     (SpeedlDifferentialIK: the speed command to joint setpoints every
     controller period), "gravity_compensation" and the plant's joint PD
-    (ur10.joint_stiffness, joint_damping). With a Meshcat, also its
+    (station.joint_stiffness, joint_damping). With a Meshcat, also its
     visualizer and contact visualizer.
 
-    The environment's "surface" frame is welded at ur10.surface_position,
-    turned by ur10.surface_rpy_deg about that point, and the arm starts with
+    The environment's "surface" frame is welded at environment.surface_position,
+    turned by environment.rpy_deg about that point, and the arm starts with
     the tool turned by the same rotation, so that the probe's flat face is
-    parallel to the surface; with ur10.probe_tip "ball" the tool is
+    parallel to the surface; with station.probe_tip "ball" the tool is
     models/tool_ball.sdf and starts vertical (the ball's force follows the
-    surface's normal). ur10.surface_friction, when set, becomes both the
+    surface's normal). environment.friction, when set, becomes both the
     environment's and the probe's Coulomb friction (so the contact's).
 
     .. pydrake_system::
@@ -272,7 +272,7 @@ class Ur10Station(Diagram):
       velocity_command (3): the tool's speed in A (speedl's), sampled every
         controller period one plant step after the period starts (the
         computation's latency); its z component only, all three with
-        ur10.plane_loop (SpeedlSampler's translational mode).
+        a `!PressAndSlide` task (SpeedlSampler's translational mode).
     Output ports:
       measured_state (6): the tip's [p, p'] in A.
       measured_force (3), contact (1): the thresholded sensor's reading and
@@ -303,7 +303,7 @@ class Ur10Station(Diagram):
     vanishes), "capacity"; and "law": the force law's shape, E, A, the
     face's side, depth, H (box) or R (sphere), the press depth x_F, the
     tangent stiffness there and the tangent law's surface depth; with a
-    turned surface or ur10.plane_loop also "normal", the surface's unit
+    turned surface or a `!PressAndSlide` task also "normal", the surface's unit
     normal in world, out of it, at the surface point); probe (the probe
     body); camera_target (world point to frame: the surface under the tip);
     cylinder_axis (a cylinder environment's axis in world, (point, unit
@@ -320,7 +320,8 @@ class Ur10Station(Diagram):
 
     def __init__(self, scenario, meshcat=None):
         Diagram.__init__(self)
-        u, cc = scenario.ur10, scenario.controller
+        u, m, cc = scenario.station, scenario.environment, scenario.controller
+        plane = isinstance(scenario.task, PressAndSlide)
         if not cc.period > 0:
             raise ValueError("controller.period: must be > 0 on the UR10 (its control "
                              "period)")
@@ -332,19 +333,19 @@ class Ur10Station(Diagram):
         arm = add_model(parser, model_file("ur10"), "models/ur10.sdf")
         tool_name = "tool" if u.probe_tip == "flat" else "tool_ball"
         tool = add_model(parser, model_file(tool_name), f"models/{tool_name}.sdf")
-        env = add_model(parser, environment_file(u.environment_model),
-                        "ur10.environment_model")
+        env = add_model(parser, environment_file(m.model),
+                        "environment.model")
         if not plant.HasFrameNamed("surface", env):
-            raise ModelFileError(f"ur10.environment_model: {u.environment_model} has no "
+            raise ModelFileError(f"environment.model: {m.model} has no "
                                  "frame named 'surface' (the top of its compliant body)")
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", arm))
         plant.WeldFrames(plant.GetFrameByName("flange", arm),
                          plant.GetFrameByName("sensor_frame", tool))
-        # The surface frame turned by ur10.surface_rpy_deg about the surface point.
-        tilted = any(a != 0 for a in u.surface_rpy_deg)
-        R_WS = surface_rotation(u) if tilted else None
-        X_WS = RigidTransform(R_WS, np.asarray(u.surface_position, float)) if tilted \
-            else RigidTransform(np.asarray(u.surface_position, float))
+        # The surface frame turned by environment.rpy_deg about the surface point.
+        tilted = any(a != 0 for a in m.rpy_deg)
+        R_WS = surface_rotation(m) if tilted else None
+        X_WS = RigidTransform(R_WS, np.asarray(m.surface_position, float)) if tilted \
+            else RigidTransform(np.asarray(m.surface_position, float))
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("surface", env), X_WS)
         # (GetJointActuatorIndices(instance) is empty before Finalize: filter all.)
         arm_actuators = [i for i in plant.GetJointActuatorIndices()
@@ -357,25 +358,25 @@ class Ur10Station(Diagram):
         if u.probe_face_side > 0:
             set_probe_face_side(plant, scene_graph, probe, u.probe_face_side)
         (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
-        if (u.environment_modulus > 0 or u.environment_stiffness > 0) and not \
+        if (m.modulus > 0 or m.stiffness > 0) and not \
                 scene_graph.model_inspector().GetProximityProperties(env_id).HasProperty(
                     "hydroelastic", "compliance_type"):
             raise ModelFileError(
-                f"ur10.environment_{'modulus' if u.environment_modulus > 0 else 'stiffness'}"
-                f": must be 0 with {u.environment_model}, a point contact (no hydroelastic "
+                f"environment.{'modulus' if m.modulus > 0 else 'stiffness'}"
+                f": must be 0 with {m.model}, a point contact (no hydroelastic "
                 "modulus)")
-        if u.environment_modulus > 0:
-            set_hydroelastic_modulus(plant, scene_graph, env_body, u.environment_modulus)
-        elif u.environment_stiffness > 0:  # (validation excludes both)
+        if m.modulus > 0:
+            set_hydroelastic_modulus(plant, scene_graph, env_body, m.modulus)
+        elif m.stiffness > 0:  # (validation excludes both)
             set_environment_stiffness(plant, scene_graph, env_body, probe,
-                                      u.environment_stiffness, cc.desired_force[2])
-        if u.surface_friction > 0:
+                                      m.stiffness, cc.desired_force[2])
+        if m.friction > 0:
             for body in (env_body, probe):
-                set_coulomb_friction(plant, scene_graph, body, u.surface_friction)
+                set_coulomb_friction(plant, scene_graph, body, m.friction)
         plant.Finalize()
 
         tip = plant.GetFrameByName("tip", tool)
-        surface = np.asarray(u.surface_position, float)
+        surface = np.asarray(m.surface_position, float)
         # The probe's flat face parallel to the surface (a rigid face meeting it
         # at an angle would touch on its rim, and Drake's hydroelastic force on a
         # rigid face is along the face's own normal, not the surface's); a ball
@@ -397,7 +398,7 @@ class Ur10Station(Diagram):
         if not cc.desired_force[2] <= limit:
             raise ForceCapacityError(
                 f"controller.desired_force[2]: must be at most {limit:.4g} N, half the "
-                f"{u.environment_model} model's capacity of {truth['capacity']:.4g} N (at "
+                f"{m.model} model's capacity of {truth['capacity']:.4g} N (at "
                 f"{1e3 * truth['law'].depth:.3g} mm deep; pressed harder the probe goes "
                 f"through) (got {cc.desired_force[2]!r})")
         # The schedule's gains before an estimate, and the guarded approach,
@@ -407,7 +408,7 @@ class Ur10Station(Diagram):
                 truth["tangent"] > cc.max_expected_stiffness * (1.0 + 1e-9):
             raise StiffnessLimitError(
                 f"controller.max_expected_stiffness: must be at least the "
-                f"{u.environment_model} model's k = {truth['tangent']:.4g} N/m "
+                f"{m.model} model's k = {truth['tangent']:.4g} N/m "
                 f"(got {cc.max_expected_stiffness!r})")
 
         wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
@@ -429,7 +430,7 @@ class Ur10Station(Diagram):
         # samplers' period starts (the computation's latency).
         speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
             plant, arm, tip, R_AW, q0, period=cc.period, offset=u.time_step,
-            hold_gain=u.hold_gain, qdot0=qdot0, translational=u.plane_loop))
+            hold_gain=u.hold_gain, qdot0=qdot0, translational=plane))
         gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
             plant, arm, q0, cc.period))
         builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
@@ -471,7 +472,7 @@ class Ur10Station(Diagram):
                       "law": {**law.truth_fields(),
                               **{key: truth[key] for key in (
                                   "press_depth", "tangent", "tangent_surface_depth")}}}
-        if tilted or u.plane_loop:  # the surface's unit normal (world, out of it)
+        if tilted or plane:  # the surface's unit normal (world, out of it)
             self.truth["normal"] = X_WS.rotation().matrix()[:, 2].tolist()
         self.probe = probe
         self.camera_target = surface.tolist()
