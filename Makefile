@@ -1,7 +1,8 @@
 # Two commands do all the set-up on a fresh machine (Python 3.10+ with pip, venv and its headers,
 # gcc and g++):
-#   make demo   runs the main job (the UR10 pressing the aluminium plate,
-#               results and replay.html in out/ur10_aluminium_plate)
+#   make demo   runs the main job (the UR10 pressing the aluminium plate with
+#               the estimate-scheduled force gains, results and replay.html
+#               in out/ur10_aluminium_plate_scheduled)
 #   make test   runs the test suite
 # Also: make paper (the paper's two simulations), make docs (every results
 # page in docs/ but the comparison and the campaigns; about 20 min on 2
@@ -30,10 +31,12 @@ $(STAMP): pyproject.toml setup.py $(wildcard systems/_native/*.c systems/_native
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(PY) scripts/simulate.py ur10_aluminium_plate --out out/ur10_aluminium_plate
+	$(PY) scripts/simulate.py ur10_aluminium_plate_scheduled --out out/ur10_aluminium_plate_scheduled
 
+# Simulation 1 with the paper's fixed gains overshoots (verdict overshoot,
+# exit 4: README, "Scenarios"); that exit is its expected one here.
 paper: $(STAMP)
-	$(PY) scripts/simulate.py paper_sim1 --out out/paper_sim1
+	$(PY) scripts/simulate.py paper_sim1 --out out/paper_sim1 || [ $$? -eq 4 ]
 	$(PY) scripts/simulate.py paper_sim2 --out out/paper_sim2
 
 docs: $(STAMP)

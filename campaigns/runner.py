@@ -48,7 +48,7 @@ from pydrake.common.yaml import yaml_dump
 
 from campaigns.provenance import code_version, describe_commit  # noqa: F401 (public here)
 from diagrams.results import summarize as summarize_run
-from diagrams.run import SimulationError, simulate
+from diagrams.run import SimulationError, catch_interrupts, simulate
 from diagrams.scenario import Scenario, ScenarioError, load_scenario
 from diagrams.schema import SchemaError, parse
 
@@ -234,10 +234,17 @@ def run_trial(seed: int, base: str | None = None, base_text: str | None = None,
         record["params"] = c.draw(seed)
         scenario = trial_scenario(seed, base, base_text, c)
         try:
-            station, logs, wall = simulate(scenario, progress=None)
+            with catch_interrupts() as interrupts:
+                station, logs, wall = simulate(scenario, progress=None, interrupts=interrupts)
         except SimulationError as e:  # the run's verdict, kept with the crash
             record["verdict"] = e.verdict
-            raise
+            if e.signum is None:
+                raise
+            # Ended by a signal: recorded as such, and run again on resume.
+            record.update({"status": "interrupted", "success": False, "nan": False,
+                           "error": one_line_error(e),
+                           "wall_time_s": time.perf_counter() - started})
+            return record
         summary = summarize_run(scenario, f"sweep_{seed}", logs, wall, station.axes, station.truth)
         errors, limits, nan_signals, reasons = c.evaluate(summary, logs, scenario,
                                                           record["params"])
@@ -488,9 +495,11 @@ def _run_local(workers, fn, jobs, finished, crashed):
     # spawn: a fresh interpreter per worker (pydrake is not fork-safe).
     with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as ex:
         futures = {ex.submit(fn, *args): key for key, args in jobs.items()}
+        handled = set()
         try:
             for fut in as_completed(futures):
                 key = futures[fut]
+                handled.add(fut)
                 try:
                     result = fut.result()
                 except BrokenProcessPool:
@@ -502,6 +511,16 @@ def _run_local(workers, fn, jobs, finished, crashed):
         except BaseException:
             for fut in futures:
                 fut.cancel()
+            # The jobs already running end at their next chunk (a terminal's
+            # Ctrl-C reaches the workers too) and are kept as they return.
+            for fut, key in futures.items():
+                if fut in handled or fut.cancelled():
+                    continue
+                try:
+                    result = fut.result()
+                except Exception:  # noqa: BLE001 - a job lost with its worker
+                    continue
+                finished(key, result)
             raise
 
 
@@ -608,7 +627,8 @@ def _sweep(trials, seed, out, workers, scheduler, client, base, base_text, progr
     records, pending = {}, []
     for i in range(trials):
         r = read_trial(out, i)
-        if r is not None and r.get("seed") == trial_seed(seed, i):
+        if r is not None and r.get("seed") == trial_seed(seed, i) and \
+                r.get("status") != "interrupted":
             records[i] = r
         else:
             pending.append(i)
@@ -624,7 +644,7 @@ def _sweep(trials, seed, out, workers, scheduler, client, base, base_text, progr
         record["index"] = i
         write_json_atomic(trial_path(out, i), record)
         records[i] = record
-        ran += 1
+        ran += record["status"] != "interrupted"
         counts = count_records(records.values())
         _progress_line(len(records), trials, counts, record, progress)
 
@@ -659,7 +679,7 @@ def _progress_line(done, total, counts, record, stream):
     if stream is None:
         return
     status = record["status"]
-    if status == "crash":
+    if status in ("crash", "interrupted"):
         detail = record.get("error", "")
     else:
         e = record["errors"]
@@ -678,9 +698,13 @@ def _progress_line(done, total, counts, record, stream):
 
 
 def count_records(records: Iterable[Mapping]) -> dict[str, int]:
-    """{done, succeeded, failed, crashes} over trial records."""
-    c = {"done": 0, "succeeded": 0, "failed": 0, "crashes": 0}
+    """{done, succeeded, failed, crashes, interrupted} over trial records (an
+    interrupted trial is not done: a resume runs it again)."""
+    c = {"done": 0, "succeeded": 0, "failed": 0, "crashes": 0, "interrupted": 0}
     for r in records:
+        if r["status"] == "interrupted":
+            c["interrupted"] += 1
+            continue
         c["done"] += 1
         if r["status"] == "crash":
             c["crashes"] += 1
@@ -724,6 +748,8 @@ def summarize(records: list[dict], seed: int, trials: int, base: str, base_text:
     previous: the summary an earlier invocation of the same campaign wrote
     (its wall time is carried into campaign_wall_time_s)."""
     c = get_campaign(campaign)
+    interrupted = [r for r in records if r["status"] == "interrupted"]
+    records = [r for r in records if r["status"] != "interrupted"]  # to run again
     counts = count_records(records)
     errors = {}
     for key in ERROR_KEYS:
@@ -741,6 +767,7 @@ def summarize(records: list[dict], seed: int, trials: int, base: str, base_text:
         "succeeded": counts["succeeded"],
         "failed": counts["failed"],
         "crashes": counts["crashes"],
+        "interrupted": [r["seed"] for r in interrupted],
         "nan_count": sum(1 for r in records if r.get("nan")),
         "verdicts": count_verdicts(records),
         "success_rate": counts["succeeded"] / trials if trials else None,

@@ -37,6 +37,34 @@ def _finite(values, where=None):
     return np.where(shown, values, np.nan), bool(bad.any())
 
 
+# The most points a line of a figure draws: a panel is a few hundred pixels
+# wide, so a long series is drawn as its envelope (envelope).
+LINE_POINTS = 2000
+
+
+def envelope(x, y, points: int | None = None):
+    """(x, y) cut to about `points` samples (default LINE_POINTS) by
+    keeping, of each run of consecutive samples, its smallest and its
+    largest value in their order, and the first and last samples: a line
+    through them covers every sample's value, peaks included (a run of NaN
+    stays a gap). Series of at most `points` samples are returned as they
+    are."""
+    points = LINE_POINTS if points is None else points
+    x, y = np.asarray(x), np.asarray(y, float)
+    n = len(y)
+    if n <= points:
+        return x, y
+    m = -(-2 * n // points)  # samples a run
+    k = n // m
+    runs = y[:k * m].reshape(k, m)
+    missing = np.isnan(runs)
+    lo = np.argmin(np.where(missing, np.inf, runs), axis=1)
+    hi = np.argmax(np.where(missing, -np.inf, runs), axis=1)
+    keep = np.unique(np.concatenate([[0, n - 1], np.arange(k) * m + lo,
+                                     np.arange(k) * m + hi, np.arange(k * m, n)]))
+    return x[keep], y[keep]
+
+
 def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
             world_down_axes: Sequence[str] = ()) -> dict[str, "matplotlib.figure.Figure"]:
     """{file name: matplotlib Figure} of write_figures, drawn but not saved."""
@@ -82,7 +110,7 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
     def plot(ax, x, y, *args, where=None, **kw):
         """y where `where` holds; a note on the axes when a sample is not finite."""
         y, clipped = _finite(y, where)
-        ax.plot(x, y, *args, **kw)
+        ax.plot(*envelope(x, y), *args, **kw)
         if clipped and ax not in noted:
             ax.text(0.01, 0.02, "non-finite samples (NaN readings, divergence) not drawn",
                     transform=ax.transAxes, fontsize=7, color="r")
@@ -106,8 +134,12 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
             for handle, label in zip(*ax.get_legend_handles_labels()):
                 entries.setdefault(label, handle)
         if entries:
-            fig.legend(entries.values(), entries.keys(), loc="outside lower center",
-                       ncols=min(len(entries), 2 if n == 1 else 8), fontsize=8)
+            ncols = min(len(entries), 2 if n == 1 else 8)
+            fig.legend(entries.values(), entries.keys(), loc="lower center", ncols=ncols,
+                       fontsize=8, frameon=False)
+            # Below the panels: the last row's axis label, then the legend's rows.
+            rows = -(-len(entries) // ncols)
+            fig.subplots_adjust(bottom=(0.62 + 0.19 * rows) / fig.get_figheight())
 
     def mark_stop(ax, zoomed=False):
         """The protective stop's time (in a zoomed panel, if within its window)."""
@@ -117,9 +149,19 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
                        label=f"protective stop ({stop['limit']})")
 
     def new(rows, title):
-        fig, axes = plt.subplots(rows, n, figsize=(FIGURE_COLUMN_WIDTH * n + 0.6,
-                                                   FIGURE_ROW_HEIGHT * rows + 0.9),
-                                 squeeze=False, layout="constrained")
+        # Fixed margins (inches) rather than a layout engine, whose text
+        # measurements would double the cost of drawing: room for the
+        # wrapped title above, each panel's title, tick and axis labels
+        # between the panels, and the legend below.
+        width = FIGURE_COLUMN_WIDTH * n + 0.6
+        top, bottom, left, right, gap_h, gap_w = 0.65, 0.8, 0.85, 0.2, 0.7, 0.85
+        height = FIGURE_ROW_HEIGHT * rows + 0.9 + (0.5 if n == 1 else 0.25)
+        panel_h = (height - top - bottom - (rows - 1) * gap_h) / rows
+        panel_w = (width - left - right - (n - 1) * gap_w) / n
+        fig, axes = plt.subplots(rows, n, figsize=(width, height), squeeze=False)
+        fig.subplots_adjust(left=left / width, right=1 - right / width, top=1 - top / height,
+                            bottom=bottom / height, hspace=gap_h / panel_h,
+                            wspace=gap_w / panel_w)
         _fit_title(fig, f"{summary['scenario']}: {title}")
         return fig, axes
 

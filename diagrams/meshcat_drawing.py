@@ -17,8 +17,8 @@ from pydrake.multibody.tree import BodyIndex
 # at most (characters), the verdicts' colours (others: red) and its style
 # (smaller in a small window).
 REASON_CHARS = 160
-VERDICT_COLOURS = {"settled": "#1a7f37", "not_settled": "#9a6700", "bounced": "#9a6700",
-                   "no_contact": "#9a6700"}
+VERDICT_COLOURS = {"settled": "#1a7f37", "not_settled": "#9a6700", "overshoot": "#9a6700",
+                   "bounced": "#9a6700", "no_contact": "#9a6700", "interrupted": "#57606a"}
 OVERLAY_STYLE = """
   #replay-summary {
     position: fixed; bottom: 8px; left: 8px; z-index: 1000; max-width: 300px;

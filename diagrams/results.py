@@ -11,10 +11,12 @@ import warnings
 import numpy as np
 from pydrake.systems.framework import Context
 
+from diagrams.controllers import approach_speed, guarded_approach_speeds, schedule_model
 from diagrams.estimators import NAMES
 from diagrams.loop import ESTIMATE_LAYOUT, ClosedLoop
-from diagrams.scenario import AXES
+from diagrams.scenario import AXES, PointMass, Straight
 from diagrams.tasks import angle_deg, first_contact
+from systems import gain_schedule as gs
 from systems.protective_stop import LIMITS
 
 # Tolerances of convergence_time_s (also the core tests' tolerances).
@@ -43,6 +45,8 @@ VERDICTS = {
     "not_settled": 4,  # the run completed, the force did not settle
     "bounced": 4,  # the true contact lost after the first contact
     "no_contact": 4,  # the sensor never read a force above beta
+    "overshoot": 4,  # the true task force peaked above verdict.max_overshoot
+    "interrupted": 130,  # SIGINT or SIGTERM ended the run (exit 128 + the signal)
     "protective_stop": 3,  # a safety limit tripped and ended the run
     "diverged": 1,  # the loop's signals left every physical range
     "solver_failure": 1,  # Drake's Simulator stopped (the contact solver)
@@ -110,7 +114,7 @@ def contact_counts(scenario, logs, detection):
     return losses, drops, chatter
 
 
-def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
+def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, truth=None):
     """(verdict, verdict_reason): how the run ended, one of VERDICTS, and a
     sentence with the numbers, in the task's frame (its direction `names`).
     `detection` is the index of the first contact sample (None: none),
@@ -120,7 +124,10 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
     settled run's reading along the loop's directions (task_force_measured:
     the estimated normal on a plane) averages within FORCE_BAND of F_d over
     the last SETTLE_WINDOW and every sample stays within the band plus
-    NOISE_SIGMAS of the sensor's noise."""
+    NOISE_SIGMAS of the sensor's noise. A run whose true task force peaked
+    above F_d by more than verdict.max_overshoot is "overshoot" whatever its
+    end (overshoot_reason: `truth`, the task's truth, gives the impact
+    bound's k)."""
     chatter = chatter or [0] * len(losses)
     if failure is not None:
         return failure
@@ -136,17 +143,21 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
     if detection is None:
         return "no_contact", (
             f"the sensor never read a force above beta = {scenario.sensor.threshold:g} N "
-            f"in {t[-1]:.4g} s")
+            f"in {t[-1]:.4g} s" + guard_note(scenario, logs, names))
     if any(losses):
         return "bounced", "the true contact was lost after the first contact (" + ", ".join(
             f"{n} times along {a}" for n, a in zip(losses, names) if n) + ")"
     chatter_note = "" if not any(chatter) else (
         f" (at first touch the reading fell back under beta {sum(chatter)} times before it "
         f"exceeded {ESTABLISHED:g} beta)")
+    over = overshoot_reason(scenario, logs, names, detection, truth)
+    if over is not None:
+        return "overshoot", over
     if t[-1] - t[detection] < SETTLE_WINDOW:
         return "not_settled", (
             f"contact began at t = {t[detection]:.4g} s, less than {SETTLE_WINDOW:g} s "
-            f"before the end at {t[-1]:.4g} s: too late to judge the force")
+            f"before the end at {t[-1]:.4g} s: too late to judge the force"
+            + guard_note(scenario, logs, names, detection))
     # Judged on the measured force, as a robot would judge it: the loop
     # regulates what its sensor reads, and no controller can remove the
     # sensor's own bias (the true force's offset is reported beside it).
@@ -190,6 +201,144 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None):
         f"{100 * FORCE_BAND:g} % of F_d (worst {names[worst]}: "
         f"{mean_error[worst]:.3g} N, {pct(mean_error, worst)}) and stayed within the band "
         f"plus the sensor's noise, no contact loss{chatter_note}; {true_note}")
+
+
+def overshoots(logs, fd, detection) -> list[float]:
+    """Per task direction, the true task force's largest peak above F_d
+    from the first contact on, a fraction of F_d (0 where F_d is 0)."""
+    f = logs["task_force"]
+    out = []
+    for i in range(f.shape[1]):
+        after = f[detection:, i] if detection is not None else np.zeros(1)
+        with np.errstate(over="ignore"):  # a diverged run's overshoot is inf (null in JSON)
+            out.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i] else 0.0)
+    return out
+
+
+def contact_speed(logs, detection) -> np.ndarray:
+    """The task position's rate (m/s) over the logged step before the last
+    sample that read no contact, per direction: the speed at which the
+    surface was met (from the first reading on the force branch moves
+    the probe)."""
+    p, t = logs["task_position"], logs["time"]
+    if detection is None or detection < 2:
+        return np.zeros(p.shape[1])
+    i = detection - 1
+    return (p[i] - p[i - 1]) / (t[i] - t[i - 1])
+
+
+def impact_bound(scenario, k, speed) -> float:
+    """beta + k v (T + latency): the largest force at the first sample
+    that reads contact (systems/gain_schedule.py impact_force_bound), T the
+    slower of the sensor's and the loop's periods."""
+    period, _, latency, _ = schedule_model(scenario)
+    return gs.impact_force_bound(scenario.sensor.threshold, k, speed,
+                                 max(period, scenario.sensor.period), latency * period)
+
+
+def overshoot_reason(scenario, logs, names, detection, truth=None) -> str | None:
+    """The overshoot verdict's sentence, or None when every direction's
+    peak is within verdict.max_overshoot: the peak, the impact bound at
+    the contact speed and the remedy (the guarded approach where the bound
+    alone passes the accepted peak, else the estimate schedule)."""
+    fd = desired_force(scenario, names)
+    over = overshoots(logs, fd, detection)
+    accepted = scenario.verdict.max_overshoot
+    bad = [i for i, x in enumerate(over) if not x <= accepted]
+    if not bad:
+        return None
+    i = max(bad, key=lambda j: over[j] if math.isfinite(over[j]) else math.inf)
+    f = logs["task_force"][detection:, i]
+    peak_at = logs["time"][detection + int(np.argmax(f))]
+    k = (np.asarray(truth["k"], float)[i] if truth is not None
+         else float(np.max(logs["task_stiffness"][:, i])))
+    v = abs(float(contact_speed(logs, detection)[i]))
+    bound = impact_bound(scenario, k, v)
+    c = scenario.controller
+    if bound > (1.0 + accepted) * fd[i]:
+        remedy = ("the impact alone passes the accepted peak: approach slower"
+                  + ("" if c.guarded_approach else
+                     " (controller.guarded_approach: true limits the approach speed to "
+                     f"{1e3 * guarded_approach_speeds(scenario)[2 if len(names) == 1 else i]:.3g}"
+                     " mm/s)"))
+    elif c.gain_schedule == "paper":
+        remedy = ("the impact bound is within it, so the loop's gains overshoot: "
+                  "controller.gain_schedule: estimate sets them from the estimate")
+    else:
+        remedy = "the impact bound is within it, so the loop's gains overshoot"
+    return (f"the true force along {names[i]} peaked at {float(np.max(f)):.4g} N at t = "
+            f"{peak_at:.4g} s, {100 * over[i]:.3g} % over F_d = {fd[i]:g} N, beyond the "
+            f"accepted {100 * accepted:g} % (verdict.max_overshoot); the impact bound "
+            f"beta + k v (T + latency) at the contact speed {1e3 * v:.3g} mm/s is "
+            f"{bound:.4g} N; {remedy}")
+
+
+def guard_note(scenario, logs, names, detection=None) -> str:
+    """What a run with the guarded approach adds to a no_contact or late
+    not_settled reason: the speed the guard allowed, the distance travelled
+    to the end (or to the contact) and, with verdict.max_surface_distance,
+    the duration that distance needs at that speed."""
+    c = scenario.controller
+    if not c.guarded_approach:
+        return ""
+    speed = guarded_speed(scenario)
+    p, t = logs["task_position"], logs["time"]
+    end = len(t) - 1 if detection is None else detection
+    travelled = float(np.linalg.norm(p[end] - p[0]))
+    note = (f"; the guarded approach allowed {1e3 * speed:.3g} mm/s and the tool travelled "
+            f"{1e3 * travelled:.3g} mm in {t[end] - t[0]:.3g} s")
+    needed = approach_duration(scenario)
+    if needed is not None:
+        note += (f"; to cover verdict.max_surface_distance = "
+                 f"{1e3 * scenario.verdict.max_surface_distance:g} mm and judge the force it "
+                 f"needs simulation_duration >= {needed:.3g} s")
+    else:
+        note += ("; set verdict.max_surface_distance to be told the duration it needs")
+    return note
+
+
+def guard_line(scenario, name) -> str:
+    """What a run with the guarded approach says when it starts: the speed
+    the guard allows, and with verdict.max_surface_distance the duration the
+    farthest surface needs."""
+    line = f"{name}: the guarded approach moves at {1e3 * guarded_speed(scenario):.3g} mm/s"
+    needed = approach_duration(scenario)
+    if needed is not None:
+        line += (f"; the farthest surface (verdict.max_surface_distance) needs "
+                 f"simulation_duration >= {needed:.3g} s"
+                 + (f", more than this run's {scenario.simulation_duration:g} s"
+                    if needed > scenario.simulation_duration else ""))
+    return line
+
+
+def guarded_speed(scenario) -> float:
+    """The approach speed the guarded approach allows (m/s): the UR10's
+    approach speed, or on the point mass the slowest axis's limit among
+    those that press."""
+    if not isinstance(scenario.station, PointMass):
+        return approach_speed(scenario)
+    speeds = [v for v, f in zip(guarded_approach_speeds(scenario),
+                                scenario.controller.desired_force) if f > 0]
+    return min(speeds) if speeds else math.inf
+
+
+def approach_duration(scenario) -> float | None:
+    """With verdict.max_surface_distance stated, the simulated time a run
+    needs to reach the farthest surface at its approach speed (guarded or
+    not) and hold the force for the verdict's last SETTLE_WINDOW plus one
+    more second to settle; None where the distance is not stated or the
+    approach's speed is not one number (a point mass trajectory without the
+    guard)."""
+    distance = scenario.verdict.max_surface_distance
+    if not distance > 0:
+        return None
+    if scenario.controller.guarded_approach:
+        speed = guarded_speed(scenario)
+    elif isinstance(scenario.station, PointMass):
+        return None
+    else:
+        speed = approach_speed(scenario)
+    return distance / speed + SETTLE_WINDOW + 1.0
 
 
 def _estimated(names) -> str:
@@ -265,20 +414,17 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=AXES,
     k, b, pe = (logs[key] for key in ("task_stiffness", "task_damping",
                                       "task_surface_position"))
     has = logs["task_has_estimate"] > 0.5
-    conv, overshoot, settle = [], [], []
+    conv, settle = [], []
+    overshoot = overshoots(logs, fd, det)
     for i in range(len(names)):
         ok = (has[:, i] & (np.abs(k[:, i] - k_true[i]) <= K_TOLERANCE * k_true[i])
               & (np.abs(b[:, i] - b_true[i]) <= max(B_TOLERANCE * b_true[i], B_FLOOR))
               & (np.abs(pe[:, i] - pe_true[i]) <= PE_TOLERANCE))
         conv.append(_first_time_after_which(t, ok))
-        after = f_true[det:, i] if det is not None else np.zeros(1)
-        with np.errstate(over="ignore"):  # a diverged run's overshoot is inf (null in JSON)
-            overshoot.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i]
-                             else 0.0)
         band = np.abs(f_true[:, i] - fd[i]) <= FORCE_BAND * abs(fd[i])
         settle.append(_first_time_after_which(t, band) if det is not None else None)
     losses, drops, chatter = contact_counts(scenario, logs, det)
-    verdict, reason = judge(scenario, logs, names, det, losses, failure, chatter)
+    verdict, reason = judge(scenario, logs, names, det, losses, failure, chatter, truth)
     tripped, when, limit, value = logs["protective_stop"]
     stop = None
     if tripped > 0.5:
@@ -327,7 +473,8 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=AXES,
         if has.any() else k_true.tolist(),
         "tolerances": {"k_relative": K_TOLERANCE, "b_relative": B_TOLERANCE,
                        "b_absolute_floor": B_FLOOR, "p_e_m": PE_TOLERANCE,
-                       "force_band_relative": FORCE_BAND},
+                       "force_band_relative": FORCE_BAND,
+                       "max_overshoot": scenario.verdict.max_overshoot},
     }
     if names == ["n"]:
         summary["estimate"]["normal"] = logs["estimated_normal"][-1].tolist()
@@ -404,10 +551,14 @@ def report_lines(summary: dict, name: str, out_dir=None) -> list[str]:
     the estimates beside the truth and the task force, in the task's frame."""
     est, truth, axes = summary["estimate"], summary["truth"], ", ".join(summary["axes"])
     along = " along the true normal n" if summary["axes"] == ["n"] else ""
+    timing = summary.get("timing", {})
+    times = (f"; results written in {timing['write_s']:.2f} s, the process took "
+             f"{timing['process_s']:.2f} s" if timing.get("write_s") else
+             f"; the process took {timing['process_s']:.2f} s" if timing else "")
     lines = [
         f"{name}: {summary['sim_time_s']:.2f} s simulated in {summary['wall_time_s']:.2f} s "
-        f"({summary['realtime_factor']:.1f}x real time), estimator {summary['estimator']} "
-        f"({summary['estimator_mode']})",
+        f"({summary['realtime_factor']:.1f}x real time){times}",
+        f"  estimator {summary['estimator']} ({summary['estimator_mode']})",
         f"  detection at t = {_fmt(summary['detection_time_s'][:1])} s, "
         f"p = {_fmt(summary['detection_position'], 1e3)} mm (along {axes}; "
         + ("the depth along the true normal, into the surface)" if axes == "n"

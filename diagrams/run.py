@@ -1,11 +1,14 @@
 """One run of a scenario: build, simulate with progress, report."""
 
+import contextlib
 import dataclasses
 import json
 import math
 import os
 import re
+import signal
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -15,12 +18,14 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.figures import write_figures
 from diagrams.loop import ClosedLoop, build_closed_loop
-from diagrams.meshcat_drawing import draw_plane_estimate, frame_tool_and_surface, start_meshcat
-from diagrams.results import collect_logs, plane_measures, summarize
+from diagrams.meshcat_drawing import (draw_plane_estimate, frame_tool_and_surface, replay_html,
+                                     start_meshcat)
+from diagrams.results import VERDICTS, collect_logs, plane_measures, summarize
 from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, SurfaceModel, Ur10, validate
 
-__all__ = ["SimulationError", "build_station", "run", "scenario_name", "simulate",
-           "start_meshcat", "write_scenario"]
+__all__ = ["Interrupts", "OutDirError", "SimulationError", "build_station", "catch_interrupts",
+           "check_out_dir", "run", "scenario_name", "simulate", "start_meshcat",
+           "write_scenario"]
 
 
 def _progress(fraction, started, stream):
@@ -47,15 +52,85 @@ def build_station(scenario: Scenario, meshcat=None) -> ClosedLoop:
 
 class SimulationError(RuntimeError):
     """The run could not go on: Drake's Simulator stopped (the contact solver
-    did not converge: verdict "solver_failure") or the loop diverged (a
+    did not converge: verdict "solver_failure"), the loop diverged (a
     non-finite or absurd state, or an arithmetic error on the way: verdict
-    "diverged"). Holds what was simulated up to then: station, logs,
-    wall_time_s, time_s, verdict."""
+    "diverged"), or a signal ended it (SIGINT or SIGTERM: verdict
+    "interrupted", `signum` the signal). Holds what was simulated up to
+    then: station, logs, wall_time_s, time_s, verdict."""
 
-    def __init__(self, message, station, logs, wall_time_s, time_s, verdict):
+    def __init__(self, message, station, logs, wall_time_s, time_s, verdict, signum=None):
         super().__init__(message)
         self.station, self.logs = station, logs
         self.wall_time_s, self.time_s, self.verdict = wall_time_s, time_s, verdict
+        self.signum = signum
+
+    @property
+    def exit_code(self) -> int:
+        """scripts/simulate.py's exit code: the verdict's, or for a signal the
+        shell's 128 + its number (130 for SIGINT, 143 for SIGTERM)."""
+        return 128 + self.signum if self.signum is not None else VERDICTS[self.verdict]
+
+
+class OutDirError(ValueError):
+    """--out cannot hold the results: one line naming the path and why."""
+
+
+def check_out_dir(out_dir: str | os.PathLike) -> Path:
+    """Make sure out_dir is (or can be made) a writable directory before
+    anything is simulated: creates it, writes and removes a probe file;
+    raises OutDirError (one line) when it is a file, under a file, or not
+    writable."""
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise OutDirError(f"--out: {out} exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / f".write_probe_{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as e:
+        raise OutDirError(f"--out: cannot write results to {out}: "
+                          f"{e.strerror or type(e).__name__}") from None
+    return out
+
+
+class Interrupts:
+    """SIGINT and SIGTERM as a request to end the simulation at its next
+    chunk: `signum` is the first signal caught (None until one is); a
+    second one raises KeyboardInterrupt at once."""
+
+    def __init__(self):
+        self.signum = None
+
+    def handle(self, signum, frame):
+        if self.signum is not None:
+            raise KeyboardInterrupt
+        self.signum = signum
+
+    @property
+    def name(self) -> str | None:
+        return None if self.signum is None else signal.Signals(self.signum).name
+
+
+@contextlib.contextmanager
+def catch_interrupts():
+    """Within the block, SIGINT and SIGTERM set the yielded Interrupts'
+    signum instead of stopping the process (in the main thread only, where
+    Python takes signals; elsewhere nothing is installed; a signal the
+    process ignores stays ignored); the previous handlers come back after
+    it."""
+    interrupts = Interrupts()
+    if threading.current_thread() is not threading.main_thread():
+        yield interrupts
+        return
+    # A signal the process ignores (SIGINT in a shell's background job) stays ignored.
+    previous = {s: signal.signal(s, interrupts.handle) for s in (signal.SIGINT, signal.SIGTERM)
+                if signal.getsignal(s) is not signal.SIG_IGN}
+    try:
+        yield interrupts
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 # A loop signal this large (m, m/s, N) has left every physical meaning.
@@ -76,7 +151,7 @@ def _divergence(station, context, nan_readings):
 
 
 def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
-             closed: ClosedLoop | None = None):
+             closed: ClosedLoop | None = None, interrupts: Interrupts | None = None):
     """Build and simulate (or simulate `closed`, a closed loop of the
     scenario built otherwise: diagrams.loop.assemble); returns (station,
     logs, wall_time_s), station the ClosedLoop.
@@ -84,7 +159,9 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
     run is shown live, and with record also recorded for playback. The run
     ends early when the protective stop trips (logs["protective_stop"] says
     so). If the Simulator stops or the loop diverges (checked after every
-    chunk), raises SimulationError (one line) with the logs so far. A
+    chunk), raises SimulationError (one line) with the logs so far; so
+    does a signal that `interrupts` (catch_interrupts) caught, at the end
+    of the chunk it came in (verdict "interrupted"). A
     plane-task recording also draws the estimated normal and tangent plane
     at the tool (diagrams.meshcat_drawing.draw_plane_estimate)."""
     station = closed or build_station(scenario, meshcat=meshcat)
@@ -100,13 +177,14 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
     nan_readings = sc.dropout_mode == "nan" and sc.dropout_probability > 0
     context = simulator.get_context()
 
-    def stopped(verdict, reason):
+    def stopped(verdict, reason, signum=None):
         if progress is not None:
             progress.write("\n")
         t = context.get_time()
         return SimulationError(
             f"the simulation stopped at t = {t:.6g} s of {end:g} s: {reason}", station,
-            collect_logs(station, context), time.perf_counter() - started, t, verdict)
+            collect_logs(station, context), time.perf_counter() - started, t, verdict,
+            signum)
 
     with np.errstate(over="ignore", invalid="ignore"):  # a divergence is reported below
         try:
@@ -116,6 +194,9 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
                 diverged = _divergence(station, context, nan_readings)
                 if diverged is not None:
                     raise stopped("diverged", f"the loop diverged ({diverged}).")
+                if interrupts is not None and interrupts.signum is not None:
+                    raise stopped("interrupted", f"{interrupts.name} interrupted it.",
+                                  interrupts.signum)
                 if progress is not None:
                     _progress(n / chunks, started, progress)
                 if status.reason() == status.ReturnReason.kReachedTerminationCondition:
@@ -146,7 +227,8 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
 
 def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike | None = None,
         progress=sys.stderr, meshcat=None, source: str | None = None,
-        scenario_text: str | None = None) -> dict:
+        scenario_text: str | None = None, interrupts: Interrupts | None = None,
+        process_started: float | None = None) -> dict:
     """Simulate a scenario and return its summary, whose `verdict` says how
     the run ended; with out_dir, also write summary.json, log.npz,
     scenario.yaml (the resolved scenario, every field: `scripts/simulate.py
@@ -154,9 +236,13 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
     a 3-D station replay.html, a self-contained Meshcat recording. `source`
     (the scenario's name or file, default `name`) and `scenario_text` (its
     overrides) are recorded in the summary. With a Meshcat the run is also
-    shown live. A run that the Simulator stops or that diverges raises
-    SimulationError after writing what ran (its summary has the verdict and
-    the failure)."""
+    shown live. A run that the Simulator stops, that diverges or that a
+    signal caught by `interrupts` ends raises SimulationError after writing
+    what ran (its summary has the verdict and the failure). The summary's
+    "timing" holds the simulation's wall time, the results' writing time and
+    the process's time up to the summary's writing (from `process_started`,
+    a time.perf_counter() reading; default the call of run)."""
+    process_started = time.perf_counter() if process_started is None else process_started
     validate(scenario)  # a Scenario built in Python gets the same checks as a file
     origin = {"source": name if source is None else source, "scenario_text": scenario_text}
     record = out_dir is not None and isinstance(scenario.station, Ur10)
@@ -164,19 +250,34 @@ def run(scenario: Scenario, name: str = "scenario", out_dir: str | os.PathLike |
         meshcat = start_meshcat()
     try:
         station, logs, wall = simulate(scenario, progress=progress, meshcat=meshcat,
-                                       record=record)
+                                       record=record, interrupts=interrupts)
     except SimulationError as e:
-        if out_dir is not None:  # keep what was simulated
-            summary = _summarize(scenario, name, e.station, e.logs, e.wall_time_s,
-                                 failure=(e.verdict, str(e)), **origin)
-            summary["sim_time_s"] = e.time_s
-            summary["failure"] = str(e)
-            _write(out_dir, scenario, e.logs, summary, e.station, None)
+        summary = _summarize(scenario, name, e.station, e.logs, e.wall_time_s,
+                             failure=(e.verdict, str(e)), **origin)
+        summary["sim_time_s"] = e.time_s
+        summary["realtime_factor"] = e.time_s / e.wall_time_s if e.wall_time_s > 0 else None
+        summary["failure"] = str(e)
+        if e.signum is not None:
+            summary["interrupted_by"] = signal.Signals(e.signum).name
+        e.summary = summary
+        _finish(out_dir, scenario, e.logs, summary, e.station, None, process_started)
         raise
     summary = _summarize(scenario, name, station, logs, wall, **origin)
-    if out_dir is not None:
-        _write(out_dir, scenario, logs, summary, station, meshcat if record else None)
+    _finish(out_dir, scenario, logs, summary, station, meshcat if record else None,
+            process_started)
     return summary
+
+
+def _finish(out_dir, scenario, logs, summary, station, meshcat, process_started):
+    """The summary's timing, and with out_dir the results written there."""
+    written = time.perf_counter()
+    summary["timing"] = {"simulation_s": summary["wall_time_s"], "write_s": 0.0,
+                         "process_s": written - process_started}
+    if out_dir is not None:
+        _write(out_dir, scenario, logs, summary, station, meshcat,
+               lambda: summary["timing"].update(
+                   write_s=time.perf_counter() - written,
+                   process_s=time.perf_counter() - process_started))
 
 
 def _summarize(scenario, name, closed, logs, wall, **kw):
@@ -234,9 +335,10 @@ def scenario_name(scenario: str) -> str:
     return os.path.splitext(os.path.basename(scenario))[0]
 
 
-def _write(out_dir, scenario, logs, summary, station, meshcat):
+def _write(out_dir, scenario, logs, summary, station, meshcat, before_summary=None):
     """scenario.yaml, log.npz, the figures, replay.html (with a recording
-    Meshcat) and summary.json in out_dir."""
+    Meshcat) and summary.json in out_dir (before_summary() called just
+    before it is written)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     write_scenario(out / "scenario.yaml", scenario, summary["scenario"],
@@ -255,8 +357,10 @@ def _write(out_dir, scenario, logs, summary, station, meshcat):
         summary["figures"] = []
     if meshcat is not None:
         frame_tool_and_surface(meshcat, station.station)
-        (out / "replay.html").write_text(meshcat.StaticHtml())
+        (out / "replay.html").write_text(replay_html(meshcat, summary))
         summary["replay"] = "replay.html"
+    if before_summary is not None:
+        before_summary()
     with open(out / "summary.json", "w") as f:
         json.dump(_finite_or_null(summary), f, indent=2, allow_nan=False)
 

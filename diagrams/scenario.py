@@ -58,6 +58,11 @@ def _as_scenario_error(call, *args):
         raise ScenarioError(str(e)) from None
 
 CONTACT_SWITCHES = ("flag", "hold")
+# The largest force overshoot a run is accepted with, a fraction of F_d: a
+# second-order force loop designed at a damping ratio of 0.6 peaks
+# exp(-pi 0.6 / 0.8) = 9.5 % over a step, so 10 % accepts a well-damped
+# design and refuses the paper's fixed gains' 13-40 % (docs/design.md).
+DEFAULT_MAX_OVERSHOOT = 0.1
 ENVIRONMENT_MODELS = ("aluminium_plate", "balloon", "balloon_box", "compliant_cylinder")
 PROBE_TIPS = ("flat", "ball")  # models/tool.sdf, models/tool_ball.sdf
 MODEL_FILE_SUFFIXES = (".sdf", ".urdf", ".xml")  # a SurfaceModel's model as a file
@@ -506,6 +511,20 @@ class SafetyConfig:
 
 
 @dc.dataclass
+class VerdictConfig:
+    """What the run's verdict accepts (diagrams/results.py judge) beyond
+    the settled force band, and what the run is told to expect."""
+    max_overshoot: float = field(
+        DEFAULT_MAX_OVERSHOOT, "the largest peak of the true task force above F_d, a "
+        "fraction of F_d, that a run may have; a larger one is the verdict overshoot "
+        "(docs/design.md, \"How a run is judged\")", "", Allowed(0.0, 100.0))
+    max_surface_distance: float = field(
+        0.0, "the farthest the surface may lie from the start along the approach; 0: not "
+        "stated. With it the run says, when it starts and in a no_contact reason, how long "
+        "the approach takes at its (guarded) speed", "m", Allowed(0.0, 10.0))
+
+
+@dc.dataclass
 class Scenario:
     """Everything one run needs; diagrams/scenarios.yaml has examples."""
     simulation_duration: float = field(3.0, "simulated time", "s",
@@ -526,6 +545,7 @@ class Scenario:
                                  "fields; every one shares the estimator ports")
     controller: ControllerConfig = dc.field(default_factory=ControllerConfig)
     safety: SafetyConfig = dc.field(default_factory=SafetyConfig)
+    verdict: VerdictConfig = dc.field(default_factory=VerdictConfig)
 
 
 def is_plane_task(s: Scenario) -> bool:

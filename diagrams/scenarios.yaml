@@ -183,6 +183,14 @@ ur10_balloon_linear:
   environment:
     model: balloon_box
 
+# The plate with the estimate-scheduled force branch (docs/controller.md):
+# k_p2 and the semi-active damping set from the estimated (k, b), so the
+# press settles without the paper's fixed gains' overshoot (make demo).
+ur10_aluminium_plate_scheduled:
+  base: ur10_aluminium_plate
+  controller:
+    gain_schedule: estimate
+
 # The plate under Drake's lagged approximation: Hunt-Crossley contact,
 # F = k x (1 + d x'), which the Kelvin-Voigt estimators do not model (a
 # model-mismatch case; its truth b is the effective d F_d at the press).

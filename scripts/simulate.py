@@ -12,26 +12,38 @@ With --graphviz, writes the closed loop's diagram (GetGraphvizString) to
 FILE and does not simulate.
 
 The last line printed is the run's verdict. Exit codes: 0 settled; 4 the run
-completed but did not settle (not_settled, bounced, no_contact); 3 protective
-stop; 1 diverged or solver failure (what ran is kept in --out); 2 bad input.
+completed but did not settle (not_settled, overshoot, bounced, no_contact); 3
+protective stop; 1 diverged or solver failure (what ran is kept in --out); 2
+bad input, found before the simulation starts; 130 (SIGINT, Ctrl-C) or 143
+(SIGTERM) interrupted: the simulation ends at its next chunk and what ran is
+kept in --out (verdict interrupted).
 """
 
-import argparse
-import os
-import sys
-import tempfile
+import time
+
+STARTED = time.perf_counter()  # the process's time is counted from here
+
+import argparse, os, sys, tempfile  # noqa: E401,E402
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.results import VERDICTS, report_lines  # noqa: E402
-from diagrams.run import (SimulationError, build_station, run, scenario_name,  # noqa: E402
-                          start_meshcat)
+from diagrams.results import VERDICTS, guard_line, report_lines  # noqa: E402
+from diagrams.run import (OutDirError, SimulationError, build_station,  # noqa: E402
+                          catch_interrupts, check_out_dir, run, scenario_name, start_meshcat)
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
 from diagrams.scenario import ScenarioError, Ur10, load_scenario, scenario_names  # noqa: E402
 from diagrams.schema import tag  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:  # before the simulation, or a second Ctrl-C
+        print("\ninterrupted", file=sys.stderr)
+        return 130
+
+
+def _main(argv):
     parser = argparse.ArgumentParser(
         description="Simulate a contact scenario (named scenarios: "
                     + ", ".join(scenario_names()) + ").")
@@ -58,6 +70,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     name = scenario_name(args.scenario)
+    if args.out is not None and args.graphviz is None:
+        try:
+            check_out_dir(args.out)
+        except OutDirError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
     if args.graphviz is not None:
         try:
             dot = build_station(scenario).diagram.GetGraphvizString()
@@ -90,18 +108,22 @@ def main(argv: list[str] | None = None) -> int:
                       "is shown live but not recorded", file=sys.stderr)
         meshcat = start_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
+    if scenario.controller.guarded_approach:
+        print(guard_line(scenario, name), flush=True)
     try:
-        summary = run(scenario, name=name, out_dir=args.out,
-                      progress=None if args.no_progress else sys.stderr, meshcat=meshcat,
-                      source=args.scenario, scenario_text=args.scenario_text)
+        with catch_interrupts() as interrupts:
+            summary = run(scenario, name=name, out_dir=args.out,
+                          progress=None if args.no_progress else sys.stderr, meshcat=meshcat,
+                          source=args.scenario, scenario_text=args.scenario_text,
+                          interrupts=interrupts, process_started=STARTED)
     except OSError as e:
         print(f"error: cannot write results to {args.out}: {e.strerror}", file=sys.stderr)
         return 1
     except SimulationError as e:
         kept = f"; what ran is in {args.out}" if args.out else ""
-        print(f"error: {str(e).rstrip('.')}{kept}", file=sys.stderr)
+        print(f"{'' if e.signum else 'error: '}{str(e).rstrip('.')}{kept}", file=sys.stderr)
         print(f"verdict: {e.verdict}")
-        return VERDICTS[e.verdict]
+        return e.exit_code
     except (ReachError, ModelFileError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -113,8 +135,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _wait_for_enter(meshcat) -> None:
-    """Keep Meshcat serving until Enter, end of input or Ctrl-C on a
-    terminal; without a terminal on stdin, return at once."""
+    """Keep Meshcat serving until Enter, end of input or Ctrl-C on a terminal."""
     if not (sys.stdin is not None and sys.stdin.isatty()):
         print("Meshcat: stdin is not a terminal; not waiting", file=sys.stderr)
         return

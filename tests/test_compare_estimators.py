@@ -56,8 +56,9 @@ def test_small_configuration_end_to_end(small):
     assert runs[("bfgs_paper_literal", "0", 0)]["convergence_after_detection_s"] == [None] * 3
     cost = [r for r in records if r["task"]["kind"] == "cost"]
     assert all(r["median_us"] > 0 and r["updates"] > 10 for r in cost)
-    # Every run has its verdict (1.1 s leave too little contact to judge the force).
-    assert {r["verdict"] for r in runs.values()} <= {"not_settled", "bounced"}
+    # Every run has its verdict (1.1 s leave too little contact to judge the
+    # force; the paper's gains overshoot first, where an estimate lets them).
+    assert {r["verdict"] for r in runs.values()} <= {"not_settled", "overshoot", "bounced"}
     rows = comparison.aggregate(records)
     assert sum(rows[("paper_sim1", "rls", "sigma")]["verdicts"].values()) == 2
 

@@ -95,6 +95,10 @@ def test_paper_literal_mode_runs_and_misses_the_truth():
 
 
 def test_both_simulations_settle(sim1, sim2):
-    assert sim1[0]["verdict"] == "settled", sim1[0]["verdict_reason"]
+    # Sim 1's force settles; the paper's fixed gains overshoot on x and y
+    # (docs/design.md), which its verdict names.
+    assert sim1[0]["verdict"] == "overshoot", sim1[0]["verdict_reason"]
+    assert "so the loop's gains overshoot" in sim1[0]["verdict_reason"]
+    assert all(t is not None for t in sim1[0]["force_settling_time_s"])
     assert sim2["verdict"] == "settled", sim2["verdict_reason"]
     assert sim1[0]["protective_stop"] is None and sim2["protective_stop"] is None

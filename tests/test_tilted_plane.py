@@ -217,8 +217,14 @@ def test_a_run_of_the_scenario_is_judged_along_the_estimated_normal():
     from diagrams.run import run
     # The last second begins after the slide's start (its first 3 % transient).
     text = (SHORT % "pitch: 25.0").replace("simulation_duration: 1.6", "simulation_duration: 2.0")
-    summary = run(load_scenario("point_mass_tilted_plane", text), "point_mass_tilted_plane",
-                  progress=None)
+    scenario = load_scenario("point_mass_tilted_plane", text)
+    summary = run(scenario, "point_mass_tilted_plane", progress=None)
+    # The paper's fixed gains overshoot at first contact, named first...
+    assert summary["verdict"] == "overshoot", summary["verdict_reason"]
+    assert "so the loop's gains overshoot" in summary["verdict_reason"]
+    # ... and with the overshoot accepted the run is judged on its force.
+    scenario.verdict.max_overshoot = 1.0
+    summary = run(scenario, "point_mass_tilted_plane", progress=None)
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert "along the estimated normal" in summary["verdict_reason"]
     plane = summary["tilted_plane"]

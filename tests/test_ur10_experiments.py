@@ -232,7 +232,10 @@ def test_meshcat_prompt_ends_quietly_at_end_of_input(tmp_path):
 
 
 def test_both_experiments_settle(plate, balloon):
-    assert plate[0]["verdict"] == "settled", plate[0]["verdict_reason"]
+    # The plate's force settles; with the paper's fixed gains it peaks 19 %
+    # over F_d first, which its verdict names.
+    assert plate[0]["verdict"] == "overshoot", plate[0]["verdict_reason"]
+    assert plate[0]["force_settling_time_s"][0] is not None
     # The balloon's force settles; its verdict counts the flag's drops
     # around beta just after detection (above).
     assert balloon[0]["force_settling_time_s"][0] is not None

@@ -123,7 +123,10 @@ def test_speedl_executes_all_three_translations_only_when_asked():
 def tilted_run(tmp_path_factory):
     """A short ur10_tilted_plate run (15 deg, mu 0.3): a 30 mm slide."""
     out = tmp_path_factory.mktemp("ur10_tilted_plate")
-    s = load_scenario(NAME, "{simulation_duration: 3.0, task: {slide_distance: 0.03}}")
+    # The paper's fixed gains' first-contact overshoot (13 %) accepted: what
+    # these judge is the force along the normal over the slide and at the end.
+    s = load_scenario(NAME, "{simulation_duration: 3.0, task: {slide_distance: 0.03}, "
+                            "verdict: {max_overshoot: 0.5}}")
     summary = run(s, NAME, out_dir=out, progress=None)
     return s, summary, json.loads((out / "summary.json").read_text()), \
         dict(np.load(out / "log.npz")), out

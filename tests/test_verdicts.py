@@ -111,10 +111,11 @@ def test_first_touch_chatter_is_no_bounce(plate):
 
 
 def test_every_verdict_has_an_exit_code():
-    assert set(VERDICTS) == {"settled", "not_settled", "bounced", "no_contact",
-                             "protective_stop", "diverged", "solver_failure"}
+    assert set(VERDICTS) == {"settled", "not_settled", "overshoot", "bounced", "no_contact",
+                             "protective_stop", "diverged", "solver_failure", "interrupted"}
     assert VERDICTS["settled"] == 0 and VERDICTS["protective_stop"] == 3
-    assert {VERDICTS[v] for v in ("not_settled", "bounced", "no_contact")} == {4}
+    assert {VERDICTS[v] for v in ("not_settled", "overshoot", "bounced", "no_contact")} == {4}
+    assert VERDICTS["interrupted"] == 130  # SIGINT's; SIGTERM's 143 (SimulationError.exit_code)
     assert {VERDICTS[v] for v in ("diverged", "solver_failure")} == {1}
 
 
@@ -180,7 +181,9 @@ def test_the_monitor_passes_nan_readings_and_quiet_signals():
 # -- every verdict through the CLI -------------------------------------------------
 
 @pytest.mark.parametrize("text, verdict, code, reason", [
-    ("{simulation_duration: 2.1}", "settled", 0, "averaged within 2 % of F_d"),
+    ("{simulation_duration: 2.1, controller: {gain_schedule: estimate}}", "settled", 0,
+     "averaged within 2 % of F_d"),
+    ("{simulation_duration: 2.1}", "overshoot", 4, "40.4 % over F_d = 20 N"),
     ("{task: {approach: {polynomial: [[0.0], [0.0], [0.0]]}}, simulation_duration: 0.5}",
      "no_contact", 4, "never read a force above beta = 5 N"),
     ("{environment: {stiffness: [2.0e5, 2.0e5, 2.0e5]}, simulation_duration: 1.5, "
