@@ -28,7 +28,11 @@ estimator section (its z0 and period, and for bfgs its named fields, e.g.
 the UR10's force_noise_std; on the point mass every estimator but the
 cumulative BFGS samples every WINDOWED_PERIOD), the peers at their defaults, and nothing
 retuned per noise level (telling sim 1's windowed BFGS the noise,
-force_noise_std = 0.15 N, holds its z axis at the prior). Hunt-Crossley on
+force_noise_std = 0.15 N, holds its z axis at the prior). Every estimator
+keeps the scenario's estimator.lowpass_cutoff_hz (the UR10 scenarios' 50
+Hz, the sensor's low-pass): the BFGS variants filter their regressors
+themselves, the peers behind the same filter (systems/regressor_lowpass.py),
+so that each is compared on the same data. Hunt-Crossley on
 the point-mass scenarios gets smaller excitation thresholds (its defaults
 hold sim 1's z axis, which settles within a few samples at 50000 N/m, at
 the prior). The EKF keeps the scenario's prior z0 (the paper's): from it
@@ -38,7 +42,10 @@ The offline reference (`offline_fit`) has no closed loop: it fits k, b,
 p_e of F = k (p - p_e) + b p' with scipy.optimize.minimize(method=
 "L-BFGS-B") over the whole contact log (every sample on which the sensor
 reads nonzero on that axis) of the bfgs-windowed run of the same scenario,
-noise level and seed; its record rides in that run's record.
+noise level and seed, its kinematics through the run's regressor low-pass;
+its record rides in that run's record. (On the UR10 the log is not the
+estimator's samples: the pairs the estimator takes lead the logged ones by
+about one plant step, docs/design.md.)
 
 The campaign (`run_comparison`) writes OUT/runs/.../*.json as each task
 finishes, atomically, skips tasks whose record exists for the same task
@@ -73,6 +80,8 @@ from diagrams.scenario import PointMass, Ur10, load_scenario
 from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
                               one_line_error, read_json, run_jobs, write_json_atomic,
                               write_text_atomic)
+from systems.regressor_lowpass import lowpass_series
+from systems.thresholded_force_sensor import lowpass_coefficient
 
 SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon",
              "ur10_balloon_linear", "ur10_aluminium_plate_lagged")
@@ -245,12 +254,19 @@ def run_errors(estimate: Mapping, truth: Mapping) -> dict[str, list]:
                 "p_e_m": [_f(v) for v in np.abs(pe - pet)]}
 
 
-def offline_fit(force: Any, position: Any, velocity: Any, k0: float, b0: float
-                ) -> dict | None:
+def offline_fit(force: Any, position: Any, velocity: Any, k0: float, b0: float,
+                lowpass_alpha: float = 0.0) -> dict | None:
     """Fit F = k (p - p_e) + b p' by L-BFGS-B over every sample where the
     force reads nonzero (and finite). Returns {k, b, p_e, samples, success,
     message, iterations, rms_residual, wall_time_s}, or None with fewer
     than three samples.
+
+    With lowpass_alpha > 0 (the filter's coefficient at the log's period,
+    lowpass_coefficient) position and velocity first pass through the
+    regressor low-pass the online estimators use (lowpass_series, over the
+    whole log: free motion too, every sample whose force, position and
+    velocity are finite), so that a force read through the sensor's
+    low-pass is fitted against the same filter of the kinematics.
 
     Start: the online estimators' prior (k0, b0) and p_e at the first
     contact sample (what they know at detection). Variables: k, b and
@@ -264,6 +280,9 @@ def offline_fit(force: Any, position: Any, velocity: Any, k0: float, b0: float
     at a cost independent of the log's length (sim 2 logs 150000 samples)."""
     from scipy.optimize import minimize
     f, p, v = (np.asarray(a, float) for a in (force, position, velocity))
+    if lowpass_alpha > 0.0:
+        finite = np.isfinite(f) & np.isfinite(p) & np.isfinite(v)
+        p, v = (lowpass_series(a, lowpass_alpha, finite) for a in (p, v))
     use = (f != 0.0) & np.isfinite(f) & np.isfinite(p) & np.isfinite(v)
     f, p, v = f[use], p[use], v[use]
     if len(f) < 3:
@@ -300,13 +319,16 @@ def offline_fit(force: Any, position: Any, velocity: Any, k0: float, b0: float
 
 
 def offline_reference(logs: Mapping, axes: Iterable[int], scenario: Any) -> dict:
-    """offline_fit on each task axis of a run's log."""
+    """offline_fit on each task axis of a run's log, its kinematics through
+    the run's estimator's regressor low-pass (estimator.lowpass_cutoff_hz,
+    at the log's period) when it has one."""
     fits = []
     n = logs["state"].shape[1] // 2
+    alpha = lowpass_coefficient(scenario.estimator.lowpass_cutoff_hz, scenario.log_period)
     for i in axes:
         fits.append(offline_fit(logs["measured_force"][:, i], logs["state"][:, i],
                                 logs["state"][:, n + i], scenario.estimator.z0[0],
-                                scenario.estimator.z0[1]))
+                                scenario.estimator.z0[1], alpha))
     if any(fit is None for fit in fits):
         return {"status": "no contact data", "fits": fits}
     return {"status": "ok", "fits": fits,

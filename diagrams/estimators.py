@@ -1,8 +1,9 @@
 """The estimator system a scenario's `estimator:` variant names, made from
 that variant's own fields.
 
-Every estimator is an ImpedanceEstimatorBase: the same ports, so any of them
-drops in where the paper's estimator stands. Each variant's fields are its
+Every estimator is an ImpedanceEstimatorBase (a peer behind the regressor
+low-pass, a Diagram with its ports): the same ports, so any of them drops in
+where the paper's estimator stands. Each variant's fields are its
 system's keyword arguments (their constructors document them); the plane
 estimator (`!BfgsPlane`) is the plane task's (diagrams/tasks.py)."""
 
@@ -17,6 +18,7 @@ from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
 from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.naive_impedance_estimator import NaiveImpedanceEstimator
+from systems.regressor_lowpass import RegressorLowpassEstimator
 from systems.rls_impedance_estimator import RlsImpedanceEstimator
 
 # Each per-axis variant's system (the BFGS variants: the paper's estimator in
@@ -39,11 +41,25 @@ NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulativ
          Naive: ("naive", None)}
 
 
+# The variants whose system filters its own regressors (lowpass_cutoff_hz is
+# one of its keyword arguments); the others' go through a RegressorLowpass.
+FILTERS_ITSELF = (BfgsWindowed, BfgsCumulative, BfgsPaperLiteral)
+
+
 def make_estimator(config, offset=0.0):
     """The estimator system a per-axis `estimator:` variant describes,
-    sampling at `offset` past multiples of its period."""
+    sampling at `offset` past multiples of its period. A peer's
+    lowpass_cutoff_hz > 0 puts a RegressorLowpass in front of it
+    (RegressorLowpassEstimator: the same filter as the paper's estimator's
+    own, on the same samples)."""
     kwargs = {f.name: getattr(config, f.name) for f in dc.fields(config)}
-    return SYSTEMS[type(config)](offset=offset, **kwargs)
+    if type(config) in FILTERS_ITSELF:
+        return SYSTEMS[type(config)](offset=offset, **kwargs)
+    cutoff_hz = kwargs.pop("lowpass_cutoff_hz")
+    estimator = SYSTEMS[type(config)](offset=offset, **kwargs)
+    if cutoff_hz > 0:
+        return RegressorLowpassEstimator(estimator, cutoff_hz, offset)
+    return estimator
 
 
 def add_estimate_fields(builder, estimator, name="estimate_fields"):

@@ -247,6 +247,12 @@ class _Sampled:
     period: float = field(1e-3, "the sampling period", "s", PERIOD)
     z0: list[float] = field([1000.0, 0.0], "the initial guess [k0, b0]: k0 in (0, 1e8] N/m, "
                             "b0 in [0, 1e6] N s/m", "", CUSTOM, 2)
+    lowpass_cutoff_hz: float = field(0.0, "the first-order low-pass the force reading went "
+                                     "through, if known (the sensor's lowpass_cutoff_hz): "
+                                     "position and velocity pass through the same filter, "
+                                     "the BFGS variants' own, the others' a stage in front "
+                                     "of them (systems/regressor_lowpass.py) (0: off)", "Hz",
+                                     Allowed(0.0, 1e6))
 
 
 @dc.dataclass
@@ -271,10 +277,6 @@ class _Fit(_Bfgs):
                                    NONNEGATIVE)
     max_stiffness_error: float = field(0.05, "hold fits whose k standard error is larger "
                                        "(relative)", "", POSITIVE)
-    lowpass_cutoff_hz: float = field(0.0, "the first-order low-pass the force reading went "
-                                     "through, if known (the sensor's lowpass_cutoff_hz): "
-                                     "position and velocity pass through the same filter "
-                                     "(0: off)", "Hz", Allowed(0.0, 1e6))
 
 
 @dc.dataclass

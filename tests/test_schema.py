@@ -56,9 +56,12 @@ def test_every_field_of_every_variant_is_documented():
                                           (sc.Naive, NaiveImpedanceEstimator)])
 def test_a_peer_variant_carries_its_constructors_defaults(variant, cls):
     """Written once in the constructor and once, with its meaning, in the
-    schema: the two cannot drift apart."""
+    schema: the two cannot drift apart. (lowpass_cutoff_hz is the regressor
+    low-pass's in front of the peer, diagrams/estimators.py, off by default.)"""
     signature = inspect.signature(cls.__init__).parameters
-    names = [f.name for f in dc.fields(variant) if f.name not in ("period", "z0")]
+    assert variant().lowpass_cutoff_hz == 0.0
+    names = [f.name for f in dc.fields(variant)
+             if f.name not in ("period", "z0", "lowpass_cutoff_hz")]
     assert set(names) == set(signature) - {"self", "period", "z0", "offset"}
     for name in names:
         default = signature[name].default
