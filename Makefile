@@ -3,11 +3,12 @@
 #   make demo   runs the main job (the UR10 pressing the aluminium plate,
 #               results and replay.html in out/ur10_aluminium_plate)
 #   make test   runs the test suite
-# Also: make paper (the paper's two simulations), make docs (every results
+# Also: make paper (the paper's two simulations), make tune (the estimators'
+# settings for the comparison, campaigns/peer_tuning.yaml), make docs (every results
 # page in docs/ but the comparison and the campaigns; about 20 min on 2
 # cores, each page states its own time), make benchmark, make compare
 # (the estimator comparison, docs/estimator_comparison.md, and the k error
-# against time on sim 2; about 90 min on 2 cores),
+# against time on sim 2; about two and a half hours on 2 cores),
 # make campaigns (the Monte Carlo campaigns' results pages in docs/; about
 # 7 min on 2 cores).
 PYTHON ?= python3
@@ -18,7 +19,7 @@ STAMP := $(VENV)/.installed
 export DRAKE_ALLOW_NETWORK := meshcat
 export MPLBACKEND := Agg
 
-.PHONY: demo paper docs test benchmark compare campaigns clean
+.PHONY: demo paper docs test benchmark tune compare campaigns clean
 
 # The compiled systems (setup.py) link the installed drake wheel: drake (the
 # version pyproject.toml pins) goes in first, then a build that sees it.
@@ -53,6 +54,11 @@ test: $(STAMP)
 
 benchmark: $(STAMP)
 	$(PY) scripts/benchmark.py
+
+# The estimators' settings, chosen on tuning environments apart from the
+# comparison's scenarios (campaigns/peer_tuning.yaml; about ten minutes on one core).
+tune: $(STAMP)
+	$(PY) scripts/tune_peers.py
 
 compare: $(STAMP)
 	$(PY) scripts/compare_estimators.py --seeds 20 --workers 2

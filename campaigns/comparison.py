@@ -36,7 +36,12 @@ so that each is compared on the same data. Hunt-Crossley on
 the point-mass scenarios gets smaller excitation thresholds (its defaults
 hold sim 1's z axis, which settles within a few samples at 50000 N/m, at
 the prior). The EKF keeps the scenario's prior z0 (the paper's): from it
-the filter is known not to converge; that is reported, not tuned away.
+the filter does not converge on the simulations, whatever its settings
+(docs/design.md, "The EKF's linearisation"); that is reported, not tuned
+away with the truth. The `*_tuned` entries (TUNED) take the settings
+campaigns/tuning.py chose on tuning environments apart from these
+scenarios (campaigns/peer_tuning.yaml, scaled to each scenario's k0 and
+beta); the others are the same estimators at their defaults.
 
 The offline reference (`offline_fit`) has no closed loop: it fits k, b,
 p_e of F = k (p - p_e) + b p' with scipy.optimize.minimize(method=
@@ -73,6 +78,7 @@ from typing import Any, Iterable, Mapping, TextIO
 
 import numpy as np
 
+from campaigns import tuning
 from campaigns.studies.benchmarks import estimator_update_cost
 from diagrams.results import summarize
 from diagrams.run import SimulationError, simulate
@@ -99,15 +105,23 @@ ESTIMATORS = {
     "ekf": ("EKF on [k, b, p_e]", {"_tag": "!Ekf"}),
     "hunt_crossley": ("Hunt-Crossley (windowed, p_e unknown)", {"_tag": "!HuntCrossley"}),
     "naive": ("naive (p_e = detection position)", {"_tag": "!Naive"}),
+    "bfgs_windowed_tuned": ("BFGS windowed, tuned", {"_tag": "!BfgsWindowed"}),
+    "rls_tuned": ("RLS with forgetting, tuned", {"_tag": "!Rls"}),
+    "ekf_tuned": ("EKF on [k, b, p_e], tuned", {"_tag": "!Ekf"}),
+    "hunt_crossley_tuned": ("Hunt-Crossley, tuned", {"_tag": "!HuntCrossley"}),
     "offline_lbfgsb": ("offline L-BFGS-B over the whole log (no loop)", None),
 }
+# The tuned entries: the estimator whose stored tuning (campaigns/tuning.py,
+# campaigns/peer_tuning.yaml) each takes, scaled to the scenario's k0 and beta.
+TUNED = {"bfgs_windowed_tuned": "bfgs_windowed", "rls_tuned": "rls", "ekf_tuned": "ekf",
+         "hunt_crossley_tuned": "hunt_crossley"}
 OFFLINE = "offline_lbfgsb"
 OFFLINE_SOURCE = "bfgs_windowed"  # whose run's log the offline reference fits
 # The point-mass estimators' period, but the cumulative BFGS's (the scenario's).
 WINDOWED_PERIOD = 1e-3
-# The summary's "online / offline" rows: these estimators' median final k
-# error over the offline fit's.
-RATIO_ROWS = ("bfgs_windowed", "bfgs_cumulative")
+# The summary's "online / offline" rows: every online estimator's median
+# final k error over the offline fit's.
+RATIO_ROWS = tuple(e for e in ESTIMATORS if e != OFFLINE)
 
 # Peer parameters per (estimator, station) where the defaults do not suit.
 PEER_PARAMETERS = {
@@ -147,10 +161,18 @@ def sensor_sigma(scenario_name: str) -> list[float]:
     return [PAPER_SIM_SIGMA] * 3
 
 
+@lru_cache(maxsize=None)
+def _tuned(estimator, k0, beta):
+    return tuning.tuned_section(TUNED[estimator], k0, beta)
+
+
 def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
     """The `estimator:` overrides of one entry on one scenario and level."""
     del noise  # no estimator is retuned per noise level (see the module docstring)
     section = dict(ESTIMATORS[estimator][1])
+    if estimator in TUNED:
+        base = _base(scenario_name)
+        section.update(_tuned(estimator, base.estimator.z0[0], base.sensor.threshold))
     if isinstance(_base(scenario_name).station, PointMass) and \
             section["_tag"] != "!BfgsCumulative":
         # The paper scenarios' cumulative BFGS samples every reading (sim 1) or
@@ -158,7 +180,7 @@ def estimator_section(estimator: str, scenario_name: str, noise: str) -> dict:
         # per-update cost at sim 2's 20 us would set its run's length).
         section["period"] = WINDOWED_PERIOD
     section.update(PEER_PARAMETERS.get(
-        (estimator, type(_base(scenario_name).station).__name__), {}))
+        (TUNED.get(estimator, estimator), type(_base(scenario_name).station).__name__), {}))
     return section
 
 
@@ -595,23 +617,28 @@ def _sigma_text(sc):
 
 def summary_markdown(rows: Mapping, config: Mapping, noise: str = "sigma") -> list[str]:
     """The summary: per estimator (rows) and scenario (columns), the final k
-    error in % and p_e error in mm at one noise level, median / p90."""
+    error in % and p_e error in mm at one noise level, median / p90, and
+    each online estimator's median k error over the offline fit's. An
+    estimator run both at its defaults and tuned appears tuned (each
+    scenario's own table has both)."""
     if noise not in config["noise"]:
         return []
+    estimators = [e for e in config["estimators"]
+                  if not any(TUNED[t] == e for t in TUNED if t in config["estimators"])]
     scenarios = [sc for sc in config["scenarios"]
-                 if any((sc, e, noise) in rows for e in config["estimators"])]
+                 if any((sc, e, noise) in rows for e in estimators)]
     lines = [f"## Summary at noise {NOISE_LABELS[noise]}: k error [%] ; p_e error [mm] "
              "(median / p90 over seeds and axes)", "",
              "| estimator | " + " | ".join(f"`{sc}`" for sc in scenarios) + " |",
              "|---|" + "---|" * len(scenarios)]
-    for est in config["estimators"]:
+    for est in estimators:
         cells = []
         for sc in scenarios:
             row = rows.get((sc, est, noise))
             cells.append("-" if row is None else
                          f"{_pair(row['k_relative'], 100, 2)} ; {_pair(row['p_e_m'], 1e3, 2)}")
         lines.append(f"| {ESTIMATORS[est][0]} | " + " | ".join(cells) + " |")
-    for est in (e for e in RATIO_ROWS if e in config["estimators"]):
+    for est in (e for e in RATIO_ROWS if e in estimators):
         if OFFLINE not in config["estimators"]:
             break
         cells = []
@@ -692,11 +719,18 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         "noise level; the peers at their defaults except Hunt-Crossley on the simulations "
         + ", ".join(f"{k} = {v:g}" for k, v in PEER_PARAMETERS[
             ("hunt_crossley", "PointMass")].items())
-        + "; everything else at its default. The EKF starts from the scenario's prior "
+        + "; everything else at its default. Every estimator (the offline fit too) takes "
+        "the scenario's `estimator.lowpass_cutoff_hz` (the UR10's 50 Hz, the sensor's "
+        "low-pass): the BFGS rows filter their own regressors, the peers' pass through the "
+        "same filter (`systems/regressor_lowpass.py`). The *tuned* rows take the settings "
+        "`scripts/tune_peers.py` chose by a grid search on tuning environments apart from "
+        "these scenarios (`campaigns/peer_tuning.yaml`, `campaigns/tuning.py`), scaled to "
+        "each scenario's k0 and beta. The EKF starts from the scenario's prior "
         "z0 (" + ", ".join(f"`{sc}` {_base(sc).estimator.z0}" for sc in config["scenarios"])
-        + "), from which it is known not to converge on the stiff surfaces (far from the "
-        "truth its first linearisations lock onto a wrong (k, p_e) pair); it is reported "
-        "so, not tuned with the truth.", ""]
+        + "), from which it does not converge on the simulations at any setting: its first "
+        "updates are linearised where the neglected term exceeds the force, and the settled "
+        "press then constrains only k (p - p_e) = F_d (docs/design.md, \"The EKF's "
+        "linearisation\"); it is reported so, not tuned with the truth.", ""]
     lines += summary_markdown(rows, config)
     for sc in config["scenarios"]:
         lines += [f"## {sc}", "",

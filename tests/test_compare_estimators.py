@@ -64,8 +64,13 @@ def test_small_configuration_end_to_end(small):
     table = (out / "estimator_comparison.md").read_text()
     assert "## paper_sim1" in table and "What was run" in table
     assert "over 2 seeds" in table and "Wall time:" in table
-    for label, _ in comparison.ESTIMATORS.values():
-        assert table.count(f"| {label} |") == 3, label  # noise 0, sigma and the summary
+    untuned = set(comparison.TUNED.values())
+    for name, (label, _) in comparison.ESTIMATORS.items():
+        # noise 0, sigma and the summary, which shows a tuned peer in place of
+        # its defaults
+        assert table.count(f"| {label} |") == (2 if name in untuned else 3), label
+        if name != comparison.OFFLINE and name not in untuned:
+            assert f"| online / offline, k: {label} |" in table, label
     assert "## Summary at noise σ" in table
     for name in ("comparison_errors.png", "comparison_convergence.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
