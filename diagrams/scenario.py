@@ -331,6 +331,9 @@ class BfgsPlane(_Fit):
                                    "its moments, so that it tracks a turning normal (0: "
                                    "none; else at least 10 periods)", "s",
                                    Allowed(0.0, 100.0))
+    force_bias_std: float = field(0.0, "the reading's bias per axis (the sensor's offset "
+                                  "and bias walk over the contact), counted in the normal's "
+                                  "standard error (0: none)", "N", Allowed(0.0, 10.0))
 
 
 @dc.dataclass

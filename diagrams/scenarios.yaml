@@ -258,6 +258,9 @@ ur10_tilted_plate:
     max_stiffness_error: 0.02
     lowpass_cutoff_hz: 50.0
     max_normal_std: 0.5
+    # The sensor's bias walk (0.1 N/sqrt(s)) from the start to the slide's
+    # middle: it turns the coplanarity rows alike, which no residual shows.
+    force_bias_std: 0.2
   controller:
     kd: [200.0, 200.0, 200.0]
 
@@ -284,3 +287,6 @@ ur10_curved_surface:
     forgetting_time: 0.2
     max_normal_std: 3.0
     min_position_excitation: 3.0e-4
+    # Not counted: the 3 deg gate is set by the ball's law's residuals; a
+    # stated bias delays the acceptance.
+    force_bias_std: 0.0

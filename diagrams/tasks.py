@@ -168,7 +168,7 @@ class PlaneTaskConfig:
     plane estimator's own parameters (min_slide_speed, min_slide in m,
     max_normal_std in deg), and whether the reference holds the slide's end
     point once reached (SurfaceSlideReference's hold_end; the UR10's), and
-    the estimator's forgetting_time (s; 0: none)."""
+    the estimator's forgetting_time (s; 0: none) and force_bias_std (N)."""
     start: list
     approach_velocity: list
     initial_normal: list
@@ -181,6 +181,7 @@ class PlaneTaskConfig:
     max_normal_std: float
     hold_end: bool = False
     forgetting_time: float = 0.0
+    force_bias_std: float = 0.0
 
 
 def plane_task_config(scenario, station) -> PlaneTaskConfig:
@@ -195,13 +196,15 @@ def plane_task_config(scenario, station) -> PlaneTaskConfig:
         return PlaneTaskConfig(start, [0.0, 0.0, -t.approach_speed], [0.0, 0.0, 1.0],
                                t.settle_time, list(t.slide_direction), t.slide_distance,
                                t.slide_speed, e.min_slide_speed, e.min_slide, e.max_normal_std,
-                               forgetting_time=e.forgetting_time)
+                               forgetting_time=e.forgetting_time,
+                               force_bias_std=e.force_bias_std)
     R = station.R_SW
     return PlaneTaskConfig(start, [0.0, 0.0, approach_speed(scenario)],
                            (R @ [0.0, 0.0, 1.0]).tolist(), t.settle_time,
                            (R @ t.slide_direction).tolist(), t.slide_distance, t.slide_speed,
                            e.min_slide_speed, e.min_slide, e.max_normal_std, hold_end=True,
-                           forgetting_time=e.forgetting_time)
+                           forgetting_time=e.forgetting_time,
+                           force_bias_std=e.force_bias_std)
 
 
 def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
@@ -212,7 +215,7 @@ def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
         period=e.period, z0=e.z0, initial_normal=t.initial_normal,
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
         max_normal_std=math.radians(t.max_normal_std), forgetting_time=t.forgetting_time,
-        delta1=e.delta1, delta2=e.delta2,
+        force_bias_std=t.force_bias_std, delta1=e.delta1, delta2=e.delta2,
         epsilon=e.epsilon, max_iterations=e.max_iterations,
         min_position_excitation=e.min_position_excitation,
         min_velocity_excitation=e.min_velocity_excitation,

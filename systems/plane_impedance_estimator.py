@@ -28,6 +28,23 @@ projected on the normal, so a new normal re-projects all the data at once.
 Everything is a function of those moments and of the sum of u u': O(1) per
 sample.
 
+A convex contact approximation (Drake's SAP) adds about mu (k dt + b) s to
+the normal force of a slipping contact (dt the plant's step), s = |v - (n.v) n|
+the slip speed. Once the geometric normal is accepted both fits take s as
+one more regressor, partialled out of the moments (its sums with [F, p, v]),
+and the plane's offset is the law's at s = 0. s is not linear in n: each
+sample's is taken along the normal published when it comes, the impact's
+samples' (the first IMPACT_TIME of contact) along the geometric normal once
+accepted, since along the reading's direction, up to the friction cone off,
+theirs would carry the impact's normal velocity. With forgetting only the
+k, b fit takes s: over the last tau the slip varies only as the slide
+starts or stops, together with the contact points' motion along the slide,
+whose tilt information the plane fit would lose with it. A bias c of the
+reading turns the coplanarity rows alike and does not average out:
+force_bias_std states its size per axis, and surface_normal_std counts the
+tilt it gives (docs/design.md, "The normal's standard error and b on the
+UR10").
+
 With forgetting_time tau > 0 the moments and the sum of u u' are weighted
 exponentially, each sample by lambda^age, lambda = exp(-period / tau), so
 that the fit follows a surface whose normal turns (a curved one) over the
@@ -55,7 +72,18 @@ _N, _MEAN, _M2 = 0, slice(1, 10), slice(10, 91)
 _NU, _CU = 91, slice(92, 101)
 _NORMAL, _NORMAL_STD, _HAS_NORMAL = slice(101, 104), 104, 105
 _ALPHA, _BETA, _FIT = 106, 107, slice(108, 111)
-_PLANE_SIZE = 111
+# The slip speed s = |v - (n.v) n| (n the published normal): the sums of s,
+# s [F, p, v] and s^2; the sum of u v' / (|F| |v|) over the coplanarity rows
+# (3 x 3); the contact samples' count; from _IMPACT on, the [F, p, v] of
+# the impact's samples (the first IMPACT_TIME of contact), whose s waits for
+# the geometric normal.
+_S_SUM, _S_Y, _S_SQ, _W = 111, slice(112, 121), 121, slice(122, 131)
+_COUNT, _IMPACT = 131, 132
+# The impact (s): the normal velocity is large, and s along a normal off by
+# e is off by about e |n.v|, so that along the reading's direction (the
+# normal published until the geometric one, off by up to the friction cone's
+# angle) it would carry the normal velocity.
+IMPACT_TIME = 0.1
 # Gauss-Newton steps of the plane fit per sample (it starts from the last).
 GAUSS_NEWTON_STEPS = 5
 # surface_normal_std before the geometric normal (rad): no bound. The
@@ -140,7 +168,8 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         max_normal_std.
       surface_normal_std (1): the geometric estimate's angular standard error
         (rad, angular_standard_error: the Gauss-Newton covariance of the two
-        tilts); NO_BOUND (pi / 2) until the geometric normal is accepted.
+        tilts, and in quadrature the tilt force_bias_std gives); NO_BOUND
+        (pi / 2) until the geometric normal is accepted.
       has_surface_normal (1): 1.0 once the geometric normal is accepted (when
         alpha < 0, the contact points have spread at least min_slide, RMS,
         in the tangent plane and the standard error is at most
@@ -159,24 +188,30 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
     spread of the contact points needed, and the weight l of the rows;
     max_normal_std (rad); forgetting_time (s): the time constant tau of the
     moments' exponential forgetting (0: none). With it the counts are the
-    weights' sums (at most 1 / (1 - lambda), about tau / period).
+    weights' sums (at most 1 / (1 - lambda), about tau / period);
+    force_bias_std (N, per axis): the reading's bias, which turns every
+    coplanarity row alike, its tilt added to surface_normal_std (0: none).
 
     Discrete state groups: BfgsEstimatorBase's (of which the plane uses the
     inverse Hessian's x entries, the counters, their contact samples' x
     entry holding the moments' count, and the low-pass), and 7, the plane
-    statistics (this module's _PLANE_SIZE entries: the moments of [F, p, v],
+    statistics (_IMPACT + 9 impact_samples entries: the moments of [F, p, v],
     the coplanarity rows, the published normal, its standard error and
-    whether it is accepted, the fit's alpha, beta and normal).
+    whether it is accepted, the fit's alpha, beta and normal, the slip
+    speed's sums and the impact's samples).
     """
 
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
                  min_slide=5e-4, max_normal_std=math.radians(0.2), forgetting_time=0.0,
-                 **bfgs):
+                 force_bias_std=0.0, **bfgs):
         bfgs.pop("mode", None)  # (the cumulative fit, whatever the mode)
         bfgs.pop("window", None)
         super().__init__(period, z0, **bfgs)
         if not forgetting_time >= 0:
             raise ValueError("forgetting_time must be >= 0")
+        if not force_bias_std >= 0:
+            raise ValueError("force_bias_std must be >= 0")
+        self.force_bias_std = float(force_bias_std)
         # Each sample's weight decays by lambda per period (1.0: none).
         self.forgetting = math.exp(-period / forgetting_time) if forgetting_time > 0 else 1.0
         n0 = np.asarray(initial_normal, float)
@@ -186,7 +221,9 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
             raise ValueError("min_slide_speed, min_slide and max_normal_std must be > 0")
         self.min_slide_speed, self.min_slide = float(min_slide_speed), float(min_slide)
         self.max_normal_std = float(max_normal_std)
-        plane = np.zeros(_PLANE_SIZE)
+        # The impact's samples, whose slip speed waits for the geometric normal.
+        self.impact_samples = max(1, math.ceil(IMPACT_TIME / period - 1e-9))
+        plane = np.zeros(_IMPACT + 9 * self.impact_samples)
         plane[_NORMAL] = n0 / np.linalg.norm(n0)
         plane[_NORMAL_STD] = NO_BOUND
         plane[_ALPHA], plane[_BETA] = -1.0 / z0[0], z0[1] / z0[0]
@@ -226,7 +263,27 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         m2 = lam * plane[_M2].reshape(9, 9) + np.outer(dev, y - mean)
         plane[_NU] *= lam
         plane[_CU] *= lam
+        plane[_W] *= lam
         plane[_N], plane[_MEAN], plane[_M2] = n, mean, m2.reshape(-1)
+        # The slip speed's sums, along the published normal (the impact's
+        # samples kept until the geometric normal).
+        plane[_S_SUM] *= lam
+        plane[_S_Y] *= lam
+        plane[_S_SQ] *= lam
+        kept = int(plane[_COUNT])
+        if plane[_HAS_NORMAL] > 0.5 or kept >= self.impact_samples:
+            self._add_slip(plane, y, plane[_NORMAL], 1.0)
+        else:
+            plane[_IMPACT + 9 * kept:_IMPACT + 9 * kept + 9] = y
+        plane[_COUNT] += 1.0
+        # With the geometric normal accepted both fits take s as a regressor
+        # (the plane fit only without forgetting: the module's docstring);
+        # slip: y's regression on s and s's mean, for the offset.
+        slip, m2_plane = None, m2
+        if plane[_HAS_NORMAL] > 0.5:
+            m2, slip = self._partial_slip(plane, n, mean, m2)
+            if self.forgetting == 1.0:
+                m2_plane = m2
         cnt[CONTACT_SAMPLES_X] = n
         p = y[3:6]
         (f0, f1, f2), (v0, v1, v2) = f, x[3:]
@@ -237,16 +294,18 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
             u = np.array([f1 * v2 - f2 * v1, f2 * v0 - f0 * v2, f0 * v1 - f1 * v0]) * scale
             plane[_NU] += 1.0
             plane[_CU] += np.outer(u, u).reshape(-1)
+            plane[_W] += (np.outer(u, x[3:]) * scale).reshape(-1)
         if started[0] == 0.0:
             started[:] = [1.0, 1.0, 1.0]
         has_normal = plane[_HAS_NORMAL] > 0.5
         if not has_normal and np.linalg.norm(mean[:3]) > 0.0:
             plane[_NORMAL] = -mean[:3] / np.linalg.norm(mean[:3])  # the mean reading's
         iterations, _ = self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)
-        self._update_normal(plane, mean, m2)
-        # The plane's offset c = n.p0 and the nearest point of the plane.
+        self._update_normal(plane, mean, m2_plane)
+        # The plane's offset c = n.p0 (the law's at s = 0) and the nearest
+        # point of the plane.
         normal = plane[_NORMAL]
-        offset = -self._surface_depth(normal, mean, est[K_X], est[B_X])
+        offset = -self._surface_depth(normal, mean, est[K_X], est[B_X], slip)
         pe = p - normal * (normal @ p - offset)
         for i in range(3):
             est[PE_X + i] = pe[i]
@@ -263,11 +322,39 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         return True
 
     @staticmethod
-    def _surface_depth(normal, mean, k, b):
-        """Eq. (9) at the means along n: the plane's depth coordinate
-        x_e = x_m - (F_m - b x'_m) / k, with x = -n.p, F_n = -n.F."""
-        return surface_from_force(-(normal @ mean[3:6]), -(normal @ mean[6:]),
-                                  -(normal @ mean[:3]), k, b)
+    def _add_slip(plane, y, normal, weight):
+        """One sample y = [F, p, v]'s slip speed s = |v - (n.v) n| into the
+        slip sums, weighted."""
+        v_n = normal @ y[6:]
+        s = math.sqrt(max(y[6:] @ y[6:] - v_n * v_n, 0.0))
+        plane[_S_SUM] += weight * s
+        plane[_S_Y] += weight * s * y
+        plane[_S_SQ] += weight * s * s
+
+    @staticmethod
+    def _partial_slip(plane, n, mean, m2):
+        """The moments of [F, p, v] with the slip speed s partialled out,
+        M2 - c c' / S_ss (c = sum s (y - mean), S_ss = sum (s - s_mean)^2),
+        and (c / S_ss, s_mean): y's regression on s and s's mean (None
+        while s does not vary: M2 unchanged)."""
+        s_ss = plane[_S_SQ] - plane[_S_SUM] ** 2 / n
+        if not s_ss > 1e-12 * plane[_S_SQ]:
+            return m2, None
+        cross = plane[_S_Y] - plane[_S_SUM] * mean
+        return m2 - np.outer(cross, cross) / s_ss, (cross / s_ss, plane[_S_SUM] / n)
+
+    @staticmethod
+    def _surface_depth(normal, mean, k, b, slip=None):
+        """Eq. (9) at the means along n and zero slip: the plane's depth
+        coordinate x_e = x_m - (F_m - b x'_m - g s_m) / k, with x = -n.p,
+        F_n = -n.F, g the slope of the law's residual F_n - k x - b x' on
+        the slip speed (slip: y's regression d on s and s's mean s_m, from
+        _partial_slip; None: g = 0)."""
+        force = -(normal @ mean[:3])
+        if slip is not None:
+            d, s_m = slip
+            force -= (-(normal @ d[:3]) + k * (normal @ d[3:6]) + b * (normal @ d[6:])) * s_m
+        return surface_from_force(-(normal @ mean[3:6]), -(normal @ mean[6:]), force, k, b)
 
     def _fit_along(self, prm, normal, n, mean, m2, est, h, cnt):
         """The cumulative fit of F_n = k x + b x' + c along `normal` from the
@@ -356,11 +443,33 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         hessian[:2, :2] += weight * basis.T @ rows @ basis
         residual = max(g0 @ m2 @ g0 + weight * fit @ rows @ fit, 0.0)
         std = angular_standard_error(hessian, residual / (count - 4.0))
+        if self.force_bias_std > 0.0 and plane[_NU] > 0.0 and math.isfinite(std):
+            std = math.hypot(std, self.force_bias_std * self._bias_tilt(
+                hessian, weight * basis.T @ plane[_W].reshape(3, 3), fit))
         a = np.hstack([alpha * np.eye(3), np.eye(3), beta * np.eye(3)])
         tangent = np.eye(3) - np.outer(fit, fit)
         spread = np.linalg.eigvalsh(tangent @ (a @ m2 @ a.T) @ tangent)[2] / count
         if plane[_HAS_NORMAL] > 0.5 or (alpha < 0.0 and std <= self.max_normal_std
                                         and spread >= self.min_slide ** 2):
+            if plane[_HAS_NORMAL] < 0.5:  # the impact's slip speeds, along the fit
+                for i in range(min(int(plane[_COUNT]), self.impact_samples)):
+                    self._add_slip(plane, plane[_IMPACT + 9 * i:_IMPACT + 9 * i + 9], fit,
+                                   self.forgetting ** (plane[_COUNT] - 1.0 - i))
             plane[_NORMAL] = fit
             plane[_NORMAL_STD] = std
             plane[_HAS_NORMAL] = 1.0
+
+    @staticmethod
+    def _bias_tilt(hessian, rows_by_velocity, normal):
+        """The RMS angle (rad) by which a bias c of the reading, one unit per
+        axis, turns the fitted normal: a row's residual moves by n.(c x v) /
+        (|F| |v|) = v' [n]x c / (|F| |v|), the tilts' gradient by
+        l^2 B' W [n]x c (rows_by_velocity: l^2 B' W, W the sum of u v' /
+        (|F| |v|), B the tangent basis), the tilts by (H^-1)_tilts times it;
+        sqrt of the sum of the squares of that 2 x 3 map's entries."""
+        x0, x1, x2 = normal
+        cross = np.array([[0.0, -x2, x1], [x2, 0.0, -x0], [-x1, x0, 0.0]])  # [n]x
+        scale = np.sqrt(np.diag(hessian))
+        covariance = np.linalg.inv(hessian / np.outer(scale, scale)) / np.outer(scale, scale)
+        shift = covariance[:2, :2] @ rows_by_velocity @ cross
+        return math.sqrt(float(np.sum(shift * shift)))

@@ -138,6 +138,65 @@ def test_the_estimator_finds_the_normal_k_and_the_plane_from_a_scripted_slide(rp
                        pe - n * np.linalg.norm(FD) / h.out("stiffness")[0])
 
 
+def scripted_plane_run(samples, **parameters):
+    h = EstimatorHarness(PlaneImpedanceEstimator, z0=[1000.0, 0.0], **parameters)
+    for f, p, v, contact in samples:
+        h.step(f, p, v, contact)
+    return h
+
+
+def downhill(n):
+    tangent = np.array([1.0, 0.0, 0.0]) - n * n[0]
+    return tangent / np.linalg.norm(tangent)
+
+
+# A convex contact approximation's normal force per slip speed, mu k (dt +
+# tau) (N s/m): the UR10's plate's in Drake's SAP.
+SLIP_GAIN = 12.7
+
+
+@pytest.mark.parametrize("rpy", [(0, 15, 0), (20, -10, 40)])
+def test_a_normal_force_growing_with_the_slip_speed_biases_neither_the_normal_nor_b(rpy):
+    # Unmodelled, its step at the slide's start reads as a deeper plane
+    # along the slide (0.13 deg of tilt, 32 um of offset), and the approach's
+    # slip (world down onto the tilted plane) as damping (-12 % of b).
+    n = plane_normal(*rpy)
+    samples = [(f - SLIP_GAIN * np.linalg.norm(v - n * (n @ v)) * contact * n, p, v, contact)
+               for f, p, v, contact in scripted_contact(n, downhill(n))]
+    h = scripted_plane_run(samples)
+    assert h.out("has_surface_normal")[0] == 1.0
+    assert angle_deg(h.out("surface_normal"), n) < 0.01
+    assert np.allclose(h.out("stiffness"), K, rtol=1e-3)
+    assert np.allclose(h.out("damping"), B, rtol=0.03)
+    assert abs(n @ h.out("surface_position")) < 1e-6  # the law's plane at zero slip
+
+
+def test_the_readings_stated_bias_is_in_the_normals_standard_error():
+    # A constant bias across the slide turns every coplanarity row alike: the
+    # residuals do not show it, force_bias_std states it.
+    n = plane_normal(0, 15, 0)
+    bias = np.array([0.0, 0.3, 0.0])
+    samples = [(f + bias * contact, p, v, contact)
+               for f, p, v, contact in scripted_contact(n, downhill(n))]
+    gate = math.radians(5.0)
+    unstated = scripted_plane_run(samples, max_normal_std=gate)
+    error = angle_deg(unstated.out("surface_normal"), n)
+    assert error > 10 * math.degrees(unstated.out("surface_normal_std")[0])
+    stated = scripted_plane_run(samples, max_normal_std=gate, force_bias_std=0.3)
+    assert math.degrees(stated.out("surface_normal_std")[0]) == pytest.approx(error, rel=0.05)
+    assert angle_deg(stated.out("surface_normal"), n) == pytest.approx(error)
+    # Unbiased readings: the stated bias alone sets the standard error.
+    clean = scripted_plane_run(scripted_contact(n, downhill(n)), max_normal_std=gate,
+                               force_bias_std=0.3)
+    assert angle_deg(clean.out("surface_normal"), n) < 1e-3
+    assert math.degrees(clean.out("surface_normal_std")[0]) == pytest.approx(error, rel=0.05)
+
+
+def test_a_negative_force_bias_std_is_refused():
+    with pytest.raises(ValueError, match="force_bias_std"):
+        PlaneImpedanceEstimator(period=1e-3, z0=[1000.0, 0.0], force_bias_std=-0.1)
+
+
 def test_a_slide_without_contact_data_changes_nothing():
     h = EstimatorHarness(PlaneImpedanceEstimator, z0=[1000.0, 0.0])
     h.step([0.0, 0.0, 0.0], [0.0, 0.0, 0.01], [0.02, 0.0, 0.0], contact=0.0)
