@@ -344,7 +344,7 @@ def summarize(scenario, name: str, logs: dict, wall_time_s: float, axes=AXES,
 def plane_measures(task, logs, truth) -> dict:
     """A plane task's measures from a run's frame signals: the surface's
     tilt, the final normal's angle to the truth (deg) and its standard error
-    (deg), k's relative error; from the first contact: the contact time,
+    (deg), k's and b's relative errors; from the first contact: the contact time,
     the true normal force's largest relative deviation from F_d over the
     slide (from SLIDE_SETTLE after it starts to its end) and its mean, the
     contact losses along the normal, the distance slid (the slide's
@@ -357,7 +357,9 @@ def plane_measures(task, logs, truth) -> dict:
     out = {"tilt_deg": float(math.degrees(math.acos(min(1.0, n[-1][2])))),
            "normal_error_deg": float(error[-1]),
            "normal_std_deg": float(math.degrees(logs["surface_normal_std"][-1, 0])),
-           "k_error": float(logs["task_stiffness"][-1, 0] / truth["k"][0] - 1.0)}
+           "k_error": float(logs["task_stiffness"][-1, 0] / truth["k"][0] - 1.0),
+           "b_error": float(logs["task_damping"][-1, 0] / truth["b"][0] - 1.0)
+           if truth["b"][0] > 0 else math.nan}
     det = first_contact(logs)
     if det is None:
         return {**out, "contact": False}

@@ -6,6 +6,7 @@ paper's axis-aligned one.
                                        [--figures DIR]
   python scripts/tilted_plane_study.py --ur10 [--tilts 0 10 20 30] [--ur10-figure PNG]
   python scripts/tilted_plane_study.py --curved [--curved-figure PNG]
+  python scripts/tilted_plane_study.py --ur10-honesty [--seeds 10] [--scenario NAME]
 
 Runs `point_mass_tilted_plane` with the plane pitched by each tilt (deg):
 with the controller in the estimated frame (systems/plane_impedance_estimator.py,
@@ -29,6 +30,11 @@ compliant cylinder, the normal under it turning) with the estimator's
 forgetting time at the scenario's and at other values, and prints its table
 (curved_rows); --curved-figure also draws the scenario's run (curved_figure).
 With --doc the page carries that section too.
+
+With --ur10-honesty, runs `ur10_tilted_plate` (or --scenario) over the
+sensor seeds 0 .. --seeds - 1 and prints, per seed and over them, the final
+normal's error against its standard error and k's and b's errors
+(ur10_honesty).
 """
 
 import argparse
@@ -67,6 +73,12 @@ def main(argv=None):
                         f"{', '.join(f'{f:g}' for f in CURVED_FORGETTING)} s: print its table")
     parser.add_argument("--curved-figure", metavar="PNG",
                         help="with --curved, also draw the scenario's run (curved_figure)")
+    parser.add_argument("--ur10-honesty", action="store_true",
+                        help="only the UR10's normal's error against its standard error, "
+                        "and k's and b's errors, over --seeds sensor seeds: print them")
+    parser.add_argument("--scenario", default=UR10_SCENARIO,
+                        help=f"with --ur10-honesty, the UR10 plane scenario (default "
+                        f"{UR10_SCENARIO})")
     parser.add_argument("--figures", default="docs/figures",
                         help="where the page's figures go (with --doc)")
     parser.add_argument("--ur10-tilts", type=float, nargs="*", default=list(UR10_TILTS),
@@ -74,6 +86,9 @@ def main(argv=None):
                         "UR10 section)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
+    if args.ur10_honesty:
+        study.ur10_honesty(args.seeds, args.scenario)
+        return 0
     if args.curved:
         _table(CURVED_HEADER, study.curved_rows())
         if args.curved_figure:

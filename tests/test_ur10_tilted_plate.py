@@ -27,6 +27,8 @@ NAME = "ur10_tilted_plate"
     ("{task: {slide_distance: 0.5}}", "task.slide_distance"),
     ("{estimator: !Rls {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
     ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule"),
+    ("{estimator: {force_bias_std: -0.1}}", "estimator.force_bias_std"),
+    ("{estimator: {force_bias_std: 11.0}}", "estimator.force_bias_std"),
 ])
 def test_the_tilted_plate_fields_are_checked_and_named(text, field):
     with pytest.raises(ScenarioError) as info:
@@ -46,6 +48,16 @@ def test_the_slide_fields_need_the_slide_task_and_a_tilt_up_to_30_deg_is_valid()
     # The tilted plate with the paper's 1-D loop is a valid scenario too.
     load_scenario("ur10_aluminium_plate", "{environment: {rpy_deg: [0.0, 15.0, 0.0], "
                   "friction: 0.3}}")
+
+
+def test_the_plates_estimator_states_the_sensors_bias_and_the_curved_surfaces_does_not():
+    from diagrams.stations import make_station
+    from diagrams.tasks import make_plane_estimator, plane_task_config
+    for name, bias in ((NAME, 0.2), ("ur10_curved_surface", 0.0)):
+        s = load_scenario(name)
+        assert s.estimator.force_bias_std == bias
+        config = plane_task_config(s, make_station(s))
+        assert make_plane_estimator(s.estimator, config).force_bias_std == bias
 
 
 def _controller_context(controller, normal, force, velocity=(0.0, 0.0, 0.0), contact=1.0):
@@ -129,13 +141,17 @@ def tilted_run(tmp_path_factory):
         dict(np.load(out / "log.npz")), out
 
 
-def test_the_normal_k_and_the_normal_force_meet_the_targets(tilted_run):
+def test_the_normal_k_b_and_the_normal_force_meet_the_targets(tilted_run):
     s, summary, _, logs, _ = tilted_run
     m = summary["tilted_plane"]
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert m["tilt_deg"] == pytest.approx(15.0)
     assert m["normal_error_deg"] < 1.0
     assert abs(m["k_error"]) < 0.05
+    # The slip speed's share of the normal force out of b, the sensor's bias
+    # in the normal's standard error.
+    assert abs(m["b_error"]) < 0.05
+    assert m["normal_error_deg"] < 2.0 * m["normal_std_deg"]
     assert m["contact_losses"] == 0
     assert m["slid_m"] == pytest.approx(0.03, abs=1e-3)
     # The true normal force over the whole slide, from its first sample.
@@ -208,3 +224,14 @@ def test_the_reference_holds_the_end_of_the_slide_only_with_hold_end():
         ends.append(np.linalg.norm(after - before))
     assert ends[0] > 1e-4  # read live: the end point turns with the normal
     assert ends[1] == 0.0
+
+
+def test_the_honesty_study_sums_up_the_seeds(capsys):
+    from campaigns.studies.tilted_plane import ur10_honesty
+    out = ur10_honesty(2, text="simulation_duration: 3.0, task: {slide_distance: 0.03}")
+    printed = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in printed[:2]] == ["seed 0", "seed 1"]
+    assert printed[2].startswith(f"{NAME}, sensor seeds 0-1: normal error RMS")
+    assert out["std_ratio"] == pytest.approx(out["normal_std_deg"] / out["normal_rms_deg"])
+    assert 0.5 < out["std_ratio"] < 4.0 and out["stopped"] == []
+    assert abs(out["b_mean"]) < 0.05 and 0.0 < out["b_std"] < 0.1

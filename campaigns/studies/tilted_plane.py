@@ -357,6 +357,52 @@ def honesty(seeds, tilt=15.0):
     return rms, sum(stds) / len(stds)
 
 
+def ur10_honesty(seeds, scenario=UR10_SCENARIO, text=""):
+    """The final normal's error against its standard error, and k's and b's
+    errors against theirs, over the sensor seeds 0 .. seeds - 1 of a UR10
+    plane scenario (`text`: more overrides, the inner text of a YAML flow
+    mapping), one line per seed printed, then the summary line. Returns the
+    normal's RMS and median error and mean standard error (deg) and the
+    ratio of the latter to the RMS error ("normal_rms_deg",
+    "normal_median_deg", "normal_std_deg", "std_ratio"); for q in k, b: the
+    relative error's mean, median, RMS and worst ("q_mean", "q_median",
+    "q_rms", "q_worst") and the mean relative standard error ("q_std"); the
+    seeds whose protective stop tripped ("stopped")."""
+    runs = []
+    for seed in range(seeds):
+        s = load_scenario(scenario, f"{{sensor: {{seed: {seed}}}{', ' if text else ''}{text}}}")
+        m = run_ur10_task(s, keep_logs=True)
+        logs, truth = m.pop("logs"), m.pop("truth")
+        m["k_std"] = float(logs["task_stiffness_std"][-1, 0] / truth["k"][0])
+        m["b_std"] = float(logs["task_damping_std"][-1, 0] / truth["b"][0])
+        runs.append(m)
+        print(f"seed {seed}: normal error {m['normal_error_deg']:.3g} deg, standard error "
+              f"{m['normal_std_deg']:.3g} deg; k error {m['k_error']:+.2%} (std "
+              f"{m['k_std']:.2%}), b error {m['b_error']:+.2%} (std {m['b_std']:.2%})"
+              + ("; protective stop" if m["protective_stop"] else ""), flush=True)
+    errors = np.array([m["normal_error_deg"] for m in runs])
+    out = {"normal_rms_deg": float(np.sqrt(np.mean(errors ** 2))),
+           "normal_median_deg": float(np.median(errors)),
+           "normal_std_deg": float(np.mean([m["normal_std_deg"] for m in runs])),
+           "stopped": [seed for seed, m in enumerate(runs) if m["protective_stop"]]}
+    out["std_ratio"] = out["normal_std_deg"] / out["normal_rms_deg"]
+    for q in ("k", "b"):
+        e = np.array([m[f"{q}_error"] for m in runs])
+        out.update({f"{q}_mean": float(np.mean(e)), f"{q}_median": float(np.median(e)),
+                    f"{q}_rms": float(np.sqrt(np.mean(e ** 2))),
+                    f"{q}_worst": float(e[np.argmax(np.abs(e))]),
+                    f"{q}_std": float(np.mean([m[f"{q}_std"] for m in runs]))})
+    print(f"{scenario}, sensor seeds 0-{seeds - 1}: normal error RMS "
+          f"{out['normal_rms_deg']:.3g} deg (median {out['normal_median_deg']:.3g}), mean "
+          f"standard error {out['normal_std_deg']:.3g} deg (ratio {out['std_ratio']:.2f}); "
+          + "; ".join(f"{q} error mean {out[q + '_mean']:+.2%}, median {out[q + '_median']:+.2%}"
+                      f", RMS {out[q + '_rms']:.2%}, worst {out[q + '_worst']:+.2%} (mean std "
+                      f"{out[q + '_std']:.2%})" for q in ("b", "k"))
+          + (f"; protective stop on seeds {out['stopped']}" if out["stopped"] else ""),
+          flush=True)
+    return out
+
+
 def figure(path, cases):
     """The normal's error and the true force's components against time, one
     column per case (label, scenario text) of point_mass_tilted_plane."""
