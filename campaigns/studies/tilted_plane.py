@@ -416,7 +416,7 @@ def figure(path, cases):
         fn = logs["task_force"][:, 0]
         on = logs["time"] >= m["contact_time_s"]
         top, bottom = axes[0, j], axes[1, j]
-        p = s.tilted_plane
+        p = s.task
         _plot_case(top, bottom, logs["time"][on], logs["normal_error_deg"][on, 0],
                    np.degrees(logs["surface_normal_std"][on, 0]), fn[on],
                    np.linalg.norm(force + fn[:, None] * n, axis=1)[on],
@@ -435,12 +435,12 @@ def page(doc, figures, command, wall_time_s, table, seeds, rms, std, ur10_table,
     ur10_rows, curved_rows) and the honesty figures (rms, std over `seeds`),
     its figures in `figures`; `command` and wall_time_s are its header's."""
     s = load_scenario(SCENARIO)
-    t = s.tilted_plane
+    env, t = s.environment, s.task
     lines = page_header("The tilted plane: finding the normal, pressing along it, "
                         "sliding", command, wall_time_s)
     lines += [
-        f"`{SCENARIO}`: k = {t.stiffness:g} N/m, b = {t.damping:g} N s/m, mu = "
-        f"{t.friction:g}, the plane pitched by the tilt; approach along world down at "
+        f"`{SCENARIO}`: k = {env.stiffness:g} N/m, b = {env.damping:g} N s/m, mu = "
+        f"{env.friction:g}, the plane pitched by the tilt; approach along world down at "
         f"{t.approach_speed:g} m/s, press with F_d = "
         f"{max(s.controller.desired_force):g} N for {t.settle_time:g} s, slide "
         f"{1e3 * t.slide_distance:g} mm at {t.slide_speed:g} m/s along world x projected "
