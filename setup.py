@@ -3,7 +3,8 @@
 * systems._cumulative, the cumulative estimator's per-sample arithmetic
   (systems/_native/cumulative.c), in C;
 * systems._drake_systems, C++ Drake LeafSystems (systems/_native/*.h, one
-  translation unit, drake_systems.cc; their Python faces are in
+  translation unit, drake_systems.cc, which takes the cumulative
+  estimator's arithmetic from cumulative.c; their Python faces are in
   systems/compiled.py), built against the INSTALLED drake wheel's
   libdrake.so with the headers of systems/_native/third_party/, which must
   come from the same Drake commit. The wheel must be installed before this
@@ -105,7 +106,8 @@ def drake_systems():
         extra_compile_args=["-std=c++23", "-O2", "-g0", "-fvisibility=hidden", *IEEE_FLAGS]
         + [f"-isystem{path}" for path in includes],
         library_dirs=[str(lib)], libraries=["drake"], runtime_library_dirs=[str(lib)],
-        depends=[str(p) for p in NATIVE.glob("*.h")], optional=False)
+        depends=[str(p) for p in NATIVE.glob("*.h")] + [str(NATIVE / "cumulative.c")],
+        optional=False)
 
 
 setup(ext_modules=[

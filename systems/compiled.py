@@ -17,10 +17,15 @@ import numpy as np
 import pydrake
 from pydrake.symbolic import Variable
 
+import systems.bfgs_impedance_estimator as bfgs
+import systems.cumulative_impedance_estimator as cumulative
 import systems.hybrid_controller as hybrid
 import systems.plane_hybrid_controller as plane
 import systems.point_mass_plant as point_mass_plant
 import systems.thresholded_force_sensor as thresholded
+from systems.impedance_fit import (AWAITING_FIT, COUNTERS, ESTIMATE, MAX_LAG_PRODUCT,
+                                   MIN_GATE_DOF, MIN_TEST_DOF, NESTED_CHI2, PARAMETERS,
+                                   STATISTICS)
 from systems.named_vectors import AXES
 from systems.protective_stop import MonitorParameters, MonitorState
 from systems.protective_stop import ProtectiveStopMonitor as _PythonMonitor
@@ -72,6 +77,14 @@ for _fields, _view in ((_native.SENSOR_PARAMETER_FIELDS, thresholded.SensorParam
     if list(_fields) != list(_view.get_fields()):
         raise ImportError(f"systems.compiled: the compiled {_view.__name__} fields are not "
                           f"the Python system's: rebuild systems._drake_systems")
+# The compiled estimator's arithmetic (cumulative.c) holds impedance_fit's
+# layouts and constants as its own.
+if ((_native.cumulative.ESTIMATE, _native.cumulative.PARAMETERS, _native.cumulative.COUNTERS,
+     _native.cumulative.STATISTICS, _native.cumulative.CONSTANTS)
+        != (ESTIMATE, PARAMETERS, COUNTERS, STATISTICS,
+            (MIN_TEST_DOF, MIN_GATE_DOF, NESTED_CHI2, MAX_LAG_PRODUCT, AWAITING_FIT))):
+    raise ImportError("systems.compiled: the compiled cumulative estimator's layouts are not "
+                      "systems.impedance_fit's: rebuild systems._drake_systems")
 
 
 def PointMassPlant(*args, **kwargs):  # noqa: N802
@@ -253,6 +266,59 @@ def ProtectiveStopMonitor(max_force, max_tip_speed, max_penetration, period,  # 
         float(offset), reference.axes)
     system.period = reference.period
     return system
+
+
+def CumulativeImpedanceEstimator(period, z0, **settings):  # noqa: N802
+    """systems.cumulative_impedance_estimator.CumulativeImpedanceEstimator
+    (same arguments, validated by it; the same ports, BfgsParameters
+    parameter, discrete state groups and periodic event; the period
+    attribute) as one C++ LeafSystem: the per-sample steps of
+    ImpedanceEstimatorBase and BfgsEstimatorBase around the fit, and the fit
+    itself in the arithmetic of systems/_native/cumulative.c (that of
+    impedance_fit.cumulative_update). Where the Python arithmetic raises (a
+    float division by zero, ...) the update raises the same exception.
+
+    .. pydrake_system::
+
+        name: CumulativeImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - estimate_started
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+    """
+    reference = cumulative.CumulativeImpedanceEstimator(period, z0, **settings)
+    context = reference.CreateDefaultContext()
+    estimate = context.get_discrete_state(0).value()
+    system = _native.CumulativeImpedanceEstimator(
+        period=reference.period, offset=float(settings.get("offset", 0.0)),
+        initial_stiffness=estimate[reference.K], initial_damping=estimate[reference.B],
+        parameters=context.get_numeric_parameter(0).value(),
+        window_size=context.get_discrete_state(3).size() // 9,
+        min_stiffness=reference.MIN_STIFFNESS)
+    system.period = reference.period
+    return system
+
+
+def BfgsImpedanceEstimator(period, z0, mode="windowed", window=20, **settings):  # noqa: N802
+    """systems.bfgs_impedance_estimator.BfgsImpedanceEstimator's face (the
+    same arguments): the cumulative mode compiled
+    (CumulativeImpedanceEstimator), the other modes their Python systems."""
+    if mode == "cumulative":
+        return CumulativeImpedanceEstimator(period, z0, **settings)
+    return bfgs.BfgsImpedanceEstimator(period, z0, mode=mode, window=window, **settings)
 
 
 def reference_loop_run(scenario):

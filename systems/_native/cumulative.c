@@ -13,6 +13,12 @@
  * changes nothing. x ** 2 calls the C library's pow, as Python does, and
  * math.hypot is Python's own where the C library's could decide a
  * comparison differently.
+ *
+ * The arithmetic (up to update) is also the compiled estimator's
+ * (cumulative_impedance_estimator.h includes this file with
+ * CUMULATIVE_ARITHMETIC_ONLY defined, leaving out this module's Python
+ * interface): cumulative_init sets it up, cumulative_add_layouts publishes
+ * its layouts.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -109,9 +115,11 @@ static double p2(Ctx *x, double a)
 static inline double py_max(double a, double b) { return b > a ? b : a; }
 
 /* math.hypot(a, b): Python's own where the C library's (within an ulp of it)
- * is not known to give the same result. */
+ * is not known to give the same result (the GIL taken for the call: a
+ * compiled system's update may run without it). */
 static double py_hypot2(Ctx *x, double a, double b)
 {
+    PyGILState_STATE gil = PyGILState_Ensure();
     PyObject *args[2];
     args[0] = PyFloat_FromDouble(a);
     args[1] = PyFloat_FromDouble(b);
@@ -129,6 +137,7 @@ static double py_hypot2(Ctx *x, double a, double b)
     }
     Py_XDECREF(args[0]);
     Py_XDECREF(args[1]);
+    PyGILState_Release(gil);
     (void)x;
     return r;
 }
@@ -593,6 +602,66 @@ static long update(Ctx *x, const double *prm, double *est, double *h, double *cn
     return total;
 }
 
+/* math.nan and math.hypot, which the arithmetic uses (with the GIL held);
+ * 0, or -1 with the Python error set. */
+static int cumulative_init(void)
+{
+    PyObject *math = PyImport_ImportModule("math");
+    if (math == NULL)
+        return -1;
+    PyObject *nan = PyObject_GetAttrString(math, "nan");
+    PyObject *hypot_ = PyObject_GetAttrString(math, "hypot");
+    Py_DECREF(math);
+    if (nan == NULL || hypot_ == NULL) {
+        Py_XDECREF(nan);
+        Py_XDECREF(hypot_);
+        return -1;
+    }
+    py_nan = PyFloat_AsDouble(nan);
+    Py_DECREF(nan);
+    Py_XDECREF(py_hypot);
+    py_hypot = hypot_;
+    return 0;
+}
+
+/* The layouts compiled in (the enums' orders) and the constants, as the
+ * module m's ESTIMATE, PARAMETERS, COUNTERS, STATISTICS and CONSTANTS, for
+ * the Python side to check against its views; 0, or -1 with the Python error
+ * set. */
+static int cumulative_add_layouts(PyObject *m)
+{
+    PyObject *layout[5] = {
+        Py_BuildValue("(ssssssss)", "k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std",
+                      "p_e_std"),
+        Py_BuildValue("(ssssssssssssssss)", "delta1", "delta2", "epsilon", "max_iterations",
+                      "min_position_excitation", "min_velocity_excitation",
+                      "min_decorrelation", "force_noise_std", "max_stiffness_error",
+                      "outlier_threshold", "max_consecutive_outliers", "anchor_mean",
+                      "reject_repeated_readings", "regressor_lowpass", "change_samples",
+                      "change_threshold"),
+        Py_BuildValue("(ssssssss)", "contact_samples_x", "contact_samples_y",
+                      "contact_samples_z", "fits", "iterations", "rejected",
+                      "outliers_in_a_row", "restarts"),
+        Py_BuildValue("(ssssssssssssssssssssss)", "n", "mean_f", "mean_p", "mean_v", "s_ff",
+                      "s_fp", "s_fv", "s_pp", "s_pv", "s_vv", "test_sum", "test_count",
+                      "residual_variance", "last_f", "last_p", "last_v", "l_ff", "l_fp",
+                      "l_fv", "l_pp", "l_pv", "l_vv"),
+        Py_BuildValue("(ddddd)", MIN_TEST_DOF, MIN_GATE_DOF, NESTED_CHI2, MAX_LAG_PRODUCT,
+                      AWAITING_FIT),
+    };
+    const char *names[5] = {"ESTIMATE", "PARAMETERS", "COUNTERS", "STATISTICS", "CONSTANTS"};
+    for (int j = 0; j < 5; j++) {
+        if (layout[j] == NULL || PyModule_AddObject(m, names[j], layout[j]) < 0) {
+            for (int r = j; r < 5; r++)
+                Py_XDECREF(layout[r]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+#ifndef CUMULATIVE_ARITHMETIC_ONLY
+
 /* Read a list of floats (at least size of them). */
 static int read_list(PyObject *list, const char *name, double *out, Py_ssize_t size)
 {
@@ -691,50 +760,16 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__cumulative(void)
 {
-    PyObject *math = PyImport_ImportModule("math");
-    if (math == NULL)
+    if (cumulative_init() < 0)
         return NULL;
-    PyObject *nan = PyObject_GetAttrString(math, "nan");
-    py_hypot = PyObject_GetAttrString(math, "hypot");
-    Py_DECREF(math);
-    if (nan == NULL || py_hypot == NULL) {
-        Py_XDECREF(nan);
-        return NULL;
-    }
-    py_nan = PyFloat_AsDouble(nan);
-    Py_DECREF(nan);
     PyObject *m = PyModule_Create(&module);
     if (m == NULL)
         return NULL;
-    /* The layouts compiled in (the enums' orders), for the Python side to
-     * check against its views. */
-    PyObject *layout[5] = {
-        Py_BuildValue("(ssssssss)", "k", "b", "p_e", "p_fd", "has_estimate", "k_std", "b_std",
-                      "p_e_std"),
-        Py_BuildValue("(ssssssssssssssss)", "delta1", "delta2", "epsilon", "max_iterations",
-                      "min_position_excitation", "min_velocity_excitation",
-                      "min_decorrelation", "force_noise_std", "max_stiffness_error",
-                      "outlier_threshold", "max_consecutive_outliers", "anchor_mean",
-                      "reject_repeated_readings", "regressor_lowpass", "change_samples",
-                      "change_threshold"),
-        Py_BuildValue("(ssssssss)", "contact_samples_x", "contact_samples_y",
-                      "contact_samples_z", "fits", "iterations", "rejected",
-                      "outliers_in_a_row", "restarts"),
-        Py_BuildValue("(ssssssssssssssssssssss)", "n", "mean_f", "mean_p", "mean_v", "s_ff",
-                      "s_fp", "s_fv", "s_pp", "s_pv", "s_vv", "test_sum", "test_count",
-                      "residual_variance", "last_f", "last_p", "last_v", "l_ff", "l_fp",
-                      "l_fv", "l_pp", "l_pv", "l_vv"),
-        Py_BuildValue("(ddddd)", MIN_TEST_DOF, MIN_GATE_DOF, NESTED_CHI2, MAX_LAG_PRODUCT,
-                      AWAITING_FIT),
-    };
-    const char *names[5] = {"ESTIMATE", "PARAMETERS", "COUNTERS", "STATISTICS", "CONSTANTS"};
-    for (int j = 0; j < 5; j++) {
-        if (layout[j] == NULL || PyModule_AddObject(m, names[j], layout[j]) < 0) {
-            for (int r = j; r < 5; r++)
-                Py_XDECREF(layout[r]);
-            Py_DECREF(m);
-            return NULL;
-        }
+    if (cumulative_add_layouts(m) < 0) {
+        Py_DECREF(m);
+        return NULL;
     }
     return m;
 }
+
+#endif /* CUMULATIVE_ARITHMETIC_ONLY */

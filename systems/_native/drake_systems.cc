@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "cumulative_impedance_estimator.h"
 #include "hybrid_controller.h"
 #include "plane_hybrid_controller.h"
 #include "point_mass_plant.h"
@@ -74,6 +75,20 @@ PYBIND11_MODULE(_drake_systems, m) {
   m.attr("DRAKE_HEADERS_VERSION") = DRAKE_HEADERS_VERSION;
   py::module::import("pydrake.symbolic");
   py::module::import("pydrake.systems.framework");
+  if (!InitializeCumulativeArithmetic()) throw py::error_already_set();
+  // The estimator's arithmetic fails as Python's float arithmetic does.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const FloatError& e) {
+      if (e.erange()) {
+        errno = ERANGE;
+        PyErr_SetFromErrno(e.type());
+      } else {
+        PyErr_SetString(e.type(), e.what());
+      }
+    }
+  });
 
   py::class_<PointMassPlant, LeafSystem<double>>(m, "PointMassPlant", py::dynamic_attr())
       .def(py::init([](const std::vector<double>& stiffness, const std::vector<double>& damping,
@@ -156,6 +171,20 @@ PYBIND11_MODULE(_drake_systems, m) {
       .def_property_readonly("axes", &ProtectiveStopMonitor::axes);
   m.attr("MONITOR_STATE_FIELDS") = MonitorStateFields();
   m.attr("MONITOR_PARAMETER_FIELDS") = MonitorParameterFields();
+
+  py::class_<CumulativeImpedanceEstimator, LeafSystem<double>>(
+      m, "CumulativeImpedanceEstimator", py::dynamic_attr())
+      .def(py::init<double, double, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                    const Eigen::VectorXd&, int, double>(),
+           py::arg("period"), py::arg("offset"), py::arg("initial_stiffness"),
+           py::arg("initial_damping"), py::arg("parameters"), py::arg("window_size"),
+           py::arg("min_stiffness"))
+      .def_property_readonly("min_stiffness", &CumulativeImpedanceEstimator::min_stiffness);
+  {
+    // The estimator's layouts and constants, as systems._cumulative carries them.
+    auto layouts = m.def_submodule("cumulative", "The cumulative estimator's layouts.");
+    if (cumulative_c::cumulative_add_layouts(layouts.ptr()) < 0) throw py::error_already_set();
+  }
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
