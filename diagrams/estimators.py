@@ -12,6 +12,7 @@ from pydrake.systems.primitives import Demultiplexer
 
 from diagrams.scenario import (BfgsCumulative, BfgsPaperLiteral, BfgsPlane, BfgsWindowed,
                                Ekf, HuntCrossley, Naive, Rls)
+from systems import compiled
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
 from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
@@ -31,6 +32,12 @@ SYSTEMS = {
     Naive: NaiveImpedanceEstimator,
 }
 
+# The variants whose system is compiled (systems.compiled), when the loop
+# runs the compiled systems (diagrams.implementations).
+COMPILED_SYSTEMS = {
+    BfgsCumulative: lambda **kw: compiled.BfgsImpedanceEstimator(mode="cumulative", **kw),
+}
+
 
 # What results call each variant's estimator and its mode (None for a peer).
 NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulative"),
@@ -39,11 +46,13 @@ NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulativ
          Naive: ("naive", None)}
 
 
-def make_estimator(config, offset=0.0):
+def make_estimator(config, offset=0.0, use_compiled=False):
     """The estimator system a per-axis `estimator:` variant describes,
-    sampling at `offset` past multiples of its period."""
+    sampling at `offset` past multiples of its period; with use_compiled the
+    compiled one where there is one (COMPILED_SYSTEMS)."""
     kwargs = {f.name: getattr(config, f.name) for f in dc.fields(config)}
-    return SYSTEMS[type(config)](offset=offset, **kwargs)
+    systems = {**SYSTEMS, **COMPILED_SYSTEMS} if use_compiled else SYSTEMS
+    return systems[type(config)](offset=offset, **kwargs)
 
 
 def add_estimate_fields(builder, estimator, name="estimate_fields"):

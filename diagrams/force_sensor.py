@@ -2,6 +2,7 @@
 section: what both stations hold (diagrams/point_mass_station.py,
 diagrams/ur10_station.py)."""
 
+from systems import compiled
 from systems.symbolic_force_sensor import make_force_sensor
 
 # The loop's time-tabled sources (the desired trajectory, the sensor's
@@ -9,13 +10,17 @@ from systems.symbolic_force_sensor import make_force_sensor
 VALID_PAST_END = 1.0
 
 
-def scenario_force_sensor(sensor, duration: float, offset: float = 0.0):
-    """The thresholded force sensor a `sensor` section describes
-    (make_force_sensor: evaluated in C++, its noise drawn for `duration`, the
-    run's, and VALID_PAST_END more, unless `offset` is nonzero), sampling
-    from `offset`. Input port `force`; outputs `measured_force`, `contact`."""
+def scenario_force_sensor(sensor, duration: float, offset: float = 0.0,
+                          use_compiled: bool = False):
+    """The thresholded force sensor a `sensor` section describes, sampling
+    from `offset`: with use_compiled the C++ LeafSystem
+    (systems.compiled.make_force_sensor, drawing its noise as it goes), else
+    make_force_sensor's (evaluated in C++, its noise drawn for `duration`,
+    the run's, and VALID_PAST_END more, unless `offset` is nonzero). Input
+    port `force`; outputs `measured_force`, `contact`."""
     sc = sensor
-    return make_force_sensor(
+    make = compiled.make_force_sensor if use_compiled else make_force_sensor
+    return make(
         threshold=sc.threshold, duration=duration + VALID_PAST_END,
         noise_std=sc.noise_std, period=sc.period,
         lowpass_cutoff_hz=sc.lowpass_cutoff_hz, bias=sc.bias,

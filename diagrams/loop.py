@@ -14,8 +14,10 @@ from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput, M
                                         VectorLogSink)
 
 from diagrams.estimators import add_estimate_fields
+from diagrams.implementations import compiled_systems
 from diagrams.stations import make_station
 from diagrams.tasks import make_task
+from systems import compiled
 from systems.impedance_estimator_base import ESTIMATE_PORTS
 from systems.protective_stop import ProtectiveStop
 
@@ -50,7 +52,9 @@ def add_loop(builder: DiagramBuilder, scenario, station: Diagram, task,
     control_force goes to the plant ungated (the trip ends the run: nothing
     acts after it, and no system stands on the per-step path). The loop
     logs the station's signals, the controller's command(s), the task's
-    and the station's truth signals (their systems added here)."""
+    and the station's truth signals (their systems added here). The
+    estimator, the controller and the stop's monitor are the compiled
+    systems where diagrams.implementations says so."""
     estimator = builder.AddNamedSystem("estimator", task.make_estimator(offset))
     controller = builder.AddNamedSystem("controller", task.make_controller(offset))
     reference = builder.AddNamedSystem("desired_trajectory", task.make_reference())
@@ -76,6 +80,8 @@ def add_loop(builder: DiagramBuilder, scenario, station: Diagram, task,
                   max_penetration=safety.max_penetration,
                   period=safety.period or scenario.estimator.period, offset=offset,
                   axes=station.axes)
+    if compiled_systems(scenario):
+        limits["monitor_type"] = compiled.ProtectiveStopMonitor
     if command == "velocity_command":
         stop = builder.AddNamedSystem("protective_stop", ProtectiveStop(
             **limits, deceleration=safety.stop_deceleration))

@@ -14,8 +14,10 @@ import numpy as np
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.force_sensor import scenario_force_sensor
+from diagrams.implementations import compiled_systems
 from diagrams.scenario import TiltedPlane
 from diagrams.surfaces import plane_truth
+from systems import compiled
 from systems.point_mass_plant import PointMassPlant
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
 
@@ -62,7 +64,9 @@ class PointMassStation(Diagram):
       true_normals, surface_offsets. Also plant, force_sensor.
 
     On a `!TiltedPlane` environment the plant is the TiltedPlanePlant
-    instead (`tilted_plane_plant`).
+    instead (`tilted_plane_plant`). The plant and the sensor are the
+    compiled systems (systems.compiled) unless the loop is built with the
+    Python references (diagrams.implementations).
     """
 
     def __init__(self, scenario):
@@ -71,13 +75,15 @@ class PointMassStation(Diagram):
         builder = DiagramBuilder()
         plane = isinstance(env, TiltedPlane)
         tilted = tilted_plane_plant(env, pm) if plane else None
-        self.plant = builder.AddNamedSystem("plant", tilted or PointMassPlant(
+        use_compiled = compiled_systems(scenario)
+        plant_type = compiled.PointMassPlant if use_compiled else PointMassPlant
+        self.plant = builder.AddNamedSystem("plant", tilted or plant_type(
             stiffness=env.stiffness, damping=env.damping,
             surface_position=env.surface_position, mass=pm.mass,
             viscous_friction=pm.viscous_friction, initial_position=pm.initial_position,
             initial_velocity=pm.initial_velocity, time_step=pm.time_step))
         self.force_sensor = builder.AddNamedSystem("force_sensor", scenario_force_sensor(
-            scenario.sensor, scenario.simulation_duration))
+            scenario.sensor, scenario.simulation_duration, use_compiled=use_compiled))
         builder.Connect(self.plant.GetOutputPort("contact_force"),
                         self.force_sensor.GetInputPort("force"))
         builder.ExportInput(self.plant.GetInputPort("control_force"), "control_force")

@@ -39,8 +39,10 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
+from diagrams.implementations import compiled_systems
 from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, Trajectory
 from diagrams.schema import as_variant
+from systems import compiled
 from systems.contact_latch import ContactLatch
 from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
@@ -102,11 +104,14 @@ class AxisTask:
                                   "damping")
 
     def make_estimator(self, offset):
-        return make_estimator(self.scenario.estimator, offset)
+        return make_estimator(self.scenario.estimator, offset,
+                              use_compiled=compiled_systems(self.scenario))
 
     def make_controller(self, offset):
         cc = self.scenario.controller
-        return make_hybrid_controller(
+        make = (compiled.make_hybrid_controller if compiled_systems(self.scenario)
+                else make_hybrid_controller)
+        return make(
             mass=cc.mass, kp1=cc.kp1, kd=cc.kd, kp2=cc.kp2, bf=cc.bf,
             lam=cc.virtual_damping_gain, bv_max=cc.max_virtual_damping, period=cc.period,
             implicit_damping=cc.implicit_damping, offset=offset,
@@ -265,7 +270,9 @@ class PlaneTask:
 
     def make_controller(self, offset):
         cc, t = self.scenario.controller, self.config
-        return PlaneHybridController(
+        controller_type = (compiled.PlaneHybridController if compiled_systems(self.scenario)
+                           else PlaneHybridController)
+        return controller_type(
             mass=cc.mass, kp1=cc.kp1[0], kd=cc.kd[0], kp2=cc.kp2[2], bf=cc.bf[2],
             lam=cc.virtual_damping_gain[2], bv_max=cc.max_virtual_damping[2],
             **(dict(period=cc.period, implicit_damping=cc.implicit_damping,
@@ -295,7 +302,8 @@ class PlaneTask:
                 np.asarray(self.assumed_normal, float))).get_output_port()
             axis_estimator = builder.AddNamedSystem(
                 "axis_estimator", make_estimator(
-                    as_variant(self.scenario.estimator, BfgsCumulative), loop.offset))
+                    as_variant(self.scenario.estimator, BfgsCumulative), loop.offset,
+                    use_compiled=compiled_systems(self.scenario)))
             for name, port in measured.items():
                 builder.Connect(port, axis_estimator.GetInputPort(name))
             builder.Connect(loop.desired_force.get_output_port(),

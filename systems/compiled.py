@@ -1,8 +1,9 @@
 """The loop's systems compiled in C++ (systems/_native/, the module
 systems._drake_systems built against the installed drake wheel by
 setup.py), each with the ports, state, parameters and periodic events of the
-Python system it mirrors, which is its reference (tests/test_compiled_*.py):
-one line swaps one in, e.g. `from systems.compiled import PointMassPlant`.
+Python system it mirrors, which is its reference (tests/test_compiled_*.py).
+The point-mass loop builds them (diagrams/implementations.py); elsewhere one
+line swaps one in, e.g. `from systems.compiled import PointMassPlant`.
 
 Drake's C++ ABI is that of one commit: importing this module checks that
 the installed drake is the one the module's headers came from and refuses

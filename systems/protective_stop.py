@@ -262,15 +262,19 @@ class ProtectiveStop(Diagram):
         - command
         - status
 
-    Arguments: ProtectiveStopMonitor's, and gate: without it there is no
+    Arguments: ProtectiveStopMonitor's; gate: without it there is no
     command output (a force command removed at the trip, where the run ends,
-    goes to the plant ungated)."""
+    goes to the plant ungated); monitor_type: the monitor's type, with
+    ProtectiveStopMonitor's arguments (default this module's
+    ProtectiveStopMonitor; systems.compiled.ProtectiveStopMonitor is its
+    compiled twin)."""
 
     def __init__(self, max_force, max_tip_speed, max_penetration, period, offset=0.0,
-                 axes=(0, 1, 2), deceleration=0.0, gate=True):
+                 axes=(0, 1, 2), deceleration=0.0, gate=True, monitor_type=None):
         Diagram.__init__(self)
         builder = DiagramBuilder()
-        monitor = builder.AddNamedSystem("monitor", ProtectiveStopMonitor(
+        monitor_type = monitor_type or ProtectiveStopMonitor
+        monitor = builder.AddNamedSystem("monitor", monitor_type(
             max_force, max_tip_speed, max_penetration, period, offset, axes, deceleration))
         watched = ("measured_state", "measured_force", "contact", "surface_position",
                    "has_estimate")

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import diagrams.estimators as estimators
+from diagrams.implementations import python_references
 from diagrams.run import simulate
 from diagrams.scenario import BfgsCumulative, load_scenario
 from estimator_harness import EstimatorHarness
@@ -184,12 +185,6 @@ def test_where_python_raises_so_does_the_compiled_estimator(group, entry, value,
     assert len(errors) == 2 and errors[0] == errors[1], errors
 
 
-def compiled_estimators(monkeypatch):
-    """The loop built with the compiled cumulative estimator."""
-    monkeypatch.setitem(estimators.SYSTEMS, BfgsCumulative,
-                        lambda **kw: compiled.BfgsImpedanceEstimator(mode="cumulative", **kw))
-
-
 @pytest.mark.parametrize("name, text", [
     ("paper_sim1", "{}"),
     ("paper_sim1", "{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3}, "
@@ -203,14 +198,16 @@ def compiled_estimators(monkeypatch):
                    "simulation_duration: 2.0}"),
 ], ids=["sim1", "sim1-noisy", "sim1-faults", "sim1-lowpass"])
 def test_closed_loop_logs_equal_the_python_estimators(monkeypatch, name, text):
-    """The loop with the compiled estimator and with the Python one (as the
-    loop builds it): every logged signal identical, the estimator's outputs
-    among them."""
+    """The reference loop (diagrams.implementations.python_references) with
+    the Python estimator and with the compiled one: every logged signal
+    identical, the estimator's outputs among them."""
     scenario = load_scenario(name, text)
     assert isinstance(scenario.estimator, BfgsCumulative)
-    _, python_logs, _ = simulate(scenario)
-    compiled_estimators(monkeypatch)
-    _, cxx_logs, _ = simulate(scenario)
+    with python_references():
+        _, python_logs, _ = simulate(scenario)
+        monkeypatch.setitem(estimators.SYSTEMS, BfgsCumulative, lambda **kw:
+                            compiled.BfgsImpedanceEstimator(mode="cumulative", **kw))
+        _, cxx_logs, _ = simulate(scenario)
     assert set(cxx_logs) == set(python_logs)
     for key in python_logs:
         assert same_bits(cxx_logs[key], python_logs[key]), key

@@ -69,6 +69,7 @@ def test_bad_settings_are_refused_as_by_the_python_sensor():
                    "dropout_probability: 0.02, dropout_mode: nan}, simulation_duration: 1.0}"),
     ("ur10_aluminium_plate", "{simulation_duration: 1.0}"),
 ], ids=["sim1-noisy-nan-dropouts", "ur10-plate"])
+@pytest.mark.usefixtures("python_loop")
 def test_closed_loop_logs_equal_the_python_sensors(monkeypatch, name, text):
     scenario = load_scenario(name, text)
     logs = []

@@ -97,6 +97,7 @@ def test_bad_options_are_refused_as_by_the_python_controller():
                    "dropout_probability: 0.02, dropout_mode: nan}, simulation_duration: 1.0}"),
     ("ur10_aluminium_plate", "{simulation_duration: 1.5}"),
 ], ids=["sim1", "sim1-estimate", "sim1-noisy-nan-dropouts", "ur10-plate"])
+@pytest.mark.usefixtures("python_loop")
 def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text):
     """The loop with the compiled controller and with the Python one: every
     logged signal identical."""

@@ -1,18 +1,24 @@
-"""The loop with every compiled system swapped in at once (the point-mass
-plant, the sensor, the controller, the plane controller and the protective
-stop's monitor) against the loop as built: every logged signal identical."""
+"""The loop with the compiled systems (systems.compiled), which a point-mass
+station's loop runs by default, against the loop with the Python reference
+systems they mirror (diagrams.implementations): every logged signal
+identical, on every point-mass named scenario (its log.npz) and with every
+compiled system swapped in at once into the reference loop, the UR10's
+too."""
 
+import numpy as np
 import pytest
 
+import diagrams.estimators as estimators
 import diagrams.force_sensor as force_sensor
 import diagrams.point_mass_station as point_mass_station
 import diagrams.tasks as tasks
 import systems.protective_stop as protective_stop
-from diagrams.run import simulate
-from diagrams.scenario import load_scenario
-from systems import compiled
+from diagrams.implementations import log_differences, python_references
+from diagrams.run import build_station, simulate
+from diagrams.scenario import BfgsCumulative, load_scenario
+from scripts.check_compiled_logs import point_mass_names, run_both
+from systems import _drake_systems, compiled
 from test_compiled_hybrid_controller import same_bits
-
 
 def swap_in_compiled(monkeypatch):
     for module, name, system in (
@@ -22,15 +28,19 @@ def swap_in_compiled(monkeypatch):
             (tasks, "PlaneHybridController", compiled.PlaneHybridController),
             (protective_stop, "ProtectiveStopMonitor", compiled.ProtectiveStopMonitor)):
         monkeypatch.setattr(module, name, system)
+    monkeypatch.setitem(estimators.SYSTEMS, BfgsCumulative,
+                        lambda **kw: compiled.BfgsImpedanceEstimator(mode="cumulative", **kw))
 
 
+@pytest.mark.usefixtures("python_loop")
 @pytest.mark.parametrize("name, text", [
     ("paper_sim1", "{sensor: {noise_std: [0.1, 0.1, 0.1], seed: 1, lowpass_cutoff_hz: 50.0, "
                    "delay_samples: 2}, simulation_duration: 1.5}"),
     ("paper_sim2", "{controller: {gain_schedule: estimate}, simulation_duration: 1.0}"),
     ("ur10_aluminium_plate", "{simulation_duration: 1.0}"),
 ], ids=["sim1-noisy", "sim2-estimate", "ur10-plate"])
-def test_the_compiled_loop_logs_what_the_loop_logs(monkeypatch, name, text):
+def test_the_compiled_systems_swapped_in_log_what_the_reference_loop_logs(monkeypatch, name,
+                                                                          text):
     scenario = load_scenario(name, text)
     _, built, _ = simulate(scenario)
     swap_in_compiled(monkeypatch)
@@ -38,3 +48,56 @@ def test_the_compiled_loop_logs_what_the_loop_logs(monkeypatch, name, text):
     assert set(built) == set(swapped)
     for key in built:
         assert same_bits(built[key], swapped[key]), key
+
+
+def system(diagram, path):
+    for name in path.split("/"):
+        diagram = diagram.GetSubsystemByName(name)
+    return diagram
+
+
+def is_compiled(s):
+    return type(s).__module__ == _drake_systems.__name__
+
+
+@pytest.mark.parametrize("name", ["paper_sim1", "point_mass_tilted_plane",
+                                  "ur10_aluminium_plate"])
+def test_a_point_mass_loop_runs_the_compiled_systems_by_default(name):
+    """The plant (not the tilted plane's), the sensor, the controller, the
+    stop's monitor and the cumulative estimator (not the plane estimator)
+    on the point-mass station; the UR10 loop as it was."""
+    scenario = load_scenario(name)
+    point_mass = name.startswith(("paper", "point_mass"))
+    expected = {"estimator": name == "paper_sim1", "controller": point_mass,
+                "protective_stop/monitor": point_mass,
+                "station/plant": name == "paper_sim1", "station/force_sensor": point_mass}
+    default = build_station(scenario).diagram
+    with python_references():
+        reference = build_station(scenario).diagram
+    for path, compiled_here in expected.items():
+        assert is_compiled(system(default, path)) == compiled_here, path
+        assert not is_compiled(system(reference, path)), path
+
+
+def test_every_point_mass_named_scenario_writes_the_reference_loops_log(tmp_path):
+    """log.npz (every logged signal and the control mode) of each point-mass
+    named scenario, cut to 1.2 s (contact and the first fits; the tilted
+    plane's approach and press), with the compiled systems and with the
+    Python ones (scripts/check_compiled_logs.py runs them whole)."""
+    names = point_mass_names()
+    assert {"paper_sim1", "paper_sim2", "point_mass_tilted_plane"} <= set(names)
+    for name in names:
+        scenario = load_scenario(name, "{simulation_duration: 1.2}")
+        logs, _ = run_both(name, scenario, tmp_path / name)
+        assert not log_differences(logs["compiled"], logs["python"]), name
+        assert logs["python"]["time"][-1] > 1.19  # it ran to the end
+
+
+def test_log_differences_say_where_logs_differ():
+    a = {"x": np.array([0.0, 1.0, np.nan]), "y": np.zeros(2), "only_a": np.zeros(1)}
+    b = {"x": np.array([-0.0, 1.0, np.nan]), "y": np.zeros(3)}
+    lines = log_differences(a, b)
+    assert lines[0] == "only_a: only in the first"
+    assert lines[1].startswith("x: 1 of 3 entries differ, the first at flat index 0")
+    assert lines[2].startswith("y: shape (2,)")
+    assert log_differences(a, dict(a)) == []

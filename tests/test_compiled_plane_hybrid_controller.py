@@ -93,6 +93,7 @@ SHORT = "{simulation_duration: 1.6, task: {settle_time: 0.3, slide_distance: 0.0
     ("point_mass_tilted_plane", SHORT, tilted_plane.run_task),
     ("ur10_tilted_plate", "{simulation_duration: 1.0}", tilted_plane.run_ur10_task),
 ], ids=["point-mass", "ur10"])
+@pytest.mark.usefixtures("python_loop")
 def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text, run):
     scenario = load_scenario(name, text)
     python = run(scenario, keep_logs=True)["logs"]

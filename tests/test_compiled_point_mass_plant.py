@@ -105,6 +105,7 @@ def test_bad_steps_are_refused_as_by_the_symbolic_plant():
     ("paper_sim1", "{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3, "
                    "dropout_probability: 0.02, dropout_mode: nan}, simulation_duration: 1.0}"),
 ], ids=["sim1", "sim2", "sim1-noisy-nan-dropouts"])
+@pytest.mark.usefixtures("python_loop")
 def test_closed_loop_logs_equal_the_symbolic_plants(monkeypatch, name, text):
     scenario = load_scenario(name, text)
     _, python_logs, _ = simulate(scenario)

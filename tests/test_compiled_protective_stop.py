@@ -111,6 +111,7 @@ def test_bad_periods_are_refused_as_by_the_python_monitor():
     ("paper_sim1", "{safety: {max_force: 56}, simulation_duration: 1.5}"),
     ("ur10_aluminium_plate", "{safety: {max_force: 55}, simulation_duration: 1.5}"),
 ], ids=["sim1-force-stop", "ur10-ramped-stop"])
+@pytest.mark.usefixtures("python_loop")
 def test_runs_that_trip_end_as_with_the_python_monitor(monkeypatch, name, text):
     """ProtectiveStop built with the compiled monitor: the same logs and the
     same stop."""

@@ -79,6 +79,7 @@ def test_readings_equal_the_python_sensors_bit_for_bit(stage, period, log_period
     np.testing.assert_array_equal(python, cxx)
 
 
+@pytest.mark.usefixtures("python_loop")
 def test_noisy_closed_loop_logs_equal_the_python_sensors(monkeypatch):
     scenario = load_scenario("paper_sim1", "{sensor: {noise_std: [0.15, 0.15, 0.15], seed: 3, "
                              "dropout_probability: 0.02, dropout_mode: nan}, "

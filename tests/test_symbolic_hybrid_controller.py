@@ -93,6 +93,7 @@ def test_same_ports_as_the_python_controller():
                    "dropout_probability: 0.02, dropout_mode: nan}, simulation_duration: 1.0}"),
     ("ur10_aluminium_plate", "{simulation_duration: 1.5}"),
 ], ids=["sim1", "sim1-estimate", "sim1-noisy-nan-dropouts", "ur10-plate"])
+@pytest.mark.usefixtures("python_loop")
 def test_closed_loop_logs_equal_the_python_controllers(monkeypatch, name, text):
     """The loop as built (the C++ controller) and the same loop with the
     Python HybridController: every logged signal identical."""

@@ -12,6 +12,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import LogVectorOutput, Multiplexer
 
+from diagrams.implementations import python_references
 from diagrams.run import simulate
 from diagrams.scenario import overridden
 from systems.point_mass_plant import PointMassPlant
@@ -27,12 +28,40 @@ def realtime_factor(scenario, repeats=5):
             "wall_times_s": walls}
 
 
+def compiled_against_python(scenario, repeats=5):
+    """The scenario's loop with the compiled systems (the default on the
+    point mass) and with the Python reference systems
+    (diagrams.implementations.python_references), their runs interleaved:
+    per implementation the median wall time, the real-time factor, the
+    microseconds per plant step (time_step) and the estimator's cost per
+    update (estimator_update_cost)."""
+    walls = {"compiled": [], "python": []}
+    for _ in range(repeats):
+        walls["compiled"].append(simulate(scenario)[2])
+        with python_references():
+            walls["python"].append(simulate(scenario)[2])
+    steps = int(round(scenario.simulation_duration / scenario.station.time_step))
+    results = {}
+    for which, times in walls.items():
+        wall = statistics.median(times)
+        if which == "python":
+            with python_references():
+                cost = estimator_update_cost(scenario)
+        else:
+            cost = estimator_update_cost(scenario)
+        results[which] = {"median_wall_time_s": wall,
+                          "realtime_factor": scenario.simulation_duration / wall,
+                          "us_per_step": 1e6 * wall / steps, "steps": steps,
+                          "wall_times_s": times, "estimator_update": cost}
+    return results
+
+
 def loop_bounds(scenario, repeats=5):
     """What bounds a loop: the median real-time factors of the scenario
-    with the protective stop's Python check sampled once a second
-    (safety.period = 1 s, its largest), and with the estimator's Python
-    update sampled once a second too (what remains is the compiled systems
-    and the Simulator). The two variants' loops do less (no stop; no
+    with the protective stop's check sampled once a second (safety.period =
+    1 s, its largest), and with the estimator's update sampled once a
+    second too (what remains is the plant, the sensor, the controller, the
+    stop's alert, the loggers and the Simulator). The two variants' loops do less (no stop; no
     estimate, p_fd from the prior), not the same run faster: they are
     bounds on what removing each Python part can give, not results."""
     once = 1.0

@@ -1,14 +1,15 @@
 """Speed figures (docs/speed.md): the real-time factor of each scenario
-(median of repeats), the estimator's microseconds per update, two references
-for the machine's speed at that moment, and where a run's time goes. The
-measurements are campaigns/studies/benchmarks.py's."""
+(median of repeats), the estimator's microseconds per update, the
+point-mass loops with the compiled systems against the Python ones, two
+references for the machine's speed at that moment, and where a run's time
+goes. The measurements are campaigns/studies/benchmarks.py's."""
 
 import statistics
 
 from campaigns.provenance import page_header
-from campaigns.studies.benchmarks import (estimator_update_cost, loop_bounds,
-                                          numpy_reference_loop, python_loop_floor,
-                                          realtime_factor, time_by_file)
+from campaigns.studies.benchmarks import (compiled_against_python, estimator_update_cost,
+                                          loop_bounds, numpy_reference_loop,
+                                          python_loop_floor, realtime_factor, time_by_file)
 from diagrams.scenario import PointMass, load_scenario, scenario_names
 
 # The noisy point-mass loop the Monte Carlo campaign runs: paper_sim1 with
@@ -45,6 +46,30 @@ def page(results, scenarios, command, wall):
                      f"{r['median_wall_time_s']:.3f} | {r['realtime_factor']:.2f} | "
                      f"{cost['median_us']:.1f}, {cost['p90_us']:.1f} |")
     lines.append("")
+    if results.get("compiled_against_python"):
+        lines += [
+            "The point-mass loops with the compiled systems, which they run by default "
+            "(systems.compiled: the plant, the sensor, the controller, the protective stop's "
+            "monitor and the cumulative estimator, C++ LeafSystems), and with the Python "
+            "reference systems they mirror (diagrams.implementations.python_references: the "
+            "symbolic plant, sensor and controller, the Python monitor and estimator), runs "
+            "interleaved, median of the repeats; the two write the same logs to the bit "
+            "(scripts/check_compiled_logs.py). Microseconds per plant step (wall time over "
+            "the steps of the run) and the estimator's microseconds per update (median, as "
+            "above):", "",
+            "| loop | steps | compiled us/step | compiled x real time | Python us/step | "
+            "Python x real time | compiled speed-up | estimator us/update compiled, Python |",
+            "|---|---|---|---|---|---|---|---|"]
+        for loop, r in results["compiled_against_python"].items():
+            c, p = r["compiled"], r["python"]
+            speedup = p["median_wall_time_s"] / c["median_wall_time_s"]
+            lines.append(
+                f"| {loop} | {c['steps']} | {c['us_per_step']:.1f} | "
+                f"{c['realtime_factor']:.2f} | {p['us_per_step']:.1f} | "
+                f"{p['realtime_factor']:.2f} | {speedup:.2f}x | "
+                f"{c['estimator_update']['median_us']:.1f}, "
+                f"{p['estimator_update']['median_us']:.1f} |")
+        lines.append("")
     if "numpy_reference" in results:
         ref, floor = results["numpy_reference"], results["python_loop_floor"]
         name = ref["scenario"]
@@ -60,12 +85,11 @@ def page(results, scenarios, command, wall):
         lines += [
             "", "What bounds each loop, same run (campaigns/studies/benchmarks.py "
             "loop_bounds): the "
-            "same loop with the protective stop's Python check sampled once a second, and "
-            "with the estimator's Python update sampled once a second too, which leaves the "
-            "compiled systems (plant, sensor, controller, the stop's alert, loggers) and the "
-            "Simulator. Those loops do less than the real one (no stop; no estimate): bounds "
-            "on what taking each Python part out of the per-step path can give, over the "
-            "numpy loop.", "",
+            "same loop with the protective stop's check sampled once a second, and with the "
+            "estimator's update sampled once a second too, which leaves the plant, the "
+            "sensor, the controller, the stop's alert, the loggers and the Simulator. Those "
+            "loops do less than the real one (no stop; no estimate): bounds on what taking "
+            "each part out of the per-step path can give, over the numpy loop.", "",
             "| loop | as is | without the stop's check | compiled systems only |",
             "|---|---|---|---|"]
         for loop, bounds in results.get("loop_bounds", {}).items():
@@ -108,6 +132,16 @@ def measure(scenarios, repeats=5):
         print(f"{name:<16} {scenario.simulation_duration:6.1f} "
               f"{rtf['median_wall_time_s']:16.3f} {rtf['realtime_factor']:12.2f} "
               f"{cost['median_us']:22.1f}, {cost['p90_us']:8.1f}", flush=True)
+    results["compiled_against_python"] = {}
+    for loop in [n for n in TARGETS if n in scenarios]:
+        pair = compiled_against_python(scenarios[loop], repeats)
+        results["compiled_against_python"][loop] = pair
+        c, p = pair["compiled"], pair["python"]
+        print(f"{loop:<20} compiled {c['us_per_step']:.1f} us/step "
+              f"({c['realtime_factor']:.2f}x real time), Python {p['us_per_step']:.1f} us/step "
+              f"({p['realtime_factor']:.2f}x); estimator "
+              f"{c['estimator_update']['median_us']:.1f} against "
+              f"{p['estimator_update']['median_us']:.1f} us/update", flush=True)
     points = [n for n, s in scenarios.items() if isinstance(s.station, PointMass)]
     if points:
         name = points[0]

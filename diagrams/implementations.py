@@ -1,0 +1,60 @@
+"""Which implementation of the loop's per-step systems a scenario's loop
+builds, and the check that the two give the same logs.
+
+On a point-mass station (`!PointMass`) the loop runs the C++ LeafSystems of
+systems.compiled: the plant (the axis-aligned one; the tilted plane's stays
+systems/tilted_plane_plant.py's), the thresholded force sensor, the hybrid
+controller or the plane task's controller, the protective stop's monitor
+and the cumulative estimator. The systems they mirror are their references:
+the Python LeafSystems, and the symbolic sensor and controller evaluated in
+C++, which the UR10 station runs. `python_references()` makes every loop
+built while it lasts run those instead; tests/test_compiled_loop.py and
+scripts/check_compiled_logs.py compare the two loops' logs bit for bit
+(`log_differences`)."""
+
+import contextlib
+
+import numpy as np
+
+from diagrams.scenario import PointMass
+
+_compiled = True
+
+
+def compiled_systems(scenario) -> bool:
+    """Whether the loop of `scenario` runs the compiled systems."""
+    return _compiled and isinstance(scenario.station, PointMass)
+
+
+@contextlib.contextmanager
+def python_references():
+    """Loops built inside the block run the Python (and symbolic) reference
+    systems on every station."""
+    global _compiled
+    saved, _compiled = _compiled, False
+    try:
+        yield
+    finally:
+        _compiled = saved
+
+
+def log_differences(a, b) -> list[str]:
+    """Where two runs' logs ({name: array}, e.g. two log.npz files) differ:
+    one line per signal missing from either or not the same array to the bit
+    (shape, dtype and every byte: NaN payloads and signed zeros included);
+    empty when they are identical."""
+    lines = [f"{name}: only in the {side}" for side, names in
+             (("first", sorted(set(a) - set(b))), ("second", sorted(set(b) - set(a))))
+             for name in names]
+    for name in sorted(set(a) & set(b)):
+        x, y = np.asarray(a[name]), np.asarray(b[name])
+        if x.shape != y.shape or x.dtype != y.dtype:
+            lines.append(f"{name}: shape {x.shape} {x.dtype} against {y.shape} {y.dtype}")
+        elif x.tobytes() != y.tobytes():
+            flat = (x.reshape(-1).view(np.uint8).reshape(x.size, -1)
+                    != y.reshape(-1).view(np.uint8).reshape(y.size, -1)).any(axis=1)
+            first = int(np.argmax(flat))
+            lines.append(f"{name}: {int(flat.sum())} of {x.size} entries differ, the first "
+                         f"at flat index {first} ({x.reshape(-1)[first]!r} against "
+                         f"{y.reshape(-1)[first]!r})")
+    return lines
