@@ -61,13 +61,14 @@ def loop_bounds(scenario, repeats=5):
     with the protective stop's check sampled once a second (safety.period =
     1 s, its largest), and with the estimator's update sampled once a
     second too (what remains is the plant, the sensor, the controller, the
-    stop's alert, the loggers and the Simulator). The two variants' loops do less (no stop; no
-    estimate, p_fd from the prior), not the same run faster: they are
-    bounds on what removing each Python part can give, not results."""
+    stop's alert, the loggers and the Simulator). The two variants' loops
+    do less (no stop; no estimate, p_fd from the prior), not the same run
+    faster: they are bounds on what removing each part can give, not
+    results."""
     once = 1.0
     variants = {"without the stop's check": overridden(
                     scenario, f"{{safety: {{period: {once!r}}}}}"),
-                "compiled systems only": overridden(
+                "without the check and the estimator": overridden(
                     scenario, f"{{safety: {{period: {once!r}}}, estimator: {{period: {once!r}}}}}")}
     return {name: realtime_factor(s, repeats)["realtime_factor"] for name, s in variants.items()}
 

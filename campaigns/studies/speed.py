@@ -90,7 +90,7 @@ def page(results, scenarios, command, wall):
             "sensor, the controller, the stop's alert, the loggers and the Simulator. Those "
             "loops do less than the real one (no stop; no estimate): bounds on what taking "
             "each part out of the per-step path can give, over the numpy loop.", "",
-            "| loop | as is | without the stop's check | compiled systems only |",
+            "| loop | as is | without the stop's check | without the check and the estimator |",
             "|---|---|---|---|"]
         for loop, bounds in results.get("loop_bounds", {}).items():
             lines.append(f"| {loop} | {ref['ratios'][loop]:.2f} | " + " | ".join(
