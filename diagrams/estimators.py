@@ -13,6 +13,7 @@ from pydrake.systems.primitives import Demultiplexer
 
 from diagrams.scenario import (BfgsCumulative, BfgsPaperLiteral, BfgsPlane, BfgsWindowed,
                                Ekf, HuntCrossley, Naive, Rls)
+from systems import compiled
 from systems.bfgs_impedance_estimator import BfgsImpedanceEstimator
 from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 from systems.hunt_crossley_estimator import HuntCrossleyEstimator
@@ -33,6 +34,12 @@ SYSTEMS = {
     Naive: NaiveImpedanceEstimator,
 }
 
+# The variants whose system is compiled (systems.compiled), when the loop
+# runs the compiled systems (diagrams.implementations).
+COMPILED_SYSTEMS = {
+    BfgsCumulative: lambda **kw: compiled.BfgsImpedanceEstimator(mode="cumulative", **kw),
+}
+
 
 # What results call each variant's estimator and its mode (None for a peer).
 NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulative"),
@@ -46,17 +53,19 @@ NAMES = {BfgsWindowed: ("bfgs", "windowed"), BfgsCumulative: ("bfgs", "cumulativ
 FILTERS_ITSELF = (BfgsWindowed, BfgsCumulative, BfgsPaperLiteral)
 
 
-def make_estimator(config, offset=0.0):
+def make_estimator(config, offset=0.0, use_compiled=False):
     """The estimator system a per-axis `estimator:` variant describes,
-    sampling at `offset` past multiples of its period. A peer's
+    sampling at `offset` past multiples of its period; with use_compiled the
+    compiled one where there is one (COMPILED_SYSTEMS). A peer's
     lowpass_cutoff_hz > 0 puts a RegressorLowpass in front of it
     (RegressorLowpassEstimator: the same filter as the paper's estimator's
     own, on the same samples)."""
     kwargs = {f.name: getattr(config, f.name) for f in dc.fields(config)}
+    systems = {**SYSTEMS, **COMPILED_SYSTEMS} if use_compiled else SYSTEMS
     if type(config) in FILTERS_ITSELF:
-        return SYSTEMS[type(config)](offset=offset, **kwargs)
+        return systems[type(config)](offset=offset, **kwargs)
     cutoff_hz = kwargs.pop("lowpass_cutoff_hz")
-    estimator = SYSTEMS[type(config)](offset=offset, **kwargs)
+    estimator = systems[type(config)](offset=offset, **kwargs)
     if cutoff_hz > 0:
         return RegressorLowpassEstimator(estimator, cutoff_hz, offset)
     return estimator
