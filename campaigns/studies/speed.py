@@ -17,8 +17,8 @@ from diagrams.scenario import PointMass, load_scenario, scenario_names
 NOISY = "{sensor: {noise_std: [0.1, 0.1, 0.1], seed: 1}}"
 # The figures the loop is held to (docs/speed.md): real-time factor over the
 # numpy loop's, per scenario, and the UR10 plate run's Python share.
-TARGETS = {"paper_sim1": 0.8, "paper_sim1 noisy": 0.6, "paper_sim2": 0.1}
-PYTHON_SHARE_TARGET = 0.15
+TARGETS = {"paper_sim1": 1.2, "paper_sim1 noisy": 1.0, "paper_sim2": 0.08}
+PYTHON_SHARE_TARGET = 0.05
 PROFILED = ("paper_sim1", "paper_sim1 noisy", "ur10_aluminium_plate")
 NATIVE = "drake C++, pybind and the rest"
 
