@@ -10,6 +10,7 @@ import signal
 import sys
 import threading
 import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -345,7 +346,7 @@ def _write(out_dir, scenario, logs, summary, station, meshcat, before_summary=No
                    summary.get("scenario_source"), summary.get("scenario_text"))
     reading = np.nan_to_num(logs["measured_force"])
     mode = (np.linalg.norm(reading, axis=1) > 0).astype(float)
-    np.savez_compressed(out / "log.npz", control_mode=mode, **logs)
+    save_log(out / "log.npz", control_mode=mode, **logs)
     if len(logs["time"]) > 1:
         with np.errstate(all="ignore"):  # a diverged run's logs are plotted as they are
             summary["figures"] = [p.name for p in write_figures(
@@ -363,6 +364,17 @@ def _write(out_dir, scenario, logs, summary, station, meshcat, before_summary=No
         before_summary()
     with open(out / "summary.json", "w") as f:
         json.dump(_finite_or_null(summary), f, indent=2, allow_nan=False)
+
+
+def save_log(path, **arrays) -> None:
+    """arrays as a .npz file that np.load reads, deflated at zlib's fastest
+    level: a long run's log (sim 2's 150000 samples) is written 2.5x faster
+    than by np.savez_compressed's default level, at a few percent more
+    bytes."""
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as archive:
+        for name, value in arrays.items():
+            with archive.open(f"{name}.npy", "w", force_zip64=True) as f:
+                np.lib.format.write_array(f, np.asanyarray(value), allow_pickle=False)
 
 
 def _finite_or_null(value):
