@@ -43,8 +43,10 @@ def add_loop(builder: DiagramBuilder, scenario, station: Diagram, task,
              offset: float = 0.0) -> ContactLoop:
     """Add and connect the task's loop around `station` (already in
     `builder`): the task's estimator, controller and reference, the desired
-    force (controller.desired_force), and the protective stop (the safety
-    section, watching the station's axes); samplers start at `offset`. The
+    force (controller.desired_force; the reference's where the task's
+    reference commands it, force_from_reference), and the protective stop
+    (the safety section, watching the station's axes); samplers start at
+    `offset`. The
     station takes its `command`: a velocity_command (the controller's speed
     mode) passes through the stop, which ramps it down after a trip; a
     control_force goes to the plant ungated (the trip ends the run: nothing
@@ -56,13 +58,17 @@ def add_loop(builder: DiagramBuilder, scenario, station: Diagram, task,
     reference = builder.AddNamedSystem("desired_trajectory", task.make_reference())
     desired_force = builder.AddNamedSystem("desired_force", ConstantVectorSource(
         np.asarray(scenario.controller.desired_force, float)))
+    # F_d as the estimator and the controller take it: the reference's where
+    # it commands the force (a modulation), else the constant.
+    force = (reference.GetOutputPort("desired_force") if task.force_from_reference
+             else desired_force.get_output_port())
     measured = {name: station.GetOutputPort(name) for name in MEASURED}
     for name, port in measured.items():
         builder.Connect(port, estimator.GetInputPort(name))
     for name in ("measured_state", "measured_force"):
         builder.Connect(measured[name], controller.GetInputPort(name))
     for consumer in (estimator, controller):
-        builder.Connect(desired_force.get_output_port(), consumer.GetInputPort("desired_force"))
+        builder.Connect(force, consumer.GetInputPort("desired_force"))
     fields = add_estimate_fields(builder, estimator)
     for name in task.controller_fields:
         builder.Connect(fields[name], controller.GetInputPort(name))

@@ -15,13 +15,15 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 from diagrams.force_sensor import scenario_force_sensor
 from diagrams.scenario import TiltedPlane
-from diagrams.surfaces import plane_truth
+from diagrams.surfaces import plane_axes, plane_truth, stiffness_field
 from systems.point_mass_plant import PointMassPlant
 from systems.tilted_plane_plant import TiltedPlanePlant, plane_normal
 
 # What the loop logs of the point-mass station: name -> its output port.
 LOGGED = {"state": "measured_state", "true_force": "true_force",
           "measured_force": "measured_force"}
+# What it logs beside them on a plane: the truth under the probe.
+PLANE_LOGGED = ("stiffness_truth", "damping_truth", "surface_position_2d")
 
 
 class PointMassStation(Diagram):
@@ -40,6 +42,9 @@ class PointMassStation(Diagram):
         - measured_force
         - contact
         - true_force
+        - stiffness_truth
+        - damping_truth
+        - surface_position_2d
 
     Input port:
       control_force (3): F_c, held over each plant step.
@@ -49,6 +54,10 @@ class PointMassStation(Diagram):
         force is not above beta).
       contact (1): 1 while the sensor reads a force above beta, else 0.
       true_force (3): the environment's force F_e (what the sensor reads).
+      stiffness_truth, damping_truth (1 each), surface_position_2d (2): on a
+        plane (`!TiltedPlane`, `!PatchedPlane`) k and b at the point of the
+        plane under the probe and that point's plane coordinates (m; the
+        plant's); not on `!Surfaces`.
     The interface every station has (diagrams/stations.py): axes (the
       axes its environment acts on, all three); truth ({"k", "b", "p_e"}:
       lists over axes, the environment's; with the tilted plane also its
@@ -59,7 +68,9 @@ class PointMassStation(Diagram):
       (none); command (its command input, "control_force"); log_period
       (the scenario's); logged (LOGGED); surface_normal (the tilted plane's
       unit normal, else None); add_truth_systems, true_contact_force,
-      true_normals, surface_offsets. Also plant, force_sensor.
+      true_normals, surface_offsets. Also plant, force_sensor; on a plane
+      stiffness_field (systems/stiffness_field.py), plane_axes (its frame
+      in world) and plane_point (its origin), else None.
 
     On a `!TiltedPlane` environment the plant is the TiltedPlanePlant
     instead (`tilted_plane_plant`).
@@ -85,6 +96,8 @@ class PointMassStation(Diagram):
         for name in ("measured_force", "contact"):
             builder.ExportOutput(self.force_sensor.GetOutputPort(name), name)
         builder.ExportOutput(self.plant.GetOutputPort("contact_force"), "true_force")
+        for name in PLANE_LOGGED if plane else ():
+            builder.ExportOutput(self.plant.GetOutputPort(name), name)
         builder.BuildInto(self)
         self.axes = [0, 1, 2]
         if plane:
@@ -101,8 +114,11 @@ class PointMassStation(Diagram):
         self.command = "control_force"
         self.log_period = scenario.log_period
         self.logged = {name: ("station", port) for name, port in LOGGED.items()}
+        self.logged.update({name: ("station", name) for name in PLANE_LOGGED if plane})
+        self.stiffness_field = tilted.field if plane else None
+        self.plane_axes = tilted.axes if plane else None
         self.surface_normal = self.truth.get("normal")
-        self._plane_point = np.asarray(env.point, float) if plane else None
+        self.plane_point = np.asarray(env.point, float) if plane else None
 
     def true_contact_force(self, logs) -> np.ndarray:
         """The true contact force on the environment at every logged sample
@@ -116,7 +132,7 @@ class PointMassStation(Diagram):
 
     def surface_offsets(self, normals) -> np.ndarray:
         """The tilted plane's offset n.p0 along each unit normal (rows)."""
-        return np.asarray(normals, float) @ self._plane_point
+        return np.asarray(normals, float) @ self.plane_point
 
     def add_truth_systems(self, builder: DiagramBuilder) -> dict:
         """The systems beside this station (in `builder`) that compute its
@@ -132,9 +148,10 @@ class PointMassStation(Diagram):
 
 def tilted_plane_plant(t, pm) -> TiltedPlanePlant:
     """The point mass (a `!PointMass` station `pm`) against a `!TiltedPlane`
-    environment `t`."""
+    environment `t` (k and b over a `!PatchedPlane`)."""
     return TiltedPlanePlant(
         normal=plane_normal(t.roll, t.pitch, t.yaw), point=t.point, stiffness=t.stiffness,
         damping=t.damping, friction=t.friction, stiction_speed=t.stiction_speed,
         mass=pm.mass, initial_position=pm.initial_position,
-        initial_velocity=pm.initial_velocity, time_step=pm.time_step)
+        initial_velocity=pm.initial_velocity, time_step=pm.time_step,
+        field=stiffness_field(t), axes=plane_axes(t))

@@ -203,13 +203,26 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
         f"plus the sensor's noise, no contact loss{chatter_note}; {true_note}")
 
 
+def judged_for_overshoot(logs, detection) -> np.ndarray:
+    """The sample indices whose true task force the overshoot verdict
+    judges: from the first contact on, where the task's
+    task_overshoot_judged holds (a raster's first and held presses), if it
+    logs one."""
+    index = np.arange(detection if detection is not None else len(logs["time"]),
+                      len(logs["time"]))
+    judged = logs.get("task_overshoot_judged")
+    return index if judged is None else index[judged[index, 0] > 0.5]
+
+
 def overshoots(logs, fd, detection) -> list[float]:
     """Per task direction, the true task force's largest peak above F_d
-    from the first contact on, a fraction of F_d (0 where F_d is 0)."""
+    from the first contact on (judged_for_overshoot), a fraction of F_d (0
+    where F_d is 0)."""
     f = logs["task_force"]
+    judged = judged_for_overshoot(logs, detection)
     out = []
     for i in range(f.shape[1]):
-        after = f[detection:, i] if detection is not None else np.zeros(1)
+        after = f[judged, i] if detection is not None and judged.size else np.zeros(1)
         with np.errstate(over="ignore"):  # a diverged run's overshoot is inf (null in JSON)
             out.append(float(max(0.0, after.max() - fd[i]) / abs(fd[i])) if fd[i] else 0.0)
     return out
@@ -248,8 +261,9 @@ def overshoot_reason(scenario, logs, names, detection, truth=None) -> str | None
     if not bad:
         return None
     i = max(bad, key=lambda j: over[j] if math.isfinite(over[j]) else math.inf)
-    f = logs["task_force"][detection:, i]
-    peak_at = logs["time"][detection + int(np.argmax(f))]
+    judged = judged_for_overshoot(logs, detection)
+    f = logs["task_force"][judged, i]
+    peak_at = logs["time"][judged[int(np.argmax(f))]]
     k = (np.asarray(truth["k"], float)[i] if truth is not None
          else float(np.max(logs["task_stiffness"][:, i])))
     v = abs(float(contact_speed(logs, detection)[i]))
@@ -584,3 +598,189 @@ def report_lines(summary: dict, name: str, out_dir=None) -> list[str]:
                      "log.npz, " + ", ".join(summary["figures"] + [summary.get("replay")]
                                              * ("replay" in summary)))
     return lines
+
+
+# The stiffness map's measures (stiffness_map_measures): k is judged more
+# than a contact patch's radius from the patch's outline (the point mass's,
+# m), the force more than BOUNDARY_FORCE_BAND from it (a point contact meets
+# a step in k as a step in force), both by the probe and by the estimate's
+# position; k within MAP_K_TOLERANCE of the local truth, the truth within
+# MAP_STD_SIGMAS standard errors.
+CONTACT_RADIUS = 2e-3
+BOUNDARY_FORCE_BAND = 5e-3
+MAP_K_TOLERANCE = 0.10
+MAP_STD_SIGMAS = 3.0
+# The force along the lines is judged within this fraction of F_d beyond
+# the commanded modulation's band, more than TURN_MARGIN from the lines' ends
+# (the turns between lines).
+MAP_FORCE_TOLERANCE = 0.05
+TURN_MARGIN = 2e-3
+
+
+def two_levels(k) -> tuple[float, float]:
+    """The two levels of a map's k values (1-D): two-means clustering from
+    the extremes, (the lower cluster's mean, the upper's)."""
+    k = np.asarray(k, float)
+    lo, hi = float(np.min(k)), float(np.max(k))
+    for _ in range(50):
+        split = 0.5 * (lo + hi)
+        lower, upper = k[k <= split], k[k > split]
+        if not (lower.size and upper.size):
+            break
+        new = float(lower.mean()), float(upper.mean())
+        if new == (lo, hi):
+            break
+        lo, hi = new
+    return lo, hi
+
+
+def crossings(a, values, level) -> list[tuple[float, int]]:
+    """Where `values` (along the line coordinate `a`, in the order sampled)
+    crosses `level`, linearly interpolated: [(a, +1 rising or -1 falling)]."""
+    above = np.asarray(values) > level
+    out = []
+    for i in np.flatnonzero(above[1:] != above[:-1]):
+        v0, v1 = values[i] - level, values[i + 1] - level
+        w = v0 / (v0 - v1) if v0 != v1 else 0.5
+        out.append((float(a[i] + w * (a[i + 1] - a[i])), 1 if above[i + 1] else -1))
+    return out
+
+
+def raster_legs(task, progress) -> np.ndarray:
+    """The raster's leg at each sample from the path's progress s: the
+    leg's index (lines are the even legs, the steps between them the odd
+    ones), -1 before the raster and at or after its end; and the distance
+    along the leg (m)."""
+    path = np.asarray(task.config.path, float)
+    starts = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    s = np.asarray(progress, float)
+    leg = np.searchsorted(starts, s, side="right") - 1
+    inside = (s > 0.0) & (s < starts[-1])
+    return np.where(inside, leg, -1), np.where(inside, s - starts[np.clip(leg, 0, None)], 0.0)
+
+
+def stiffness_map_measures(task, station, logs) -> dict:
+    """A raster's stiffness map against the truth (a `!PatchedPlane`'s
+    field, systems/stiffness_field.py), in the plane's coordinates (m), from
+    the samples on the raster's lines with an estimate. Each estimate is
+    placed at the estimate's position (the weighted mean contact position
+    its fit holds, the estimator's estimate_position).
+
+    The located patch: the estimated map's two levels (two_levels: base
+    and patch), the level halfway between them, and along each line its
+    crossings; the true boundary along the same line where the truth under
+    the probe crosses halfway between the base's and the patch's true k.
+    Each true crossing is paired with the nearest estimated crossing of the
+    same sense; patch_boundary_error_max_m is the largest distance (None
+    when a true crossing has no estimated one). The located patch is the
+    lines' intervals above the level, each a strip one line_spacing wide:
+    its area and its centre (patch_centre_error_m against the truth's);
+    across the lines its edges are known to half a spacing.
+
+    k_within_tolerance: the fraction of the line samples, probe and estimate
+    both more than CONTACT_RADIUS from the patch's outline, whose k is
+    within MAP_K_TOLERANCE of the truth at the estimate's position;
+    std_coverage: the fraction whose truth is within MAP_STD_SIGMAS standard
+    errors. The force: the true normal force over the line samples more
+    than BOUNDARY_FORCE_BAND from the outline and TURN_MARGIN from the
+    lines' ends, its mean against F_d and its
+    extremes against the commanded band F_d +- force_amplitude widened by
+    MAP_FORCE_TOLERANCE F_d."""
+    field, axes = station.stiffness_field, station.plane_axes
+    origin = station.plane_point
+    cfg, scenario = task.config, task.scenario
+    fd = float(np.linalg.norm(scenario.controller.desired_force))
+    leg, into = raster_legs(task, logs["path_progress"][:, 0])
+    on_line = (leg >= 0) & (leg % 2 == 0) & (logs["task_has_estimate"][:, 0] > 0.5)
+    probe = logs["surface_position_2d"]
+    where = (logs["estimate_position"] - origin) @ axes[:, :2]
+    k = logs["task_stiffness"][:, 0]
+    k_std = logs["task_stiffness_std"][:, 0]
+    k_true_probe = logs["stiffness_truth"][:, 0]
+    k_true_where = field.at(where.T)[0] * np.ones(len(k))
+    out = {"truth": {"stiffness": field.stiffness, "damping": field.damping,
+                     "patch_centre": list(field.patch_centre),
+                     "patch_size": list(field.patch_size), "patch_ratio": field.patch_ratio,
+                     "patch_damping_ratio": field.patch_damping_ratio,
+                     "bump_centre": list(field.bump_centre), "bump_width": field.bump_width,
+                     "bump_ratio": field.bump_ratio},
+           "line_samples": int(np.count_nonzero(on_line)),
+           "line_spacing_m": float(np.linalg.norm(np.subtract(cfg.path[2], cfg.path[1])))
+           if len(cfg.path) > 2 else 0.0}
+    if not on_line.any():
+        return out
+    speed = np.linalg.norm(logs["state"][on_line, 3:6], axis=1)
+    away = ((field.boundary_distance(probe) > CONTACT_RADIUS)
+            & (field.boundary_distance(where) > CONTACT_RADIUS) & on_line)
+    error = np.abs(k - k_true_where) / k_true_where
+    out.update({
+        "scan_speed_m_s": float(np.median(speed)),
+        "k_judged_samples": int(np.count_nonzero(away)),
+        "k_within_tolerance": float(np.mean(error[away] <= MAP_K_TOLERANCE))
+        if away.any() else None,
+        "k_error_median": float(np.median(error[away])) if away.any() else None,
+        "std_coverage": float(np.mean(np.abs(k - k_true_where)[away]
+                                      <= MAP_STD_SIGMAS * k_std[away])) if away.any() else None,
+        "k_tolerance": MAP_K_TOLERANCE, "contact_radius_m": CONTACT_RADIUS})
+    # The force along the lines, away from the outline.
+    clear = (on_line & (field.boundary_distance(probe) > BOUNDARY_FORCE_BAND)
+             & (into > TURN_MARGIN) & (into < cfg.slide_distance - TURN_MARGIN))
+    amplitude = cfg.force_amplitude
+    band = [fd - amplitude - MAP_FORCE_TOLERANCE * fd, fd + amplitude + MAP_FORCE_TOLERANCE * fd]
+    if clear.any():
+        fn = logs["task_force"][clear, 0]
+        out["force"] = {"mean_n": float(fn.mean()), "mean_error": float(fn.mean() / fd - 1.0),
+                        "extremes_n": [float(fn.min()), float(fn.max())], "band_n": band,
+                        "within_band": bool(fn.min() >= band[0] and fn.max() <= band[1]),
+                        "desired_n": fd, "amplitude_n": amplitude}
+    if not field.has_patch:
+        return out
+    # The located patch, line by line.
+    k_base, k_patch = two_levels(k[on_line])
+    level = 0.5 * (k_base + k_patch)
+    true_level = 0.5 * field.stiffness * (1.0 + field.patch_ratio)
+    lines, errors, located, strips = [], [], True, []
+    for j in np.unique(leg[on_line]):
+        rows = np.flatnonzero(on_line & (leg == j))
+        start, end = probe[rows[0]], probe[rows[-1]]
+        u = (end - start) / np.linalg.norm(end - start)
+        a_est, a_true = (where[rows] - start) @ u, (probe[rows] - start) @ u
+        found = crossings(a_est, k[rows], level)
+        truth = crossings(a_true, k_true_probe[rows], true_level)
+        line = {"line": int(j // 2), "true_crossings_m": [a for a, _ in truth],
+                "crossings_m": [a for a, _ in found], "errors_m": []}
+        for a, sense in truth:
+            same = [b for b, other in found if other == sense]
+            if not same:
+                located = False
+                line["errors_m"].append(None)
+                continue
+            line["errors_m"].append(float(min(abs(b - a) for b in same)))
+            errors.append(line["errors_m"][-1])
+        inside = k[rows[0]] > level
+        a_in = float(a_est[0]) if inside else None
+        for b, sense in found + [(float(a_est[-1]), -1)]:
+            if sense > 0 and not inside:
+                a_in, inside = b, True
+            elif sense < 0 and inside:
+                strips.append((start + u * 0.5 * (a_in + b), abs(b - a_in)))
+                inside = False
+        line["start_m"], line["direction"] = start.tolist(), u.tolist()
+        lines.append(line)
+    spacing = out["line_spacing_m"]
+    true_centre = np.asarray(field.patch_centre, float)
+    out.update({"k_base": k_base, "k_patch": k_patch, "level": level,
+                "k_ratio": k_patch / k_base, "true_level": true_level, "lines": lines,
+                "located": bool(located and errors),
+                "patch_boundary_error_max_m": float(max(errors)) if located and errors
+                else None,
+                "true_area_m2": float(np.prod(field.patch_size)),
+                "true_centre_m": true_centre.tolist()})
+    if strips:
+        centres = np.array([c for c, _ in strips])
+        lengths = np.array([length for _, length in strips])
+        centre = (centres * lengths[:, None]).sum(axis=0) / lengths.sum()
+        out.update({"area_m2": float(lengths.sum() * spacing), "centre_m": centre.tolist(),
+                    "patch_centre_error_m": float(np.linalg.norm(centre - true_centre)),
+                    "strips": [[*c.tolist(), float(length)] for c, length in strips]})
+    return out

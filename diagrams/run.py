@@ -20,7 +20,8 @@ from diagrams.figures import write_figures
 from diagrams.loop import ClosedLoop, build_closed_loop
 from diagrams.meshcat_drawing import (draw_plane_estimate, frame_tool_and_surface, replay_html,
                                      start_meshcat)
-from diagrams.results import VERDICTS, collect_logs, plane_measures, summarize
+from diagrams.results import (VERDICTS, collect_logs, plane_measures, stiffness_map_measures,
+                              summarize)
 from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, SurfaceModel, Ur10, validate
 
 __all__ = ["Interrupts", "OutDirError", "SimulationError", "build_station", "catch_interrupts",
@@ -282,10 +283,13 @@ def _finish(out_dir, scenario, logs, summary, station, meshcat, process_started)
 
 def _summarize(scenario, name, closed, logs, wall, **kw):
     """summarize in the closed loop's task frame; a plane task's run also
-    carries the plane's measures ("tilted_plane": diagrams.results.plane_measures)."""
+    carries the plane's measures ("tilted_plane": diagrams.results.plane_measures),
+    a raster over a plane its map ("stiffness_map": stiffness_map_measures)."""
     summary = summarize(scenario, name, logs, wall, closed.directions, closed.truth, **kw)
     if closed.task.frame == "plane":
         summary["tilted_plane"] = plane_measures(closed.task, logs, summary["truth"])
+        if closed.task.raster and getattr(closed.station, "stiffness_field", None):
+            summary["stiffness_map"] = stiffness_map_measures(closed.task, closed.station, logs)
     return summary
 
 

@@ -29,7 +29,8 @@ from systems.bfgs_impedance_estimator import ANCHORS
 from systems.hybrid_controller import GAIN_SCHEDULES
 from systems.thresholded_force_sensor import DROPOUT_MODES
 from diagrams.controllers import guarded_approach_speeds, max_target_bandwidth
-from diagrams.surfaces import plane_tilt, slides_along_plane, surface_normal, surface_tilt
+from diagrams.surfaces import (plane_tilt, plane_truth, slides_along_plane, surface_normal,
+                               surface_tilt)
 
 SCENARIOS_FILE = Path(__file__).with_name("scenarios.yaml")
 AXES = ("x", "y", "z")
@@ -169,6 +170,32 @@ class TiltedPlane:
 
 
 @dc.dataclass
+class PatchedPlane(TiltedPlane):
+    """A `!TiltedPlane` whose k and b vary over it (systems/stiffness_field.py):
+    a rectangular patch `patch_ratio` times stiffer than the base (the
+    plane's stiffness and damping) and a smooth bump, both placed in the
+    plane's own coordinates (m along its frame's x and y axes, the
+    RollPitchYaw's, from `point`); the plant takes k and b at the contact
+    point, and the run logs them (stiffness_truth, damping_truth) and the
+    probe's plane coordinates (surface_position_2d) every sample."""
+    patch_centre: list[float] = field([0.0, 0.0], "the patch's centre, plane coordinates",
+                                      "m", Allowed(-10.0, 10.0), 2)
+    patch_size: list[float] = field([0.03, 0.024], "the patch's sides along the plane's x "
+                                    "and y", "m", Allowed(0.0, 1.0), 2)
+    patch_ratio: float = field(3.0, "k in the patch over the base's k (1: no patch)", "",
+                               Allowed(0.1, 100.0))
+    patch_damping_ratio: float = field(0.0, "b in the patch over the base's b (0: "
+                                       "patch_ratio's, one time constant b / k)", "",
+                                       Allowed(0.0, 100.0))
+    bump_centre: list[float] = field([0.0, 0.0], "the bump's centre, plane coordinates",
+                                     "m", Allowed(-10.0, 10.0), 2)
+    bump_width: float = field(0.0, "the bump's Gaussian width sigma (0: no bump)", "m",
+                              Allowed(0.0, 1.0))
+    bump_ratio: float = field(1.0, "k and b at the bump's centre over the base's there (1: "
+                              "no bump)", "", Allowed(0.1, 100.0))
+
+
+@dc.dataclass
 class SurfaceModel:
     """An environment model in the UR10's MultibodyPlant (models/), its
     truth from the hydroelastic model (k = E A / H, b = tau k)."""
@@ -243,6 +270,47 @@ class PressAndSlide:
                                          "of the plane)", "", Allowed(-1.0, 1.0), 3)
     slide_distance: float = field(0.03, "how far the slide goes", "m", Allowed(0.0, 1.0))
     slide_speed: float = field(0.02, "the slide's speed", "m/s", Allowed(0.0, 1.0, lo_open=True))
+
+
+@dc.dataclass
+class RasterScan(PressAndSlide):
+    """A press-and-slide whose slide is a raster over a rectangle of the
+    surface, started at the first contact: after the first press
+    (settle_time), `lines` lines of slide_distance along the estimated
+    plane's direction nearest slide_direction, t, alternately forth and
+    back, each next line line_spacing further along n x t (n the estimated
+    normal), all at slide_speed; then the press held for hold_time at the
+    raster's end. Over the lines the commanded normal force is modulated,
+    |F_d| + force_amplitude sin(2 pi force_frequency t'), t' from the first
+    line's start, so that k and the surface's position are separable; with
+    flat_surface the surface is stated to be flat, and the estimator holds
+    its plane (normal and offset) from the moment the geometric normal is
+    accepted on, fitting k and b along it (docs/design.md, "A stiffness
+    map")."""
+    slide_direction: list[float] = field([1.0, 0.0, 0.0], "world; the lines go along its "
+                                         "projection on the estimated plane (within 60 deg "
+                                         "of the plane)", "", Allowed(-1.0, 1.0), 3)
+    slide_distance: float = field(0.06, "each line's length", "m", Allowed(0.0, 1.0))
+    slide_speed: float = field(0.01, "the speed along the lines and between them", "m/s",
+                               Allowed(0.0, 1.0, lo_open=True))
+    lines: int = field(5, "the raster's lines", "", Allowed(1, 1000, integer=True))
+    line_spacing: float = field(0.01, "between neighbouring lines, along n x t", "m",
+                                Allowed(0.0, 1.0))
+    hold_time: float = field(1.5, "the press held at the raster's end, at the unmodulated "
+                             "force: at least the verdict's 1 s", "s", Allowed(1.0, 100.0))
+    force_amplitude: float = field(0.0, "the modulation's amplitude over the lines (0: "
+                                   "none); below |F_d| - sensor.threshold", "N",
+                                   Allowed(0.0, 1e4))
+    force_frequency: float = field(5.0, "the modulation's frequency", "Hz",
+                                   Allowed(0.0, 1000.0, lo_open=True))
+    flat_surface: bool = field(True, "the surface is stated to be flat: the estimator holds "
+                               "its plane (normal and offset) once the geometric normal is "
+                               "accepted, and fits k and b along it")
+
+    @property
+    def path_length(self) -> float:
+        """The raster's length, its lines and the steps between them (m)."""
+        return self.lines * self.slide_distance + (self.lines - 1) * self.line_spacing
 
 
 # -- the estimator: one variant per estimator, each with its own fields -----
@@ -333,9 +401,17 @@ class BfgsPlane(_Fit):
                                   "normal replaces the force's direction", "deg",
                                   Allowed(0.0, 10.0, lo_open=True))
     forgetting_time: float = field(0.0, "the time constant of the exponential forgetting of "
-                                   "its moments, so that it tracks a turning normal (0: "
-                                   "none; else at least 10 periods)", "s",
+                                   "its moments, so that it tracks a turning normal or a "
+                                   "changing k (0: none; else at least 10 periods)", "s",
                                    Allowed(0.0, 100.0))
+    change_test: bool = field(False, "with a held plane (`!RasterScan.flat_surface`): "
+                              "restart the fit of k and b where its residuals say they "
+                              "changed")
+    change_samples: int = field(10, "the change test: samples per test", "",
+                                Allowed(1, 10000, integer=True))
+    change_false_alarm: float = field(1e-6, "the change test: the probability that a test "
+                                      "restarts the fit while the model holds", "",
+                                      Allowed(0.0, 1.0, lo_open=True, hi_open=True))
 
 
 @dc.dataclass
@@ -534,12 +610,12 @@ class Scenario:
     station: typing.Union[PointMass, Ur10] = field(PointMass(), "what moves: the point mass "
                                                    "of the simulations or the UR10 of the "
                                                    "experiments")
-    environment: typing.Union[Surfaces, TiltedPlane, SurfaceModel] = field(
-        Surfaces(), "what it touches, unknown to the loop: `!Surfaces` or `!TiltedPlane` "
-        "for the point mass, `!SurfaceModel` for the UR10")
-    task: typing.Union[Press, PressAndSlide] = field(
+    environment: typing.Union[Surfaces, TiltedPlane, PatchedPlane, SurfaceModel] = field(
+        Surfaces(), "what it touches, unknown to the loop: `!Surfaces`, `!TiltedPlane` or "
+        "`!PatchedPlane` for the point mass, `!SurfaceModel` for the UR10")
+    task: typing.Union[Press, PressAndSlide, RasterScan] = field(
         Press(), "what the loop does, and its frame: `!Press` per axis, `!PressAndSlide` "
-        "along the estimated normal")
+        "and `!RasterScan` along the estimated normal")
     sensor: SensorConfig = dc.field(default_factory=SensorConfig)
     estimator: Estimator = field(BfgsWindowed(), "one of the estimators, each with its own "
                                  "fields; every one shares the estimator ports")
@@ -590,11 +666,12 @@ def schema_markdown() -> str:
 # What `validate` checks beyond each field's own values (the schema page
 # lists these).
 CROSS_SECTION_CHECKS = (
-    "The station carries its environments: `!PointMass` with `!Surfaces` or "
-    "`!TiltedPlane`, `!Ur10` with `!SurfaceModel`.",
-    "The task and its frame: `!TiltedPlane` takes `!PressAndSlide`; `!Surfaces` takes "
+    "The station carries its environments: `!PointMass` with `!Surfaces`, "
+    "`!TiltedPlane` or `!PatchedPlane`, `!Ur10` with `!SurfaceModel`.",
+    "The task and its frame: `!TiltedPlane` and `!PatchedPlane` take `!PressAndSlide` or "
+    "`!RasterScan`; `!Surfaces` takes "
     "`!Press` with a `!Trajectory` approach, the UR10's `!Press` a `!Straight` one; "
-    "`!PressAndSlide` takes the `!BfgsPlane` estimator, `!Press` any other.",
+    "`!PressAndSlide` and `!RasterScan` take the `!BfgsPlane` estimator, `!Press` any other.",
     "`sensor.lowpass_cutoff_hz` at most Nyquist, 0.5 / `sensor.period`.",
     "`sensor.threshold` below the norm of `controller.desired_force` (or contact at F_d is "
     "never detected); `sensor.range`, when set, above every desired force component; "
@@ -617,8 +694,12 @@ CROSS_SECTION_CHECKS = (
     "the station is built).",
     "`!TiltedPlane` and `!SurfaceModel`: the tilt (the normal's angle from world up) at most "
     "30 deg; `!SurfaceModel.friction` 0 (the models') or in [0.2, 0.5].",
-    "`!PressAndSlide`: `slide_direction` within 60 deg of the plane; `controller."
-    "gain_schedule` paper, no guarded approach; on the point mass `controller.period` 0, on "
+    "`!RasterScan`: on the `!PointMass` station; `force_amplitude` below |F_d| - "
+    "`sensor.threshold`; `estimator.change_test` with `flat_surface` only; "
+    "`simulation_duration` at least the approach (from the start down to the plane at "
+    "`approach_speed`), `settle_time`, the raster at `slide_speed` and `hold_time`.",
+    "`!PressAndSlide` (and `!RasterScan`): `slide_direction` within 60 deg of the plane; "
+    "`controller.gain_schedule` paper, no guarded approach; on the point mass `controller.period` 0, on "
     "the UR10 `controller.contact_switch` flag; `!BfgsPlane.forgetting_time` 0 or at least "
     "10 `estimator.period`s.",
     "`station.probe_tip`: flat on `aluminium_plate`, `balloon` or `balloon_box`; ball on "
@@ -711,7 +792,7 @@ def _check_combination(s: Scenario) -> None:
     else:
         _requires("environment", s.environment, SurfaceModel, "on the !Ur10 station")
     if isinstance(s.environment, TiltedPlane):
-        _requires("task", s.task, PressAndSlide, "on a !TiltedPlane")
+        _requires("task", s.task, (PressAndSlide, RasterScan), f"on a {tag(s.environment)}")
     if isinstance(s.task, Press):
         approach = Trajectory if isinstance(s.station, PointMass) else Straight
         _requires("task.approach", s.task.approach, approach,
@@ -721,6 +802,8 @@ def _check_combination(s: Scenario) -> None:
     else:
         _requires("estimator", s.estimator, BfgsPlane,
                   "with !PressAndSlide (the normal is estimated)")
+    if isinstance(s.task, RasterScan):
+        _requires("station", s.station, PointMass, "with !RasterScan")
 
 
 def _check_estimator(s: Scenario) -> None:
@@ -884,6 +967,40 @@ def _check_plane_task(s: Scenario) -> None:
         if value != need:
             raise ScenarioError(f"{path}: must be {need!r} with !PressAndSlide "
                                 f"(got {value!r})")
+    if isinstance(t, RasterScan):
+        _check_raster_scan(s)
+
+
+def _check_raster_scan(s: Scenario) -> None:
+    """The raster's modulation within what the sensor reads, the change test
+    with a held plane."""
+    t = s.task
+    fd = math.sqrt(sum(f * f for f in s.controller.desired_force))
+    most = fd - s.sensor.threshold
+    if not t.force_amplitude < most:
+        raise ScenarioError(f"task.force_amplitude: must be below |F_d| - sensor.threshold = "
+                            f"{most:g} N, or the modulated force falls under beta "
+                            f"(got {t.force_amplitude!r})")
+    if s.estimator.change_test and not t.flat_surface:
+        raise ScenarioError("estimator.change_test: needs task.flat_surface true (the test "
+                            "restarts the fit along a held plane)")
+    if isinstance(s.environment, TiltedPlane):
+        needed = raster_duration(s)
+        if not s.simulation_duration >= needed:
+            raise ScenarioError(
+                f"simulation_duration: the approach, the first press, the raster and the held "
+                f"press of task.hold_time need {needed:.4g} s (got {s.simulation_duration!r})")
+
+
+def raster_duration(s: Scenario) -> float:
+    """The simulated time a `!RasterScan` on a plane needs: the approach
+    from the start down to the plane at approach_speed, the first press
+    (settle_time), the raster at slide_speed and the held press (hold_time)."""
+    t = s.task
+    start = s.station.initial_position
+    below = plane_truth(s.environment, start)["below"]
+    return (max(start[2] - below[2], 0.0) / t.approach_speed + t.settle_time
+            + t.path_length / t.slide_speed + t.hold_time)
 
 
 def validate(s: Scenario) -> None:

@@ -1,14 +1,15 @@
 """The surfaces' geometry a scenario states: the point mass's tilted plane
-(a `!TiltedPlane` environment) and the UR10's surface pose (a
-`!SurfaceModel`'s rpy_deg), as the stations, the tasks and the validation
-read them."""
+(a `!TiltedPlane` environment, and the k and b over a `!PatchedPlane`) and
+the UR10's surface pose (a `!SurfaceModel`'s rpy_deg), as the stations, the
+tasks and the validation read them."""
 
 import math
 
 import numpy as np
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from systems.tilted_plane_plant import plane_normal
+from systems.stiffness_field import StiffnessField
+from systems.tilted_plane_plant import plane_normal, plane_rotation
 
 
 def plane_tilt(t) -> float:
@@ -52,3 +53,28 @@ def surface_tilt(m) -> float:
     """The UR10 surface's tilt (deg): its frame's z axis's angle from world up."""
     z = surface_rotation(m).matrix()[2, 2]
     return math.degrees(math.acos(min(1.0, max(-1.0, float(z)))))
+
+
+def plane_axes(t) -> np.ndarray:
+    """The tilted plane's frame in world (3 x 3, columns x, y, z; z its
+    normal): the RollPitchYaw of a `!TiltedPlane` environment `t`."""
+    return plane_rotation(t.roll, t.pitch, t.yaw)
+
+
+def stiffness_field(t) -> StiffnessField:
+    """k and b over a `!TiltedPlane` environment `t` (uniform), or a
+    `!PatchedPlane`'s patch and bump over its base."""
+    if not hasattr(t, "patch_ratio"):
+        return StiffnessField(t.stiffness, t.damping)
+    return StiffnessField(
+        t.stiffness, t.damping, patch_centre=tuple(t.patch_centre),
+        patch_size=tuple(t.patch_size), patch_ratio=t.patch_ratio,
+        patch_damping_ratio=t.patch_damping_ratio or t.patch_ratio,
+        bump_centre=tuple(t.bump_centre), bump_width=t.bump_width, bump_ratio=t.bump_ratio)
+
+
+def plane_coordinates(t, points) -> np.ndarray:
+    """Points (N x 3, world) in the tilted plane's coordinates (N x 2, m
+    along its frame's x and y from its point)."""
+    return (np.atleast_2d(np.asarray(points, float)) - np.asarray(t.point, float)) \
+        @ plane_axes(t)[:, :2]

@@ -10,8 +10,9 @@ the loop's signals, its truth, and how a run's logs read in its frame
 * PlaneTask: one plane of unknown orientation; the plane estimator (its
   normal n, k, b and offset along it) and the controller in its estimated
   frame (force along n, motion in the tangent plane), approaching, pressing
-  for settle_time, then sliding. Its one direction is "n", into the
-  surface along the true normal.
+  for settle_time, then sliding (a `!PressAndSlide`: one line; a
+  `!RasterScan`: a raster, the force modulated over it, then held). Its one
+  direction is "n", into the surface along the true normal.
 
 The frame signals (`frame_signals`; samples x directions each):
 task_force (the true force along each direction, into the surface),
@@ -25,7 +26,10 @@ the standard errors task_stiffness_std, task_damping_std,
 task_surface_position_std; a plane task also estimated_normal and
 true_normal (world), normal_error_deg (the angle between them) and
 slide_progress (m: the distance slid in the tangent plane since the first
-contact)."""
+contact); on a raster also task_overshoot_judged (1 on the samples whose
+peak the overshoot verdict judges: the first press and the held press
+after the raster, unmodulated, not the lines, where a point contact meets
+a step in k as a step in force)."""
 
 import dataclasses as dc
 import math
@@ -39,10 +43,11 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
-from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, Trajectory
+from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, RasterScan, Trajectory
 from diagrams.schema import as_variant
 from systems.contact_latch import ContactLatch
-from systems.plane_hybrid_controller import PlaneHybridController, SurfaceSlideReference
+from systems.plane_hybrid_controller import (PlaneHybridController, SurfaceSlideReference,
+                                             raster_path)
 from systems.plane_impedance_estimator import PlaneImpedanceEstimator
 from systems.symbolic_hybrid_controller import make_hybrid_controller
 
@@ -82,6 +87,7 @@ class AxisTask:
     sensor's contact flag and the controller."""
 
     frame = "axes"
+    force_from_reference = False
 
     def __init__(self, scenario, station, polynomial=None, controller_options=None):
         self.scenario = scenario
@@ -168,7 +174,11 @@ class PlaneTaskConfig:
     plane estimator's own parameters (min_slide_speed, min_slide in m,
     max_normal_std in deg), and whether the reference holds the slide's end
     point once reached (SurfaceSlideReference's hold_end; the UR10's), and
-    the estimator's forgetting_time (s; 0: none)."""
+    the estimator's forgetting_time (s; 0: none); on a raster its `path`
+    (waypoints in the slide's tangent coordinates, raster_path; None: one
+    line of slide_distance), the force modulation (force_amplitude N,
+    force_frequency Hz) and whether the estimator holds the plane
+    (hold_plane, a surface stated to be flat) and runs its change test."""
     start: list
     approach_velocity: list
     initial_normal: list
@@ -181,6 +191,19 @@ class PlaneTaskConfig:
     max_normal_std: float
     hold_end: bool = False
     forgetting_time: float = 0.0
+    path: list | None = None
+    force_amplitude: float = 0.0
+    force_frequency: float = 1.0
+    hold_plane: bool = False
+    change_test: bool = False
+
+    @property
+    def slide_length(self) -> float:
+        """The slide's length along its path (m)."""
+        if self.path is None:
+            return self.slide_distance
+        return float(np.sum(np.linalg.norm(np.diff(np.asarray(self.path, float), axis=0),
+                                           axis=1)))
 
 
 def plane_task_config(scenario, station) -> PlaneTaskConfig:
@@ -191,11 +214,16 @@ def plane_task_config(scenario, station) -> PlaneTaskConfig:
     holding the slide's end point."""
     t, e = scenario.task, scenario.estimator
     start = list(station.start_tool_position)
+    raster = {}
+    if isinstance(t, RasterScan):
+        raster = dict(path=raster_path(t.slide_distance, t.lines, t.line_spacing),
+                      force_amplitude=t.force_amplitude, force_frequency=t.force_frequency,
+                      hold_plane=t.flat_surface, change_test=e.change_test)
     if station.command == "control_force":
         return PlaneTaskConfig(start, [0.0, 0.0, -t.approach_speed], [0.0, 0.0, 1.0],
                                t.settle_time, list(t.slide_direction), t.slide_distance,
                                t.slide_speed, e.min_slide_speed, e.min_slide, e.max_normal_std,
-                               forgetting_time=e.forgetting_time)
+                               forgetting_time=e.forgetting_time, **raster)
     R = station.R_SW
     return PlaneTaskConfig(start, [0.0, 0.0, approach_speed(scenario)],
                            (R @ [0.0, 0.0, 1.0]).tolist(), t.settle_time,
@@ -212,6 +240,8 @@ def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
         period=e.period, z0=e.z0, initial_normal=t.initial_normal,
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
         max_normal_std=math.radians(t.max_normal_std), forgetting_time=t.forgetting_time,
+        hold_plane=t.hold_plane, change_test=t.change_test,
+        change_samples=e.change_samples, change_false_alarm=e.change_false_alarm,
         delta1=e.delta1, delta2=e.delta2,
         epsilon=e.epsilon, max_iterations=e.max_iterations,
         min_position_excitation=e.min_position_excitation,
@@ -226,6 +256,14 @@ PLANE_LOGGED = {
     "surface_normal": ("estimator", "surface_normal"),
     "surface_normal_std": ("estimator", "surface_normal_std"),
     "has_surface_normal": ("estimator", "has_surface_normal"),
+}
+# And on a raster: the distance along the path, the commanded force, where
+# the estimate applies and whether the plane is held.
+RASTER_LOGGED = {
+    "path_progress": ("desired_trajectory", "path_progress"),
+    "commanded_force": ("desired_trajectory", "desired_force"),
+    "estimate_position": ("estimator", "estimate_position"),
+    "has_held_plane": ("estimator", "has_held_plane"),
 }
 
 
@@ -248,6 +286,9 @@ class PlaneTask:
     def __init__(self, scenario, station, assumed_normal=None, config=None):
         self.scenario = scenario
         self.config = config or plane_task_config(scenario, station)
+        self.raster = self.config.path is not None
+        # The reference commands the force (its modulation) on a raster.
+        self.force_from_reference = self.raster
         self.assumed_normal = assumed_normal
         self.axes = list(station.axes)
         self.speed = station.command == "velocity_command"
@@ -278,7 +319,9 @@ class PlaneTask:
             start=t.start, approach_velocity=t.approach_velocity,
             settle_time=t.settle_time, slide_direction=t.slide_direction,
             slide_distance=t.slide_distance, slide_speed=t.slide_speed,
-            period=self.scenario.estimator.period, hold_end=t.hold_end)
+            period=self.scenario.estimator.period, hold_end=t.hold_end, path=t.path,
+            desired_force=self.scenario.controller.desired_force,
+            force_amplitude=t.force_amplitude, force_frequency=t.force_frequency)
 
     def connect(self, builder: DiagramBuilder, loop, measured) -> None:
         """The task's own connections: the contact flag to the controller,
@@ -307,6 +350,8 @@ class PlaneTask:
         """The normal's estimate; on a station whose frame is not the world's
         also the estimated normal turned to world ("surface_normal_world")."""
         logged = dict(PLANE_LOGGED)
+        if self.raster:
+            logged.update(RASTER_LOGGED)
         if self.assumed_normal is not None:
             logged["axis_stiffness"] = ("axis_estimator", "stiffness")
         if not np.array_equal(self.R_SW, np.eye(3)):
@@ -352,6 +397,12 @@ class PlaneTask:
             progress[first:] = np.linalg.norm(
                 moved - normal * np.sum(moved * normal, axis=1)[:, None], axis=1)
         out["slide_progress"] = progress[:, None]
+        if self.raster:
+            s = logs["path_progress"][:, 0]
+            nominal = np.all(logs["commanded_force"] == np.asarray(
+                self.scenario.controller.desired_force, float), axis=1)
+            out["task_overshoot_judged"] = (((s <= 0.0) | (s >= self.config.slide_length))
+                                            & nominal)[:, None]
         return {key: np.array(value, float) for key, value in out.items()}
 
     def desired_force(self):
@@ -361,7 +412,7 @@ class PlaneTask:
         """[start, end] of the slide after the first contact at contact_time."""
         t = self.config
         start = contact_time + t.settle_time
-        return start, start + t.slide_distance / t.slide_speed
+        return start, start + t.slide_length / t.slide_speed
 
 
 def make_task(scenario, station):

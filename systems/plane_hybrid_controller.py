@@ -170,14 +170,32 @@ class PlaneHybridController(LeafSystem):
         return fc, 1.0
 
 
+def raster_path(line_length, lines, spacing) -> list:
+    """The waypoints (in the slide's plane coordinates [along t, along w])
+    of a raster of `lines` lines of line_length, alternately forth and back,
+    each next line `spacing` further along w, from [0, 0]."""
+    points = [(0.0, 0.0)]
+    for i in range(lines):
+        a_end = line_length if i % 2 == 0 else 0.0
+        points.append((a_end, i * spacing))
+        if i + 1 < lines:
+            points.append((a_end, (i + 1) * spacing))
+    return points
+
+
 class SurfaceSlideReference(LeafSystem):
     """The task's desired motion: approach along `approach_velocity` from
     `start`; from the first contact sample hold the position there (the
-    anchor) for `settle_time`, then slide `slide_distance` at `slide_speed`
-    along the estimated tangent plane's direction nearest `slide_direction`,
-    t = P d / |P d| (P = I - n n', n the estimated normal, read live), and
-    hold (with `hold_end`, at the point the slide ended: the end point is
-    latched at the first sample past it, and the normal read no more).
+    anchor) for `settle_time`, then slide along `path` at `slide_speed` in
+    the estimated tangent plane, and hold its end (with `hold_end` the end
+    point is latched at the first sample past it, and the normal read no
+    more).
+
+    The path is a polyline of waypoints [a, c] from [0, 0] in the tangent
+    plane's coordinates: a along t = P d / |P d|, the estimated plane's
+    direction nearest `slide_direction` (P = I - n n', n the estimated
+    normal, read live), c along w = n x t. The default path is one line,
+    [[0, 0], [slide_distance, 0]]; raster_path gives a raster.
 
     .. pydrake_system::
 
@@ -188,36 +206,69 @@ class SurfaceSlideReference(LeafSystem):
         - surface_normal
         output_ports:
         - desired_state
+        - desired_force
+        - path_progress
 
     contact (1), measured_state (6), surface_normal (3); desired_state (9)
     [p_d, p'_d, p''_d] (world): before contact start + approach_velocity t;
-    after it anchor + s(t) t with s = clip(slide_speed (t - t_c - settle_time),
-    0, slide_distance), p'_d = slide_speed t while s is inside (0,
-    slide_distance), p''_d = 0. Discrete state [detected, t_c, anchor (3)],
-    with `hold_end` also [ended, end (3)], sampled every `period`.
+    after it anchor + a(s) t + c(s) w with s = clip(slide_speed (t - t_c -
+    settle_time), 0, L) the distance along the path (L its length) and
+    [a(s), c(s)] the path's point there, p'_d = slide_speed times the
+    path's direction while s is inside (0, L), p''_d = 0. path_progress (1)
+    is s (0 before the slide). desired_force (3) is `desired_force`, F_d,
+    modulated over the slide by |F_d| + force_amplitude sin(2 pi
+    force_frequency (t - t_c - settle_time)) along F_d, over the whole
+    periods that cover the slide (unmodulated before it and after them).
+    Discrete state [detected, t_c, anchor (3)], with `hold_end` also
+    [ended, end (3)], sampled every `period`.
     """
 
     def __init__(self, start, approach_velocity, settle_time, slide_direction, slide_distance,
-                 slide_speed, period, hold_end=False):
+                 slide_speed, period, hold_end=False, path=None, desired_force=(0.0, 0.0, 0.0),
+                 force_amplitude=0.0, force_frequency=1.0):
         super().__init__()
         if not (period > 0 and settle_time >= 0 and slide_distance >= 0 and slide_speed > 0):
             raise ValueError("need period, slide_speed > 0 and settle_time, slide_distance "
                              ">= 0")
+        if not (force_amplitude >= 0 and force_frequency > 0):
+            raise ValueError("need force_amplitude >= 0 and force_frequency > 0")
         self.start = np.asarray(start, float)
         self.approach_velocity = np.asarray(approach_velocity, float)
-        self.settle_time, self.slide_distance = float(settle_time), float(slide_distance)
+        self.settle_time = float(settle_time)
         self.slide_speed = float(slide_speed)
         self.slide_direction = np.asarray(slide_direction, float)
         self.hold_end = bool(hold_end)
+        points = np.asarray(path if path is not None else [(0.0, 0.0), (slide_distance, 0.0)],
+                            float)
+        if not (points.ndim == 2 and points.shape[1] == 2 and len(points) >= 2
+                and np.all(points[0] == 0.0)):
+            raise ValueError("path must be two or more waypoints [a, c] from [0, 0]")
+        self.path = points
+        self._legs = np.diff(points, axis=0)
+        self._leg_lengths = np.linalg.norm(self._legs, axis=1)
+        self._leg_starts = np.concatenate([[0.0], np.cumsum(self._leg_lengths)])
+        self.slide_distance = float(self._leg_starts[-1])  # L, the path's length
+        self.desired_force = np.asarray(desired_force, float)
+        self.force_amplitude, self.force_frequency = float(force_amplitude), \
+            float(force_frequency)
+        # The modulation covers the slide with whole periods.
+        self.modulation_time = math.ceil(
+            self.slide_distance / self.slide_speed * self.force_frequency - 1e-9) \
+            / self.force_frequency
         self._contact = self.DeclareVectorInputPort("contact", 1)
         self._state = self.DeclareVectorInputPort("measured_state", 6)
         self._normal = self.DeclareVectorInputPort("surface_normal", 3)
         self._latch = self.DeclareDiscreteState(np.zeros(9 if self.hold_end else 5))
         self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        timed = {self.time_ticket(), self.discrete_state_ticket(self._latch)}
         self.DeclareVectorOutputPort(
             "desired_state", 9, self._calc,
-            prerequisites_of_calc={self.time_ticket(), self.discrete_state_ticket(self._latch),
-                                   self.input_port_ticket(self._normal.get_index())})
+            prerequisites_of_calc=timed | {self.input_port_ticket(self._normal.get_index())})
+        self.DeclareVectorOutputPort("desired_force", 3, self._calc_force,
+                                     prerequisites_of_calc=timed)
+        self.DeclareVectorOutputPort(
+            "path_progress", 1, lambda c, o: o.SetAtIndex(0, self._progress(c)[0]),
+            prerequisites_of_calc=timed)
 
     def _update(self, context, discrete_state):
         latch = context.get_discrete_state(self._latch).value()
@@ -227,7 +278,7 @@ class SurfaceSlideReference(LeafSystem):
                 [[1.0, context.get_time()], p, latch[5:]]))
         elif self.hold_end and latch[0] != 0.0 and latch[5] == 0.0 and self.slide_speed * (
                 context.get_time() - latch[1] - self.settle_time) >= self.slide_distance:
-            end = latch[2:5] + self.slide_distance * self.tangent(self._normal.Eval(context))
+            end = latch[2:5] + self.frame(self._normal.Eval(context)) @ self.path[-1]
             discrete_state.set_value(self._latch, np.concatenate([latch[:5], [1.0], end]))
 
     def tangent(self, normal):
@@ -235,6 +286,29 @@ class SurfaceSlideReference(LeafSystem):
         n = normal / np.linalg.norm(normal)
         d = self.slide_direction - n * (n @ self.slide_direction)
         return d / np.linalg.norm(d)
+
+    def frame(self, normal):
+        """[t, w] (3 x 2): the path's axes in the plane of `normal`."""
+        n = normal / np.linalg.norm(normal)
+        t = self.tangent(n)
+        return np.column_stack([t, np.cross(n, t)])
+
+    def point(self, s):
+        """The path's point [a, c] at distance s along it and the unit
+        direction of the leg there (the last leg's at its end)."""
+        i = int(np.clip(np.searchsorted(self._leg_starts, s, side="right") - 1, 0,
+                        len(self._legs) - 1))
+        direction = self._legs[i] / self._leg_lengths[i] if self._leg_lengths[i] > 0 \
+            else np.zeros(2)
+        return self.path[i] + (s - self._leg_starts[i]) * direction, direction
+
+    def _progress(self, context):
+        """(s, the time since the slide's start; None before contact)."""
+        latch = context.get_discrete_state(self._latch).value()
+        if latch[0] == 0.0:
+            return 0.0, None
+        since = context.get_time() - latch[1] - self.settle_time
+        return min(max(self.slide_speed * since, 0.0), self.slide_distance), since
 
     def _calc(self, context, output):
         t = context.get_time()
@@ -246,9 +320,20 @@ class SurfaceSlideReference(LeafSystem):
         if self.hold_end and latch[5] != 0.0:
             output.set_value(np.concatenate([latch[6:], np.zeros(6)]))
             return
-        direction = self.tangent(self._normal.Eval(context))
-        travel = self.slide_speed * (t - latch[1] - self.settle_time)
-        s = min(max(travel, 0.0), self.slide_distance)
+        axes = self.frame(self._normal.Eval(context))
+        s, since = self._progress(context)
+        travel = self.slide_speed * since
+        where, direction = self.point(s)
         speed = self.slide_speed if 0.0 < travel < self.slide_distance else 0.0
-        output.set_value(np.concatenate([latch[2:5] + s * direction, speed * direction,
+        output.set_value(np.concatenate([latch[2:5] + axes @ where, speed * (axes @ direction),
                                          np.zeros(3)]))
+
+    def _calc_force(self, context, output):
+        _, since = self._progress(context)
+        fd = self.desired_force
+        if self.force_amplitude > 0.0 and since is not None and \
+                0.0 <= since < self.modulation_time:
+            size = np.linalg.norm(fd)
+            fd = fd * (1.0 + self.force_amplitude / size
+                       * math.sin(2.0 * math.pi * self.force_frequency * since))
+        output.set_value(fd)

@@ -34,6 +34,25 @@ that the fit follows a surface whose normal turns (a curved one) over the
 last tau or so: a plane fitted to the contact points of the last tau
 (docs/design.md, "A curved surface"). tau = 0 weighs the whole contact
 equally (one plane).
+
+With hold_plane (a surface stated to be flat) the plane is held from the
+first sample at which the geometric normal is accepted with an estimate
+(until then the moments are not forgotten: the whole contact, the press's
+impact among it, fixes the plane, k and b, and forgetting_time applies
+from the hold on):
+its normal n and offset c = n.p0 no longer move, and k and b are fitted
+along it with the surface's position known, F_n = k X + b X', X = c - n.p
+the penetration (no intercept: a stiffer patch and a raised surface are no
+longer the same data). The fit's moments about X = 0 follow from the same
+weighted means and central moments, E[X X] = M2_XX / W + mean(X)^2. With
+change_test the held fit is restarted where its residuals say k or b
+changed (a boundary): before a sample enters, its residual under the
+published estimate, e = F_n - k X - b X', standardised by the residual
+variance (at least force_noise_std^2) times 1 + its leverage X^2 / (W
+E[X X]), is squared into a running sum; once the sum holds change_samples
+squares, a sum above the chi-square quantile at change_false_alarm empties
+the moments, and the first fit after it waits for the standard-error gate
+(max_stiffness_error), as the cumulative mode's does.
 """
 
 import math
@@ -41,21 +60,29 @@ import math
 import numpy as np
 
 from systems.bfgs_estimator_base import BfgsEstimatorBase
-from systems.impedance_fit import (B_STD_X, B_X, CONTACT_SAMPLES_X, FITS, HAS_X, ITERATIONS,
+from systems.impedance_fit import (AWAITING_FIT, B_STD_X, B_X, CHANGE_SAMPLES,
+                                   CHANGE_THRESHOLD, CONTACT_SAMPLES_X, FITS, HAS_X, ITERATIONS,
                                    K_STD_X, K_X, LOWPASS, MAX_K_ERROR, MIN_GATE_DOF, NOISE_STD,
-                                   PE_STD_X, PE_X, PFD_X, REJECTED, fit_quadratic,
-                                   standard_errors, stiffness_variance, surface_from_force)
+                                   PE_STD_X, PE_X, PFD_X, REJECTED, RESTARTS,
+                                   fit_quadratic, fit_standard_errors, standard_errors,
+                                   stiffness_variance, surface_from_force)
 
 # The plane state group: the contact samples' count, the means of
 # x = [F (3), p (3), v (3)] and the sums of products of their deviations
 # (Welford, 9 x 9), the moving samples' count and the sum of their u u'
 # (3 x 3), the published normal (3), its angular standard error, 1.0 once
-# the geometric normal is accepted, and the plane fit's alpha, beta, normal.
+# the geometric normal is accepted, the plane fit's alpha, beta, normal;
+# 1.0 once the plane is held and its held offset n.p0; the change test's
+# running sum and count and the held fit's residual variance (AWAITING_FIT
+# after a restart); the mean contact position at the hold and the held
+# offset's standard error.
 _N, _MEAN, _M2 = 0, slice(1, 10), slice(10, 91)
 _NU, _CU = 91, slice(92, 101)
 _NORMAL, _NORMAL_STD, _HAS_NORMAL = slice(101, 104), 104, 105
 _ALPHA, _BETA, _FIT = 106, 107, slice(108, 111)
-_PLANE_SIZE = 111
+_HELD, _HELD_OFFSET, _TEST_SUM, _TEST_COUNT, _RESIDUAL_VARIANCE = range(111, 116)
+_HELD_POINT, _HELD_OFFSET_STD = slice(116, 119), 119
+_PLANE_SIZE = 120
 # Gauss-Newton steps of the plane fit per sample (it starts from the last).
 GAUSS_NEWTON_STEPS = 5
 # surface_normal_std before the geometric normal (rad): no bound. The
@@ -119,6 +146,8 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         - surface_normal
         - surface_normal_std
         - has_surface_normal
+        - estimate_position
+        - has_held_plane
 
     Input ports as ImpedanceEstimatorBase's; measured_force is the force the
     tool exerts on the surface (into it), desired_force's norm is the
@@ -129,7 +158,8 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         (k_e = k n n', b_e = b n n'); their standard errors likewise.
       surface_position (3): the point of the estimated plane nearest the
         newest contact position (world); surface_position_std (3): the
-        standard error of the plane's offset n.p0 on every entry.
+        standard error of the plane's offset n.p0 on every entry (a held
+        plane's at the fit's mean contact position, _fit_held).
       virtual_desired_position (3): p_fd = surface_position - n |F_d| / k,
         where the normal law gives |F_d| at rest.
       has_estimate, estimate_started (3): as the base's, equal on all axes.
@@ -145,6 +175,11 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         alpha < 0, the contact points have spread at least min_slide, RMS,
         in the tangent plane and the standard error is at most
         max_normal_std), then every fit is published.
+      estimate_position (3): the weighted mean position of the contact
+        samples in the moments (world), where the estimate applies: with
+        forgetting it trails the probe, after a restart it is the mean of
+        the samples since.
+      has_held_plane (1): 1.0 once the plane is held (hold_plane).
 
     With lowpass_cutoff_hz (BfgsEstimatorBase's) the position and velocity
     pass through the sensor's first-order low-pass before they enter the
@@ -159,7 +194,9 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
     spread of the contact points needed, and the weight l of the rows;
     max_normal_std (rad); forgetting_time (s): the time constant tau of the
     moments' exponential forgetting (0: none). With it the counts are the
-    weights' sums (at most 1 / (1 - lambda), about tau / period).
+    weights' sums (at most 1 / (1 - lambda), about tau / period);
+    hold_plane, change_test (the module's; the test's change_samples and
+    change_false_alarm are BfgsEstimatorBase's).
 
     Discrete state groups: BfgsEstimatorBase's (of which the plane uses the
     inverse Hessian's x entries, the counters, their contact samples' x
@@ -171,7 +208,7 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
 
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
                  min_slide=5e-4, max_normal_std=math.radians(0.2), forgetting_time=0.0,
-                 **bfgs):
+                 hold_plane=False, change_test=False, **bfgs):
         bfgs.pop("mode", None)  # (the cumulative fit, whatever the mode)
         bfgs.pop("window", None)
         super().__init__(period, z0, **bfgs)
@@ -186,6 +223,9 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
             raise ValueError("min_slide_speed, min_slide and max_normal_std must be > 0")
         self.min_slide_speed, self.min_slide = float(min_slide_speed), float(min_slide)
         self.max_normal_std = float(max_normal_std)
+        if change_test and not hold_plane:
+            raise ValueError("change_test needs hold_plane")
+        self.hold_plane, self.change_test = bool(hold_plane), bool(change_test)
         plane = np.zeros(_PLANE_SIZE)
         plane[_NORMAL] = n0 / np.linalg.norm(n0)
         plane[_NORMAL_STD] = NO_BOUND
@@ -204,6 +244,14 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
             "has_surface_normal", 1, lambda c, o: o.SetAtIndex(
                 0, c.get_discrete_state(self._plane).value()[_HAS_NORMAL]),
             prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "estimate_position", 3, lambda c, o: o.set_value(
+                c.get_discrete_state(self._plane).value()[_MEAN][3:6]),
+            prerequisites_of_calc=deps)
+        self.DeclareVectorOutputPort(
+            "has_held_plane", 1, lambda c, o: o.SetAtIndex(
+                0, c.get_discrete_state(self._plane).value()[_HELD]),
+            prerequisites_of_calc=deps)
 
     def _free_motion(self, context, discrete_state):
         self._filter_free_motion(context, discrete_state)
@@ -216,7 +264,14 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         plane = discrete_state.value(self._plane).copy()
         h = discrete_state.value(self._inverse_hessian).tolist()
         y = np.array(f + x)  # [F, p, v]
-        lam = self.forgetting
+        held = plane[_HELD] > 0.5
+        if held and self.change_test and est[HAS_X] > 0.0 and self._changed(prm, plane, est, y):
+            plane[_N], plane[_MEAN], plane[_M2] = 0.0, 0.0, 0.0
+            plane[_RESIDUAL_VARIANCE] = AWAITING_FIT
+            cnt[RESTARTS] += 1.0
+        # With hold_plane the forgetting starts once the plane is held: until
+        # then the whole contact fixes the plane, k and b.
+        lam = self.forgetting if held or not self.hold_plane else 1.0
         # Welford on [F, p, v], weighted: W+ = lam W + 1, M2+ = lam M2 + dev (y - mean+)'
         # (lam = 1: unweighted, and the products by lam are exact).
         n = lam * plane[_N] + 1.0
@@ -242,11 +297,23 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         has_normal = plane[_HAS_NORMAL] > 0.5
         if not has_normal and np.linalg.norm(mean[:3]) > 0.0:
             plane[_NORMAL] = -mean[:3] / np.linalg.norm(mean[:3])  # the mean reading's
-        iterations, _ = self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)
-        self._update_normal(plane, mean, m2)
-        # The plane's offset c = n.p0 and the nearest point of the plane.
-        normal = plane[_NORMAL]
-        offset = -self._surface_depth(normal, mean, est[K_X], est[B_X])
+        if held:
+            iterations = self._fit_held(prm, plane, n, mean, m2, est, h, cnt)
+            normal, offset = plane[_NORMAL], plane[_HELD_OFFSET]
+        else:
+            iterations, _ = self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)
+            self._update_normal(plane, mean, m2)
+            hold = self.hold_plane and plane[_HAS_NORMAL] > 0.5 and est[HAS_X] > 0.0
+            if hold:  # the fit along the normal the plane is held with
+                iterations += self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)[0]
+            # The plane's offset c = n.p0 and the nearest point of the plane.
+            normal = plane[_NORMAL]
+            offset = -self._surface_depth(normal, mean, est[K_X], est[B_X])
+            if hold:
+                # Held: the fit along it waits for the gate, as after a restart.
+                plane[_HELD], plane[_HELD_OFFSET] = 1.0, offset
+                plane[_RESIDUAL_VARIANCE] = AWAITING_FIT
+                plane[_HELD_POINT], plane[_HELD_OFFSET_STD] = mean[3:6], est[PE_STD_X]
         pe = p - normal * (normal @ p - offset)
         for i in range(3):
             est[PE_X + i] = pe[i]
@@ -269,6 +336,92 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         return surface_from_force(-(normal @ mean[3:6]), -(normal @ mean[6:]),
                                   -(normal @ mean[:3]), k, b)
 
+    @staticmethod
+    def _projected(normal, m2):
+        """The central sums of products of F_n = -n.F, x = -n.p, x' = -n.v,
+        (s_ff, s_fp, s_fv, s_pp, s_pv, s_vv), from the moments of [F, p, v]."""
+        blocks = m2.reshape(3, 3, 3, 3).transpose(0, 2, 1, 3)  # [block row, col, 3, 3]
+        s = [[normal @ blocks[r, c] @ normal for c in range(3)] for r in range(3)]
+        # F_n, x and x' are all minus the projections: their products keep the sign.
+        return s[0][0], s[0][1], s[0][2], s[1][1], s[1][2], s[2][2]
+
+    @staticmethod
+    def _held_moments(normal, offset, n, mean, m2):
+        """The held plane's moments about X = 0 per weight, (a11, a12, a22),
+        (g1, g2), c of F_n = k X + b X' (X = offset - n.p, X' = -n.v): E[X X],
+        E[X X'], E[X' X'], E[F_n X], E[F_n X'], E[F_n F_n], each the central
+        sum over n plus the product of the means."""
+        sff, sfp, sfv, spp, spv, svv = PlaneImpedanceEstimator._projected(normal, m2)
+        mf, mx, mv = -(normal @ mean[:3]), offset - normal @ mean[3:6], -(normal @ mean[6:])
+        return ((spp / n + mx * mx, spv / n + mx * mv, svv / n + mv * mv),
+                (sfp / n + mf * mx, sfv / n + mf * mv), sff / n + mf * mf)
+
+    def _changed(self, prm, plane, est, y):
+        """The change test of the module's docstring on the sample y = [F, p,
+        v] before it enters: whether the running sum says k or b changed
+        (the test's sum and count updated in `plane`)."""
+        n = plane[_N]
+        res_var = plane[_RESIDUAL_VARIANCE]
+        if not (res_var >= 0.0 and n >= 3.0):
+            return False
+        normal, offset = plane[_NORMAL], plane[_HELD_OFFSET]
+        fn, x, v = -(normal @ y[:3]), offset - normal @ y[3:6], -(normal @ y[6:])
+        a, _, _ = self._held_moments(normal, offset, n, plane[_MEAN], plane[_M2].reshape(9, 9))
+        variance = max(res_var, prm[NOISE_STD] ** 2) * (1.0 + x * x / (n * a[0]))
+        e = fn - est[K_X] * x - est[B_X] * v
+        if variance > 0.0:
+            plane[_TEST_SUM] += e * e / variance
+            plane[_TEST_COUNT] += 1.0
+        if plane[_TEST_COUNT] < prm[CHANGE_SAMPLES]:
+            return False
+        changed = plane[_TEST_SUM] > prm[CHANGE_THRESHOLD]
+        plane[_TEST_SUM] = plane[_TEST_COUNT] = 0.0
+        return changed
+
+    def _fit_held(self, prm, plane, n, mean, m2, est, h, cnt):
+        """The fit of F_n = k X + b X' along the held plane (the module's
+        docstring), k alone with b held where X' does not vary apart from X;
+        writes k, b and their standard errors into est: k's with the held
+        plane's error at the fit's mean contact position (delta, the
+        offset's standard error and the normal's times the distance from the
+        hold's mean contact point), which is the offset's standard error
+        published there. The first fit after a restart waits for the gate.
+        Returns the BFGS iterations."""
+        if n < 2.0:
+            return 0
+        normal, offset = plane[_NORMAL], plane[_HELD_OFFSET]
+        a, g, c = self._held_moments(normal, offset, n, mean, m2)
+        noise2, max_k_err = prm[NOISE_STD] ** 2, prm[MAX_K_ERROR]
+        fit, it, rejected = fit_quadratic(prm, a, g, c, (est[K_X], est[B_X]),
+                                          (h[0], h[1], h[2]), False, self.MIN_STIFFNESS,
+                                          first=True)
+        cnt[REJECTED] += rejected
+        if fit is None:
+            return it
+        z, hi, rho, j_min = fit
+        dof = 2.0 if rho is not None else 1.0
+        residual = j_min * n / (n - dof) if n > dof else math.nan
+        sigma2 = max(residual, noise2) if n > dof else (noise2 or math.nan)
+        if plane[_RESIDUAL_VARIANCE] < 0.0 and (
+                (noise2 == 0.0 and n < dof + MIN_GATE_DOF)
+                or not stiffness_variance(sigma2, n, a[0], rho) <= (max_k_err * z[0]) ** 2):
+            return it
+        est[K_X], est[B_X] = z
+        mx, mv = offset - normal @ mean[3:6], -(normal @ mean[6:])
+        k_std, est[B_STD_X], _ = fit_standard_errors(fit, sigma2, n, a, z[0], mx, mv, n)
+        # The held plane's error at the fit's mean contact position moves X by
+        # delta: its offset's standard error and its normal's, times the
+        # distance r from the hold's mean contact point; k = F_n / X by k delta / X.
+        r = mean[3:6] - plane[_HELD_POINT]
+        r = math.sqrt(max(r @ r - (normal @ r) ** 2, 0.0))
+        delta = math.hypot(plane[_HELD_OFFSET_STD], r * plane[_NORMAL_STD])
+        est[K_STD_X] = math.hypot(k_std, z[0] * delta / mx) if mx > 0.0 else k_std
+        est[PE_STD_X] = delta
+        plane[_RESIDUAL_VARIANCE] = residual if n > dof else 0.0
+        h[0], h[1], h[2] = hi
+        cnt[FITS] += 1.0
+        return it
+
     def _fit_along(self, prm, normal, n, mean, m2, est, h, cnt):
         """The cumulative fit of F_n = k x + b x' + c along `normal` from the
         projected statistics (x = -n.p, F_n = -n.F); writes k, b, their
@@ -276,10 +429,7 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         (BFGS iterations, whether a fit was accepted)."""
         if n < 3.0:
             return 0, False
-        blocks = m2.reshape(3, 3, 3, 3).transpose(0, 2, 1, 3)  # [block row, col, 3, 3]
-        s = [[normal @ blocks[r, c] @ normal for c in range(3)] for r in range(3)]
-        # F_n, x and x' are all minus the projections: their products keep the sign.
-        sff, sfp, sfv, spp, spv, svv = s[0][0], s[0][1], s[0][2], s[1][1], s[1][2], s[2][2]
+        sff, sfp, sfv, spp, spv, svv = self._projected(normal, m2)
         c, g1, g2 = sff / n, sfp / n, sfv / n
         a11, a12, a22 = spp / n, spv / n, svv / n
         noise2, max_k_err = prm[NOISE_STD] ** 2, prm[MAX_K_ERROR]

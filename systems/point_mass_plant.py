@@ -70,21 +70,22 @@ def _crossing(g0, g1):
     return sym_min(sym_max(g0 / (g0 - g1), 0.0), 1.0)
 
 
-def axis_step(d, v, force, stiffness, damping, friction, mass, h):
+def axis_step(d, v, force, stiffness, damping, friction, mass, h, regime_step=exact_step):
     """One plant step of one axis: [d, v] -> [d, v] after h.
 
-    Within a regime (free, or pressing) the exact step. When that step
-    ends in the other regime, the axis enters or leaves contact within the
-    step: the step is split where the regime's boundary function (outside
-    the surface the penetration d, inside it the force k d + b v) crosses
-    zero, linearly interpolated between the step's ends, and each part is
-    integrated in its own regime by the trapezoidal rule. (A regime change
-    that starts and ends within one step is not seen.) Drake evaluates an
-    if_then_else's taken branch only: a step in one regime costs the exact
-    step and two sign tests."""
+    Within a regime (free, or pressing) the step `regime_step`: exact_step
+    for k and b that are numbers, trapezoid_step where they are expressions
+    of the state. When that step ends in the other regime, the axis enters
+    or leaves contact within the step: the step is split where the regime's
+    boundary function (outside the surface the penetration d, inside it the
+    force k d + b v) crosses zero, linearly interpolated between the step's
+    ends, and each part is integrated in its own regime by the trapezoidal
+    rule. (A regime change that starts and ends within one step is not
+    seen.) Drake evaluates an if_then_else's taken branch only: a step in
+    one regime costs the regime's step and two sign tests."""
     k, b, c = stiffness, damping + friction, friction
-    dp, vp = exact_step(d, v, force, k, b, mass, h)  # pressing throughout
-    df, vf = exact_step(d, v, force, 0.0, c, mass, h)  # free throughout
+    dp, vp = regime_step(d, v, force, k, b, mass, h)  # pressing throughout
+    df, vf = regime_step(d, v, force, 0.0, c, mass, h)  # free throughout
     f0 = stiffness * d + damping * v
     # Leaving: pressing for s h, free for the rest. (Left through d <= 0 with
     # the force still positive, which takes an oscillation within one step,
