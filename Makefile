@@ -49,6 +49,7 @@ docs: $(STAMP)
 	$(PY) scripts/gain_schedule_study.py
 	$(PY) scripts/balloon_study.py --figures docs/figures --doc docs/balloon.md
 	$(PY) scripts/tilted_plane_study.py --figures docs/figures --doc docs/tilted_plane.md
+	$(PY) scripts/stiffness_map.py --out out/stiffness_map --figures docs/figures --doc docs/stiffness_map.md
 	$(PY) scripts/benchmark.py --doc docs/speed.md
 
 test: $(STAMP)

@@ -7,6 +7,10 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
+
+from diagrams.results import raster_legs
+from systems.stiffness_field import StiffnessField
 
 # Figure sizes: inches per task-axis column and per row of panels.
 FIGURE_COLUMN_WIDTH = 4.6
@@ -275,6 +279,8 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
         mark_stop(ax)
     legend(fig)
     out["normal.png"] = fig
+    if "stiffness_map" in summary and "estimate_position_2d" in logs:
+        out["stiffness_map.png"] = stiffness_map_figure(logs, summary)
     return out
 
 
@@ -294,3 +300,95 @@ def write_figures(logs: dict, summary: dict, out_dir: str | Path, zoom_s: float 
         fig.savefig(paths[-1], dpi=110)
         plt.close(fig)
     return paths
+
+
+def stiffness_map_figure(logs: dict, summary: dict):
+    """The stiffness map of a raster (summary["stiffness_map"],
+    diagrams.results.stiffness_map_measures): the estimated map (each line
+    sample's k at the estimate's position, each line drawn one line_spacing
+    wide) beside the true one (the field, systems/stiffness_field.py), in
+    the plane's coordinates, on one colour scale; the patch's true outline
+    on both, the probe's path, and on the estimate the crossings of the
+    level halfway between its two levels and the located patch's centre
+    against the true one."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Rectangle
+
+    section = summary["stiffness_map"]
+    truth = {key: tuple(v) if isinstance(v, list) else v
+             for key, v in section["truth"].items()}
+    field = StiffnessField(**truth)
+    spacing = section["line_spacing_m"] or 0.01
+    probe = 1e3 * logs["surface_position_2d"]
+    where = 1e3 * logs["estimate_position_2d"]
+    leg, _ = raster_legs(section["path"], logs["path_progress"][:, 0])
+    on_line = (leg >= 0) & (leg % 2 == 0) & (logs["task_has_estimate"][:, 0] > 0.5)
+    k = logs["task_stiffness"][:, 0]
+    scanned = probe[logs["path_progress"][:, 0] > 0]
+    lo = scanned.min(axis=0) - 1e3 * spacing / 2 - 2.0
+    hi = scanned.max(axis=0) + 1e3 * spacing / 2 + 2.0
+    x, y = np.meshgrid(np.linspace(lo[0], hi[0], 400), np.linspace(lo[1], hi[1], 300))
+    true_map = field.at(np.array([x, y]) * 1e-3)[0] * np.ones_like(x)
+    estimated = np.full_like(x, np.nan)
+    if on_line.any():
+        # Each grid point takes the nearest line sample's k, within half a
+        # spacing across its line and not beyond the line's ends.
+        directions = {line["line"]: np.asarray(line["direction"]) for line in section["lines"]}
+        u = np.array([directions.get(j // 2, (1.0, 0.0)) for j in leg[on_line]])
+        grid = np.column_stack([x.ravel(), y.ravel()])
+        distance, nearest = cKDTree(where[on_line]).query(grid)
+        along = np.abs(np.sum((grid - where[on_line][nearest]) * u[nearest], axis=1))
+        shown = (distance <= 1e3 * spacing / 2) & (along <= 0.1 * 1e3 * spacing)
+        estimated.ravel()[shown] = k[on_line][nearest[shown]]
+    values = np.concatenate([true_map.ravel(), k[on_line]])
+    vmin, vmax = float(np.nanmin(values)), float(np.nanmax(values))
+    fig, axes = plt.subplots(1, 2, figsize=(2 * FIGURE_COLUMN_WIDTH + 1.0,
+                                            FIGURE_COLUMN_WIDTH * (hi[1] - lo[1])
+                                            / (hi[0] - lo[0]) + 1.4),
+                             sharex=True, sharey=True, constrained_layout=True)
+    for ax, image, title in ((axes[0], estimated, "estimated k (at the estimate's position)"),
+                             (axes[1], true_map, "true k")):
+        mesh = ax.pcolormesh(x, y, image, vmin=vmin, vmax=vmax, cmap="viridis",
+                             shading="auto")
+        ax.plot(*probe[logs["path_progress"][:, 0] > 0][::10].T, color="0.8", lw=0.6,
+                label="the probe's path")
+        if field.has_patch:
+            (w, h), (cx, cy) = field.patch_size, field.patch_centre
+            ax.add_patch(Rectangle((1e3 * (cx - w / 2), 1e3 * (cy - h / 2)), 1e3 * w, 1e3 * h,
+                                   fill=False, ec="r", ls="--", lw=1.0,
+                                   label="the patch's true outline"))
+        if field.has_bump:
+            ax.add_patch(Circle(tuple(1e3 * np.asarray(field.bump_centre)),
+                                1e3 * field.bump_width, fill=False, ec="orange", ls=":",
+                                lw=1.0, label="the bump, one width"))
+        ax.set_title(title, fontsize=9)
+        ax.set_aspect("equal")
+        ax.set_xlabel("plane x [mm]")
+    axes[0].set_ylabel("plane y [mm]")
+    ax = axes[0]
+    for line in section.get("lines", []):
+        start, u = 1e3 * np.asarray(line["start_m"]), np.asarray(line["direction"])
+        points = np.array([start + 1e3 * a * u for a in line["crossings_m"]]).reshape(-1, 2)
+        ax.plot(points[:, 0], points[:, 1], "x", color="r", ms=6, mew=1.5)
+    if "centre_m" in section:
+        ax.plot(*(1e3 * np.asarray(section["centre_m"])), "+", color="r", ms=10, mew=1.5,
+                label="the located patch's centre (x: its crossings)")
+        ax.plot(*(1e3 * np.asarray(section["true_centre_m"])), "o", mfc="none", color="r",
+                ms=8, label="the true centre")
+    fig.colorbar(mesh, ax=axes, shrink=0.9, label="k [N/m]")
+    handles = {}
+    for a in axes:
+        for handle, label in zip(*a.get_legend_handles_labels()):
+            handles.setdefault(label, handle)
+    fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=3, fontsize=7,
+               bbox_to_anchor=(0.5, -0.02))
+    parts = [f"stiffness map, {summary['scenario']}"]
+    if section.get("patch_centre_error_m") is not None:
+        parts.append(f"centre {1e3 * section['patch_centre_error_m']:.2g} mm off")
+    if section.get("patch_boundary_error_max_m") is not None:
+        parts.append(f"boundary within {1e3 * section['patch_boundary_error_max_m']:.2g} mm "
+                     "along the lines")
+    fig.suptitle(", ".join(parts), fontsize=10)
+    return fig

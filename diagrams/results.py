@@ -14,7 +14,8 @@ from pydrake.systems.framework import Context
 from diagrams.controllers import approach_speed, guarded_approach_speeds, schedule_model
 from diagrams.estimators import NAMES
 from diagrams.loop import ESTIMATE_LAYOUT, ClosedLoop
-from diagrams.scenario import AXES, PointMass, Straight
+from diagrams.scenario import (AXES, PointMass, RasterScan, Straight, TiltedPlane,
+                               raster_duration)
 from diagrams.tasks import angle_deg, first_contact
 from systems import gain_schedule as gs
 from systems.protective_stop import LIMITS
@@ -124,7 +125,8 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
     settled run's reading along the loop's directions (task_force_measured:
     the estimated normal on a plane) averages within FORCE_BAND of F_d over
     the last SETTLE_WINDOW and every sample stays within the band plus
-    NOISE_SIGMAS of the sensor's noise. A run whose true task force peaked
+    NOISE_SIGMAS of the sensor's noise, and on a raster it is the held
+    press (task_holding). A run whose true task force peaked
     above F_d by more than verdict.max_overshoot is "overshoot" whatever its
     end (overshoot_reason: `truth`, the task's truth, gives the impact
     bound's k)."""
@@ -158,6 +160,16 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
             f"contact began at t = {t[detection]:.4g} s, less than {SETTLE_WINDOW:g} s "
             f"before the end at {t[-1]:.4g} s: too late to judge the force"
             + guard_note(scenario, logs, names, detection))
+    holding = logs.get("task_holding")
+    if holding is not None and not np.all(holding[t >= t[-1] - SETTLE_WINDOW] > 0.5):
+        held = t[holding[:, 0] > 0.5]
+        return "not_settled", (
+            f"the raster's held press " + (f"began at t = {held[0]:.4g} s, less than "
+                                           f"{SETTLE_WINDOW:g} s before the end at "
+                                           f"{t[-1]:.4g} s" if held.size else
+                                           f"had not begun by the end at {t[-1]:.4g} s")
+            + f": too late to judge a settled force (simulation_duration >= "
+              f"{raster_duration(scenario):.4g} s holds it task.hold_time)")
     # Judged on the measured force, as a robot would judge it: the loop
     # regulates what its sensor reads, and no controller can remove the
     # sensor's own bias (the true force's offset is reported beside it).
@@ -322,6 +334,23 @@ def guard_line(scenario, name) -> str:
                  f"simulation_duration >= {needed:.3g} s"
                  + (f", more than this run's {scenario.simulation_duration:g} s"
                     if needed > scenario.simulation_duration else ""))
+    return line
+
+
+def raster_line(scenario, name) -> str | None:
+    """What a `!RasterScan` run on a plane says when it starts: how long its
+    approach, raster and held press take against the run's duration (None
+    for other tasks)."""
+    t = scenario.task
+    if not (isinstance(t, RasterScan) and isinstance(scenario.environment, TiltedPlane)):
+        return None
+    needed = raster_duration(scenario)
+    line = (f"{name}: the raster ({t.lines} lines of {1e3 * t.slide_distance:.4g} mm, "
+            f"{1e3 * t.line_spacing:.3g} mm apart, at {1e3 * t.slide_speed:.3g} mm/s) and its "
+            f"held press need simulation_duration >= {needed:.4g} s")
+    if needed > scenario.simulation_duration:
+        line += (f", more than this run's {scenario.simulation_duration:g} s: it ends before "
+                 "the held press does")
     return line
 
 
@@ -646,12 +675,13 @@ def crossings(a, values, level) -> list[tuple[float, int]]:
     return out
 
 
-def raster_legs(task, progress) -> np.ndarray:
-    """The raster's leg at each sample from the path's progress s: the
+def raster_legs(path, progress) -> tuple[np.ndarray, np.ndarray]:
+    """The raster's leg at each sample from the distance s along its path
+    (waypoints, the reference's; `progress` its path_progress): the
     leg's index (lines are the even legs, the steps between them the odd
     ones), -1 before the raster and at or after its end; and the distance
     along the leg (m)."""
-    path = np.asarray(task.config.path, float)
+    path = np.asarray(path, float)
     starts = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
     s = np.asarray(progress, float)
     leg = np.searchsorted(starts, s, side="right") - 1
@@ -664,7 +694,7 @@ def stiffness_map_measures(task, station, logs) -> dict:
     field, systems/stiffness_field.py), in the plane's coordinates (m), from
     the samples on the raster's lines with an estimate. Each estimate is
     placed at the estimate's position (the weighted mean contact position
-    its fit holds, the estimator's estimate_position).
+    its fit holds, the estimator's estimate_position; estimate_position_2d).
 
     The located patch: the estimated map's two levels (two_levels: base
     and patch), the level halfway between them, and along each line its
@@ -686,14 +716,13 @@ def stiffness_map_measures(task, station, logs) -> dict:
     lines' ends, its mean against F_d and its
     extremes against the commanded band F_d +- force_amplitude widened by
     MAP_FORCE_TOLERANCE F_d."""
-    field, axes = station.stiffness_field, station.plane_axes
-    origin = station.plane_point
+    field = station.stiffness_field
     cfg, scenario = task.config, task.scenario
     fd = float(np.linalg.norm(scenario.controller.desired_force))
-    leg, into = raster_legs(task, logs["path_progress"][:, 0])
+    leg, into = raster_legs(cfg.path, logs["path_progress"][:, 0])
     on_line = (leg >= 0) & (leg % 2 == 0) & (logs["task_has_estimate"][:, 0] > 0.5)
     probe = logs["surface_position_2d"]
-    where = (logs["estimate_position"] - origin) @ axes[:, :2]
+    where = logs["estimate_position_2d"]
     k = logs["task_stiffness"][:, 0]
     k_std = logs["task_stiffness_std"][:, 0]
     k_true_probe = logs["stiffness_truth"][:, 0]
@@ -704,12 +733,14 @@ def stiffness_map_measures(task, station, logs) -> dict:
                      "patch_damping_ratio": field.patch_damping_ratio,
                      "bump_centre": list(field.bump_centre), "bump_width": field.bump_width,
                      "bump_ratio": field.bump_ratio},
+           "path": [list(map(float, point)) for point in cfg.path],
            "line_samples": int(np.count_nonzero(on_line)),
            "line_spacing_m": float(np.linalg.norm(np.subtract(cfg.path[2], cfg.path[1])))
            if len(cfg.path) > 2 else 0.0}
     if not on_line.any():
         return out
-    speed = np.linalg.norm(logs["state"][on_line, 3:6], axis=1)
+    # The speed in the plane (the probe's plane coordinates' rate).
+    speed = np.linalg.norm(np.gradient(probe, logs["time"], axis=0), axis=1)[on_line]
     away = ((field.boundary_distance(probe) > CONTACT_RADIUS)
             & (field.boundary_distance(where) > CONTACT_RADIUS) & on_line)
     error = np.abs(k - k_true_where) / k_true_where

@@ -297,7 +297,8 @@ class RasterScan(PressAndSlide):
     line_spacing: float = field(0.01, "between neighbouring lines, along n x t", "m",
                                 Allowed(0.0, 1.0))
     hold_time: float = field(1.5, "the press held at the raster's end, at the unmodulated "
-                             "force: at least the verdict's 1 s", "s", Allowed(1.0, 100.0))
+                             "force: at least the verdict's 1 s (it lasts to the run's end)",
+                             "s", Allowed(1.0, 100.0))
     force_amplitude: float = field(0.0, "the modulation's amplitude over the lines (0: "
                                    "none); below |F_d| - sensor.threshold", "N",
                                    Allowed(0.0, 1e4))
@@ -695,9 +696,11 @@ CROSS_SECTION_CHECKS = (
     "`!TiltedPlane` and `!SurfaceModel`: the tilt (the normal's angle from world up) at most "
     "30 deg; `!SurfaceModel.friction` 0 (the models') or in [0.2, 0.5].",
     "`!RasterScan`: on the `!PointMass` station; `force_amplitude` below |F_d| - "
-    "`sensor.threshold`; `estimator.change_test` with `flat_surface` only; "
-    "`simulation_duration` at least the approach (from the start down to the plane at "
-    "`approach_speed`), `settle_time`, the raster at `slide_speed` and `hold_time`.",
+    "`sensor.threshold`; `estimator.change_test` with `flat_surface` only. A run shorter "
+    "than the approach (from the start down to the plane at `approach_speed`), "
+    "`settle_time`, the raster at `slide_speed` and `hold_time` ends before its held press "
+    "does: `scripts/simulate.py` says so when it starts, and the verdict is not_settled "
+    "unless the last second is held.",
     "`!PressAndSlide` (and `!RasterScan`): `slide_direction` within 60 deg of the plane; "
     "`controller.gain_schedule` paper, no guarded approach; on the point mass `controller.period` 0, on "
     "the UR10 `controller.contact_switch` flag; `!BfgsPlane.forgetting_time` 0 or at least "
@@ -792,7 +795,7 @@ def _check_combination(s: Scenario) -> None:
     else:
         _requires("environment", s.environment, SurfaceModel, "on the !Ur10 station")
     if isinstance(s.environment, TiltedPlane):
-        _requires("task", s.task, (PressAndSlide, RasterScan), f"on a {tag(s.environment)}")
+        _requires("task", s.task, PressAndSlide, f"on a {tag(s.environment)}")  # or a RasterScan
     if isinstance(s.task, Press):
         approach = Trajectory if isinstance(s.station, PointMass) else Straight
         _requires("task.approach", s.task.approach, approach,
@@ -984,18 +987,13 @@ def _check_raster_scan(s: Scenario) -> None:
     if s.estimator.change_test and not t.flat_surface:
         raise ScenarioError("estimator.change_test: needs task.flat_surface true (the test "
                             "restarts the fit along a held plane)")
-    if isinstance(s.environment, TiltedPlane):
-        needed = raster_duration(s)
-        if not s.simulation_duration >= needed:
-            raise ScenarioError(
-                f"simulation_duration: the approach, the first press, the raster and the held "
-                f"press of task.hold_time need {needed:.4g} s (got {s.simulation_duration!r})")
 
 
 def raster_duration(s: Scenario) -> float:
     """The simulated time a `!RasterScan` on a plane needs: the approach
     from the start down to the plane at approach_speed, the first press
-    (settle_time), the raster at slide_speed and the held press (hold_time)."""
+    (settle_time), the raster at slide_speed and the held press (hold_time).
+    A shorter run ends before its held press does (the verdict says so)."""
     t = s.task
     start = s.station.initial_position
     below = plane_truth(s.environment, start)["below"]

@@ -292,3 +292,59 @@ ur10_curved_surface:
     forgetting_time: 0.2
     max_normal_std: 3.0
     min_position_excitation: 3.0e-4
+
+# A stiffness map (docs/design.md, "A stiffness map"): a plane pitched 10 deg
+# (k = 1e4 N/m, b = 10 N s/m, mu 0.3) with a patch three times stiffer (30 x
+# 24 mm, k and b both 3x), neither the plane nor the patch known to the loop.
+# The point mass approaches along world down, presses 10 N along the
+# estimated normal for 0.5 s, then scans a raster from the first contact:
+# five lines of 60 mm along the plane's direction of world x, 10 mm apart,
+# at 10 mm/s, and holds the press 1.5 s at its end. The surface is stated to
+# be flat: the estimator holds its plane once the geometric normal is
+# accepted and fits k and b along it, restarting the fit where its change
+# test finds k changed, forgetting with a 50 ms time constant (half a
+# millimetre of scan) in between. b_f 300 N s/m damps the force loop, so the
+# first contact peaks 2.7 % over F_d (the paper's b_f = 1: 40 %).
+point_mass_stiffness_map:
+  simulation_duration: 37.0
+  log_period: 1.0e-3
+  station: !PointMass
+    initial_position: [-0.03, -0.02, 0.0073]
+    initial_velocity: [0.0, 0.0, -0.005]
+  environment: !PatchedPlane
+    roll: 0.0
+    pitch: 10.0
+    yaw: 0.0
+    point: [0.0, 0.0, 0.0]
+    stiffness: 1.0e4
+    damping: 10.0
+    friction: 0.3
+    patch_centre: [0.004, 0.003]
+    patch_size: [0.03, 0.024]
+    patch_ratio: 3.0
+  task: !RasterScan
+    approach_speed: 0.005
+    settle_time: 0.5
+    slide_direction: [1.0, 0.0, 0.0]
+    slide_distance: 0.06
+    slide_speed: 0.01
+    lines: 5
+    line_spacing: 0.01
+    hold_time: 1.5
+    force_amplitude: 0.0
+    flat_surface: true
+  sensor:
+    threshold: 1.0
+    noise_std: [0.05, 0.05, 0.05]
+  estimator: !BfgsPlane
+    period: 1.0e-3
+    z0: [1000.0, 0.0]
+    force_noise_std: 0.087
+    forgetting_time: 0.05
+    change_test: true
+  controller:
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [100.0, 100.0, 100.0]
+    kp2: [10.0, 10.0, 10.0]
+    bf: [300.0, 300.0, 300.0]
+    desired_force: [0.0, 0.0, 10.0]

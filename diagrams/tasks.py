@@ -26,10 +26,12 @@ the standard errors task_stiffness_std, task_damping_std,
 task_surface_position_std; a plane task also estimated_normal and
 true_normal (world), normal_error_deg (the angle between them) and
 slide_progress (m: the distance slid in the tangent plane since the first
-contact); on a raster also task_overshoot_judged (1 on the samples whose
-peak the overshoot verdict judges: the first press and the held press
-after the raster, unmodulated, not the lines, where a point contact meets
-a step in k as a step in force)."""
+contact); on a raster also task_holding (1 over the held press after the
+raster, unmodulated), task_overshoot_judged (1 on the samples whose peak
+the overshoot verdict judges: the first press and the held press, not the
+lines, where a point contact meets a step in k as a step in force) and, on a plane whose coordinates the
+station knows (a `!PatchedPlane`'s), estimate_position_2d (the estimate's
+position, estimate_position, in the plane's coordinates, m)."""
 
 import dataclasses as dc
 import math
@@ -401,8 +403,12 @@ class PlaneTask:
             s = logs["path_progress"][:, 0]
             nominal = np.all(logs["commanded_force"] == np.asarray(
                 self.scenario.controller.desired_force, float), axis=1)
-            out["task_overshoot_judged"] = (((s <= 0.0) | (s >= self.config.slide_length))
-                                            & nominal)[:, None]
+            holding = (s >= self.config.slide_length) & nominal
+            out["task_holding"] = holding[:, None]
+            out["task_overshoot_judged"] = ((s <= 0.0) & nominal | holding)[:, None]
+            if getattr(station, "plane_axes", None) is not None:
+                out["estimate_position_2d"] = (logs["estimate_position"]
+                                               - station.plane_point) @ station.plane_axes[:, :2]
         return {key: np.array(value, float) for key, value in out.items()}
 
     def desired_force(self):
