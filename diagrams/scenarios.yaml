@@ -303,8 +303,10 @@ ur10_curved_surface:
 # be flat: the estimator holds its plane once the geometric normal is
 # accepted and fits k and b along it, restarting the fit where its change
 # test finds k changed, forgetting with a 50 ms time constant (half a
-# millimetre of scan) in between. b_f 300 N s/m damps the force loop, so the
-# first contact peaks 2.7 % over F_d (the paper's b_f = 1: 40 %).
+# millimetre of scan) in between. b_f 600 N s/m damps the contact loop (a
+# damping ratio of at least 0.8 from the base to a 10x patch), so that the
+# first contact barely overshoots and the step in force at a patch's edge
+# does not ring the probe off the surface (the paper's b_f = 1 does both).
 point_mass_stiffness_map:
   simulation_duration: 37.0
   log_period: 1.0e-3
@@ -346,5 +348,5 @@ point_mass_stiffness_map:
     kp1: [1000.0, 1000.0, 1000.0]
     kd: [100.0, 100.0, 100.0]
     kp2: [10.0, 10.0, 10.0]
-    bf: [300.0, 300.0, 300.0]
+    bf: [600.0, 600.0, 600.0]
     desired_force: [0.0, 0.0, 10.0]

@@ -28,7 +28,9 @@ CASES = {
     "3x (the scenario)": "",
     "1.5x": "{environment: {patch_ratio: 1.5}}",
     "10x": "{environment: {patch_ratio: 10.0}}",
+    "3x, forgetting alone (20 ms)": "{estimator: {change_test: false, forgetting_time: 0.02}}",
     "3x, forgetting alone (50 ms)": "{estimator: {change_test: false}}",
+    "3x, forgetting alone (200 ms)": "{estimator: {change_test: false, forgetting_time: 0.2}}",
     "3x, change test alone": "{estimator: {forgetting_time: 0.0}}",
     "3x, modulation alone (2 N at 10 Hz, 100 ms forgetting)": MODULATION,
     "3x, held plane and modulation (2 N at 10 Hz)":
@@ -39,6 +41,8 @@ CASES = {
     "1.5x, sensor noise 0.2 N": "{environment: {patch_ratio: 1.5}, "
                                 "sensor: {noise_std: [0.2, 0.2, 0.2]}, "
                                 "estimator: {force_noise_std: 0.35}}",
+    "3x, b_f 1 (the paper's)": "{controller: {bf: [1.0, 1.0, 1.0]}}",
+    "10x, b_f 300": "{environment: {patch_ratio: 10.0}, controller: {bf: [300.0, 300.0, 300.0]}}",
 }
 # A run is long enough for its raster and this much more.
 MARGIN_S = 0.5
