@@ -46,13 +46,13 @@ def add_loop(builder: DiagramBuilder, scenario, station: Diagram, task,
     force (controller.desired_force; the reference's where the task's
     reference commands it, force_from_reference), and the protective stop
     (the safety section, watching the station's axes); samplers start at
-    `offset`. The
-    station takes its `command`: a velocity_command (the controller's speed
-    mode) passes through the stop, which ramps it down after a trip; a
-    control_force goes to the plant ungated (the trip ends the run: nothing
-    acts after it, and no system stands on the per-step path). The loop
-    logs the station's signals, the controller's command(s), the task's
-    and the station's truth signals (their systems added here)."""
+    `offset`. The station takes its `command`: a velocity_command (the
+    controller's speed mode) passes through the stop, which ramps it down
+    after a trip; a control_force goes to the plant ungated (the trip ends
+    the run: nothing acts after it, and no system stands on the per-step
+    path). The loop logs the station's signals, the controller's
+    command(s), the task's and the station's truth signals (their systems
+    added here)."""
     estimator = builder.AddNamedSystem("estimator", task.make_estimator(offset))
     controller = builder.AddNamedSystem("controller", task.make_controller(offset))
     reference = builder.AddNamedSystem("desired_trajectory", task.make_reference())

@@ -163,13 +163,13 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
     holding = logs.get("task_holding")
     if holding is not None and not np.all(holding[t >= t[-1] - SETTLE_WINDOW] > 0.5):
         held = t[holding[:, 0] > 0.5]
+        when = (f"began at t = {held[0]:.4g} s, less than {SETTLE_WINDOW:g} s before the "
+                f"end at {t[-1]:.4g} s" if held.size else
+                f"had not begun by the end at {t[-1]:.4g} s")
         return "not_settled", (
-            f"the raster's held press " + (f"began at t = {held[0]:.4g} s, less than "
-                                           f"{SETTLE_WINDOW:g} s before the end at "
-                                           f"{t[-1]:.4g} s" if held.size else
-                                           f"had not begun by the end at {t[-1]:.4g} s")
-            + f": too late to judge a settled force (simulation_duration >= "
-              f"{raster_duration(scenario):.4g} s holds it task.hold_time)")
+            f"the raster's held press {when}: too late to judge a settled force "
+            f"(simulation_duration >= {raster_duration(scenario):.4g} s holds it for "
+            "task.hold_time)")
     # Judged on the measured force, as a robot would judge it: the loop
     # regulates what its sensor reads, and no controller can remove the
     # sensor's own bias (the true force's offset is reported beside it).

@@ -405,6 +405,10 @@ class BfgsPlane(_Fit):
                                    "its moments, so that it tracks a turning normal or a "
                                    "changing k (0: none; else at least 10 periods)", "s",
                                    Allowed(0.0, 100.0))
+    hold_normal_std: float = field(0.0, "with a held plane (`!RasterScan.flat_surface`): "
+                                   "the angular standard error at which the plane is held "
+                                   "(0: max_normal_std's, when the normal is accepted)", "deg",
+                                   Allowed(0.0, 10.0))
     change_test: bool = field(False, "with a held plane (`!RasterScan.flat_surface`): "
                               "restart the fit of k and b where its residuals say they "
                               "changed")

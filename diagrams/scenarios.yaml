@@ -300,13 +300,14 @@ ur10_curved_surface:
 # estimated normal for 0.5 s, then scans a raster from the first contact:
 # five lines of 60 mm along the plane's direction of world x, 10 mm apart,
 # at 10 mm/s, and holds the press 1.5 s at its end. The surface is stated to
-# be flat: the estimator holds its plane once the geometric normal is
-# accepted and fits k and b along it, restarting the fit where its change
-# test finds k changed, forgetting with a 50 ms time constant (half a
-# millimetre of scan) in between. b_f 600 N s/m damps the contact loop (a
-# damping ratio of at least 0.8 from the base to a 10x patch), so that the
-# first contact barely overshoots and the step in force at a patch's edge
-# does not ring the probe off the surface (the paper's b_f = 1 does both).
+# be flat: the estimator holds its plane once the geometric normal's
+# standard error is 0.01 deg, early in the first line, and fits k and b
+# along it, restarting the fit where its change test finds k changed,
+# forgetting with a 50 ms time constant (half a millimetre of scan) in
+# between. b_f 600 N s/m damps the contact loop (a damping ratio of at least
+# 0.8 from the base to a 10x patch), so that the first contact barely
+# overshoots and the step in force at a patch's edge does not ring the probe
+# off the surface (the paper's b_f = 1 does both).
 point_mass_stiffness_map:
   simulation_duration: 37.0
   log_period: 1.0e-3
@@ -342,6 +343,7 @@ point_mass_stiffness_map:
     period: 1.0e-3
     z0: [1000.0, 0.0]
     force_noise_std: 0.087
+    hold_normal_std: 0.01
     forgetting_time: 0.05
     change_test: true
   controller:

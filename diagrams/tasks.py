@@ -11,8 +11,8 @@ the loop's signals, its truth, and how a run's logs read in its frame
   normal n, k, b and offset along it) and the controller in its estimated
   frame (force along n, motion in the tangent plane), approaching, pressing
   for settle_time, then sliding (a `!PressAndSlide`: one line; a
-  `!RasterScan`: a raster, the force modulated over it, then held). Its one
-  direction is "n", into the surface along the true normal.
+  `!RasterScan`: a raster, its force modulated if asked, then the press
+  held). Its one direction is "n", into the surface along the true normal.
 
 The frame signals (`frame_signals`; samples x directions each):
 task_force (the true force along each direction, into the surface),
@@ -29,9 +29,9 @@ slide_progress (m: the distance slid in the tangent plane since the first
 contact); on a raster also task_holding (1 over the held press after the
 raster, unmodulated), task_overshoot_judged (1 on the samples whose peak
 the overshoot verdict judges: the first press and the held press, not the
-lines, where a point contact meets a step in k as a step in force) and, on a plane whose coordinates the
-station knows (a `!PatchedPlane`'s), estimate_position_2d (the estimate's
-position, estimate_position, in the plane's coordinates, m)."""
+lines, where a point contact meets a step in k as a step in force) and, on
+a plane whose coordinates the station knows, estimate_position_2d (the
+estimate's position, estimate_position, in the plane's coordinates, m)."""
 
 import dataclasses as dc
 import math
@@ -204,8 +204,9 @@ class PlaneTaskConfig:
         """The slide's length along its path (m)."""
         if self.path is None:
             return self.slide_distance
-        return float(np.sum(np.linalg.norm(np.diff(np.asarray(self.path, float), axis=0),
-                                           axis=1)))
+        # (Summed as the reference sums it.)
+        return float(np.cumsum(np.linalg.norm(np.diff(np.asarray(self.path, float), axis=0),
+                                              axis=1))[-1])
 
 
 def plane_task_config(scenario, station) -> PlaneTaskConfig:
@@ -243,6 +244,7 @@ def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
         max_normal_std=math.radians(t.max_normal_std), forgetting_time=t.forgetting_time,
         hold_plane=t.hold_plane, change_test=t.change_test,
+        hold_normal_std=math.radians(e.hold_normal_std),
         change_samples=e.change_samples, change_false_alarm=e.change_false_alarm,
         delta1=e.delta1, delta2=e.delta2,
         epsilon=e.epsilon, max_iterations=e.max_iterations,
@@ -403,7 +405,7 @@ class PlaneTask:
             s = logs["path_progress"][:, 0]
             nominal = np.all(logs["commanded_force"] == np.asarray(
                 self.scenario.controller.desired_force, float), axis=1)
-            holding = (s >= self.config.slide_length) & nominal
+            holding = (s >= self.config.slide_length - 1e-12) & nominal
             out["task_holding"] = holding[:, None]
             out["task_overshoot_judged"] = ((s <= 0.0) & nominal | holding)[:, None]
             if getattr(station, "plane_axes", None) is not None:

@@ -37,7 +37,7 @@ equally (one plane).
 
 With hold_plane (a surface stated to be flat) the plane is held from the
 first sample at which the geometric normal is accepted with an estimate
-(until then the moments are not forgotten: the whole contact, the press's
+and its angular standard error is at most hold_normal_std (until then the moments are not forgotten: the whole contact, the press's
 impact among it, fixes the plane, k and b, and forgetting_time applies
 from the hold on):
 its normal n and offset c = n.p0 no longer move, and k and b are fitted
@@ -195,8 +195,9 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
     max_normal_std (rad); forgetting_time (s): the time constant tau of the
     moments' exponential forgetting (0: none). With it the counts are the
     weights' sums (at most 1 / (1 - lambda), about tau / period);
-    hold_plane, change_test (the module's; the test's change_samples and
-    change_false_alarm are BfgsEstimatorBase's).
+    hold_plane, hold_normal_std (rad; 0: max_normal_std), change_test (the
+    module's; the test's change_samples and change_false_alarm are
+    BfgsEstimatorBase's).
 
     Discrete state groups: BfgsEstimatorBase's (of which the plane uses the
     inverse Hessian's x entries, the counters, their contact samples' x
@@ -208,7 +209,7 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
 
     def __init__(self, period, z0, initial_normal=(0.0, 0.0, 1.0), min_slide_speed=1e-3,
                  min_slide=5e-4, max_normal_std=math.radians(0.2), forgetting_time=0.0,
-                 hold_plane=False, change_test=False, **bfgs):
+                 hold_plane=False, change_test=False, hold_normal_std=0.0, **bfgs):
         bfgs.pop("mode", None)  # (the cumulative fit, whatever the mode)
         bfgs.pop("window", None)
         super().__init__(period, z0, **bfgs)
@@ -226,6 +227,9 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         if change_test and not hold_plane:
             raise ValueError("change_test needs hold_plane")
         self.hold_plane, self.change_test = bool(hold_plane), bool(change_test)
+        if not hold_normal_std >= 0:
+            raise ValueError("hold_normal_std must be >= 0 (0: max_normal_std)")
+        self.hold_normal_std = float(hold_normal_std or max_normal_std)
         plane = np.zeros(_PLANE_SIZE)
         plane[_NORMAL] = n0 / np.linalg.norm(n0)
         plane[_NORMAL_STD] = NO_BOUND
@@ -303,7 +307,8 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         else:
             iterations, _ = self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)
             self._update_normal(plane, mean, m2)
-            hold = self.hold_plane and plane[_HAS_NORMAL] > 0.5 and est[HAS_X] > 0.0
+            hold = (self.hold_plane and plane[_HAS_NORMAL] > 0.5 and est[HAS_X] > 0.0
+                    and plane[_NORMAL_STD] <= self.hold_normal_std)
             if hold:  # the fit along the normal the plane is held with
                 iterations += self._fit_along(prm, plane[_NORMAL], n, mean, m2, est, h, cnt)[0]
             # The plane's offset c = n.p0 and the nearest point of the plane.

@@ -333,3 +333,21 @@ def test_the_log_carries_the_truth_under_the_probe_and_the_map_is_drawn(short_ma
     assert np.array_equal(logs["stiffness_truth"][away, 0], k[away])
     assert np.array_equal(logs["damping_truth"][away, 0], b[away])
     assert (out / "stiffness_map.png").is_file() and "stiffness_map.png" in summary["figures"]
+
+
+def test_the_verdict_judges_the_held_press_and_the_overshoot_off_the_lines(short_map):
+    from diagrams.results import judge
+    summary, logs, out = short_map
+    on_lines = (logs["path_progress"][:, 0] > 0.0) & (logs["task_holding"][:, 0] < 0.5)
+    # Entering the patch at the base's depth the force steps to about 3 F_d:
+    # not an overshoot of the loop's, and not judged as one.
+    assert logs["task_force"][on_lines, 0].max() > 2.5 * summary["force_desired"][0]
+    assert summary["force_overshoot"][0] < 0.1
+    # A run whose last second is not the held press is not settled.
+    scenario = load_scenario(str(out / "scenario.yaml"))
+    cut = {key: value for key, value in logs.items()}
+    cut["task_holding"] = np.where(logs["time"][:, None] > logs["time"][-1] - 0.5, 0.0,
+                                   logs["task_holding"])
+    detection = int(np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)[0])
+    verdict, reason = judge(scenario, cut, ["n"], detection, [0])
+    assert verdict == "not_settled" and "held press" in reason
