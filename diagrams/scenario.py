@@ -706,9 +706,9 @@ CROSS_SECTION_CHECKS = (
     "does: `scripts/simulate.py` says so when it starts, and the verdict is not_settled "
     "unless the last second is held.",
     "`!PressAndSlide` (and `!RasterScan`): `slide_direction` within 60 deg of the plane; "
-    "`controller.gain_schedule` paper, no guarded approach; on the point mass `controller.period` 0, on "
-    "the UR10 `controller.contact_switch` flag; `!BfgsPlane.forgetting_time` 0 or at least "
-    "10 `estimator.period`s.",
+    "`controller.gain_schedule` paper, no guarded approach; on the point mass "
+    "`controller.period` 0, on the UR10 `controller.contact_switch` flag; "
+    "`!BfgsPlane.forgetting_time` 0 or at least 10 `estimator.period`s.",
     "`station.probe_tip`: flat on `aluminium_plate`, `balloon` or `balloon_box`; ball on "
     "`aluminium_plate`, `balloon_box` or `compliant_cylinder`, with `probe_face_side` 0.",
 )

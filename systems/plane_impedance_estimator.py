@@ -37,9 +37,9 @@ equally (one plane).
 
 With hold_plane (a surface stated to be flat) the plane is held from the
 first sample at which the geometric normal is accepted with an estimate
-and its angular standard error is at most hold_normal_std (until then the moments are not forgotten: the whole contact, the press's
-impact among it, fixes the plane, k and b, and forgetting_time applies
-from the hold on):
+and its angular standard error is at most hold_normal_std (until then the
+moments are not forgotten: the whole contact, the press's impact among it,
+fixes the plane, k and b, and forgetting_time applies from the hold on):
 its normal n and offset c = n.p0 no longer move, and k and b are fitted
 along it with the surface's position known, F_n = k X + b X', X = c - n.p
 the penetration (no intercept: a stiffer patch and a raised surface are no

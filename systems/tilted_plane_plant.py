@@ -100,7 +100,6 @@ class TiltedPlanePlant(Diagram):
         output_ports:
         - state
         - contact_force
-
         - stiffness_truth
         - damping_truth
         - surface_position_2d
@@ -184,7 +183,8 @@ class TiltedPlanePlant(Diagram):
         v1 = [vt1[i] - dv1 * nn[i] for i in range(3)]
         self._point_mass = build_with_split_outputs(
             self, "point_mass", SymbolicVectorSystem(
-                state=x, input=u, dynamics=p1 + v1, output=x + force + [k + Expression(), b + Expression()] + s,
+                state=x, input=u, dynamics=p1 + v1,
+                output=x + force + [k + Expression(), b + Expression()] + s,
                 time_period=self.time_step),
             "control_force", [("state", 6), ("contact_force", 3), ("stiffness_truth", 1),
                               ("damping_truth", 1), ("surface_position_2d", 2)])

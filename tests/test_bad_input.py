@@ -60,7 +60,8 @@ BAD = [
     ("{task: !PressAndSlide {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
     ("{task: {approach: !Straight {}}}", "task.approach: must be !Trajectory on the "
      "!PointMass station"),
-    ("{task: !Slide {}}", "task: unknown variant !Slide (allowed: !Press, !PressAndSlide)"),
+    ("{task: !Slide {}}", "task: unknown variant !Slide (allowed: !Press, !PressAndSlide, "
+                          "!RasterScan)"),
 ]
 
 # Fields that cannot take effect on the UR10 station.

@@ -84,7 +84,9 @@ BASES = {"station: !Ur10": "ur10_aluminium_plate",
          "task: !Press.approach: !Straight": "ur10_aluminium_plate",
          "environment: !TiltedPlane": "point_mass_tilted_plane",
          "task: !PressAndSlide": "point_mass_tilted_plane",
-         "estimator: !BfgsPlane": "point_mass_tilted_plane"}
+         "estimator: !BfgsPlane": "point_mass_tilted_plane",
+         "environment: !PatchedPlane": "point_mass_stiffness_map",
+         "task: !RasterScan": "point_mass_stiffness_map"}
 _PART = re.compile(r"^(\w+)(?:: (!\w+))?$")
 
 
