@@ -279,7 +279,8 @@ def figures(logs: dict, summary: dict, zoom_s: float = 0.06,
         mark_stop(ax)
     legend(fig)
     out["normal.png"] = fig
-    if "stiffness_map" in summary and "estimate_position_2d" in logs:
+    if "stiffness_map" in summary and "estimate_position_2d" in logs and np.any(
+            logs["path_progress"][:, 0] > 0.0):  # a raster that began
         out["stiffness_map.png"] = stiffness_map_figure(logs, summary)
     return out
 
@@ -335,7 +336,8 @@ def stiffness_map_figure(logs: dict, summary: dict):
     if on_line.any():
         # Each grid point takes the nearest line sample's k, within half a
         # spacing across its line and not beyond the line's ends.
-        directions = {line["line"]: np.asarray(line["direction"]) for line in section["lines"]}
+        directions = {line["line"]: np.asarray(line["direction"])
+                      for line in section.get("lines", [])}
         u = np.array([directions.get(j // 2, (1.0, 0.0)) for j in leg[on_line]])
         grid = np.column_stack([x.ravel(), y.ravel()])
         distance, nearest = cKDTree(where[on_line]).query(grid)
@@ -370,7 +372,8 @@ def stiffness_map_figure(logs: dict, summary: dict):
     ax = axes[0]
     for line in section.get("lines", []):
         start, u = 1e3 * np.asarray(line["start_m"]), np.asarray(line["direction"])
-        points = np.array([start + 1e3 * a * u for a in line["crossings_m"]]).reshape(-1, 2)
+        points = np.array([start + 1e3 * a * u for a in line.get("crossings_m", [])])
+        points = points.reshape(-1, 2)
         ax.plot(points[:, 0], points[:, 1], "x", color="r", ms=6, mew=1.5)
     if "centre_m" in section:
         ax.plot(*(1e3 * np.asarray(section["centre_m"])), "+", color="r", ms=10, mew=1.5,

@@ -764,22 +764,29 @@ def stiffness_map_measures(task, station, logs) -> dict:
                         "extremes_n": [float(fn.min()), float(fn.max())], "band_n": band,
                         "within_band": bool(fn.min() >= band[0] and fn.max() <= band[1]),
                         "desired_n": fd, "amplitude_n": amplitude}
+    # Each line's start and direction (plane coordinates), from the probe's path.
+    lines = []
+    for j in np.unique(leg[on_line]):
+        rows = np.flatnonzero(on_line & (leg == j))
+        start, end = probe[rows[0]], probe[rows[-1]]
+        lines.append({"line": int(j // 2), "start_m": start.tolist(),
+                      "direction": ((end - start) / np.linalg.norm(end - start)).tolist()})
+    out["lines"] = lines
     if not field.has_patch:
         return out
     # The located patch, line by line.
     k_base, k_patch = two_levels(k[on_line])
     level = 0.5 * (k_base + k_patch)
     true_level = 0.5 * field.stiffness * (1.0 + field.patch_ratio)
-    lines, errors, located, strips = [], [], True, []
-    for j in np.unique(leg[on_line]):
-        rows = np.flatnonzero(on_line & (leg == j))
-        start, end = probe[rows[0]], probe[rows[-1]]
-        u = (end - start) / np.linalg.norm(end - start)
+    errors, located, strips = [], True, []
+    for line in lines:
+        rows = np.flatnonzero(on_line & (leg == 2 * line["line"]))
+        start, u = np.asarray(line["start_m"]), np.asarray(line["direction"])
         a_est, a_true = (where[rows] - start) @ u, (probe[rows] - start) @ u
         found = crossings(a_est, k[rows], level)
         truth = crossings(a_true, k_true_probe[rows], true_level)
-        line = {"line": int(j // 2), "true_crossings_m": [a for a, _ in truth],
-                "crossings_m": [a for a, _ in found], "errors_m": []}
+        line.update({"true_crossings_m": [a for a, _ in truth],
+                     "crossings_m": [a for a, _ in found], "errors_m": []})
         for a, sense in truth:
             same = [b for b, other in found if other == sense]
             if not same:
@@ -796,12 +803,10 @@ def stiffness_map_measures(task, station, logs) -> dict:
             elif sense < 0 and inside:
                 strips.append((start + u * 0.5 * (a_in + b), abs(b - a_in)))
                 inside = False
-        line["start_m"], line["direction"] = start.tolist(), u.tolist()
-        lines.append(line)
     spacing = out["line_spacing_m"]
     true_centre = np.asarray(field.patch_centre, float)
     out.update({"k_base": k_base, "k_patch": k_patch, "level": level,
-                "k_ratio": k_patch / k_base, "true_level": true_level, "lines": lines,
+                "k_ratio": k_patch / k_base, "true_level": true_level,
                 "located": bool(located and errors),
                 "patch_boundary_error_max_m": float(max(errors)) if located and errors
                 else None,

@@ -29,7 +29,9 @@ v_t+ = (v_t + h F_t / M) / (1 + h c / M): stable for any stiction speed.
 With k and b varying over the plane, the step takes them at the contact
 point at the step's start: over a patch of uniform k, b (no bump) the exact
 step of the patch or of the base, as the point lies; with a bump the
-trapezoidal step of the same law (point_mass_plant.trapezoid_step).
+trapezoidal step of the same law (point_mass_plant.trapezoid_step), k and b
+its inputs from a second SymbolicVectorSystem evaluating the field at the
+state.
 Written in Drake's symbolic algebra, a SymbolicVectorSystem evaluated in C++
 every step."""
 
@@ -38,8 +40,8 @@ from pydrake.math import RollPitchYaw, RotationMatrix
 from pydrake.symbolic import Expression, Variable, if_then_else
 from pydrake.symbolic import max as sym_max
 from pydrake.symbolic import sqrt as sym_sqrt
-from pydrake.systems.framework import Diagram
-from pydrake.systems.primitives import SymbolicVectorSystem
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Demultiplexer, Multiplexer, SymbolicVectorSystem
 
 from systems.point_mass_plant import axis_step, trapezoid_step
 from systems.split_outputs import build_with_split_outputs
@@ -153,12 +155,17 @@ class TiltedPlanePlant(Diagram):
         # The plane coordinates under p, and k, b there.
         s = [sum(self.axes[i, j] * (p[i] - p0[i]) for i in range(3)) for j in range(2)]
         k, b = self.field.at(s)
-        force, fn = plane_contact_force(nn, p0, k, b, mu, self.stiction_speed, p, v)
+        f = self.field
+        # With a bump, k and b enter the step as inputs, the field at the step's
+        # start computed from the state beside it: within the step's expression
+        # k(s) would be repeated at every use of k.
+        k_step, b_step = (Variable("k"), Variable("b")) if f.has_bump else (k, b)
+        force, _ = plane_contact_force(nn, p0, k, b, mu, self.stiction_speed, p, v)
+        _, fn = plane_contact_force(nn, p0, k_step, b_step, mu, self.stiction_speed, p, v)
         # Normal: the paper's axis on d = n.(p0 - p), pushed by -n.F_c.
         d = sum(nn[i] * (p0[i] - p[i]) for i in range(3))
         dv = -sum(nn[i] * v[i] for i in range(3))
         un = -sum(nn[i] * u[i] for i in range(3))
-        f = self.field
         if f.is_uniform:
             d1, dv1 = axis_step(d, dv, un, f.stiffness, f.damping, 0.0, m, h)
         elif not f.has_bump:  # the patch's exact step or the base's, as the point lies
@@ -168,7 +175,8 @@ class TiltedPlanePlant(Diagram):
             base = axis_step(d, dv, un, f.stiffness, f.damping, 0.0, m, h)
             d1, dv1 = (if_then_else(inside, a, c) for a, c in zip(patch, base))
         else:
-            d1, dv1 = axis_step(d, dv, un, k, b, 0.0, m, h, regime_step=trapezoid_step)
+            d1, dv1 = axis_step(d, dv, un, k_step, b_step, 0.0, m, h,
+                                regime_step=trapezoid_step)
         # Tangent: backward Euler with the friction's coefficient at the start.
         vt = [v[i] + dv * nn[i] for i in range(3)]
         ut = [u[i] - sum(nn[j] * u[j] for j in range(3)) * nn[i] for i in range(3)]
@@ -181,13 +189,33 @@ class TiltedPlanePlant(Diagram):
         p1 = [p[i] - height * nn[i] + 0.5 * h * (vt[i] + vt1[i]) + (offset - d1) * nn[i]
               for i in range(3)]
         v1 = [vt1[i] - dv1 * nn[i] for i in range(3)]
-        self._point_mass = build_with_split_outputs(
-            self, "point_mass", SymbolicVectorSystem(
-                state=x, input=u, dynamics=p1 + v1,
-                output=x + force + [k + Expression(), b + Expression()] + s,
-                time_period=self.time_step),
-            "control_force", [("state", 6), ("contact_force", 3), ("stiffness_truth", 1),
-                              ("damping_truth", 1), ("surface_position_2d", 2)])
+        truth = force + [k + Expression(), b + Expression()] + s
+        outputs = [("contact_force", 3), ("stiffness_truth", 1), ("damping_truth", 1),
+                   ("surface_position_2d", 2)]
+        if not f.has_bump:
+            self._point_mass = build_with_split_outputs(
+                self, "point_mass", SymbolicVectorSystem(
+                    state=x, input=u, dynamics=p1 + v1, output=x + truth,
+                    time_period=self.time_step),
+                "control_force", [("state", 6)] + outputs)
+            return
+        builder = DiagramBuilder()
+        self._point_mass = builder.AddNamedSystem("point_mass", SymbolicVectorSystem(
+            state=x, input=u + [k_step, b_step], dynamics=p1 + v1, output=x,
+            time_period=self.time_step))
+        field = builder.AddNamedSystem("field", SymbolicVectorSystem(input=x, output=truth))
+        command = builder.AddNamedSystem("command", Multiplexer([3, 1, 1]))
+        split = builder.AddNamedSystem("split", Demultiplexer([size for _, size in outputs]))
+        builder.Connect(self._point_mass.get_output_port(), field.get_input_port())
+        builder.Connect(field.get_output_port(), split.get_input_port())
+        for i in (1, 2):  # k and b at the step's start
+            builder.Connect(split.get_output_port(i), command.get_input_port(i))
+        builder.Connect(command.get_output_port(), self._point_mass.get_input_port())
+        builder.ExportInput(command.get_input_port(0), "control_force")
+        builder.ExportOutput(self._point_mass.get_output_port(), "state")
+        for i, (name, _) in enumerate(outputs):
+            builder.ExportOutput(split.get_output_port(i), name)
+        builder.BuildInto(self)
 
     def initialize_context(self, context):
         """Set the initial [p, p'] in this plant's Context."""

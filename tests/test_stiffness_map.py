@@ -351,3 +351,23 @@ def test_the_verdict_judges_the_held_press_and_the_overshoot_off_the_lines(short
     detection = int(np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)[0])
     verdict, reason = judge(scenario, cut, ["n"], detection, [0])
     assert verdict == "not_settled" and "held press" in reason
+
+
+def test_a_raster_that_never_began_writes_no_map(tmp_path):
+    from diagrams.run import run
+    summary = run(load_scenario("point_mass_stiffness_map", "{simulation_duration: 0.3}"),
+                  "early", out_dir=tmp_path, progress=None)
+    assert summary["stiffness_map"]["line_samples"] == 0
+    assert "stiffness_map.png" not in summary["figures"]
+    assert not (tmp_path / "stiffness_map.png").exists()
+
+
+def test_a_smooth_bump_is_mapped_within_ten_percent_of_the_local_truth(tmp_path):
+    from diagrams.run import run
+    text = ("{simulation_duration: 20.0, task: {lines: 3, slide_distance: 0.05}, environment: "
+            "{patch_ratio: 1.0, bump_centre: [0.0, 0.0], bump_width: 0.006, bump_ratio: 2.0}}")
+    summary = run(load_scenario("point_mass_stiffness_map", text), "bump", progress=None)
+    m = summary["stiffness_map"]
+    assert summary["verdict"] == "settled", summary["verdict_reason"]
+    assert m["k_within_tolerance"] >= 0.9 and m["std_coverage"] >= 0.9
+    assert m["force"]["within_band"] and "located" not in m  # no patch to locate
