@@ -298,3 +298,63 @@ ur10_curved_surface:
     # Not counted: the 3 deg gate is set by the ball's law's residuals; a
     # stated bias delays the acceptance.
     force_bias_std: 0.0
+
+# A stiffness map (docs/design.md, "A stiffness map"): a plane pitched 10 deg
+# (k = 1e4 N/m, b = 10 N s/m, mu 0.3) with a patch three times stiffer (30 x
+# 24 mm, k and b both 3x), neither the plane nor the patch known to the loop.
+# The point mass approaches along world down, presses 10 N along the
+# estimated normal for 0.5 s, then scans a raster from the first contact:
+# five lines of 60 mm along the plane's direction of world x, 10 mm apart,
+# at 10 mm/s, and holds the press 1.5 s at its end. The surface is stated to
+# be flat: the estimator holds its plane once the geometric normal's
+# standard error is 0.01 deg, early in the first line, and fits k and b
+# along it, restarting the fit where its change test finds k changed,
+# forgetting with a 50 ms time constant (half a millimetre of scan) in
+# between. b_f 600 N s/m damps the contact loop (a damping ratio of at least
+# 0.8 from the base to a 10x patch), so that the first contact barely
+# overshoots and the step in force at a patch's edge does not ring the probe
+# off the surface (the paper's b_f = 1 does both).
+point_mass_stiffness_map:
+  simulation_duration: 37.0
+  log_period: 1.0e-3
+  station: !PointMass
+    initial_position: [-0.03, -0.02, 0.0073]
+    initial_velocity: [0.0, 0.0, -0.005]
+  environment: !PatchedPlane
+    roll: 0.0
+    pitch: 10.0
+    yaw: 0.0
+    point: [0.0, 0.0, 0.0]
+    stiffness: 1.0e4
+    damping: 10.0
+    friction: 0.3
+    patch_centre: [0.004, 0.003]
+    patch_size: [0.03, 0.024]
+    patch_ratio: 3.0
+  task: !RasterScan
+    approach_speed: 0.005
+    settle_time: 0.5
+    slide_direction: [1.0, 0.0, 0.0]
+    slide_distance: 0.06
+    slide_speed: 0.01
+    lines: 5
+    line_spacing: 0.01
+    hold_time: 1.5
+    force_amplitude: 0.0
+    flat_surface: true
+  sensor:
+    threshold: 1.0
+    noise_std: [0.05, 0.05, 0.05]
+  estimator: !BfgsPlane
+    period: 1.0e-3
+    z0: [1000.0, 0.0]
+    force_noise_std: 0.087
+    hold_normal_std: 0.01
+    forgetting_time: 0.05
+    change_test: true
+  controller:
+    kp1: [1000.0, 1000.0, 1000.0]
+    kd: [100.0, 100.0, 100.0]
+    kp2: [10.0, 10.0, 10.0]
+    bf: [600.0, 600.0, 600.0]
+    desired_force: [0.0, 0.0, 10.0]
