@@ -1,17 +1,22 @@
 """What a run draws in Meshcat beyond the station's own visualizers: the
 server, the camera on the whole station, on a plane task the estimated
-normal and tangent plane at the tool in the recording, and the replay page
-with the run's summary over it."""
+normal and tangent plane at the tool in the recording, on a raster the
+scanned path coloured by the estimated k, and the replay page with the
+run's summary over it."""
 
 import html
 import math
 import re
 
+import matplotlib
 import numpy as np
 from pydrake.geometry import (Box, Capsule, Convex, Cylinder, Ellipsoid, Mesh, Meshcat,
                               MeshcatParams, Rgba, Role, Sphere)
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.tree import BodyIndex
+from pydrake.perception import BaseField, Fields, PointCloud
+
+from diagrams.results import map_colour_range, map_samples
 
 # The replay's summary panel (replay_overlay): the verdict reason's length
 # at most (characters), the verdicts' colours (others: red) and its style
@@ -36,6 +41,9 @@ OVERLAY_STYLE = """
   #replay-summary thead th { text-align: right; }
   #replay-summary thead th:first-child, #replay-summary .unit { text-align: left; }
   #replay-summary .note { margin-top: 3px; }
+  #replay-summary .scale {
+    display: inline-block; width: 60px; height: 0.8em; vertical-align: middle;
+  }
   @media (max-width: 800px), (max-height: 600px) {
     #replay-summary { max-width: 235px; padding: 4px 7px; font-size: 10px; }
   }
@@ -44,6 +52,14 @@ OVERLAY_STYLE = """
 # arrow length and radius, the tangent plane's side and thickness (m).
 DRAWN_NORMAL = (0.08, 0.002)
 DRAWN_PLANE = (0.08, 0.001)
+# The scanned path drawn on a raster (draw_scan_map): every how many map
+# samples a point, the points' size (m), the scan time a drawn piece covers
+# (s; each appears in the recording when its last sample is scanned) and
+# the colour map (the stiffness map figure's).
+SCAN_POINT_EVERY = 5
+SCAN_POINT_SIZE = 0.0015
+SCAN_PIECE_TIME = 0.5
+SCAN_COLOUR_MAP = "viridis"
 # The camera on the station (frame_tool_and_surface): its elevation above
 # the horizontal and its azimuth from square-on to the station toward the
 # robot's base (deg); Meshcat's vertical field of view (deg); the narrowest
@@ -194,6 +210,49 @@ def draw_plane_estimate(meshcat, logs, R_SW) -> None:
                 animation.SetProperty(frame, path, "visible", True)
 
 
+def scan_colours(k, k_range) -> np.ndarray:
+    """The colours (3 x N, uint8 RGB) of estimates `k` on SCAN_COLOUR_MAP
+    over k_range = [low, high] (N/m), clipped to its ends."""
+    low, high = k_range
+    t = np.clip((np.asarray(k, float) - low) / (high - low), 0.0, 1.0)
+    rgba = matplotlib.colormaps[SCAN_COLOUR_MAP](t)
+    return np.round(255.0 * rgba[:, :3]).astype(np.uint8).T
+
+
+def draw_scan_map(meshcat, logs, path, R_SW) -> list[float] | None:
+    """Add a raster's map to the Meshcat's recording: the tool's positions
+    on the raster's lines with an estimate (diagrams.results.map_samples,
+    every SCAN_POINT_EVERY-th), as points coloured by the estimated k
+    (scan_colours over map_colour_range, summary.json's
+    stiffness_map.colour_range_n_m), in pieces of SCAN_PIECE_TIME of scan,
+    each shown from the time its last sample was scanned, so that the map
+    grows behind the tool. `path` is the raster's waypoints, R_SW the
+    station's frame (its states' frame) in world. Returns the colours'
+    k range, None when no sample is on a line. Call after the recording
+    stops and before it is published."""
+    rows = np.flatnonzero(map_samples(path, logs))
+    if rows.size == 0:
+        return None
+    k = logs["task_stiffness"][:, 0]
+    k_range = map_colour_range(k[rows])
+    rows = rows[::SCAN_POINT_EVERY]
+    time = logs["time"][rows]
+    points = (np.asarray(logs["state"])[rows, :3] @ np.asarray(R_SW)).T  # R_SW' p, column-wise
+    colours = scan_colours(k[rows], k_range)
+    animation = meshcat.get_mutable_recording()
+    pieces = np.floor((time - time[0]) / SCAN_PIECE_TIME).astype(int)
+    for piece in np.unique(pieces):
+        take = np.flatnonzero(pieces == piece)
+        cloud = PointCloud(take.size, Fields(BaseField.kXYZs | BaseField.kRGBs))
+        cloud.mutable_xyzs()[:] = points[:, take]
+        cloud.mutable_rgbs()[:] = colours[:, take]
+        name = f"/drake/stiffness_map/piece_{piece:04d}"
+        meshcat.SetObject(name, cloud, point_size=SCAN_POINT_SIZE)
+        animation.SetProperty(animation.frame(0.0), name, "visible", False)
+        animation.SetProperty(animation.frame(float(time[take[-1]])), name, "visible", True)
+    return k_range
+
+
 def replay_html(meshcat, summary: dict) -> str:
     """The Meshcat's StaticHtml page (its recording) with the run's summary
     (diagrams.results.summarize) over it in a fixed panel
@@ -216,7 +275,8 @@ def replay_overlay(summary: dict) -> str:
     the verdict and its reason (short_reason; the whole reason as its
     tooltip), the final estimates of k (N/m), b (N s/m) and p_e (mm) beside
     the truth along each of the task's axes, and on a plane task the
-    estimated normal's angle to the truth and its standard error (deg)."""
+    estimated normal's angle to the truth and its standard error (deg), on
+    a raster the scale of the path's colours (draw_scan_map)."""
     e = html.escape
     verdict = str(summary.get("verdict", ""))
     reason = str(summary.get("verdict_reason", ""))
@@ -245,6 +305,14 @@ def replay_overlay(summary: dict) -> str:
                      f"{e(_number(plane.get('normal_std_deg'), digits='.3g'))}&deg;)")
     elif plane:
         notes.append("normal: no contact")
+    k_range = (summary.get("stiffness_map") or {}).get("colour_range_n_m")
+    if k_range:
+        stops = ", ".join("#{:02x}{:02x}{:02x}".format(*c) for c in
+                          scan_colours(np.linspace(*k_range, 5), k_range).T)
+        notes.append("path coloured by the estimated k: "
+                     f"{e(_number(k_range[0], digits='.3g'))} "
+                     f"<span class=\"scale\" style=\"background: linear-gradient(to right, "
+                     f"{stops})\"></span> {e(_number(k_range[1], digits='.3g'))} N/m")
     heading = f"along {e(axes[0])}" if len(axes) == 1 else ""
     colour = VERDICT_COLOURS.get(verdict, "#cf222e")
     return (

@@ -691,6 +691,22 @@ def raster_legs(path, progress) -> tuple[np.ndarray, np.ndarray]:
     return np.where(inside, leg, -1), np.where(inside, s - starts[np.clip(leg, 0, None)], 0.0)
 
 
+def map_samples(path, logs) -> np.ndarray:
+    """Which logged samples a raster's map is made of: those on its lines
+    (raster_legs' even legs) with an estimate."""
+    leg, _ = raster_legs(path, logs["path_progress"][:, 0])
+    return (leg >= 0) & (leg % 2 == 0) & (logs["task_has_estimate"][:, 0] > 0.5)
+
+
+def map_colour_range(k) -> list[float]:
+    """The k range (N/m) a map's colours span: the 1st and 99th percentiles
+    of the map samples' estimates `k` (a few samples at a restart do not
+    stretch it), widened to at least 1 % about their middle."""
+    lo, hi = (float(q) for q in np.percentile(k, [1.0, 99.0]))
+    middle, half = 0.5 * (lo + hi), max(0.5 * (hi - lo), 0.005 * abs(lo + hi) / 2.0)
+    return [middle - half, middle + half]
+
+
 def stiffness_map_measures(task, station, logs) -> dict:
     """A raster's stiffness map against the truth (a `!PatchedPlane`'s
     field, systems/stiffness_field.py), in the plane's coordinates (m), from
@@ -709,6 +725,9 @@ def stiffness_map_measures(task, station, logs) -> dict:
     its area and its centre (patch_centre_error_m against the truth's);
     across the lines its edges are known to half a spacing.
 
+    colour_range_n_m: the k range the replay's path colours span
+    (map_colour_range of the line samples' estimates).
+
     k_within_tolerance: the fraction of the line samples, probe and estimate
     both more than CONTACT_RADIUS from the patch's outline, whose k is
     within MAP_K_TOLERANCE of the truth at the estimate's position;
@@ -722,7 +741,7 @@ def stiffness_map_measures(task, station, logs) -> dict:
     cfg, scenario = task.config, task.scenario
     fd = float(np.linalg.norm(scenario.controller.desired_force))
     leg, into = raster_legs(cfg.path, logs["path_progress"][:, 0])
-    on_line = (leg >= 0) & (leg % 2 == 0) & (logs["task_has_estimate"][:, 0] > 0.5)
+    on_line = map_samples(cfg.path, logs)
     probe = logs["surface_position_2d"]
     where = logs["estimate_position_2d"]
     k = logs["task_stiffness"][:, 0]
@@ -754,7 +773,8 @@ def stiffness_map_measures(task, station, logs) -> dict:
         "k_error_median": float(np.median(error[away])) if away.any() else None,
         "std_coverage": float(np.mean(np.abs(k - k_true_where)[away]
                                       <= MAP_STD_SIGMAS * k_std[away])) if away.any() else None,
-        "k_tolerance": MAP_K_TOLERANCE, "contact_radius_m": CONTACT_RADIUS})
+        "k_tolerance": MAP_K_TOLERANCE, "contact_radius_m": CONTACT_RADIUS,
+        "colour_range_n_m": map_colour_range(k[on_line])})
     # The force along the lines, away from the outline.
     clear = (on_line & (field.boundary_distance(probe) > BOUNDARY_FORCE_BAND)
              & (into > TURN_MARGIN) & (into < cfg.slide_distance - TURN_MARGIN))

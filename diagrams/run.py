@@ -19,8 +19,8 @@ from pydrake.systems.analysis import Simulator
 
 from diagrams.figures import write_figures
 from diagrams.loop import ClosedLoop, build_closed_loop
-from diagrams.meshcat_drawing import (draw_plane_estimate, frame_tool_and_surface, replay_html,
-                                     start_meshcat)
+from diagrams.meshcat_drawing import (draw_plane_estimate, draw_scan_map, frame_tool_and_surface,
+                                     replay_html, start_meshcat)
 from diagrams.results import (VERDICTS, collect_logs, plane_measures, stiffness_map_measures,
                               summarize)
 from diagrams.scenario import MODEL_FILE_SUFFIXES, Scenario, SurfaceModel, Ur10, validate
@@ -165,7 +165,8 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
     does a signal that `interrupts` (catch_interrupts) caught, at the end
     of the chunk it came in (verdict "interrupted"). A
     plane-task recording also draws the estimated normal and tangent plane
-    at the tool (diagrams.meshcat_drawing.draw_plane_estimate)."""
+    at the tool (diagrams.meshcat_drawing.draw_plane_estimate), a raster's
+    the scanned path coloured by the estimated k (draw_scan_map)."""
     station = closed or build_station(scenario, meshcat=meshcat)
     simulator = Simulator(station.diagram)
     station.initialize(simulator.get_mutable_context())
@@ -223,6 +224,8 @@ def simulate(scenario, progress=None, chunks=50, meshcat=None, record=False,
         meshcat.StopRecording()
         if station.task.frame == "plane":
             draw_plane_estimate(meshcat, logs, station.station.R_SW)
+            if station.task.raster:
+                draw_scan_map(meshcat, logs, station.task.config.path, station.station.R_SW)
         meshcat.PublishRecording()
     return station, logs, wall
 

@@ -9,8 +9,10 @@ import pytest
 
 from campaigns.studies.replay_image import chromium
 from campaigns.studies.replay_image import screenshot as render
-from diagrams.meshcat_drawing import (frame_tool_and_surface, replay_html, replay_overlay,
-                                      short_reason, start_meshcat, with_overlay)
+from diagrams.meshcat_drawing import (SCAN_PIECE_TIME, SCAN_POINT_EVERY, draw_scan_map,
+                                      frame_tool_and_surface, replay_html, replay_overlay,
+                                      scan_colours, short_reason, start_meshcat, with_overlay)
+from diagrams.results import map_colour_range, map_samples
 from diagrams.scenario import load_scenario
 from diagrams.ur10_station import Ur10Station
 
@@ -155,3 +157,105 @@ def test_rendered_frame_shows_the_whole_station_and_the_panel_beside_it(pages):
     rows, cols = np.nonzero(covered)
     assert covered.mean() > 0.05 and rows.min() > 240 and cols.max() < 320
     assert (station & covered).sum() < 0.01 * station.sum()
+
+
+def test_a_raster_overlay_carries_its_colour_scale():
+    summary = copy.deepcopy(SUMMARY)
+    summary["stiffness_map"] = {"colour_range_n_m": [1.0e4, 3.0e4]}
+    overlay = replay_overlay(summary)
+    _, text = parse(overlay)
+    assert "path coloured by the estimated k: 1e+04 3e+04 N/m" in text
+    # The scale runs over the colour map's ends, low to high.
+    low, high = scan_colours([1.0e4, 3.0e4], [1.0e4, 3.0e4]).T
+    assert "#{:02x}{:02x}{:02x}".format(*low) in overlay
+    assert "#{:02x}{:02x}{:02x}".format(*high) in overlay
+    assert "colour" not in " ".join(parse(replay_overlay(SUMMARY))[1])
+
+
+def test_scan_colours_span_the_range_and_clip():
+    colours = scan_colours([0.0, 1.0e4, 2.0e4, 3.0e4, 9.0e4], [1.0e4, 3.0e4])
+    assert colours.shape == (3, 5) and colours.dtype == np.uint8
+    assert (colours[:, 0] == colours[:, 1]).all() and (colours[:, 3] == colours[:, 4]).all()
+    assert not (colours[:, 1] == colours[:, 2]).all()
+    assert not (colours[:, 2] == colours[:, 3]).all()
+
+
+class _SpyAnimation:
+    """A recording that keeps what is set on it: (time, path, property,
+    value)."""
+
+    def __init__(self):
+        self.properties = []
+
+    def frame(self, time):
+        return time
+
+    def SetProperty(self, frame, path, name, value):
+        self.properties.append((frame, path, name, value))
+
+
+class _SpyMeshcat:
+    """A Meshcat that keeps its objects (path -> (xyzs, rgbs, point_size))."""
+
+    def __init__(self):
+        self.objects, self.animation = {}, _SpyAnimation()
+
+    def SetObject(self, path, cloud, point_size):
+        self.objects[path] = (cloud.xyzs().copy(), cloud.rgbs().copy(), point_size)
+
+    def get_mutable_recording(self):
+        return self.animation
+
+
+def _raster_log():
+    """A two-line raster's log at 1 ms: 1 cm, a 5 mm step, 1 cm at 10 mm/s;
+    k 1e4 N/m on the first line, 3e4 after; the estimate from 0.1 s."""
+    path = [[0.0, 0.0], [0.01, 0.0], [0.01, 0.005], [0.0, 0.005]]
+    n = 2500
+    time = np.arange(n) * 1e-3
+    progress = np.minimum(time * 0.01, 0.025 - 1e-9)
+    k = np.where(progress < 0.005, 1.0e4, 3.0e4)
+    state = np.zeros((n, 6))
+    state[:, 0], state[:, 1], state[:, 2] = progress, 0.002, 0.1
+    return path, {"time": time, "path_progress": progress[:, None],
+                  "task_stiffness": k[:, None],
+                  "task_has_estimate": (time > 0.1).astype(float)[:, None], "state": state}
+
+
+def test_the_scanned_path_is_drawn_piece_by_piece_coloured_by_k():
+    """The map's samples (on the lines, with an estimate; not the turn
+    between them, not before the estimate), every SCAN_POINT_EVERY-th, at
+    the tool's world positions, coloured by k over the map's colour range,
+    in pieces of SCAN_PIECE_TIME, each hidden at the start and shown from
+    its last sample's time."""
+    path, logs = _raster_log()
+    R_SW = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    meshcat = _SpyMeshcat()
+    k_range = draw_scan_map(meshcat, logs, path, R_SW)
+    samples = map_samples(path, logs)
+    time, k = logs["time"], logs["task_stiffness"][:, 0]
+    assert not samples[(time > 1.0) & (time < 1.5)].any() and not samples[time <= 0.1].any()
+    assert k_range == map_colour_range(k[samples])
+    drawn = np.flatnonzero(samples)[::SCAN_POINT_EVERY]
+    pieces = np.floor((time[drawn] - time[drawn[0]]) / SCAN_PIECE_TIME).astype(int)
+    assert len(meshcat.objects) == len(np.unique(pieces)) >= 4
+    xyzs = np.hstack([meshcat.objects[name][0] for name in sorted(meshcat.objects)])
+    rgbs = np.hstack([meshcat.objects[name][1] for name in sorted(meshcat.objects)])
+    np.testing.assert_allclose(xyzs, R_SW.T @ logs["state"][drawn, :3].T, atol=1e-7)
+    assert (rgbs == scan_colours(k[drawn], k_range)).all()
+    for piece, name in zip(np.unique(pieces), sorted(meshcat.objects)):
+        shown = [(t, v) for t, path_, prop, v in meshcat.animation.properties
+                 if path_ == name and prop == "visible"]
+        assert shown == [(0.0, False), (float(time[drawn[pieces == piece][-1]]), True)]
+    logs["path_progress"] = np.zeros_like(logs["path_progress"])
+    assert draw_scan_map(_SpyMeshcat(), logs, path, R_SW) is None
+
+
+def test_the_map_draws_in_a_real_meshcat_recording():
+    path, logs = _raster_log()
+    meshcat = start_meshcat()
+    meshcat.StartRecording()
+    meshcat.StopRecording()
+    draw_scan_map(meshcat, logs, path, np.eye(3))
+    meshcat.PublishRecording()
+    assert meshcat.HasPath("/drake/stiffness_map/piece_0000")
