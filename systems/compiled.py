@@ -19,11 +19,16 @@ import pydrake
 from pydrake.symbolic import Variable
 
 import systems.bfgs_impedance_estimator as bfgs
+import systems.contact_force_on_body as contact_force_on_body
 import systems.cumulative_impedance_estimator as cumulative
+import systems.gravity_compensation as gravity_compensation
 import systems.hybrid_controller as hybrid
 import systems.plane_hybrid_controller as plane
 import systems.point_mass_plant as point_mass_plant
+import systems.speedl_differential_ik as speedl
+import systems.tared_wrist_force as tared_wrist_force
 import systems.thresholded_force_sensor as thresholded
+import systems.tool_frame_state as tool_frame_state
 from systems.impedance_fit import (AWAITING_FIT, COUNTERS, ESTIMATE, MAX_LAG_PRODUCT,
                                    MIN_GATE_DOF, MIN_TEST_DOF, NESTED_CHI2, PARAMETERS,
                                    STATISTICS)
@@ -359,3 +364,143 @@ def make_force_sensor(threshold, duration=None, **settings):
 # symbolic_hybrid_controller.make_hybrid_controller's face: the compiled
 # controller takes every option, a nonzero offset too.
 make_hybrid_controller = HybridController
+
+
+def numpy_blas_library():
+    """The path of the BLAS library numpy has loaded, scipy-openblas64 (the
+    UR10 systems' matrix products and solves are numpy's: numpy_linalg.h)."""
+    blas = np.show_config(mode="dicts")["Build Dependencies"]["blas"]
+    if blas.get("name") != "scipy-openblas" or "USE64BITINT" not in blas.get(
+            "openblas configuration", ""):
+        raise ImportError(f"systems.compiled: numpy's BLAS is {blas.get('name')!r}, not "
+                          "scipy-openblas64, whose calls the compiled UR10 systems make")
+    with open("/proc/self/maps") as maps:
+        paths = {line.split()[-1] for line in maps if "libscipy_openblas64_" in line}
+    if len(paths) != 1:
+        raise ImportError("systems.compiled: numpy's scipy-openblas64 library is not loaded "
+                          "once (/proc/self/maps)")
+    return paths.pop()
+
+
+_linalg = []
+
+
+def numpy_linalg():
+    """The one NumpyLinalg of the process: numpy's BLAS and LAPACK calls."""
+    if not _linalg:
+        _linalg.append(_native.NumpyLinalg(numpy_blas_library()))
+    return _linalg[0]
+
+
+def ToolFrameState(plant, body, p_BT, R_AW):  # noqa: N802
+    """systems.tool_frame_state.ToolFrameState (same arguments; the same
+    ports and ToolFrameParameters parameter) as one C++ LeafSystem, its
+    matrix products numpy's.
+
+    .. pydrake_system::
+
+        name: ToolFrameState
+        input_ports:
+        - body_poses
+        - body_spatial_velocities
+        output_ports:
+        - state
+    """
+    reference = tool_frame_state.ToolFrameState(plant, body, p_BT, R_AW)
+    return _native.ToolFrameState(
+        int(body.index()), reference.CreateDefaultContext().get_numeric_parameter(0).value(),
+        numpy_linalg())
+
+
+def TaredWristForce(plant, weld, tool_body, R_AW, gravity=(0.0, 0.0, -9.81)):  # noqa: N802
+    """systems.tared_wrist_force.TaredWristForce (same arguments, validated
+    by it; the same ports and WristForceParameters parameter) as one C++
+    LeafSystem, its matrix products numpy's.
+
+    .. pydrake_system::
+
+        name: TaredWristForce
+        input_ports:
+        - reaction_forces
+        - body_poses
+        - body_spatial_velocities
+        - body_spatial_accelerations
+        output_ports:
+        - force
+    """
+    reference = tared_wrist_force.TaredWristForce(plant, weld, tool_body, R_AW, gravity)
+    return _native.TaredWristForce(
+        int(weld.index()), int(tool_body.index()),
+        weld.frame_on_child().GetFixedPoseInBodyFrame().rotation().matrix(),
+        reference.CreateDefaultContext().get_numeric_parameter(0).value(), numpy_linalg())
+
+
+def SpeedlSampler(plant, model_instance, tool_frame, R_AW, q0, period, offset,  # noqa: N802
+                  hold_gain=10.0, damping=1e-3, qdot0=None, translational=False):
+    """systems.speedl_differential_ik.SpeedlSampler (same arguments; the same
+    ports, SpeedlParameters parameter, discrete state and periodic event) as
+    one C++ LeafSystem on its own Context of `plant` (kept alive with it),
+    the kinematics the plant's, the matrix products and the damped solve
+    numpy's.
+
+    .. pydrake_system::
+
+        name: SpeedlSampler
+        input_ports:
+        - velocity_command
+        - robot_state
+        output_ports:
+        - command
+    """
+    reference = speedl.SpeedlSampler(plant, model_instance, tool_frame, R_AW, q0, period,
+                                     offset, hold_gain, damping, qdot0, translational)
+    context = reference.CreateDefaultContext()
+    columns = [plant.get_joint(j).velocity_start()
+               for j in plant.GetJointIndices(model_instance)
+               if plant.get_joint(j).num_velocities() == 1]
+    return _native.SpeedlSampler(
+        plant, int(model_instance), int(tool_frame.index()),
+        np.asarray(R_AW, float).reshape(-1), np.asarray(q0, float), period, offset,
+        context.get_numeric_parameter(0).value(), context.get_discrete_state(0).value(),
+        columns, bool(translational), numpy_linalg())
+
+
+def SpeedlDifferentialIK(*args, **kwargs):  # noqa: N802
+    """systems.speedl_differential_ik.SpeedlDifferentialIK (same arguments)
+    with the compiled SpeedlSampler."""
+    return speedl.SpeedlDifferentialIK(*args, sampler_type=SpeedlSampler, **kwargs)
+
+
+def GravityCompensation(plant, model_instance, q0, period, offset=0.0):  # noqa: N802
+    """systems.gravity_compensation.GravityCompensation (same arguments; the
+    same ports, discrete state and periodic event) as one C++ LeafSystem on
+    its own Context of `plant` (kept alive with it).
+
+    .. pydrake_system::
+
+        name: GravityCompensation
+        input_ports:
+        - robot_state
+        output_ports:
+        - actuation
+    """
+    gravity_compensation.GravityCompensation(plant, model_instance, q0, period, offset)
+    return _native.GravityCompensation(plant, int(model_instance), np.asarray(q0, float),
+                                       period, offset)
+
+
+def ContactForceOnBody(plant, body):  # noqa: N802
+    """systems.contact_force_on_body.ContactForceOnBody (same arguments; the
+    same ports) as one C++ LeafSystem.
+
+    .. pydrake_system::
+
+        name: ContactForceOnBody
+        input_ports:
+        - contact_results
+        output_ports:
+        - force
+    """
+    contact_force_on_body.ContactForceOnBody(plant, body)
+    return _native.ContactForceOnBody(int(body.index()),
+                                      list(plant.GetCollisionGeometriesForBody(body)))

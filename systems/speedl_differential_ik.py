@@ -46,13 +46,16 @@ class SpeedlDifferentialIK(Diagram):
         - desired_state
 
     The inputs are SpeedlSampler's; desired_state (2 nq) is the ramp's
-    [q, qdot] joint command. Arguments: SpeedlSampler's."""
+    [q, qdot] joint command. Arguments: SpeedlSampler's, and sampler_type
+    (SpeedlSampler or a system with its arguments and ports:
+    systems.compiled's)."""
 
     def __init__(self, plant, model_instance, tool_frame, R_AW, q0, period, offset,
-                 hold_gain=10.0, damping=1e-3, qdot0=None, translational=False):
+                 hold_gain=10.0, damping=1e-3, qdot0=None, translational=False,
+                 sampler_type=None):
         Diagram.__init__(self)
         builder = DiagramBuilder()
-        sampler = builder.AddNamedSystem("sampler", SpeedlSampler(
+        sampler = builder.AddNamedSystem("sampler", (sampler_type or SpeedlSampler)(
             plant, model_instance, tool_frame, R_AW, q0, period, offset, hold_gain, damping,
             qdot0, translational))
         ramp = builder.AddNamedSystem("ramp", joint_command_ramp(

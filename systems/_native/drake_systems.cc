@@ -3,7 +3,9 @@
 // (their Python faces are in systems/compiled.py). One translation unit
 // for every system: the Drake headers are parsed once.
 #include <array>
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -11,13 +13,19 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "contact_force_on_body.h"
 #include "cumulative_impedance_estimator.h"
+#include "gravity_compensation.h"
 #include "hybrid_controller.h"
 #include "plane_hybrid_controller.h"
+#include "numpy_linalg.h"
 #include "point_mass_plant.h"
 #include "protective_stop_monitor.h"
 #include "reference_loop.h"
+#include "speedl_sampler.h"
+#include "tared_wrist_force.h"
 #include "thresholded_force_sensor.h"
+#include "tool_frame_state.h"
 
 namespace py = pybind11;
 using drake::systems::LeafSystem;
@@ -75,6 +83,7 @@ PYBIND11_MODULE(_drake_systems, m) {
   m.attr("DRAKE_HEADERS_VERSION") = DRAKE_HEADERS_VERSION;
   py::module::import("pydrake.symbolic");
   py::module::import("pydrake.systems.framework");
+  py::module::import("pydrake.multibody.plant");
   if (!InitializeCumulativeArithmetic()) throw py::error_already_set();
   // The estimator's arithmetic fails as Python's float arithmetic does.
   py::register_exception_translator([](std::exception_ptr p) {
@@ -185,6 +194,53 @@ PYBIND11_MODULE(_drake_systems, m) {
     auto layouts = m.def_submodule("cumulative", "The cumulative estimator's layouts.");
     if (cumulative_c::cumulative_add_layouts(layouts.ptr()) < 0) throw py::error_already_set();
   }
+
+  py::class_<NumpyLinalg, std::shared_ptr<NumpyLinalg>>(
+      m, "NumpyLinalg", "numpy's BLAS and LAPACK calls (numpy_linalg.h), from its library.")
+      .def(py::init<const std::string&>(), py::arg("library"));
+
+  py::class_<ToolFrameState, LeafSystem<double>>(m, "ToolFrameState", py::dynamic_attr())
+      .def(py::init([](int body, const Eigen::VectorXd& parameters,
+                       std::shared_ptr<NumpyLinalg> linalg) {
+             return std::make_unique<ToolFrameState>(body, parameters, std::move(linalg));
+           }),
+           py::arg("body"), py::arg("parameters"), py::arg("linalg"));
+
+  py::class_<TaredWristForce, LeafSystem<double>>(m, "TaredWristForce", py::dynamic_attr())
+      .def(py::init([](int joint, int body, const Eigen::Matrix3d& R_BJc,
+                       const Eigen::VectorXd& parameters, std::shared_ptr<NumpyLinalg> linalg) {
+             return std::make_unique<TaredWristForce>(joint, body, R_BJc, parameters,
+                                                      std::move(linalg));
+           }),
+           py::arg("joint"), py::arg("body"), py::arg("R_BJc"), py::arg("parameters"),
+           py::arg("linalg"));
+
+  py::class_<SpeedlSampler, LeafSystem<double>>(m, "SpeedlSampler", py::dynamic_attr())
+      .def(py::init([](const drake::multibody::MultibodyPlant<double>* plant, int instance,
+                       int frame, const Eigen::VectorXd& R_AW, const Eigen::VectorXd& q0,
+                       double period, double offset, const Eigen::VectorXd& parameters,
+                       const Eigen::VectorXd& initial_state, const std::vector<int>& columns,
+                       bool translational, std::shared_ptr<NumpyLinalg> linalg) {
+             return std::make_unique<SpeedlSampler>(plant, instance, frame, R_AW, q0, period,
+                                                    offset, parameters, initial_state,
+                                                    columns, translational, std::move(linalg));
+           }),
+           py::arg("plant"), py::arg("instance"), py::arg("frame"), py::arg("R_AW"),
+           py::arg("q0"), py::arg("period"), py::arg("offset"), py::arg("parameters"),
+           py::arg("initial_state"), py::arg("columns"), py::arg("translational"),
+           py::arg("linalg"), py::keep_alive<1, 2>());
+
+  py::class_<GravityCompensation, LeafSystem<double>>(m, "GravityCompensation",
+                                                      py::dynamic_attr())
+      .def(py::init<const drake::multibody::MultibodyPlant<double>*, int,
+                    const Eigen::VectorXd&, double, double>(),
+           py::arg("plant"), py::arg("instance"), py::arg("q0"), py::arg("period"),
+           py::arg("offset"), py::keep_alive<1, 2>());
+
+  py::class_<ContactForceOnBody, LeafSystem<double>>(m, "ContactForceOnBody",
+                                                     py::dynamic_attr())
+      .def(py::init<int, const std::vector<drake::geometry::GeometryId>&>(), py::arg("body"),
+           py::arg("geometries"));
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
