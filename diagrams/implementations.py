@@ -5,10 +5,14 @@ On a point-mass station (`!PointMass`) the loop runs the C++ LeafSystems of
 systems.compiled: the plant (the axis-aligned one; the tilted plane's stays
 systems/tilted_plane_plant.py's), the thresholded force sensor, the hybrid
 controller or the plane task's controller, the protective stop's monitor
-and the cumulative estimator. The systems they mirror are their references:
-the Python LeafSystems, and the symbolic sensor and controller evaluated in
-C++, which the UR10 station runs. `python_references()` makes every loop
-built while it lasts run those instead; tests/test_compiled_loop.py and
+and the cumulative estimator. The UR10 station (`!Ur10`) runs its own
+per-step systems compiled (`compiled_station_systems`): the tool frame's
+state, the tared wrist force, speedl's sampler, the gravity compensation
+and, beside it for the logs, the contact force on the probe; its loop runs
+the symbolic sensor and controller evaluated in C++ and the Python
+estimator. The systems they mirror are their references: the Python
+LeafSystems, and the symbolic sensor and controller. `python_references()`
+makes every loop built while it lasts run those instead; tests/test_compiled_loop.py and
 scripts/check_compiled_logs.py compare the two loops' logs bit for bit
 (`log_differences`)."""
 
@@ -16,7 +20,7 @@ import contextlib
 
 import numpy as np
 
-from diagrams.scenario import PointMass
+from diagrams.scenario import PointMass, Ur10
 
 _compiled = True
 
@@ -24,6 +28,11 @@ _compiled = True
 def compiled_systems(scenario) -> bool:
     """Whether the loop of `scenario` runs the compiled systems."""
     return _compiled and isinstance(scenario.station, PointMass)
+
+
+def compiled_station_systems(scenario) -> bool:
+    """Whether the UR10 station of `scenario` runs its own compiled systems."""
+    return _compiled and isinstance(scenario.station, Ur10)
 
 
 @contextlib.contextmanager

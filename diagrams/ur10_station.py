@@ -15,6 +15,8 @@ the tool's forward kinematics and the tared wrist sensor in) could stand in
 for it with the same ports; the loop would not change. `true_force`,
 `contact_results` and `query_object` are the simulation's own."""
 
+from types import SimpleNamespace
+
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Mesh, ProximityProperties, RoleAssign, Sphere
 from pydrake.math import RigidTransform
@@ -26,9 +28,11 @@ from pydrake.systems.primitives import ConstantVectorSource
 from diagrams.controllers import approach_speed
 from diagrams.force_sensor import scenario_force_sensor
 from diagrams.hydroelastic_law import PointContactLaw, ball_press_law, face_side, press_law
+from diagrams.implementations import compiled_station_systems
 from diagrams.scenario import MODEL_FILE_SUFFIXES, PressAndSlide
 from diagrams.surfaces import surface_rotation
 from models import model_file, offline_parser
+from systems import compiled
 from systems.contact_force_on_body import ContactForceOnBody
 from systems.cylinder_normal import CylinderNormal
 from systems.gravity_compensation import GravityCompensation
@@ -42,6 +46,11 @@ R_AW = np.diag([1.0, -1.0, -1.0])
 # What the loop logs of the UR10 station: name -> its output port.
 LOGGED = {"state": "measured_state", "true_force": "true_force",
           "measured_force": "measured_force"}
+# The station's own systems in Python (the references of systems.compiled's).
+PYTHON_SYSTEMS = SimpleNamespace(
+    TaredWristForce=TaredWristForce, ToolFrameState=ToolFrameState,
+    SpeedlDifferentialIK=SpeedlDifferentialIK, GravityCompensation=GravityCompensation,
+    ContactForceOnBody=ContactForceOnBody)
 # The reference configuration: tool straight down (models/README.md).
 Q_DOWN = np.array([0.0, -np.pi / 2, np.pi / 2, -np.pi / 2, -np.pi / 2, 0.0])
 
@@ -411,13 +420,16 @@ class Ur10Station(Diagram):
                 f"{m.model} model's k = {truth['tangent']:.4g} N/m "
                 f"(got {cc.max_expected_stiffness!r})")
 
-        wrist = builder.AddNamedSystem("wrist_force", TaredWristForce(
+        # The station's own systems: the compiled ones (systems.compiled) or
+        # the Python systems they mirror (diagrams.implementations).
+        own = compiled if compiled_station_systems(scenario) else PYTHON_SYSTEMS
+        wrist = builder.AddNamedSystem("wrist_force", own.TaredWristForce(
             plant, plant.GetJointByName("probe_mount", tool), probe, R_AW))
         for name in ("reaction_forces", "body_poses", "body_spatial_velocities",
                      "body_spatial_accelerations"):
             builder.Connect(getattr(plant, f"get_{name}_output_port")(),
                             wrist.GetInputPort(name))
-        tool_state = builder.AddNamedSystem("tool_state", ToolFrameState(
+        tool_state = builder.AddNamedSystem("tool_state", own.ToolFrameState(
             plant, probe, tip.GetFixedPoseInBodyFrame().translation(), R_AW))
         builder.Connect(plant.get_body_poses_output_port(),
                         tool_state.GetInputPort("body_poses"))
@@ -428,10 +440,10 @@ class Ur10Station(Diagram):
         builder.Connect(wrist.GetOutputPort("force"), sensor.GetInputPort("force"))
         # The speed command reaches the joint servo one plant step after the
         # samplers' period starts (the computation's latency).
-        speedl = builder.AddNamedSystem("speedl", SpeedlDifferentialIK(
+        speedl = builder.AddNamedSystem("speedl", own.SpeedlDifferentialIK(
             plant, arm, tip, R_AW, q0, period=cc.period, offset=u.time_step,
             hold_gain=u.hold_gain, qdot0=qdot0, translational=plane))
-        gravity = builder.AddNamedSystem("gravity_compensation", GravityCompensation(
+        gravity = builder.AddNamedSystem("gravity_compensation", own.GravityCompensation(
             plant, arm, q0, cc.period))
         builder.Connect(plant.get_state_output_port(arm), speedl.GetInputPort("robot_state"))
         builder.Connect(plant.get_state_output_port(arm),
@@ -463,6 +475,7 @@ class Ur10Station(Diagram):
 
         self.plant, self.scene_graph, self.arm, self.tool = plant, scene_graph, arm, tool
         self.q0, self.qdot0 = q0, qdot0
+        self.own_systems = own
         self.start_tool_position = R_AW @ tip.CalcPoseInWorld(context).translation()
         self.axes = [2]
         law = truth["law"]
@@ -507,7 +520,7 @@ class Ur10Station(Diagram):
         world) and the surface's unit normal ("contact_normal_world", world,
         out of it: the surface's; on a cylinder pressed with a ball probe
         the cylinder's normal through the ball's centre, CylinderNormal)."""
-        force = builder.AddNamedSystem("contact_force", ContactForceOnBody(
+        force = builder.AddNamedSystem("contact_force", self.own_systems.ContactForceOnBody(
             self.plant, self.probe))
         builder.Connect(self.GetOutputPort("contact_results"),
                         force.GetInputPort("contact_results"))

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Every point-mass named scenario (or the scenarios named) run twice, with
-the compiled systems the loop runs by default and with the Python reference
-systems they mirror (diagrams.implementations), and the two runs' log.npz
-compared bit for bit.
+"""Every point-mass and UR10 named scenario (or the scenarios named) run
+twice, with the compiled systems the loop and the UR10 station run by
+default and with the Python reference systems they mirror
+(diagrams.implementations), and the two runs' log.npz compared bit for bit.
 
   python scripts/check_compiled_logs.py [SCENARIO ...] [--scenario_text YAML] [--out DIR]
 
@@ -24,12 +24,18 @@ import numpy as np  # noqa: E402
 
 from diagrams.implementations import log_differences, python_references  # noqa: E402
 from diagrams.run import SimulationError, run  # noqa: E402
-from diagrams.scenario import PointMass, ScenarioError, load_scenario, scenario_names  # noqa: E402
+from diagrams.scenario import (PointMass, ScenarioError, Ur10, load_scenario,  # noqa: E402
+                               scenario_names)
 
 
 def point_mass_names():
     """The named scenarios on the point-mass station."""
     return [n for n in scenario_names() if isinstance(load_scenario(n).station, PointMass)]
+
+
+def ur10_names():
+    """The named scenarios on the UR10 station."""
+    return [n for n in scenario_names() if isinstance(load_scenario(n).station, Ur10)]
 
 
 def run_both(name, scenario, out):
@@ -56,12 +62,12 @@ def run_both(name, scenario, out):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenarios", nargs="*",
-                        help="default: every point-mass named scenario")
+                        help="default: every point-mass and UR10 named scenario")
     parser.add_argument("--scenario_text", default=None, help="YAML overriding fields")
     parser.add_argument("--out", default=None, help="keep the runs' results here")
     args = parser.parse_args(argv)
     try:
-        names = args.scenarios or point_mass_names()
+        names = args.scenarios or point_mass_names() + ur10_names()
         scenarios = {n: load_scenario(n, args.scenario_text) for n in names}
     except ScenarioError as e:
         print(f"check_compiled_logs.py: {e}", file=sys.stderr)

@@ -1,9 +1,9 @@
 """The loop with the compiled systems (systems.compiled), which a point-mass
-station's loop runs by default, against the loop with the Python reference
-systems they mirror (diagrams.implementations): every logged signal
-identical, on every point-mass named scenario (its log.npz) and with every
-compiled system swapped in at once into the reference loop, the UR10's
-too."""
+station's loop and the UR10 station run by default, against the loop with
+the Python reference systems they mirror (diagrams.implementations): every
+logged signal identical, on every point-mass named scenario and the UR10
+plates (their log.npz), and with every compiled loop system swapped in at
+once into the reference loop, the UR10's too."""
 
 import numpy as np
 import pytest
@@ -65,12 +65,18 @@ def is_compiled(s):
 def test_a_point_mass_loop_runs_the_compiled_systems_by_default(name):
     """The plant (not the tilted plane's), the sensor, the controller, the
     stop's monitor and the cumulative estimator (not the plane estimator)
-    on the point-mass station; the UR10 loop as it was."""
+    on the point-mass station; on the UR10 the station's own systems (its
+    loop's sensor, controller, monitor and estimator as they were)."""
     scenario = load_scenario(name)
     point_mass = name.startswith(("paper", "point_mass"))
+    ur10 = not point_mass
     expected = {"estimator": name == "paper_sim1", "controller": point_mass,
                 "protective_stop/monitor": point_mass,
                 "station/plant": name == "paper_sim1", "station/force_sensor": point_mass}
+    if ur10:
+        expected.update({f"station/{path}": True for path in (
+            "wrist_force", "tool_state", "speedl/sampler", "gravity_compensation")})
+        expected["contact_force"] = True
     default = build_station(scenario).diagram
     with python_references():
         reference = build_station(scenario).diagram
@@ -91,6 +97,21 @@ def test_every_point_mass_named_scenario_writes_the_reference_loops_log(tmp_path
         logs, _ = run_both(name, scenario, tmp_path / name)
         assert not log_differences(logs["compiled"], logs["python"]), name
         assert logs["python"]["time"][-1] > 1.19  # it ran to the end
+
+
+@pytest.mark.parametrize("name, text", [
+    ("ur10_aluminium_plate", "{}"),
+    ("ur10_tilted_plate", "{simulation_duration: 2.0}"),
+], ids=["plate", "tilted-plate-2s"])
+def test_the_ur10_plates_write_the_reference_loops_log(tmp_path, name, text):
+    """log.npz of the UR10 plate (whole) and tilted plate (its approach,
+    contact and the start of the slide) with the station's compiled systems
+    and with the Python ones."""
+    scenario = load_scenario(name, text)
+    logs, _ = run_both(name, scenario, tmp_path / name)
+    assert not log_differences(logs["compiled"], logs["python"]), name
+    assert logs["python"]["time"][-1] > scenario.simulation_duration - 0.01
+    assert np.abs(logs["python"]["true_force"]).max() > 5.0  # it pressed
 
 
 def test_log_differences_say_where_logs_differ():
