@@ -30,7 +30,7 @@ def realtime_factor(scenario, repeats=5):
 
 def compiled_against_python(scenario, repeats=5):
     """The scenario's loop with the compiled systems (the default on the
-    point mass) and with the Python reference systems
+    point mass and the UR10 station) and with the Python reference systems
     (diagrams.implementations.python_references), their runs interleaved:
     per implementation the median wall time, the real-time factor, the
     microseconds per plant step (time_step) and the estimator's cost per

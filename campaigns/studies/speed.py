@@ -19,6 +19,10 @@ NOISY = "{sensor: {noise_std: [0.1, 0.1, 0.1], seed: 1}}"
 # numpy loop's, per scenario, and the UR10 plate run's Python share.
 TARGETS = {"paper_sim1": 1.2, "paper_sim1 noisy": 1.0, "paper_sim2": 0.08}
 PYTHON_SHARE_TARGET = 0.05
+# The loops measured with the compiled systems against the Python ones: the
+# point-mass loops and the UR10 plates (whose station's own systems are
+# compiled).
+COMPILED_LOOPS = (*TARGETS, "ur10_aluminium_plate", "ur10_tilted_plate")
 PROFILED = ("paper_sim1", "paper_sim1 noisy", "ur10_aluminium_plate")
 NATIVE = "drake C++, pybind and the rest"
 
@@ -52,7 +56,10 @@ def page(results, scenarios, command, wall):
             "(systems.compiled: the plant, the sensor, the controller, the protective stop's "
             "monitor and the cumulative estimator, C++ LeafSystems), and with the Python "
             "reference systems they mirror (diagrams.implementations.python_references: the "
-            "symbolic plant, sensor and controller, the Python monitor and estimator), runs "
+            "symbolic plant, sensor and controller, the Python monitor and estimator); the "
+            "UR10 plates with the station's own systems compiled (the tool frame's state, the "
+            "tared wrist force, speedl's sampler, the gravity compensation, the contact "
+            "force) and with their Python references; runs "
             "interleaved, median of the repeats; the two write the same logs to the bit "
             "(scripts/check_compiled_logs.py). Microseconds per plant step (wall time over "
             "the steps of the run) and the estimator's microseconds per update (median, as "
@@ -133,7 +140,7 @@ def measure(scenarios, repeats=5):
               f"{rtf['median_wall_time_s']:16.3f} {rtf['realtime_factor']:12.2f} "
               f"{cost['median_us']:22.1f}, {cost['p90_us']:8.1f}", flush=True)
     results["compiled_against_python"] = {}
-    for loop in [n for n in TARGETS if n in scenarios]:
+    for loop in [n for n in COMPILED_LOOPS if n in scenarios]:
         pair = compiled_against_python(scenarios[loop], repeats)
         results["compiled_against_python"][loop] = pair
         c, p = pair["compiled"], pair["python"]
