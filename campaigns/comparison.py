@@ -82,7 +82,7 @@ from campaigns import tuning
 from campaigns.studies.benchmarks import estimator_update_cost
 from diagrams.results import summarize
 from diagrams.run import SimulationError, simulate
-from diagrams.scenario import PointMass, Ur10, load_scenario
+from diagrams.scenario import Ekf, PointMass, Ur10, load_scenario
 from campaigns.runner import (code_version, count_verdicts, non_finite_signals,
                               one_line_error, read_json, run_jobs, write_json_atomic,
                               write_text_atomic)
@@ -102,7 +102,11 @@ ESTIMATORS = {
     "bfgs_paper_literal": ("BFGS paper_literal (Algorithm 1 as printed)",
                            {"_tag": "!BfgsPaperLiteral"}),
     "rls": ("RLS with forgetting", {"_tag": "!Rls"}),
-    "ekf": ("EKF on [k, b, p_e]", {"_tag": "!Ekf"}),
+    # The EKF's previous defaults: the absolute covariances its system's
+    # constructor takes (the variant's own defaults are scale-aware, the
+    # tuned entry's values).
+    "ekf": ("EKF on [k, b, p_e], previous (absolute) defaults",
+            {"_tag": "!Ekf", **Ekf.ABSOLUTE}),
     "hunt_crossley": ("Hunt-Crossley (windowed, p_e unknown)", {"_tag": "!HuntCrossley"}),
     "naive": ("naive (p_e = detection position)", {"_tag": "!Naive"}),
     "bfgs_windowed_tuned": ("BFGS windowed, tuned", {"_tag": "!BfgsWindowed"}),

@@ -264,8 +264,8 @@ def evaluate(estimator: str, setting: Mapping | None, records: Iterable[Mapping]
     per_env = {}
     for rec in records:
         config = variant(estimator, setting, rec["period"], rec["z0"], rec["beta"])
-        result = replay(make_estimator(config), rec["force"], rec["state"],
-                        rec["desired_force"])
+        result = replay(make_estimator(config, threshold=rec["beta"]), rec["force"],
+                        rec["state"], rec["desired_force"])
         per_env[rec["name"]] = normalized_errors(result, rec["truth"], rec["axes"]).tolist()
     return {"score": score(e for errs in per_env.values() for e in errs),
             "errors": per_env}

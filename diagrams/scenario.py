@@ -346,7 +346,10 @@ class BfgsPlane(_Fit):
 @dc.dataclass
 class Rls(_Sampled):
     """Recursive least squares on F = k p + b p' + c with forgetting
-    (systems/rls_impedance_estimator.py)."""
+    (systems/rls_impedance_estimator.py). Its defaults are absolute: the
+    tuning (campaigns/tuning.py) found no initial covariance relative to k0
+    and beta, and no other forgetting factor, that does better on its
+    tuning environments (campaigns/peer_tuning.yaml keeps these)."""
     forgetting_factor: float = field(0.995, "lambda", "",
                                      Allowed(0.0, 1.0, lo_open=True))
     noise_variance: float = field(0.01, "the force noise's variance", "N^2", POSITIVE)
@@ -364,12 +367,29 @@ class Rls(_Sampled):
 
 @dc.dataclass
 class Ekf(_Sampled):
-    """An extended Kalman filter on [k, b, p_e] (systems/ekf_impedance_estimator.py)."""
-    process_noise: list[float] = field([1e2, 1e-2, 1e-13], "Q's diagonal for [k, b, p_e]",
-                                       "", NONNEGATIVE, 3)
+    """An extended Kalman filter on [k, b, p_e] (systems/ekf_impedance_estimator.py).
+
+    Scale-aware defaults: initial_covariance and process_noise, when unset
+    (null, their default), follow what the user knows, the prior stiffness
+    k0 = z0[0] and the sensor threshold beta (`scale_aware`): P(0) =
+    diag((K_SCALE k0)^2, B_STD^2, (P_E_SCALE beta / k0)^2) (the start
+    from eq. (9) is off by about beta / k0 in p_e when k0 is far below the
+    truth) and Q = PROCESS_SCALE P(0) per sample: the setting
+    campaigns/tuning.py chose on its tuning environments
+    (campaigns/peer_tuning.yaml; tests/test_tuning.py holds them equal).
+    With k0 = 1000 N/m and beta = 5 N that is P(0) = [1e10, 1, 2.5e-5],
+    with k0 = 100 N/m and beta = 1 N [1e8, 1, 1e-4]. ABSOLUTE are the
+    values the system's constructor takes when given none, the same
+    numbers at every scale."""
+    K_SCALE, B_STD, P_E_SCALE, PROCESS_SCALE = 100.0, 1.0, 1.0, 1e-6
+    ABSOLUTE = {"process_noise": [1e2, 1e-2, 1e-13], "initial_covariance": [1e10, 1e4, 1e-4]}
+    process_noise: typing.Optional[list[float]] = field(
+        None, "Q's diagonal for [k, b, p_e] (null: scale-aware, 1e-6 times P(0))",
+        "", NONNEGATIVE, 3)
     noise_variance: float = field(0.01, "the force noise's variance", "N^2", POSITIVE)
-    initial_covariance: list[float] = field([1e10, 1e4, 1e-4], "P(0)'s diagonal for "
-                                            "[k, b, p_e]", "", POSITIVE, 3)
+    initial_covariance: typing.Optional[list[float]] = field(
+        None, "P(0)'s diagonal for [k, b, p_e] (null: scale-aware, [(100 k0)^2, 1, "
+        "(beta / k0)^2] from z0's k0 and sensor.threshold beta)", "", POSITIVE, 3)
     min_position_change: float = field(1e-7, "the least position change of an update", "m",
                                        NONNEGATIVE)
     min_velocity_change: float = field(1e-5, "the least velocity change of an update", "m/s",
@@ -378,6 +398,20 @@ class Ekf(_Sampled):
                                         "", POSITIVE)
     iterations: int = field(1, "measurement-update iterations (1: the EKF; more: iterated)",
                             "", Allowed(1, 50, integer=True))
+
+    def scale_aware(self, threshold: float) -> "Ekf":
+        """This variant with its unset initial_covariance and process_noise
+        at the scale-aware defaults for its k0 and the sensor threshold
+        beta = threshold (N); the fields set stay as they are."""
+        k0, beta = float(self.z0[0]), float(threshold)
+        if not (k0 > 0.0 and beta > 0.0 and math.isfinite(k0) and math.isfinite(beta)):
+            raise ScenarioError(f"sensor.threshold: the EKF's scale-aware defaults need "
+                                f"k0 > 0 and beta > 0 (got k0 = {k0!r}, beta = {beta!r})")
+        p0 = self.initial_covariance or [(self.K_SCALE * k0) ** 2, self.B_STD ** 2,
+                                         (self.P_E_SCALE * beta / k0) ** 2]
+        q = self.process_noise or [self.PROCESS_SCALE * p for p in p0]
+        return dc.replace(self, initial_covariance=[float(p) for p in p0],
+                          process_noise=[float(x) for x in q])
 
 
 @dc.dataclass

@@ -102,10 +102,21 @@ def check_vector(path, xs, n=3, **kw) -> None:
 # -- variants ---------------------------------------------------------------
 
 def variants(schema) -> tuple:
-    """The types of a `typing.Union` field (its variants), or ()."""
-    if typing.get_origin(schema) is typing.Union:
+    """The types of a `typing.Union` field (its variants), or () (also for
+    an optional field, `typing.Optional`: see `optional`)."""
+    if typing.get_origin(schema) is typing.Union and optional(schema) is None:
         return typing.get_args(schema)
     return ()
+
+
+def optional(schema):
+    """The type T of a `typing.Optional[T]` field (null: unset, the default
+    its user derives), or None."""
+    if typing.get_origin(schema) is typing.Union:
+        args = typing.get_args(schema)
+        if len(args) == 2 and type(None) in args:
+            return next(a for a in args if a is not type(None))
+    return None
 
 
 def tag(value_or_type) -> str:
@@ -128,6 +139,10 @@ def _check_shape(data, schema, path, current):
     An untagged mapping for a union field is given the tag of the variant it
     overrides (`current`'s), in place."""
     where = path or "scenario"
+    if optional(schema) is not None:
+        if data is not None:
+            _check_shape(data, optional(schema), path, None)
+        return
     options = variants(schema)
     if options:
         if not isinstance(data, dict):
@@ -247,6 +262,8 @@ def check_fields(config) -> None:
                 continue
             value, size = getattr(struct, f.name), f.metadata.get("size")
             name = _join(path, f.name)
+            if value is None and optional(f.type) is not None:
+                continue  # unset: the default its user derives
             if size is None:
                 allowed.check(name, value)
                 continue

@@ -57,7 +57,9 @@ def test_every_field_of_every_variant_is_documented():
 def test_a_peer_variant_carries_its_constructors_defaults(variant, cls):
     """Written once in the constructor and once, with its meaning, in the
     schema: the two cannot drift apart. (lowpass_cutoff_hz is the regressor
-    low-pass's in front of the peer, diagrams/estimators.py, off by default.)"""
+    low-pass's in front of the peer, diagrams/estimators.py, off by default;
+    a scale-aware field, unset in the schema, carries the constructor's
+    absolute default in the variant's ABSOLUTE.)"""
     signature = inspect.signature(cls.__init__).parameters
     assert variant().lowpass_cutoff_hz == 0.0
     names = [f.name for f in dc.fields(variant)
@@ -66,7 +68,10 @@ def test_a_peer_variant_carries_its_constructors_defaults(variant, cls):
     for name in names:
         default = signature[name].default
         expected = list(default) if isinstance(default, tuple) else default
-        assert getattr(variant(), name) == expected, name
+        value = getattr(variant(), name)
+        if value is None:
+            value = variant.ABSOLUTE[name]
+        assert value == expected, name
 
 
 def outside(allowed):
@@ -120,8 +125,11 @@ def _leaf_cases(schema, path=""):
         allowed = f.metadata.get("allowed")
         if allowed is None or allowed.choices:
             continue
+        default = getattr(schema(), f.name)
+        if default is None:  # a scale-aware field, unset: its absolute default
+            default = schema.ABSOLUTE[f.name]
         for x in outside(allowed):
-            yield name, f.metadata.get("size"), getattr(schema(), f.name), x
+            yield name, f.metadata.get("size"), default, x
 
 
 def _base_of(path):

@@ -16,7 +16,7 @@ import yaml
 
 from campaigns import tuning
 from campaigns.comparison import run_errors, run_overrides
-from diagrams.estimators import make_estimator
+from diagrams.estimators import make_estimator, scale_aware_scenario
 from diagrams.results import summarize
 from diagrams.run import simulate
 from diagrams.scenario import load_scenario, overridden
@@ -26,11 +26,13 @@ from systems.ekf_impedance_estimator import EkfImpedanceEstimator
 def comparison_run(scenario_name: str, estimator: str = "ekf", section: dict | None = None):
     """The comparison's level-0 run of `estimator` on the scenario, its
     estimator section overridden by `section` (variant fields); returns
-    (scenario, closed loop, logs, summary)."""
+    (scenario, closed loop, logs, summary), the scenario's scale-aware
+    defaults filled."""
     scenario = load_scenario(scenario_name, run_overrides(scenario_name, estimator, "0", 0))
     if section:
         scenario = overridden(scenario, yaml.safe_dump({"estimator": section},
                                                         default_flow_style=True))
+    scenario = scale_aware_scenario(scenario)
     station, logs, wall = simulate(scenario)
     return scenario, station, logs, summarize(scenario, scenario_name, logs, wall,
                                               station.axes, station.truth)
