@@ -528,11 +528,12 @@ def _stats(values):
     that falls on a never is None; n counts the finite ones."""
     v = np.array([math.inf if x is None else x for x in values], float)
     if v.size == 0:
-        return {"median": None, "p90": None, "n": 0, "of": 0}
+        return {"median": None, "p90": None, "max": None, "n": 0, "of": 0}
     big = np.where(np.isinf(v), 1e300, v)
-    med, p90 = np.percentile(big, [50, 90])
+    med, p90, top = np.percentile(big, [50, 90, 100])
     return {"median": None if med >= 1e299 else float(med),
             "p90": None if p90 >= 1e299 else float(p90),
+            "max": None if top >= 1e299 else float(top),
             "n": int(np.isfinite(v).sum()), "of": int(v.size)}
 
 
@@ -647,15 +648,122 @@ def summary_markdown(rows: Mapping, config: Mapping, noise: str = "sigma") -> li
             break
         cells = []
         for sc in scenarios:
-            online, offline = rows.get((sc, est, noise)), rows.get((sc, OFFLINE, noise))
-            ratio = None
-            if online and offline and online["k_relative"] and offline["k_relative"]:
-                a, b = online["k_relative"]["median"], offline["k_relative"]["median"]
-                ratio = a / b if a is not None and b else None
+            ratio = _ratio(rows, sc, est, noise)
             cells.append("-" if ratio is None else f"{ratio:.2g}")
         lines.append(f"| online / offline, k: {ESTIMATORS[est][0]} | " + " | ".join(cells)
                      + " |")
     return lines + [""]
+
+
+# The level-0 targets (`targets_markdown`): the scenarios, and per tuned
+# peer the models it holds (a scenario's contact law: Kelvin-Voigt on the
+# point mass, the plate and the linear balloon).
+TARGET_SCENARIOS = ("paper_sim1", "paper_sim2", "ur10_aluminium_plate", "ur10_balloon_linear")
+TARGET_K, TARGET_P_E = 0.01, 1e-4  # relative, m
+TARGET_PEERS = ("rls_tuned", "ekf_tuned", "hunt_crossley_tuned")
+WHOLE_CONTACT = "bfgs_cumulative"
+
+
+def _worst(row, key):
+    st = row.get(key) if row else None
+    return None if not st or st["of"] == 0 else (st["max"] if st["max"] is not None
+                                                   else math.inf)
+
+
+def targets_markdown(rows: Mapping, config: Mapping) -> list[str]:
+    """The level-0 targets, from the rows: per target scenario run, each
+    tuned peer's worst axis against k within 1 % and p_e within 0.1 mm
+    (all of them Kelvin-Voigt environments, the class RLS and the EKF
+    model and Hunt-Crossley contains), with its worst k and p_e errors."""
+    scenarios = [sc for sc in TARGET_SCENARIOS if sc in config["scenarios"]]
+    peers = [e for e in TARGET_PEERS if e in config["estimators"]]
+    if "0" not in config["noise"] or not scenarios or not peers:
+        return []
+    lines = [f"## Level 0: the tuned peers against k within {100 * TARGET_K:g} % and p_e "
+             f"within {1e3 * TARGET_P_E:g} mm", "",
+             "Worst axis of the level-0 run: k error [%] ; p_e error [mm]; *yes* where both "
+             "are within the band (every environment here is Kelvin-Voigt, the model RLS and "
+             "the EKF fit and Hunt-Crossley's with n = 1). docs/design.md (\"The tuned peers "
+             "at level 0\") gives the measured reason of each *no*.", "",
+             "| estimator | " + " | ".join(f"`{sc}`" for sc in scenarios) + " |",
+             "|---|" + "---|" * len(scenarios)]
+    for est in peers:
+        cells = []
+        for sc in scenarios:
+            row = rows.get((sc, est, "0"))
+            k, pe = _worst(row, "k_relative"), _worst(row, "p_e_m")
+            if k is None or pe is None:
+                cells.append("-")
+                continue
+            ok = k <= TARGET_K and pe <= TARGET_P_E
+            cells.append(f"{'yes' if ok else 'no'}: {100 * k:.3g} ; {1e3 * pe:.3g}")
+        lines.append(f"| {ESTIMATORS[est][0]} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def _ratio(rows, sc, est, noise):
+    online, offline = rows.get((sc, est, noise)), rows.get((sc, OFFLINE, noise))
+    if online and offline and online["k_relative"] and offline["k_relative"]:
+        a, b = online["k_relative"]["median"], offline["k_relative"]["median"]
+        return a / b if a is not None and b else None
+    return None
+
+
+def offline_claim_markdown(rows: Mapping, config: Mapping, noise: str = "sigma") -> list[str]:
+    """What the summary's ratios say of the whole-contact BFGS fit against
+    the offline fit and against the tuned peers at one noise level, written
+    from the rows: where its median k error is within the offline fit's,
+    and which estimator matches or beats it (a median k error at most its)."""
+    if noise not in config["noise"] or OFFLINE not in config["estimators"] \
+            or WHOLE_CONTACT not in config["estimators"]:
+        return []
+    scenarios = [sc for sc in config["scenarios"] if _ratio(rows, sc, WHOLE_CONTACT, noise)]
+    if not scenarios:
+        return []
+    summary = [e for e in config["estimators"]
+               if e not in (OFFLINE, WHOLE_CONTACT)
+               and not any(TUNED[t] == e for t in TUNED if t in config["estimators"])]
+    within = [sc for sc in scenarios if _ratio(rows, sc, WHOLE_CONTACT, noise) <= 1.0]
+    beyond = [sc for sc in scenarios if sc not in within]
+    label = ESTIMATORS[WHOLE_CONTACT][0].split(" (")[0]
+    text = (f"**The whole-contact fit against the offline fit, at {NOISE_LABELS[noise]}.** "
+            f"{label}'s median final k error over the offline fit's (the summary's ratio): "
+            + ", ".join(f"`{sc}` {_ratio(rows, sc, WHOLE_CONTACT, noise):.2g}"
+                        for sc in scenarios) + ". ")
+    text += ((f"It ends within the offline fit's error on "
+              + ", ".join(f"`{sc}`" for sc in within) + "" if within else
+              "It ends within the offline fit's error on none")
+             + ((("; farther on " if within else ", farther on every one: ")
+                 + ", ".join(f"`{sc}`" for sc in beyond)) if beyond else "") + ". ")
+    rivals = []
+    for sc in scenarios:
+        own = rows[(sc, WHOLE_CONTACT, noise)]["k_relative"]["median"]
+        better = [e for e in summary if rows.get((sc, e, noise))
+                  and rows[(sc, e, noise)]["k_relative"]["median"] is not None
+                  and rows[(sc, e, noise)]["k_relative"]["median"] <= own]
+        if better:
+            rivals.append(f"on `{sc}` " + ", ".join(
+                f"{ESTIMATORS[e][0]} ({100 * rows[(sc, e, noise)]['k_relative']['median']:.2g} "
+                f"% against {100 * own:.2g} %)" for e in better))
+    text += ("Online estimators whose median k error matches or beats it: "
+             + "; ".join(rivals) + "." if rivals else
+             "No other online estimator, tuned peers included, matches or beats its median "
+             "k error on any of these scenarios.")
+    return [text, ""]
+
+
+def _ekf_converged_text(rows, config):
+    """How many task axes the EKF rows converged on at level 0, from the rows."""
+    ekf = [e for e in ("ekf", "ekf_tuned") if e in config["estimators"]]
+    got = {e: [rows[(sc, e, "0")]["convergence_after_detection_s"] for sc in
+               config["scenarios"] if (sc, e, "0") in rows] for e in ekf}
+    got = {e: v for e, v in got.items() if v}
+    if not got:
+        return ""
+    return ": at level 0 it converged on " + ", ".join(
+        f"{sum(c['n'] for c in v)} of {sum(c['of'] for c in v)} task axes "
+        f"({'tuned' if e in TUNED else 'previous defaults'})"
+        for e, v in got.items())
 
 
 def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str:
@@ -720,7 +828,11 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         "",
         "**Estimator settings.** Each scenario's own estimator section (z0, period; for "
         "bfgs its named fields, e.g. the UR10's force_noise_std 0.15 N), the same at every "
-        "noise level; the peers at their defaults except Hunt-Crossley on the simulations "
+        "noise level. The untuned peers at their previous defaults: the variants' own "
+        "defaults, but the EKF's covariances, whose variant defaults are now scale-aware "
+        "(the tuned row's values, diagrams/scenario.py `Ekf`), given as the absolute "
+        + ", ".join(f"{k} = {v}" for k, v in Ekf.ABSOLUTE.items())
+        + "; Hunt-Crossley on the simulations with "
         + ", ".join(f"{k} = {v:g}" for k, v in PEER_PARAMETERS[
             ("hunt_crossley", "PointMass")].items())
         + "; everything else at its default. Every estimator (the offline fit too) takes "
@@ -729,13 +841,21 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
         "same filter (`systems/regressor_lowpass.py`). The *tuned* rows take the settings "
         "`scripts/tune_peers.py` chose by a grid search on tuning environments apart from "
         "these scenarios (`campaigns/peer_tuning.yaml`, `campaigns/tuning.py`), scaled to "
-        "each scenario's k0 and beta. The EKF starts from the scenario's prior "
-        "z0 (" + ", ".join(f"`{sc}` {_base(sc).estimator.z0}" for sc in config["scenarios"])
-        + "), from which it does not converge on the simulations at any setting: its first "
-        "updates are linearised where the neglected term exceeds the force, and the settled "
-        "press then constrains only k (p - p_e) = F_d (docs/design.md, \"The EKF's "
-        "linearisation\"); it is reported so, not tuned with the truth.", ""]
+        "each scenario's k0 and beta: "
+        + "; ".join(f"{ESTIMATORS[t][0]}: " + (_flow(tuning.load_tuning()[TUNED[t]])
+                                               if tuning.load_tuning()[TUNED[t]]
+                                               else "its defaults (no grid point scored "
+                                                    "better)")
+                    for t in TUNED if t in config["estimators"])
+        + ". The EKF starts from the scenario's prior z0 ("
+        + ", ".join(f"`{sc}` {_base(sc).estimator.z0}" for sc in config["scenarios"])
+        + "), not from the truth" + _ekf_converged_text(rows, config)
+        + " (docs/design.md, \"The EKF's linearisation\": its first updates are linearised "
+        "where the neglected term exceeds the force, and the settled press then constrains "
+        "only k (p - p_e) = F_d).", ""]
     lines += summary_markdown(rows, config)
+    lines += offline_claim_markdown(rows, config)
+    lines += targets_markdown(rows, config)
     for sc in config["scenarios"]:
         lines += [f"## {sc}", "",
                   "| noise | estimator | runs | converged | t_conv [ms] | k error [%] | "

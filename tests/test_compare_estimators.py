@@ -68,11 +68,21 @@ def test_small_configuration_end_to_end(small):
     untuned = set(comparison.TUNED.values())
     for name, (label, _) in comparison.ESTIMATORS.items():
         # noise 0, sigma and the summary, which shows a tuned peer in place of
-        # its defaults
-        assert table.count(f"| {label} |") == (2 if name in untuned else 3), label
+        # its defaults; a tuned peer also in the level-0 targets' table
+        expected = 2 if name in untuned else 3 + (name in comparison.TARGET_PEERS)
+        assert table.count(f"| {label} |") == expected, label
         if name != comparison.OFFLINE and name not in untuned:
             assert f"| online / offline, k: {label} |" in table, label
     assert "## Summary at noise σ" in table
+    # The claims written from the numbers: the whole-contact fit against the
+    # offline fit and the peers at sigma, the tuned peers' level-0 targets.
+    assert "**The whole-contact fit against the offline fit, at σ.**" in table
+    assert "## Level 0: the tuned peers against k within 1 % and p_e within 0.1 mm" in table
+    target_rows = [line for line in table.splitlines() if line.startswith(
+        tuple(f"| {comparison.ESTIMATORS[e][0]} | yes" for e in comparison.TARGET_PEERS)
+        + tuple(f"| {comparison.ESTIMATORS[e][0]} | no" for e in comparison.TARGET_PEERS))]
+    assert len(target_rows) == len(comparison.TARGET_PEERS)
+    assert "at level 0 it converged on" in table
     for name in ("comparison_errors.png", "comparison_convergence.png"):
         assert (out / "figures" / name).stat().st_size > 10_000
         assert f"figures/{name}" in table
@@ -167,3 +177,32 @@ def test_peer_parameters_out_of_range_name_the_field(text, start):
         load_scenario("paper_sim1", text)
     assert str(info.value).startswith(start), str(info.value)
     assert "\n" not in str(info.value)
+
+
+def _row(k_median, k_max=None, pe_max=0.0):
+    st = {"median": k_median, "p90": k_median, "max": k_max if k_max is not None else k_median,
+          "n": 1, "of": 1}
+    return {"k_relative": st, "p_e_m": dict(st, median=pe_max, p90=pe_max, max=pe_max)}
+
+
+def test_the_claims_follow_the_numbers():
+    """Where a tuned peer beats the whole-contact fit, the page says so;
+    where the whole-contact fit is within the offline fit's error, too; the
+    level-0 verdict is the worst axis against the band."""
+    config = {"scenarios": ["paper_sim1", "paper_sim2"], "noise": ["0", "sigma"],
+              "estimators": ["bfgs_cumulative", "rls", "rls_tuned", "offline_lbfgsb"]}
+    rows = {("paper_sim1", "bfgs_cumulative", "sigma"): _row(0.002),
+            ("paper_sim1", "rls_tuned", "sigma"): _row(0.001),
+            ("paper_sim1", "offline_lbfgsb", "sigma"): _row(0.004),
+            ("paper_sim2", "bfgs_cumulative", "sigma"): _row(0.006),
+            ("paper_sim2", "rls_tuned", "sigma"): _row(0.1),
+            ("paper_sim2", "offline_lbfgsb", "sigma"): _row(0.005),
+            ("paper_sim1", "rls_tuned", "0"): _row(1e-4, 0.009, 5e-5),
+            ("paper_sim2", "rls_tuned", "0"): _row(1e-4, 0.02, 5e-5)}
+    text = "\n".join(comparison.offline_claim_markdown(rows, config))
+    assert "`paper_sim1` 0.5, `paper_sim2` 1.2" in text
+    assert "within the offline fit's error on `paper_sim1`; farther on `paper_sim2`" in text
+    assert "on `paper_sim1` RLS with forgetting, tuned (0.1 % against 0.2 %)" in text
+    assert "paper_sim2` RLS" not in text
+    table = "\n".join(comparison.targets_markdown(rows, config))
+    assert "| RLS with forgetting, tuned | yes: 0.9 ; 0.05 | no: 2 ; 0.05 |" in table
