@@ -13,7 +13,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder, System
 from pydrake.systems.primitives import (ConstantVectorSource, LogVectorOutput, Multiplexer,
                                         VectorLogSink)
 
-from diagrams.estimators import add_estimate_fields
+from diagrams.estimators import add_estimate_fields, scale_aware_scenario
 from diagrams.implementations import compiled_systems
 from diagrams.stations import make_station
 from diagrams.tasks import make_task
@@ -182,7 +182,10 @@ def assemble(scenario, station, task) -> ClosedLoop:
 
 def build_closed_loop(scenario, meshcat=None) -> ClosedLoop:
     """The closed loop of the scenario: its station (with a Meshcat, shown
-    there: the UR10) and its task (diagrams.tasks.make_task). Raises the
+    there: the UR10) and its task (diagrams.tasks.make_task), the
+    estimator's scale-aware defaults filled from the scenario's k0 and
+    sensor threshold (diagrams.estimators.scale_aware_scenario). Raises the
     UR10 station's errors (ReachError, ModelFileError, ForceCapacityError)."""
+    scenario = scale_aware_scenario(scenario)
     station = make_station(scenario, meshcat)
     return assemble(scenario, station, make_task(scenario, station))

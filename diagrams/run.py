@@ -17,7 +17,6 @@ import numpy as np
 from diagrams.schema import dump
 from pydrake.systems.analysis import Simulator
 
-from diagrams.estimators import scale_aware_scenario
 from diagrams.figures import write_figures
 from diagrams.loop import ClosedLoop, build_closed_loop
 from diagrams.meshcat_drawing import (draw_plane_estimate, draw_scan_map, frame_tool_and_surface,
@@ -49,10 +48,8 @@ def _progress(fraction, started, stream):
 def build_station(scenario: Scenario, meshcat=None) -> ClosedLoop:
     """The closed loop of the station the scenario's `station` names (a
     sub-diagram "station" and the loop of its task around it,
-    diagrams/loop.py); with a Meshcat, shown there (the UR10). An
-    estimator's scale-aware defaults are filled from the scenario's k0 and
-    sensor threshold (diagrams.estimators.scale_aware_scenario)."""
-    return build_closed_loop(scale_aware_scenario(scenario), meshcat=meshcat)
+    diagrams/loop.py); with a Meshcat, shown there (the UR10)."""
+    return build_closed_loop(scenario, meshcat=meshcat)
 
 
 class SimulationError(RuntimeError):
