@@ -11,6 +11,7 @@ from scipy.spatial import cKDTree
 
 from diagrams.results import raster_legs
 from systems.stiffness_field import StiffnessField
+from systems.tiled_plate_field import TiledPlateField
 
 # Figure sizes: inches per task-axis column and per row of panels.
 FIGURE_COLUMN_WIDTH = 4.6
@@ -320,7 +321,8 @@ def stiffness_map_figure(logs: dict, summary: dict):
     section = summary["stiffness_map"]
     truth = {key: tuple(v) if isinstance(v, list) else v
              for key, v in section["truth"].items()}
-    field = StiffnessField(**truth)
+    tiled = truth.pop("kind", None) == "tiled_plate"
+    field = TiledPlateField(**truth) if tiled else StiffnessField(**truth)
     spacing = section["line_spacing_m"] or 0.01
     probe = 1e3 * logs["surface_position_2d"]
     where = 1e3 * logs["estimate_position_2d"]
@@ -330,7 +332,9 @@ def stiffness_map_figure(logs: dict, summary: dict):
     scanned = probe[logs["path_progress"][:, 0] > 0]
     lo = scanned.min(axis=0) - 1e3 * spacing / 2 - 2.0
     hi = scanned.max(axis=0) + 1e3 * spacing / 2 + 2.0
-    x, y = np.meshgrid(np.linspace(lo[0], hi[0], 400), np.linspace(lo[1], hi[1], 300))
+    # (The tiles' law integrates over the face at each point: a coarser grid.)
+    columns, rows = (160, 120) if tiled else (400, 300)
+    x, y = np.meshgrid(np.linspace(lo[0], hi[0], columns), np.linspace(lo[1], hi[1], rows))
     true_map = field.at(np.array([x, y]) * 1e-3)[0] * np.ones_like(x)
     estimated = np.full_like(x, np.nan)
     if on_line.any():

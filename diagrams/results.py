@@ -14,7 +14,7 @@ from pydrake.systems.framework import Context
 from diagrams.controllers import approach_speed, guarded_approach_speeds, schedule_model
 from diagrams.estimators import NAMES
 from diagrams.loop import ESTIMATE_LAYOUT, ClosedLoop
-from diagrams.scenario import (AXES, PointMass, RasterScan, Straight, TiltedPlane,
+from diagrams.scenario import (AXES, PointMass, RasterScan, Straight,
                                raster_duration)
 from diagrams.tasks import angle_deg, first_contact
 from systems import gain_schedule as gs
@@ -342,7 +342,7 @@ def raster_line(scenario, name) -> str | None:
     approach, raster and held press take against the run's duration (None
     for other tasks)."""
     t = scenario.task
-    if not (isinstance(t, RasterScan) and isinstance(scenario.environment, TiltedPlane)):
+    if not isinstance(t, RasterScan):
         return None
     needed = raster_duration(scenario)
     line = (f"{name}: the raster ({t.lines} lines of {1e3 * t.slide_distance:.4g} mm, "
@@ -633,7 +633,8 @@ def report_lines(summary: dict, name: str, out_dir=None) -> list[str]:
 
 # The stiffness map's measures (stiffness_map_measures): k is judged more
 # than a contact patch's radius from the patch's outline (the point mass's,
-# m), the force more than BOUNDARY_FORCE_BAND from it (a point contact meets
+# m; a field's own contact_radius where it has one, the UR10 face's
+# half-width), the force more than BOUNDARY_FORCE_BAND from it (a point contact meets
 # a step in k as a step in force), both by the probe and by the estimate's
 # position; k within MAP_K_TOLERANCE of the local truth, the truth within
 # MAP_STD_SIGMAS standard errors.
@@ -729,12 +730,13 @@ def stiffness_map_measures(task, station, logs) -> dict:
     k_std = logs["task_stiffness_std"][:, 0]
     k_true_probe = logs["stiffness_truth"][:, 0]
     k_true_where = field.at(where.T)[0] * np.ones(len(k))
-    out = {"truth": {"stiffness": field.stiffness, "damping": field.damping,
-                     "patch_centre": list(field.patch_centre),
-                     "patch_size": list(field.patch_size), "patch_ratio": field.patch_ratio,
-                     "patch_damping_ratio": field.patch_damping_ratio,
-                     "bump_centre": list(field.bump_centre), "bump_width": field.bump_width,
-                     "bump_ratio": field.bump_ratio},
+    truth = field.truth_fields() if hasattr(field, "truth_fields") else {
+        "stiffness": field.stiffness, "damping": field.damping,
+        "patch_centre": list(field.patch_centre), "patch_size": list(field.patch_size),
+        "patch_ratio": field.patch_ratio, "patch_damping_ratio": field.patch_damping_ratio,
+        "bump_centre": list(field.bump_centre), "bump_width": field.bump_width,
+        "bump_ratio": field.bump_ratio}
+    out = {"truth": truth,
            "path": [list(map(float, point)) for point in cfg.path],
            "line_samples": int(np.count_nonzero(on_line)),
            "line_spacing_m": float(np.linalg.norm(np.subtract(cfg.path[2], cfg.path[1])))
@@ -743,8 +745,9 @@ def stiffness_map_measures(task, station, logs) -> dict:
         return out
     # The speed in the plane (the probe's plane coordinates' rate).
     speed = np.linalg.norm(np.gradient(probe, logs["time"], axis=0), axis=1)[on_line]
-    away = ((field.boundary_distance(probe) > CONTACT_RADIUS)
-            & (field.boundary_distance(where) > CONTACT_RADIUS) & on_line)
+    radius = getattr(field, "contact_radius", CONTACT_RADIUS)
+    away = ((field.boundary_distance(probe) > radius)
+            & (field.boundary_distance(where) > radius) & on_line)
     error = np.abs(k - k_true_where) / k_true_where
     out.update({
         "scan_speed_m_s": float(np.median(speed)),
@@ -754,7 +757,7 @@ def stiffness_map_measures(task, station, logs) -> dict:
         "k_error_median": float(np.median(error[away])) if away.any() else None,
         "std_coverage": float(np.mean(np.abs(k - k_true_where)[away]
                                       <= MAP_STD_SIGMAS * k_std[away])) if away.any() else None,
-        "k_tolerance": MAP_K_TOLERANCE, "contact_radius_m": CONTACT_RADIUS})
+        "k_tolerance": MAP_K_TOLERANCE, "contact_radius_m": radius})
     # The force along the lines, away from the outline.
     clear = (on_line & (field.boundary_distance(probe) > BOUNDARY_FORCE_BAND)
              & (into > TURN_MARGIN) & (into < cfg.slide_distance - TURN_MARGIN))

@@ -88,6 +88,11 @@ MIN_FORGETTING_PERIODS = 10
 # from k = 3000 N/m, E = k H / A (tests/test_models.py ties these to the file).
 PLATE_MIN_STIFFNESS = 3000.0
 PLATE_MIN_MODULUS = PLATE_MIN_STIFFNESS * 0.1 / (math.pi * 1e-4)
+# The aluminium plate's top in its surface frame's coordinates ([x_lo, x_hi],
+# [y_lo, y_hi], m; models/aluminium_plate.sdf: a 0.5 m square whose centre
+# is 80 mm and 20 mm off the surface point): where a `!PatchedPlate`'s
+# tiles lie (tests/test_ur10_stiffness_map.py ties it to the file).
+PLATE_TOP = ((-0.17, 0.33), (-0.23, 0.27))
 
 
 # -- the station: what moves ------------------------------------------------
@@ -215,6 +220,33 @@ class SurfaceModel:
                              "3000); exclusive with modulus", "N/m", Allowed(0.0, 1e7))
     friction: float = field(0.0, "Coulomb's mu between the probe and the model (both "
                             "geometries'; 0: the models')", "", CUSTOM)
+
+
+@dc.dataclass
+class PatchedPlate(SurfaceModel):
+    """A `!SurfaceModel` plate whose top is a layer of compliant tiles
+    (systems/tiled_plate_field.py): side-by-side hydroelastic boxes of
+    thickness layer_thickness, their tops flush at the surface, a rectangular
+    patch of them `patch_ratio` times stiffer (its modulus) set in the base
+    (the other tiles, cut by the patch's edges, out to the plate's), placed
+    in the plate's coordinates (m along the surface frame's x and y from the
+    surface point); `stiffness` sets the base's k against the probe's face
+    at the press F_d. The run logs the truth under the probe face
+    (stiffness_truth, damping_truth: the tiles' law under the face's
+    footprint) and the face's plate coordinates (surface_position_2d) every
+    sample."""
+    stiffness: float = field(1e4, "the base's k against the probe's face at the press F_d "
+                             "(its modulus E = k H / A, H half the layer's thickness; at "
+                             "least 3000)", "N/m", Allowed(0.0, 1e7))
+    patch_centre: list[float] = field([0.035, 0.01], "the patch's centre, plate coordinates",
+                                      "m", Allowed(-0.2, 0.2), 2)
+    patch_size: list[float] = field([0.04, 0.044], "the patch's sides along the plate's x "
+                                    "and y; each at least layer_thickness", "m",
+                                    Allowed(0.0, 0.4), 2)
+    patch_ratio: float = field(3.0, "k (the modulus) in the patch over the base's", "",
+                               Allowed(0.1, 100.0))
+    layer_thickness: float = field(0.02, "the tiles' thickness T (k = 2 E A / T); every "
+                                   "tile at least T wide", "m", Allowed(0.005, 0.2))
 
 
 # -- the task: what the loop is asked to do, and in which frame -------------
@@ -620,9 +652,10 @@ class Scenario:
     station: typing.Union[PointMass, Ur10] = field(PointMass(), "what moves: the point mass "
                                                    "of the simulations or the UR10 of the "
                                                    "experiments")
-    environment: typing.Union[Surfaces, TiltedPlane, PatchedPlane, SurfaceModel] = field(
+    environment: typing.Union[Surfaces, TiltedPlane, PatchedPlane, SurfaceModel,
+                              PatchedPlate] = field(
         Surfaces(), "what it touches, unknown to the loop: `!Surfaces`, `!TiltedPlane` or "
-        "`!PatchedPlane` for the point mass, `!SurfaceModel` for the UR10")
+        "`!PatchedPlane` for the point mass, `!SurfaceModel` or `!PatchedPlate` for the UR10")
     task: typing.Union[Press, PressAndSlide, RasterScan] = field(
         Press(), "what the loop does, and its frame: `!Press` per axis, `!PressAndSlide` "
         "and `!RasterScan` along the estimated normal")
@@ -677,9 +710,9 @@ def schema_markdown() -> str:
 # lists these).
 CROSS_SECTION_CHECKS = (
     "The station carries its environments: `!PointMass` with `!Surfaces`, "
-    "`!TiltedPlane` or `!PatchedPlane`, `!Ur10` with `!SurfaceModel`.",
+    "`!TiltedPlane` or `!PatchedPlane`, `!Ur10` with `!SurfaceModel` or `!PatchedPlate`.",
     "The task and its frame: `!TiltedPlane` and `!PatchedPlane` take `!PressAndSlide` or "
-    "`!RasterScan`; `!Surfaces` takes "
+    "`!RasterScan`, `!PatchedPlate` `!RasterScan`; `!Surfaces` takes "
     "`!Press` with a `!Trajectory` approach, the UR10's `!Press` a `!Straight` one; "
     "`!PressAndSlide` and `!RasterScan` take the `!BfgsPlane` estimator, `!Press` any other.",
     "`sensor.lowpass_cutoff_hz` at most Nyquist, 0.5 / `sensor.period`.",
@@ -704,14 +737,17 @@ CROSS_SECTION_CHECKS = (
     "the station is built).",
     "`!TiltedPlane` and `!SurfaceModel`: the tilt (the normal's angle from world up) at most "
     "30 deg; `!SurfaceModel.friction` 0 (the models') or in [0.2, 0.5].",
-    "`!RasterScan`: on the `!PointMass` station; `force_amplitude` below |F_d| - "
+    "`!PatchedPlate`: on the `aluminium_plate`, `modulus` 0, `stiffness` at least 3000 "
+    "N/m, each patch side at least `layer_thickness`, the patch on the plate's top with a "
+    "base tile at least `layer_thickness` wide on either side.",
+    "`!RasterScan`: `force_amplitude` below |F_d| - "
     "`sensor.threshold`; `estimator.change_test` with `flat_surface` only. A run shorter "
     "than the approach (from the start down to the plane at `approach_speed`), "
     "`settle_time`, the raster at `slide_speed` and `hold_time` ends before its held press "
     "does: `scripts/simulate.py` says so when it starts, and the verdict is not_settled "
     "unless the last second is held.",
     "`!PressAndSlide` (and `!RasterScan`): `slide_direction` within 60 deg of the plane; "
-    "`controller.gain_schedule` paper, no guarded approach; on the point mass "
+    "no guarded approach; on the point mass `controller.gain_schedule` paper and "
     "`controller.period` 0, on the UR10 `controller.contact_switch` flag; "
     "`!BfgsPlane.forgetting_time` 0 or at least 10 `estimator.period`s.",
     "`station.probe_tip`: flat on `aluminium_plate`, `balloon` or `balloon_box`; ball on "
@@ -814,8 +850,8 @@ def _check_combination(s: Scenario) -> None:
     else:
         _requires("estimator", s.estimator, BfgsPlane,
                   "with !PressAndSlide (the normal is estimated)")
-    if isinstance(s.task, RasterScan):
-        _requires("station", s.station, PointMass, "with !RasterScan")
+    if isinstance(s.environment, PatchedPlate):
+        _requires("task", s.task, RasterScan, "on a !PatchedPlate")
 
 
 def _check_estimator(s: Scenario) -> None:
@@ -954,6 +990,34 @@ def _check_ur10(s: Scenario) -> None:
     if m.modulus > 0 and m.stiffness > 0:
         raise ScenarioError("environment.stiffness: set it or environment.modulus, not both "
                             f"(got {m.stiffness!r} and {m.modulus!r})")
+    if isinstance(m, PatchedPlate):
+        _check_patched_plate(m)
+
+
+def _check_patched_plate(m: PatchedPlate) -> None:
+    """The tiles: on the aluminium plate, the patch on its top, every tile at
+    least as wide as the layer is thick (the box's pressure then grows over
+    half the layer, k = 2 E A / T)."""
+    if m.model != "aluminium_plate":
+        raise ScenarioError("environment.model: must be aluminium_plate on a !PatchedPlate "
+                            f"(its top becomes the tiles; got {m.model!r})")
+    if m.modulus != 0:
+        raise ScenarioError("environment.modulus: must be 0 on a !PatchedPlate (stiffness "
+                            f"sets the base's; got {m.modulus!r})")
+    check_number("environment.stiffness", m.stiffness, lo=PLATE_MIN_STIFFNESS, hi=1e7)
+    T = m.layer_thickness
+    for i, axis in enumerate("xy"):
+        (lo, hi), c, w = PLATE_TOP[i], m.patch_centre[i], m.patch_size[i]
+        if not w >= T:
+            raise ScenarioError(f"environment.patch_size[{i}]: must be at least "
+                                f"layer_thickness = {T:g} m (every tile at least as wide as "
+                                f"the layer is thick; got {w!r})")
+        least, most = lo + T + w / 2, hi - T - w / 2
+        if not least <= c <= most:
+            raise ScenarioError(
+                f"environment.patch_centre[{i}]: must be in [{least:.4g}, {most:.4g}] m, the "
+                f"patch on the plate's top ({axis} in [{lo:g}, {hi:g}] m) with a base tile at "
+                f"least layer_thickness wide on either side (got {c!r})")
 
 
 def _check_plane_task(s: Scenario) -> None:
@@ -969,10 +1033,10 @@ def _check_plane_task(s: Scenario) -> None:
     if not slides_along_plane(t.slide_direction, surface_normal(s.environment)):
         raise ScenarioError("task.slide_direction: must be within 60 deg of the plane "
                             f"(got {t.slide_direction!r})")
-    needs = [("controller.gain_schedule", c.gain_schedule, "paper"),
-             ("controller.guarded_approach", c.guarded_approach, False)]
+    needs = [("controller.guarded_approach", c.guarded_approach, False)]
     if isinstance(s.station, PointMass):
-        needs.append(("controller.period", c.period, 0.0))
+        needs += [("controller.period", c.period, 0.0),
+                  ("controller.gain_schedule", c.gain_schedule, "paper")]
     else:
         needs.append(("controller.contact_switch", c.contact_switch, "flag"))
     for path, value, need in needs:
@@ -1002,12 +1066,16 @@ def raster_duration(s: Scenario) -> float:
     """The simulated time a `!RasterScan` on a plane needs: the approach
     from the start down to the plane at approach_speed, the first press
     (settle_time), the raster at slide_speed and the held press (hold_time).
-    A shorter run ends before its held press does (the verdict says so)."""
+    A shorter run ends before its held press does (the verdict says so).
+    On the UR10 the approach is the start gap's (station.start_gap)."""
     t = s.task
-    start = s.station.initial_position
-    below = plane_truth(s.environment, start)["below"]
-    return (max(start[2] - below[2], 0.0) / t.approach_speed + t.settle_time
-            + t.path_length / t.slide_speed + t.hold_time)
+    if isinstance(s.station, Ur10):
+        gap = s.station.start_gap
+    else:
+        start = s.station.initial_position
+        gap = max(start[2] - plane_truth(s.environment, start)["below"][2], 0.0)
+    return gap / t.approach_speed + t.settle_time + t.path_length / t.slide_speed + \
+        t.hold_time
 
 
 def validate(s: Scenario) -> None:

@@ -358,3 +358,52 @@ point_mass_stiffness_map:
     kp2: [10.0, 10.0, 10.0]
     bf: [600.0, 600.0, 600.0]
     desired_force: [0.0, 0.0, 10.0]
+
+# The UR10's stiffness map (docs/design.md, "A stiffness map"): the plate's
+# top a 20 mm layer of compliant tiles (k = 1e4 N/m against the tool's face)
+# with a patch of tiles three times stiffer (40 x 44 mm), neither known to
+# the loop. The arm approaches along world down, presses 20 N along the
+# estimated normal for 0.5 s, then scans a raster from the first contact:
+# three lines of 70 mm along world x, 10 mm apart, at 20 mm/s, and holds the
+# press 1.2 s at its end. The surface is stated to be flat: the estimator
+# holds its plane once the geometric normal's standard error is 0.02 deg and
+# fits k and b along it, restarting the fit where its change test finds k
+# changed, forgetting with a 0.1 s time constant (2 mm of scan) in between.
+# The force branch's gains are scheduled on the estimate (the paper's
+# fixed gains trip the protective stop near three times the plate's k).
+ur10_stiffness_map:
+  base: ur10_tilted_plate
+  simulation_duration: 14.5
+  environment: !PatchedPlate
+    model: aluminium_plate
+    surface_position: [-0.688, -0.164, 0.42]
+    rpy_deg: [0.0, 0.0, 0.0]
+    friction: 0.0
+    stiffness: 1.0e4
+    patch_centre: [0.035, 0.01]
+    patch_size: [0.04, 0.044]
+    patch_ratio: 3.0
+    layer_thickness: 0.02
+  task: !RasterScan
+    approach_speed: 0.03
+    settle_time: 1.0
+    slide_direction: [1.0, 0.0, 0.0]
+    slide_distance: 0.07
+    slide_speed: 0.02
+    lines: 3
+    line_spacing: 0.01
+    hold_time: 1.2
+    flat_surface: true
+  # No bias walk (a lateral bias tilts the coplanarity rows: 0.1 N of 20 N
+  # is 0.3 deg, 0.4 mm of height over a line, more than the patch's press).
+  sensor:
+    bias_walk_std: [0.0, 0.0, 0.0]
+  estimator:
+    force_bias_std: 0.0
+    hold_normal_std: 0.02
+    forgetting_time: 0.1
+    change_test: true
+  controller:
+    gain_schedule: estimate
+    max_expected_stiffness: 5.0e4
+    desired_force: [0.0, 0.0, 20.0]

@@ -241,7 +241,7 @@ def plane_task_config(scenario, station) -> PlaneTaskConfig:
                            (R @ t.slide_direction).tolist(), t.slide_distance, t.slide_speed,
                            e.min_slide_speed, e.min_slide, e.max_normal_std, hold_end=True,
                            forgetting_time=e.forgetting_time,
-                           force_bias_std=e.force_bias_std)
+                           force_bias_std=e.force_bias_std, **raster)
 
 
 def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
@@ -294,11 +294,14 @@ class PlaneTask:
 
     frame = "plane"
     directions = ["n"]
-    controller_fields = ("virtual_desired_position",)
 
     def __init__(self, scenario, station, assumed_normal=None, config=None):
         self.scenario = scenario
         self.config = config or plane_task_config(scenario, station)
+        # With the estimate schedule the controller also reads the estimate.
+        self.scheduled = scenario.controller.gain_schedule == "estimate"
+        self.controller_fields = ("virtual_desired_position",) + (
+            ("has_estimate", "stiffness", "damping") if self.scheduled else ())
         self.raster = self.config.path is not None
         # The reference commands the force (its modulation) on a raster.
         self.force_from_reference = self.raster
@@ -321,12 +324,19 @@ class PlaneTask:
         cc, t = self.scenario.controller, self.config
         controller_type = (compiled.PlaneHybridController if compiled_systems(self.scenario)
                            else PlaneHybridController)
+        schedule = {}
+        if self.scheduled:  # along the normal: the norm of F_d is its step
+            options = schedule_options(self.scenario)
+            schedule = {key: options[key] for key in (
+                "gain_schedule", "damping_ratio", "target_bandwidth", "max_expected_stiffness",
+                "schedule_period", "schedule_mode", "max_contact_speed")}
+            schedule["force_step"] = float(np.linalg.norm(cc.desired_force))
         return controller_type(
             mass=cc.mass, kp1=cc.kp1[0], kd=cc.kd[0], kp2=cc.kp2[2], bf=cc.bf[2],
             lam=cc.virtual_damping_gain[2], bv_max=cc.max_virtual_damping[2],
             **(dict(period=cc.period, implicit_damping=cc.implicit_damping,
                     initial_velocity=t.approach_velocity, offset=offset) if self.speed
-               else {}))
+               else {}), **schedule)
 
     def make_reference(self):
         t = self.config

@@ -15,6 +15,8 @@ the tool's forward kinematics and the tared wrist sensor in) could stand in
 for it with the same ports; the loop would not change. `true_force`,
 `contact_results` and `query_object` are the simulation's own."""
 
+import dataclasses as dc
+
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Mesh, ProximityProperties, RoleAssign, Sphere
 from pydrake.math import RigidTransform
@@ -26,14 +28,16 @@ from pydrake.systems.primitives import ConstantVectorSource
 from diagrams.controllers import approach_speed
 from diagrams.force_sensor import scenario_force_sensor
 from diagrams.hydroelastic_law import PointContactLaw, ball_press_law, face_side, press_law
-from diagrams.scenario import MODEL_FILE_SUFFIXES, PressAndSlide
+from diagrams.scenario import MODEL_FILE_SUFFIXES, PatchedPlate, PressAndSlide
 from diagrams.surfaces import surface_rotation
+from diagrams.tiled_plate import add_tiles, tiled_truth
 from models import model_file, offline_parser
 from systems.contact_force_on_body import ContactForceOnBody
 from systems.cylinder_normal import CylinderNormal
 from systems.gravity_compensation import GravityCompensation
 from systems.speedl_differential_ik import SpeedlDifferentialIK, damped_pseudoinverse_solve
 from systems.tared_wrist_force import TaredWristForce
+from systems.tiled_plate_truth import TiledPlateTruth
 from systems.tool_frame_state import ToolFrameState
 
 # The task frame A: x along world x, z along world -z (down, into the
@@ -357,17 +361,22 @@ class Ur10Station(Diagram):
         probe = plant.GetBodyByName("probe", tool)
         if u.probe_face_side > 0:
             set_probe_face_side(plant, scene_graph, probe, u.probe_face_side)
-        (env_id,) = plant.GetCollisionGeometriesForBody(env_body)
-        if (m.modulus > 0 or m.stiffness > 0) and not \
+        press_force = float(np.linalg.norm(cc.desired_force)) if plane else cc.desired_force[2]
+        # A !PatchedPlate's tiles (diagrams/tiled_plate.py) replace the plate's box.
+        tiles = add_tiles(plant, scene_graph, env_body, plant.GetFrameByName(
+            "surface", env).GetFixedPoseInBodyFrame(), m, probe, press_force,
+            u.contact_approximation) if isinstance(m, PatchedPlate) else None
+        env_id = plant.GetCollisionGeometriesForBody(env_body)[0]
+        if tiles is None and (m.modulus > 0 or m.stiffness > 0) and not \
                 scene_graph.model_inspector().GetProximityProperties(env_id).HasProperty(
                     "hydroelastic", "compliance_type"):
             raise ModelFileError(
                 f"environment.{'modulus' if m.modulus > 0 else 'stiffness'}"
                 f": must be 0 with {m.model}, a point contact (no hydroelastic "
                 "modulus)")
-        if m.modulus > 0:
+        if tiles is None and m.modulus > 0:
             set_hydroelastic_modulus(plant, scene_graph, env_body, m.modulus)
-        elif m.stiffness > 0:  # (validation excludes both)
+        elif tiles is None and m.stiffness > 0:  # (validation excludes both)
             set_environment_stiffness(plant, scene_graph, env_body, probe,
                                       m.stiffness, cc.desired_force[2])
         if m.friction > 0:
@@ -392,8 +401,8 @@ class Ur10Station(Diagram):
         qdot0 = damped_pseudoinverse_solve(
             J, np.concatenate([np.zeros(3), R_AW.T @ [0.0, 0.0, approach_speed(scenario)]]),
             1e-6)
-        truth = hydroelastic_truth(plant, scene_graph, env_body, probe,
-                                   u.contact_approximation, cc.desired_force[2])
+        truth = tiled_truth(tiles, press_force) if tiles is not None else hydroelastic_truth(
+            plant, scene_graph, env_body, probe, u.contact_approximation, cc.desired_force[2])
         limit = CAPACITY_MARGIN * truth["capacity"]
         if not cc.desired_force[2] <= limit:
             raise ForceCapacityError(
@@ -476,6 +485,17 @@ class Ur10Station(Diagram):
             self.truth["normal"] = X_WS.rotation().matrix()[:, 2].tolist()
         self.probe = probe
         self.camera_target = surface.tolist()
+        # On tiles, the field under the probe's face (its yaw in the plate's
+        # frame at the start, held by speedl) and the plate's frame in A.
+        self.stiffness_field, self.plane_axes, self.plane_point = None, None, None
+        if tiles is not None:
+            x_S = X_WS.rotation().inverse() @ probe.body_frame().CalcPoseInWorld(
+                context).rotation().matrix()[:, 0]
+            self.stiffness_field = dc.replace(tiles, face_yaw=float(np.arctan2(x_S[1],
+                                                                               x_S[0])))
+            self.plane_axes = R_AW @ X_WS.rotation().matrix()
+            self.plane_point = R_AW @ surface
+            self.X_WS, self.p_probe_face = X_WS, tip.GetFixedPoseInBodyFrame().translation()
         # A cylinder's axis (world: a point, the unit direction), whose radius
         # through the ball's centre is the true normal under a ball probe;
         # and the ball's centre on the probe body. None otherwise.
@@ -512,6 +532,14 @@ class Ur10Station(Diagram):
         builder.Connect(self.GetOutputPort("contact_results"),
                         force.GetInputPort("contact_results"))
         logged = {"contact_force_world": ("contact_force", "force")}
+        if self.stiffness_field is not None:
+            builder.AddNamedSystem("tiled_plate_truth", TiledPlateTruth(
+                self.stiffness_field, int(self.probe.index()), self.p_probe_face, self.X_WS))
+            builder.Connect(self.GetOutputPort("body_poses"),
+                            builder.GetSubsystemByName("tiled_plate_truth").GetInputPort(
+                                "body_poses"))
+            logged.update({name: ("tiled_plate_truth", name) for name in (
+                "stiffness_truth", "damping_truth", "surface_position_2d")})
         if self.curved:
             normal = builder.AddNamedSystem("contact_normal", CylinderNormal(
                 self.plant, self.probe, self.p_probe_ball, *self.cylinder_axis))

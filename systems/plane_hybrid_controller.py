@@ -7,7 +7,10 @@ import math
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from systems.hybrid_controller import force_control, motion_control, semi_active_damping
+from systems.gain_schedule import MODES as SCHEDULE_MODES
+from systems.gain_schedule import default_bandwidth
+from systems.hybrid_controller import (GAIN_SCHEDULES, _scheduled, force_control, motion_control,
+                                       semi_active_damping)
 
 
 class PlaneHybridController(LeafSystem):
@@ -70,13 +73,57 @@ class PlaneHybridController(LeafSystem):
     Parameters (numbers, attributes): mass, kp1, kd (the motion and the
     tangential loop), kp2, bf, lam, bv_max (the force branch); period,
     implicit_damping, initial_velocity, offset (the speed mode).
+
+    Gain schedule (HybridController's, along the normal): with gain_schedule
+    "estimate" the force branch's k_p2 and b_sem (replacing b_f + b_v) are
+    systems.gain_schedule.scheduled_gains of the estimate (k, b) along the
+    normal, read from three more input ports, has_estimate, stiffness and
+    damping (3 each, the plane estimator's; their first entries), placing the
+    sampled contact loop at target_bandwidth with damping_ratio (0: the
+    default bandwidth), the gains assuming max_expected_stiffness until
+    has_estimate; with an estimate the bandwidth is limited so that a step of
+    force_step (N) moves the probe at most max_contact_speed (m/s). The loop
+    is modelled as schedule_mode ("force" or "speed") sampled every
+    schedule_period (default: period) with one period of latency when
+    period > 0.
     """
 
     def __init__(self, mass, kp1, kd, kp2, bf, lam, bv_max, period=0.0,
-                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0):
+                 implicit_damping=False, initial_velocity=(0.0, 0.0, 0.0), offset=0.0,
+                 gain_schedule="paper", damping_ratio=1.0, target_bandwidth=0.0,
+                 max_expected_stiffness=1e6, schedule_period=None, schedule_mode=None,
+                 max_contact_speed=math.inf, force_step=0.0):
         super().__init__()
         if not period >= 0:
             raise ValueError("period must be >= 0")
+        if gain_schedule not in GAIN_SCHEDULES:
+            raise ValueError(f"gain_schedule must be one of {list(GAIN_SCHEDULES)} "
+                             f"(got {gain_schedule!r})")
+        self.gain_schedule = gain_schedule
+        self.schedule_mode = schedule_mode or ("force" if period == 0 else "speed")
+        if self.schedule_mode not in SCHEDULE_MODES:
+            raise ValueError(f"schedule_mode must be 'force' or 'speed' "
+                             f"(got {schedule_mode!r})")
+        self.schedule_latency = 0 if period == 0 else 1
+        self.schedule_period = float(schedule_period if schedule_period is not None
+                                     else period)
+        self.schedule_implicit = bool(implicit_damping) and self.schedule_mode == "speed"
+        if gain_schedule == "estimate":
+            if not self.schedule_period > 0:
+                raise ValueError("schedule_period must be > 0 for gain_schedule 'estimate'")
+            if not (damping_ratio > 0 and max_expected_stiffness > 0
+                    and max_contact_speed > 0):
+                raise ValueError("damping_ratio, max_expected_stiffness and "
+                                 "max_contact_speed must be > 0")
+            if not target_bandwidth > 0:
+                target_bandwidth = default_bandwidth(
+                    self.schedule_period, damping_ratio, self.schedule_mode,
+                    self.schedule_latency, self.schedule_implicit)
+        self.damping_ratio, self.target_bandwidth = float(damping_ratio), \
+            float(target_bandwidth)
+        self.max_expected_stiffness = float(max_expected_stiffness)
+        self.max_contact_speed, self.force_step = float(max_contact_speed), \
+            abs(float(force_step))
         self.period, self.implicit_damping = float(period), bool(implicit_damping)
         if not mass > 0:
             raise ValueError("mass must be > 0")
@@ -91,6 +138,10 @@ class PlaneHybridController(LeafSystem):
         self._normal = self.DeclareVectorInputPort("surface_normal", 3)
         self._pfd = self.DeclareVectorInputPort("virtual_desired_position", 3)
         self._started = self.DeclareVectorInputPort("estimate_started", 3)
+        if gain_schedule == "estimate":
+            self._has = self.DeclareVectorInputPort("has_estimate", 3)
+            self._k = self.DeclareVectorInputPort("stiffness", 3)
+            self._b = self.DeclareVectorInputPort("damping", 3)
         if self.period > 0:
             held = self.DeclareDiscreteState(np.concatenate(
                 [np.zeros(4), np.asarray(initial_velocity, float)]))
@@ -158,9 +209,13 @@ class PlaneHybridController(LeafSystem):
 
         def into(a):  # e.a, e = -n
             return -(n[0] * a[0] + n[1] * a[1] + n[2] * a[2])
-        b_sem = semi_active_damping(self.bf, self.lam, self.bv_max, into(x[:3]),
-                                    into(pfd) if known else None)
-        fn = force_control(fd, into(f) if finite else fd, self.kp2, b_sem, into(x[3:]))
+        kp2 = self.kp2
+        if self.gain_schedule == "estimate":
+            kp2, b_sem = self.scheduled_gains(context)
+        else:
+            b_sem = semi_active_damping(self.bf, self.lam, self.bv_max, into(x[:3]),
+                                        into(pfd) if known else None)
+        fn = force_control(fd, into(f) if finite else fd, kp2, b_sem, into(x[3:]))
         if finite:
             motion = [motion[i] + f[i] for i in range(3)]  # the tangential reading fed forward
         along = -into(motion)  # n.(motion)
@@ -168,6 +223,16 @@ class PlaneHybridController(LeafSystem):
         if terms:
             return fc, 1.0, (np.array(n), b_sem, fd)
         return fc, 1.0
+
+    def scheduled_gains(self, context) -> tuple[float, float]:
+        """(k_p2, b_sem) of gain_schedule "estimate" from the estimate (k, b)
+        along the normal."""
+        k, b = self._k.Eval(context)[0], self._b.Eval(context)[0]
+        return _scheduled(float(k), float(b), self._has.Eval(context)[0] > 0.5,
+                          self.max_expected_stiffness, self.mass, self.schedule_period,
+                          self.damping_ratio, self.target_bandwidth, self.schedule_mode,
+                          self.schedule_latency, self.schedule_implicit, self.force_step,
+                          self.max_contact_speed)
 
 
 def raster_path(line_length, lines, spacing) -> list:
