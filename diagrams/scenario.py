@@ -238,7 +238,7 @@ class PatchedPlate(SurfaceModel):
     stiffness: float = field(1e4, "the base's k against the probe's face at the press F_d "
                              "(its modulus E = k H / A, H half the layer's thickness; at "
                              "least 3000)", "N/m", Allowed(0.0, 1e7))
-    patch_centre: list[float] = field([0.035, 0.01], "the patch's centre, plate coordinates",
+    patch_centre: list[float] = field([0.05, 0.01], "the patch's centre, plate coordinates",
                                       "m", Allowed(-0.2, 0.2), 2)
     patch_size: list[float] = field([0.04, 0.044], "the patch's sides along the plate's x "
                                     "and y; each at least layer_thickness", "m",

@@ -364,23 +364,25 @@ point_mass_stiffness_map:
 # with a patch of tiles three times stiffer (40 x 44 mm), neither known to
 # the loop. The arm approaches along world down, presses 20 N along the
 # estimated normal for 0.5 s, then scans a raster from the first contact:
-# three lines of 70 mm along world x, 10 mm apart, at 20 mm/s, and holds the
+# three lines of 100 mm along world x, 10 mm apart, at 20 mm/s, and holds the
 # press 1.2 s at its end. The surface is stated to be flat: the estimator
-# holds its plane once the geometric normal's standard error is 0.02 deg and
+# holds its plane once the geometric normal's standard error is 0.2 deg (its
+# error then about 0.02 deg), 15 mm into the first line, 15 mm before the
+# patch's reach, and
 # fits k and b along it, restarting the fit where its change test finds k
 # changed, forgetting with a 0.1 s time constant (2 mm of scan) in between.
 # The force branch's gains are scheduled on the estimate (the paper's
 # fixed gains trip the protective stop near three times the plate's k).
 ur10_stiffness_map:
   base: ur10_tilted_plate
-  simulation_duration: 14.5
+  simulation_duration: 19.5
   environment: !PatchedPlate
     model: aluminium_plate
     surface_position: [-0.688, -0.164, 0.42]
     rpy_deg: [0.0, 0.0, 0.0]
     friction: 0.0
     stiffness: 1.0e4
-    patch_centre: [0.035, 0.01]
+    patch_centre: [0.05, 0.01]
     patch_size: [0.04, 0.044]
     patch_ratio: 3.0
     layer_thickness: 0.02
@@ -388,7 +390,7 @@ ur10_stiffness_map:
     approach_speed: 0.03
     settle_time: 1.0
     slide_direction: [1.0, 0.0, 0.0]
-    slide_distance: 0.07
+    slide_distance: 0.1
     slide_speed: 0.02
     lines: 3
     line_spacing: 0.01
@@ -400,7 +402,7 @@ ur10_stiffness_map:
     bias_walk_std: [0.0, 0.0, 0.0]
   estimator:
     force_bias_std: 0.0
-    hold_normal_std: 0.02
+    hold_normal_std: 0.2
     forgetting_time: 0.1
     change_test: true
   controller:

@@ -6,7 +6,8 @@
 
 Runs point_mass_stiffness_map over the patch's stiffness ratio (1.5x, 3x,
 10x), the excitation and the estimator's tracking, the scan speed and the
-sensor's noise (campaigns/studies/stiffness_map.py CASES); prints a line per
+sensor's noise (campaigns/studies/stiffness_map.py CASES), and
+ur10_stiffness_map at 3x and 1.5x and with more noise (UR10_CASES); prints a line per
 run, keeps each run's results in DIR/<case> (default out/stiffness_map),
 with --doc writes the page (docs/stiffness_map.md) and with --figures
 copies the 3x and 10x maps there (docs/figures).
@@ -18,7 +19,7 @@ import sys
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from campaigns.studies.stiffness_map import CASES, study  # noqa: E402
+from campaigns.studies.stiffness_map import ALL_CASES, study  # noqa: E402
 
 
 def main():
@@ -26,7 +27,7 @@ def main():
     parser.add_argument("--out", default="out/stiffness_map")
     parser.add_argument("--doc", help="write the page here (e.g. docs/stiffness_map.md)")
     parser.add_argument("--figures", help="copy the maps here (e.g. docs/figures)")
-    parser.add_argument("--case", action="append", choices=list(CASES),
+    parser.add_argument("--case", action="append", choices=list(ALL_CASES),
                         help="run only this case (repeatable)")
     args = parser.parse_args()
     study(args.out, args.doc, args.figures,

@@ -176,7 +176,9 @@ class TiledPlateField:
             k[near] = self.press_force / xn
         b = (np.full(len(s), self.hunt_crossley_dissipation * self.press_force)
              if self.hunt_crossley else self.tau * tangent)
-        return {"depth": x, "k": k, "tangent": tangent, "b": b}
+        unknown = ~np.all(np.isfinite(s), axis=1)  # no position, no truth
+        return {key: np.where(unknown, np.nan, v)
+                for key, v in (("depth", x), ("k", k), ("tangent", tangent), ("b", b))}
 
     def at(self, s):
         """(k(s), b(s)) at the face centres s (2 x ..., as StiffnessField.at

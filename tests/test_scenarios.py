@@ -23,7 +23,8 @@ EXPECTED_VERDICTS = {
     "ur10_aluminium_plate_scheduled": "settled", "ur10_balloon": "settled",
     "ur10_balloon_linear": "settled", "ur10_aluminium_plate_lagged": "overshoot",
     "point_mass_tilted_plane": "overshoot", "ur10_tilted_plate": "overshoot",
-    "ur10_curved_surface": "settled", "point_mass_stiffness_map": "settled"}
+    "ur10_curved_surface": "settled", "point_mass_stiffness_map": "settled",
+    "ur10_stiffness_map": "settled"}
 
 
 def test_every_named_scenario_has_its_expected_verdict():

@@ -44,24 +44,37 @@ CASES = {
     "3x, b_f 1 (the paper's)": "{controller: {bf: [1.0, 1.0, 1.0]}}",
     "10x, b_f 300": "{environment: {patch_ratio: 10.0}, controller: {bf: [300.0, 300.0, 300.0]}}",
 }
+# The UR10's: `ur10_stiffness_map` (a plate of compliant tiles) with one
+# change per case, labels prefixed "UR10".
+UR10_SCENARIO = "ur10_stiffness_map"
+UR10_CASES = {
+    "UR10 3x (the scenario)": "",
+    "UR10 1.5x": "{environment: {patch_ratio: 1.5}}",
+    "UR10 3x, sensor noise 3x": "{sensor: {noise_std: [0.1, 0.1, 0.45]}, "
+                                "estimator: {force_noise_std: 0.45}}",
+    "UR10 1.5x, sensor noise 3x": "{environment: {patch_ratio: 1.5}, "
+                                  "sensor: {noise_std: [0.1, 0.1, 0.45]}, "
+                                  "estimator: {force_noise_std: 0.45}}",
+}
+ALL_CASES = {**CASES, **UR10_CASES}
 # A run is long enough for its raster and this much more.
 MARGIN_S = 0.5
 
 
-def case_scenario(overrides):
+def case_scenario(overrides, name=SCENARIO):
     """The named scenario with `overrides` (YAML text), its duration its
     raster's and held press's plus MARGIN_S."""
-    scenario = load_scenario(SCENARIO, overrides or None)
+    scenario = load_scenario(name, overrides or None)
     duration = raster_duration(scenario) + MARGIN_S
     text = (overrides[:-1] + ", " if overrides else "{") + \
         f"simulation_duration: {duration:.6g}}}"
-    return load_scenario(SCENARIO, text)
+    return load_scenario(name, text)
 
 
 def run_case(label, overrides, out):
     """One case's summary (run to out/<its name>), or the failure's."""
     name = "".join(c if c.isalnum() else "_" for c in label).strip("_")
-    scenario = case_scenario(overrides)
+    scenario = case_scenario(overrides, UR10_SCENARIO if label in UR10_CASES else SCENARIO)
     try:
         summary = run(scenario, name=name, out_dir=Path(out) / name, progress=None)
     except SimulationError as e:
@@ -107,7 +120,7 @@ def study(out="out/stiffness_map", doc=None, figures=None, command="scripts/stif
     scenario's and the 10x case's stiffness_map.png copied there. Returns
     {label: summary}."""
     started = time.perf_counter()
-    chosen = {label: CASES[label] for label in (cases or CASES)}
+    chosen = {label: ALL_CASES[label] for label in (cases or ALL_CASES)}
     names, results = {}, {}
     for label, overrides in chosen.items():
         names[label], results[label] = run_case(label, overrides, out)
@@ -115,7 +128,8 @@ def study(out="out/stiffness_map", doc=None, figures=None, command="scripts/stif
     if figures:
         Path(figures).mkdir(parents=True, exist_ok=True)
         for label, target in (("3x (the scenario)", "point_mass_stiffness_map.png"),
-                              ("10x", "point_mass_stiffness_map_10x.png")):
+                              ("10x", "point_mass_stiffness_map_10x.png"),
+                              ("UR10 3x (the scenario)", "ur10_stiffness_map.png")):
             source = Path(out) / names.get(label, "") / "stiffness_map.png"
             if label in names and source.is_file():
                 shutil.copy(source, Path(figures) / target)
@@ -156,10 +170,41 @@ def study(out="out/stiffness_map", doc=None, figures=None, command="scripts/stif
             "error | force extremes | speed [mm/s] | overshoot | losses | verdict |",
             "|---|" + "---|" * 14]
         for label, summary in results.items():
-            lines.append(f"| {label} | {row_text(summary)} |")
+            if label not in UR10_CASES:
+                lines.append(f"| {label} | {row_text(summary)} |")
         lines.append("")
+        ur10 = {label: summary for label, summary in results.items() if label in UR10_CASES}
+        if ur10:
+            lines += ur10_section(ur10)
         for label, target in shown:
             lines += [f"![{label}](figures/{target})", ""]
         Path(doc).write_text("\n".join(lines))
         print(f"wrote {doc}", file=sys.stderr)
     return results
+
+
+def ur10_section(results) -> list[str]:
+    """The page's UR10 section: the scenario's plate and raster, and a row
+    per UR10 case (the columns of the point mass's table, k judged more than
+    the face's half-width from the outline)."""
+    base = load_scenario(UR10_SCENARIO)
+    m, e = base.environment, base.task
+    return [
+        "## The UR10", "",
+        f"`{UR10_SCENARIO}` (docs/design.md, \"A stiffness map\"): the aluminium plate's top a "
+        f"{1e3 * m.layer_thickness:g} mm layer of compliant tiles (diagrams/tiled_plate.py), "
+        f"k = {m.stiffness:g} N/m against the tool's face, with a patch of "
+        f"{1e3 * m.patch_size[0]:g} x {1e3 * m.patch_size[1]:g} mm centred at "
+        f"({1e3 * m.patch_centre[0]:g}, {1e3 * m.patch_centre[1]:g}) mm in the plate's "
+        "coordinates, its modulus `patch_ratio` times the base's. The truth under the face "
+        "is the tiles' law under its footprint (systems/tiled_plate_field.py: the area blend "
+        "less the groove within the press depth of a seam). The arm presses "
+        f"{base.controller.desired_force[2]:g} N along the estimated normal with the "
+        f"estimate-scheduled gains and scans {e.lines} lines of {1e3 * e.slide_distance:g} mm, "
+        f"{1e3 * e.line_spacing:g} mm apart, at {1e3 * e.slide_speed:g} mm/s, then holds the "
+        f"press {e.hold_time:g} s.", "",
+        "| case | levels' ratio | located | boundary max [mm] | centre [mm] | area / "
+        "truth | k within 10 % | k error (median) | truth within 3 sigma | force mean "
+        "error | force extremes | speed [mm/s] | overshoot | losses | verdict |",
+        "|---|" + "---|" * 14,
+        *[f"| {label} | {row_text(summary)} |" for label, summary in results.items()], ""]
