@@ -274,10 +274,10 @@ def test_an_untagged_override_keeps_the_patched_plane_and_the_raster():
     assert s.task.path_length == pytest.approx(3 * s.task.slide_distance + 2 * 0.01)
 
 
-def test_the_raster_runs_on_the_point_mass_only():
+def test_a_patched_plate_takes_a_raster_only():
     with pytest.raises(ScenarioError) as info:
-        load_scenario("ur10_tilted_plate", "{task: !RasterScan {}}")
-    assert str(info.value).startswith("station: must be !PointMass with !RasterScan")
+        load_scenario("ur10_stiffness_map", "{task: !PressAndSlide {}}")
+    assert str(info.value).startswith("task: must be !RasterScan on a !PatchedPlate")
 
 
 # -- the closed loop ----------------------------------------------------------

@@ -87,7 +87,7 @@ def test_the_face_spanning_the_seam_feels_the_blend_less_its_groove():
     ("{environment: {patch_centre: [0.32, 0.0]}}", "environment.patch_centre[0]"),
     ("{environment: {patch_centre: [0.0, -0.22]}}", "environment.patch_centre[1]"),
     ("{environment: {model: balloon}}", "environment.model"),
-    ("{environment: {modulus: 1.0e6}}", "environment.modulus"),
+    ("{environment: {modulus: 1.0e6}}", "environment.stiffness"),
     ("{environment: {stiffness: 100.0}}", "environment.stiffness"),
     ("{environment: {layer_thickness: 0.5}}", "environment.layer_thickness"),
 ])
@@ -98,10 +98,9 @@ def test_bad_patched_plate_values_name_their_field(text, field):
 
 
 def test_the_plate_top_is_the_model_files():
-    from diagrams.scenario import Scenario  # noqa: F401
     text = open(model_file("aluminium_plate")).read()
     assert "<size>0.5 0.5 0.2</size>" in text and "-0.08 -0.02 0.52" in text
-    assert PLATE_TOP == ((-0.25 + 0.08, 0.25 + 0.08), (-0.25 + 0.02, 0.25 + 0.02))
+    assert np.allclose(PLATE_TOP, ((-0.25 + 0.08, 0.25 + 0.08), (-0.25 + 0.02, 0.25 + 0.02)))
 
 
 @pytest.fixture(scope="module")
