@@ -276,7 +276,8 @@ def test_an_untagged_override_keeps_the_patched_plane_and_the_raster():
 
 def test_a_patched_plate_takes_a_raster_only():
     with pytest.raises(ScenarioError) as info:
-        load_scenario("ur10_stiffness_map", "{task: !PressAndSlide {}}")
+        load_scenario("ur10_stiffness_map", "{task: !Press {approach: !Straight {}}, "
+                      "estimator: !BfgsCumulative {}}")
     assert str(info.value).startswith("task: must be !RasterScan on a !PatchedPlate")
 
 
