@@ -85,7 +85,7 @@ from systems.impedance_fit import (AWAITING_FIT, B_STD_X, B_X, CHANGE_SAMPLES,
                                    CHANGE_THRESHOLD, CONTACT_SAMPLES_X, FITS, HAS_X, ITERATIONS,
                                    K_STD_X, K_X, LOWPASS, MAX_K_ERROR, MIN_GATE_DOF, NOISE_STD,
                                    PE_STD_X, PE_X, PFD_X, REJECTED, RESTARTS,
-                                   fit_quadratic, fit_standard_errors, standard_errors,
+                                   fit_k_alone, fit_quadratic, fit_standard_errors, standard_errors,
                                    stiffness_variance, surface_from_force)
 
 # The plane state group: the contact samples' count, the means of
@@ -499,6 +499,10 @@ class PlaneImpedanceEstimator(BfgsEstimatorBase):
         fit, it, rejected = fit_quadratic(prm, a, g, c, (est[K_X], est[B_X]),
                                           (h[0], h[1], h[2]), False, self.MIN_STIFFNESS,
                                           first=True)
+        if fit is not None and fit[0][1] < 0.0:
+            # b >= 0 (a passive surface): k alone with b = 0 (the module's docstring).
+            fit = fit_k_alone(a, g, c, 0.0, (h[0], h[1], h[2]), self.MIN_STIFFNESS)
+            rejected += int(fit is None)
         cnt[REJECTED] += rejected
         if fit is None:
             return it
