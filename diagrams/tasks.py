@@ -244,11 +244,13 @@ def plane_task_config(scenario, station) -> PlaneTaskConfig:
                            force_bias_std=e.force_bias_std)
 
 
-def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0):
+def make_plane_estimator(estimator, config: PlaneTaskConfig, offset=0.0, use_compiled=False):
     """The plane estimator from a `!BfgsPlane` estimator and the plane task,
-    started from the normal opposite the approach."""
+    started from the normal opposite the approach; with use_compiled the
+    compiled one (systems.compiled)."""
     e, t = estimator, config
-    return PlaneImpedanceEstimator(
+    system = compiled.PlaneImpedanceEstimator if use_compiled else PlaneImpedanceEstimator
+    return system(
         period=e.period, z0=e.z0, initial_normal=t.initial_normal,
         min_slide_speed=t.min_slide_speed, min_slide=t.min_slide,
         max_normal_std=math.radians(t.max_normal_std), forgetting_time=t.forgetting_time,
@@ -315,7 +317,8 @@ class PlaneTask:
                       "normal": n.tolist()}
 
     def make_estimator(self, offset):
-        return make_plane_estimator(self.scenario.estimator, self.config, offset)
+        return make_plane_estimator(self.scenario.estimator, self.config, offset,
+                                    use_compiled=compiled_systems(self.scenario))
 
     def make_controller(self, offset):
         cc, t = self.scenario.controller, self.config

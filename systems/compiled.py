@@ -359,3 +359,85 @@ def make_force_sensor(threshold, duration=None, **settings):
 # symbolic_hybrid_controller.make_hybrid_controller's face: the compiled
 # controller takes every option, a nonzero offset too.
 make_hybrid_controller = HybridController
+
+
+def _plane_layout_mismatch():
+    """The plane statistics' layout and constants the compiled plane
+    estimator holds, against systems.plane_impedance_estimator's (and
+    impedance_fit's MIN_GATE_DOF and AWAITING_FIT, which it takes from
+    cumulative.c): the names that differ."""
+    import systems.plane_impedance_estimator as reference
+    expected = {name: (value.start if isinstance(value, slice) else value)
+                for name, value in vars(reference).items()
+                if name in dict(_native.PLANE_LAYOUT)}
+    return sorted(name for name, value in _native.PLANE_LAYOUT
+                  if expected.get(name) != value)
+
+
+if _plane_layout_mismatch():
+    raise ImportError(f"systems.compiled: the compiled plane estimator's layout differs from "
+                      f"systems.plane_impedance_estimator's in {_plane_layout_mismatch()}: "
+                      f"rebuild systems._drake_systems")
+
+
+def PlaneImpedanceEstimator(period, z0, **settings):  # noqa: N802
+    """systems.plane_impedance_estimator.PlaneImpedanceEstimator (same
+    arguments, validated by it; the same ports, BfgsParameters parameter,
+    discrete state groups, the plane statistics among them, and periodic
+    event; its period, forgetting, impact_samples and settings as
+    attributes) as one C++ LeafSystem (systems/_native/plane_impedance_estimator.h):
+    the per-sample steps, the moments, the coplanarity rows, the Gauss-Newton
+    plane fit, the fits along the normal in the arithmetic of
+    systems/_native/cumulative.c, the held plane and its change test, the
+    slip speed. The same doubles but where numpy's pseudo-inverse,
+    inverse, eigenvalues and matrix-vector products of nine entries are
+    summed in LAPACK's and OpenBLAS's own orders (the header says where).
+
+    .. pydrake_system::
+
+        name: PlaneImpedanceEstimator
+        input_ports:
+        - measured_force
+        - contact
+        - measured_state
+        - desired_force
+        output_ports:
+        - estimate
+        - estimate_started
+        - stiffness
+        - damping
+        - surface_position
+        - virtual_desired_position
+        - has_estimate
+        - stiffness_std
+        - damping_std
+        - surface_position_std
+        - estimate_std
+        - surface_normal
+        - surface_normal_std
+        - has_surface_normal
+        - estimate_position
+        - has_held_plane
+    """
+    import systems.plane_impedance_estimator as reference_module
+    reference = reference_module.PlaneImpedanceEstimator(period, z0, **settings)
+    context = reference.CreateDefaultContext()
+    estimate = context.get_discrete_state(0).value()
+    plane = context.get_discrete_state(reference._plane).value()
+    normal = reference_module._NORMAL
+    system = _native.PlaneImpedanceEstimator(
+        period=reference.period, offset=float(settings.get("offset", 0.0)),
+        initial_stiffness=estimate[reference.K], initial_damping=estimate[reference.B],
+        parameters=context.get_numeric_parameter(0).value(),
+        window_size=context.get_discrete_state(3).size() // 9,
+        min_stiffness=reference.MIN_STIFFNESS,
+        initial_normal=np.asarray(settings.get("initial_normal", plane[normal]), float).tolist(),
+        min_slide_speed=reference.min_slide_speed, min_slide=reference.min_slide,
+        max_normal_std=reference.max_normal_std,
+        forgetting_time=float(settings.get("forgetting_time", 0.0)),
+        force_bias_std=reference.force_bias_std, hold_plane=reference.hold_plane,
+        change_test=reference.change_test, hold_normal_std=reference.hold_normal_std)
+    for name in ("period", "min_slide_speed", "min_slide", "max_normal_std", "force_bias_std",
+                 "hold_plane", "change_test"):
+        setattr(system, name, getattr(reference, name))
+    return system

@@ -14,6 +14,10 @@
  * math.hypot is Python's own where the C library's could decide a
  * comparison differently.
  *
+ * fit_standard_errors and stiffness_variance (with a Fit) are the plane
+ * estimator's (plane_impedance_estimator.h), which fits as the cumulative
+ * mode does along its normal.
+ *
  * The arithmetic (up to update) is also the compiled estimator's
  * (cumulative_impedance_estimator.h includes this file with
  * CUMULATIVE_ARITHMETIC_ONLY defined, leaving out this module's Python
@@ -444,6 +448,26 @@ static void held_damping_standard_errors(Ctx *x, double sigma2, double n, double
     out[0] = sq(x, vk);
     out[1] = py_nan;
     out[2] = sq(x, dv(x, sigma2 * f[2], anchor_samples * k * k) + gk * gk * vk);
+}
+
+/* stiffness_variance: sigma^2 / (n a11 (1 - rho^2)), (1 - rho^2) left out for
+ * a fit of k alone (b held). */
+static inline double stiffness_variance(double sigma2, double n, double a11, const Fit *fit)
+{
+    return sigma2 / (n * a11 * (fit->has_rho ? 1.0 - fit->rho * fit->rho : 1.0));
+}
+
+/* fit_standard_errors: standard_errors, or held_damping_standard_errors for a
+ * fit of k alone. */
+static inline void fit_standard_errors(Ctx *x, const Fit *fit, double sigma2, double n,
+                                       const double a[3], double k, double depth, double v,
+                                       double anchor_samples, const double f[3],
+                                       double out[3])
+{
+    if (fit->has_rho)
+        standard_errors(x, sigma2, n, a[0], a[1], a[2], k, depth, v, anchor_samples, f, out);
+    else
+        held_damping_standard_errors(x, sigma2, n, a[0], k, depth, anchor_samples, f, out);
 }
 
 /* cumulative_update's loop over the axes; returns the BFGS iterations. */

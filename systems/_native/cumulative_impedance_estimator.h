@@ -26,6 +26,9 @@ namespace cumulative_c {
 #define CUMULATIVE_ARITHMETIC_ONLY
 #include "cumulative.c"
 #undef CUMULATIVE_ARITHMETIC_ONLY
+// The constants the plane estimator shares (the macros are undefined below).
+inline constexpr double kMinGateDof = MIN_GATE_DOF;
+inline constexpr double kAwaitingFit = AWAITING_FIT;
 }  // namespace cumulative_c
 #undef H_SIZE
 #undef MIN_TEST_DOF

@@ -14,6 +14,7 @@
 #include "cumulative_impedance_estimator.h"
 #include "hybrid_controller.h"
 #include "plane_hybrid_controller.h"
+#include "plane_impedance_estimator.h"
 #include "point_mass_plant.h"
 #include "protective_stop_monitor.h"
 #include "reference_loop.h"
@@ -185,6 +186,37 @@ PYBIND11_MODULE(_drake_systems, m) {
     auto layouts = m.def_submodule("cumulative", "The cumulative estimator's layouts.");
     if (cumulative_c::cumulative_add_layouts(layouts.ptr()) < 0) throw py::error_already_set();
   }
+
+  py::class_<PlaneImpedanceEstimator, LeafSystem<double>>(m, "PlaneImpedanceEstimator",
+                                                          py::dynamic_attr())
+      .def(py::init([](double period, double offset, const Eigen::VectorXd& initial_stiffness,
+                       const Eigen::VectorXd& initial_damping,
+                       const Eigen::VectorXd& parameters, int window_size, double min_stiffness,
+                       const std::array<double, 3>& initial_normal, double min_slide_speed,
+                       double min_slide, double max_normal_std, double forgetting_time,
+                       double force_bias_std, bool hold_plane, bool change_test,
+                       double hold_normal_std) {
+             return std::make_unique<PlaneImpedanceEstimator>(
+                 period, offset, initial_stiffness, initial_damping, parameters, window_size,
+                 min_stiffness,
+                 PlaneImpedanceEstimator::Settings{initial_normal, min_slide_speed, min_slide,
+                                                   max_normal_std, forgetting_time,
+                                                   force_bias_std, hold_plane, change_test,
+                                                   hold_normal_std});
+           }),
+           py::arg("period"), py::arg("offset"), py::arg("initial_stiffness"),
+           py::arg("initial_damping"), py::arg("parameters"), py::arg("window_size"),
+           py::arg("min_stiffness"), py::arg("initial_normal"), py::arg("min_slide_speed"),
+           py::arg("min_slide"), py::arg("max_normal_std"), py::arg("forgetting_time"),
+           py::arg("force_bias_std"), py::arg("hold_plane"), py::arg("change_test"),
+           py::arg("hold_normal_std"))
+      .def_property_readonly("min_stiffness", &PlaneImpedanceEstimator::min_stiffness)
+      .def_property_readonly("forgetting", &PlaneImpedanceEstimator::forgetting)
+      .def_property_readonly("impact_samples", &PlaneImpedanceEstimator::impact_samples)
+      .def_property_readonly("hold_normal_std", [](const PlaneImpedanceEstimator& e) {
+        return e.settings().hold_normal_std;
+      });
+  m.attr("PLANE_LAYOUT") = PlaneLayoutFields();
 
   m.def("reference_loop", &ReferenceLoop, py::arg("gains"), py::arg("c"), py::arg("c1"),
         py::arg("c2"), py::arg("dt"), py::arg("mass"), py::arg("beta"), py::arg("steps"),
