@@ -64,11 +64,11 @@ def is_compiled(s):
                                   "ur10_aluminium_plate"])
 def test_a_point_mass_loop_runs_the_compiled_systems_by_default(name):
     """The plant (not the tilted plane's), the sensor, the controller, the
-    stop's monitor and the cumulative estimator (not the plane estimator)
-    on the point-mass station; the UR10 loop as it was."""
+    stop's monitor and the estimator (the cumulative one, the plane one) on
+    the point-mass station; the UR10 loop as it was."""
     scenario = load_scenario(name)
     point_mass = name.startswith(("paper", "point_mass"))
-    expected = {"estimator": name == "paper_sim1", "controller": point_mass,
+    expected = {"estimator": point_mass, "controller": point_mass,
                 "protective_stop/monitor": point_mass,
                 "station/plant": name == "paper_sim1", "station/force_sensor": point_mass}
     default = build_station(scenario).diagram
@@ -82,15 +82,29 @@ def test_a_point_mass_loop_runs_the_compiled_systems_by_default(name):
 def test_every_point_mass_named_scenario_writes_the_reference_loops_log(tmp_path):
     """log.npz (every logged signal and the control mode) of each point-mass
     named scenario, cut to 1.2 s (contact and the first fits; the tilted
-    plane's approach and press), with the compiled systems and with the
-    Python ones (scripts/check_compiled_logs.py runs them whole)."""
+    plane's approach, press and the geometric normal's acceptance), with the
+    compiled systems and with the Python ones (scripts/check_compiled_logs.py
+    runs them whole): on a plane task until the geometric normal is accepted,
+    from which the plane fit's normal is the same to rounding only
+    (tests/test_compiled_plane_estimator.py)."""
     names = point_mass_names()
     assert {"paper_sim1", "paper_sim2", "point_mass_tilted_plane"} <= set(names)
     for name in names:
         scenario = load_scenario(name, "{simulation_duration: 1.2}")
         logs, _ = run_both(name, scenario, tmp_path / name)
-        assert not log_differences(logs["compiled"], logs["python"]), name
+        end = accepted_normal(logs["python"])
+        assert not log_differences(*({key: log[key][:end] for key in log}
+                                     for log in (logs["compiled"], logs["python"]))), name
         assert logs["python"]["time"][-1] > 1.19  # it ran to the end
+
+
+def accepted_normal(log):
+    """The first sample of a plane task's log with the geometric normal
+    accepted (its length if none; None without a plane task)."""
+    if "has_surface_normal" not in log:
+        return None
+    accepted = log["has_surface_normal"][:, 0] > 0.5
+    return int(np.argmax(accepted)) if accepted.any() else len(accepted)
 
 
 def test_log_differences_say_where_logs_differ():
