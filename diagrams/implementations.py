@@ -58,3 +58,30 @@ def log_differences(a, b) -> list[str]:
                          f"at flat index {first} ({x.reshape(-1)[first]!r} against "
                          f"{y.reshape(-1)[first]!r})")
     return lines
+
+
+def log_agreement(a, b) -> tuple[int | None, dict[str, float]]:
+    """How far two runs' logs (the same signals and shapes) agree where
+    they differ: the first sample (row) at which any signal differs (None:
+    identical), and per differing signal its largest difference relative
+    to the second log's largest finite magnitude of that signal (inf where
+    a NaN or an infinity is not matched)."""
+    first, relative = None, {}
+    for name in sorted(set(a) & set(b)):
+        x, y = np.asarray(a[name], float), np.asarray(b[name], float)
+        if x.shape != y.shape or x.tobytes() == y.tobytes():
+            continue
+        rows = x.reshape(len(x), -1) if x.ndim else x.reshape(1, -1)
+        other = y.reshape(rows.shape)
+        same = (rows == other) | (np.isnan(rows) & np.isnan(other))
+        row = int(np.argmax(~same.all(axis=1)))
+        first = row if first is None else min(first, row)
+        finite = np.isfinite(other)
+        if not np.array_equal(same | finite, np.ones_like(same)) or not np.array_equal(
+                np.isfinite(rows), finite):
+            relative[name] = float("inf")
+            continue
+        scale = np.max(np.abs(other[finite])) if finite.any() else 0.0
+        error = np.max(np.abs(rows[finite] - other[finite])) if finite.any() else 0.0
+        relative[name] = float(error / scale) if scale > 0 else float(error > 0) * float("inf")
+    return first, relative

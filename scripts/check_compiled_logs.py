@@ -2,7 +2,10 @@
 """Every point-mass named scenario (or the scenarios named) run twice, with
 the compiled systems the loop runs by default and with the Python reference
 systems they mirror (diagrams.implementations), and the two runs' log.npz
-compared bit for bit.
+compared bit for bit; where they differ (on a plane task, once the
+geometric normal is accepted: the plane fit's pseudo-inverse is the same to
+rounding only) also from which time and by how much, relative to each
+signal's size.
 
   python scripts/check_compiled_logs.py [SCENARIO ...] [--scenario_text YAML] [--out DIR]
 
@@ -22,7 +25,8 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
 import numpy as np  # noqa: E402
 
-from diagrams.implementations import log_differences, python_references  # noqa: E402
+from diagrams.implementations import (log_agreement, log_differences,  # noqa: E402
+                                      python_references)
 from diagrams.run import SimulationError, run  # noqa: E402
 from diagrams.scenario import PointMass, ScenarioError, load_scenario, scenario_names  # noqa: E402
 
@@ -78,6 +82,15 @@ def main(argv=None):
                   f"Python {walls['python']:.2f} s)", flush=True)
             for line in lines:
                 print(f"  {line}")
+            if lines:
+                row, relative = log_agreement(logs["compiled"], logs["python"])
+                largest = sorted(relative.items(), key=lambda item: -item[1])
+                print(f"  identical until t = {logs['python']['time'][row]:.4f} s; then the "
+                      f"largest differences relative to the signals' sizes: "
+                      + ", ".join(f"{name} {value:.2g}" for name, value in largest[:4])
+                      + "; " + ", ".join(f"{name} {relative[name]:.2g}" for name in
+                                         ("state", "stiffness", "damping", "surface_normal")
+                                         if name in relative))
     return 1 if differing else 0
 
 
