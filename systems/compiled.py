@@ -362,10 +362,10 @@ make_hybrid_controller = HybridController
 
 
 def _plane_layout_mismatch():
-    """The plane statistics' layout and constants the compiled plane
-    estimator holds, against systems.plane_impedance_estimator's (and
-    impedance_fit's MIN_GATE_DOF and AWAITING_FIT, which it takes from
-    cumulative.c): the names that differ."""
+    """The plane statistics' layout and the method's constants the compiled
+    plane estimator holds, against systems.plane_impedance_estimator's: the
+    names that differ (impedance_fit's constants it shares are cumulative.c's,
+    checked above)."""
     import systems.plane_impedance_estimator as reference
     expected = {name: (value.start if isinstance(value, slice) else value)
                 for name, value in vars(reference).items()

@@ -17,9 +17,10 @@
 //    doubles;
 //  * numpy's matrix products of matrices (the Gauss-Newton normal matrix
 //    J M2 J', the tangent plane's spread, the bias tilt's map) go to
-//    OpenBLAS's dgemm, whose kernels accumulate each entry as a chain of
-//    fused multiply-adds in the order of the inner index, from zero:
-//    MatMul does so (std::fma);
+//    OpenBLAS's dgemm, whose x86-64 kernels (those the numpy wheel's
+//    OpenBLAS picks on a processor with FMA) accumulate each entry as a
+//    chain of fused multiply-adds in the order of the inner index, from
+//    zero: MatMul does so (std::fma);
 //  * numpy's matrix-vector products of nine entries (the Gauss-Newton
 //    gradient, the residual's g0' M2), the pseudo-inverse (an SVD), the
 //    inverse (an LU factorisation) and the eigenvalues (a tridiagonal
