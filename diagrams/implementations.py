@@ -5,12 +5,14 @@ On a point-mass station (`!PointMass`) the loop runs the C++ LeafSystems of
 systems.compiled: the plant (the axis-aligned one; the tilted plane's stays
 systems/tilted_plane_plant.py's), the thresholded force sensor, the hybrid
 controller or the plane task's controller, the protective stop's monitor
-and the cumulative estimator. The systems they mirror are their references:
-the Python LeafSystems, and the symbolic sensor and controller evaluated in
-C++, which the UR10 station runs. `python_references()` makes every loop
-built while it lasts run those instead; tests/test_compiled_loop.py and
-scripts/check_compiled_logs.py compare the two loops' logs bit for bit
-(`log_differences`)."""
+and the cumulative estimator or the plane estimator. The systems they
+mirror are their references: the Python LeafSystems, and the symbolic
+sensor and controller evaluated in C++, which the UR10 station runs.
+`python_references()` makes every loop built while it lasts run those
+instead; tests/test_compiled_loop.py and scripts/check_compiled_logs.py
+compare the two loops' logs bit for bit (`log_differences`; on a plane
+task until the geometric normal is accepted, and from then on to
+rounding, `log_agreement`: tests/test_compiled_plane_estimator.py)."""
 
 import contextlib
 
