@@ -69,7 +69,11 @@ variance (at least force_noise_std^2) times 1 + its leverage X^2 / (W
 E[X X]), is squared into a running sum; once the sum holds change_samples
 squares, a sum above the chi-square quantile at change_false_alarm empties
 the moments, and the first fit after it waits for the standard-error gate
-(max_stiffness_error), as the cumulative mode's does. The held fit does not
+(max_stiffness_error), as the cumulative mode's does. The held fit keeps
+b >= 0 (a passive surface): where the window spans a change of k the
+penetration's rate is nearly constant and stands in for the intercept the
+hold removed, and a fit of (k, b) can trade k for a negative b; such a fit
+is refitted with k alone at b = 0. The held fit does not
 take the slip speed: at a steady scan speed s is nearly constant, and with
 it as a regressor the fit would have its intercept back (the held offset is
 the law's at s = 0, taken before the hold; on the point mass the slip adds
