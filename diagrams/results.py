@@ -767,7 +767,8 @@ def stiffness_map_measures(task, station, logs) -> dict:
     radius = getattr(field, "contact_radius", CONTACT_RADIUS)
     away = ((field.boundary_distance(probe) > radius)
             & (field.boundary_distance(where) > radius) & on_line)
-    error = np.abs(k - k_true_where) / k_true_where
+    with np.errstate(divide="ignore", invalid="ignore"):  # (judged only away from the outline)
+        error = np.abs(k - k_true_where) / k_true_where
     out.update({
         "scan_speed_m_s": float(np.median(speed)),
         "k_judged_samples": int(np.count_nonzero(away)),

@@ -55,6 +55,8 @@ UR10_CASES = {
     "UR10 1.5x, sensor noise 3x": "{environment: {patch_ratio: 1.5}, "
                                   "sensor: {noise_std: [0.1, 0.1, 0.45]}, "
                                   "estimator: {force_noise_std: 0.45}}",
+    "UR10 3x, friction 0.3": "{environment: {friction: 0.3}}",
+    "UR10 3x at 10 mm/s": "{task: {slide_speed: 0.01}}",
 }
 ALL_CASES = {**CASES, **UR10_CASES}
 # A run is long enough for its raster and this much more.
