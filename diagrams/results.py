@@ -337,6 +337,14 @@ def guard_line(scenario, name) -> str:
     return line
 
 
+def start_lines(scenario, name) -> list[str]:
+    """What a run says when it starts: guard_line with the guarded
+    approach, raster_line on a raster."""
+    lines = [guard_line(scenario, name)] if scenario.controller.guarded_approach else []
+    raster = raster_line(scenario, name)
+    return lines + ([raster] if raster is not None else [])
+
+
 def raster_line(scenario, name) -> str | None:
     """What a `!RasterScan` run on a plane says when it starts: how long its
     approach, raster and held press take against the run's duration (None

@@ -27,7 +27,7 @@ import argparse, os, sys, tempfile  # noqa: E401,E402
 
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "meshcat")
 
-from diagrams.results import VERDICTS, guard_line, raster_line, report_lines  # noqa: E402
+from diagrams.results import VERDICTS, report_lines, start_lines  # noqa: E402
 from diagrams.run import (OutDirError, SimulationError, build_station,  # noqa: E402
                           catch_interrupts, check_out_dir, run, scenario_name, start_meshcat)
 from diagrams.ur10_station import ModelFileError, ReachError  # noqa: E402
@@ -108,10 +108,8 @@ def _main(argv):
                       "is shown live but not recorded", file=sys.stderr)
         meshcat = start_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
-    if scenario.controller.guarded_approach:
-        print(guard_line(scenario, name), flush=True)
-    if raster_line(scenario, name) is not None:
-        print(raster_line(scenario, name), flush=True)
+    for line in start_lines(scenario, name):
+        print(line, flush=True)
     try:
         with catch_interrupts() as interrupts:
             summary = run(scenario, name=name, out_dir=args.out,
