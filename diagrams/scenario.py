@@ -493,8 +493,12 @@ class Ekf(_Sampled):
     With k0 = 1000 N/m and beta = 5 N that is P(0) = [1e10, 1, 2.5e-5],
     with k0 = 100 N/m and beta = 1 N [1e8, 1, 1e-4]. ABSOLUTE are the
     values the system's constructor takes when given none, the same
-    numbers at every scale."""
+    numbers at every scale. p_e's standard deviation is at least
+    MIN_P_E_STD (m): with beta = 0, or a beta far below k0 times it, the
+    first reading marks the surface to within a sample's travel, not
+    exactly."""
     K_SCALE, B_STD, P_E_SCALE, PROCESS_SCALE = 100.0, 1.0, 1.0, 1e-6
+    MIN_P_E_STD = 1e-6
     ABSOLUTE = {"process_noise": [1e2, 1e-2, 1e-13], "initial_covariance": [1e10, 1e4, 1e-4]}
     process_noise: typing.Optional[list[float]] = field(
         None, "Q's diagonal for [k, b, p_e] (null: scale-aware, 1e-6 times P(0))",
@@ -517,11 +521,12 @@ class Ekf(_Sampled):
         at the scale-aware defaults for its k0 and the sensor threshold
         beta = threshold (N); the fields set stay as they are."""
         k0, beta = float(self.z0[0]), float(threshold)
-        if not (k0 > 0.0 and beta > 0.0 and math.isfinite(k0) and math.isfinite(beta)):
+        if not (k0 > 0.0 and beta >= 0.0 and math.isfinite(k0) and math.isfinite(beta)):
             raise ScenarioError(f"sensor.threshold: the EKF's scale-aware defaults need "
-                                f"k0 > 0 and beta > 0 (got k0 = {k0!r}, beta = {beta!r})")
-        p0 = self.initial_covariance or [(self.K_SCALE * k0) ** 2, self.B_STD ** 2,
-                                         (self.P_E_SCALE * beta / k0) ** 2]
+                                f"k0 > 0 and beta >= 0 (got k0 = {k0!r}, beta = {beta!r})")
+        p0 = self.initial_covariance or [
+            (self.K_SCALE * k0) ** 2, self.B_STD ** 2,
+            max(self.P_E_SCALE * beta / k0, self.MIN_P_E_STD) ** 2]
         q = self.process_noise or [self.PROCESS_SCALE * p for p in p0]
         return dc.replace(self, initial_covariance=[float(p) for p in p0],
                           process_noise=[float(x) for x in q])

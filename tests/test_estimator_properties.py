@@ -33,7 +33,7 @@ VARIANTS = {("bfgs", "windowed"): sc.BfgsWindowed, ("bfgs", "cumulative"): sc.Bf
 
 def make(kind, mode="windowed", **options):
     config = VARIANTS[kind, mode](period=1e-3, **options)
-    est = make_estimator(config, 0.0)
+    est = make_estimator(config, 0.0, threshold=1.0)  # (beta for the scale-aware EKF)
     context = est.CreateDefaultContext()
     est.GetInputPort("desired_force").FixValue(context, np.array([10.0, 20.0, 50.0]))
     return est, context

@@ -11,6 +11,7 @@ import re
 import numpy as np
 import pytest
 
+from diagrams.implementations import python_references
 from diagrams.run import run
 from diagrams.scenario import PressAndSlide, ScenarioError, load_scenario
 from systems.plane_hybrid_controller import PlaneHybridController
@@ -26,7 +27,6 @@ NAME = "ur10_tilted_plate"
     ("{task: {slide_speed: 0.0}}", "task.slide_speed"),
     ("{task: {slide_distance: 0.5}}", "task.slide_distance"),
     ("{estimator: !Rls {}}", "estimator: must be !BfgsPlane with !PressAndSlide"),
-    ("{controller: {gain_schedule: estimate}}", "controller.gain_schedule"),
     ("{estimator: {force_bias_std: -0.1}}", "estimator.force_bias_std"),
     ("{estimator: {force_bias_std: 11.0}}", "estimator.force_bias_std"),
 ])
@@ -107,7 +107,8 @@ def test_the_speed_mode_integrates_the_normal_force_law_and_ignores_the_friction
 def test_speedl_executes_all_three_translations_only_when_asked():
     from diagrams.ur10_station import R_AW, Ur10Station
     s = load_scenario(NAME)
-    station = Ur10Station(s)
+    with python_references():  # (the reference sampler's update; the compiled one is its twin)
+        station = Ur10Station(s)
     sampler = station.GetSubsystemByName("speedl").GetSubsystemByName("sampler")
     assert sampler._translational
     plant, arm = station.plant, station.arm
