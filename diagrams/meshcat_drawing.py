@@ -23,7 +23,8 @@ from diagrams.results import map_colour_range, map_samples
 # (smaller in a small window).
 REASON_CHARS = 160
 VERDICT_COLOURS = {"settled": "#1a7f37", "not_settled": "#9a6700", "overshoot": "#9a6700",
-                   "bounced": "#9a6700", "no_contact": "#9a6700", "interrupted": "#57606a"}
+                   "bounced": "#9a6700", "no_contact": "#9a6700", "no_map": "#9a6700",
+                   "interrupted": "#57606a"}
 OVERLAY_STYLE = """
   #replay-summary {
     position: fixed; bottom: 8px; left: 8px; z-index: 1000; max-width: 300px;

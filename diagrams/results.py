@@ -46,6 +46,7 @@ VERDICTS = {
     "not_settled": 4,  # the run completed, the force did not settle
     "bounced": 4,  # the true contact lost after the first contact
     "no_contact": 4,  # the sensor never read a force above beta
+    "no_map": 4,  # a raster whose estimator published no estimate on its lines
     "overshoot": 4,  # the true task force peaked above verdict.max_overshoot
     "interrupted": 130,  # SIGINT or SIGTERM ended the run (exit 128 + the signal)
     "protective_stop": 3,  # a safety limit tripped and ended the run
@@ -126,7 +127,8 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
     the estimated normal on a plane) averages within FORCE_BAND of F_d over
     the last SETTLE_WINDOW and every sample stays within the band plus
     NOISE_SIGMAS of the sensor's noise, and on a raster it is the held
-    press (task_holding). A run whose true task force peaked
+    press (task_holding); a raster without an estimate while it scanned
+    is "no_map". A run whose true task force peaked
     above F_d by more than verdict.max_overshoot is "overshoot" whatever its
     end (overshoot_reason: `truth`, the task's truth, gives the impact
     bound's k)."""
@@ -161,6 +163,16 @@ def judge(scenario, logs, names, detection, losses, failure=None, chatter=None, 
             f"before the end at {t[-1]:.4g} s: too late to judge the force"
             + guard_note(scenario, logs, names, detection))
     holding = logs.get("task_holding")
+    progress = logs.get("path_progress")
+    if holding is not None and progress is not None:
+        scanned = progress[:, 0] > 0.0
+        if scanned.any() and not np.any(logs["task_has_estimate"][scanned, 0] > 0.5):
+            e = scenario.estimator
+            return "no_map", (
+                "the estimator published no estimate of k while the raster was scanned: "
+                "no stiffness map (its first fit waits for k's standard error to reach "
+                f"estimator.max_stiffness_error = {e.max_stiffness_error:g} of k at "
+                f"estimator.force_noise_std = {e.force_noise_std:g} N)")
     if holding is not None and not np.all(holding[t >= t[-1] - SETTLE_WINDOW] > 0.5):
         held = t[holding[:, 0] > 0.5]
         when = (f"began at t = {held[0]:.4g} s, less than {SETTLE_WINDOW:g} s before the "

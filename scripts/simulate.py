@@ -12,11 +12,11 @@ With --graphviz, writes the closed loop's diagram (GetGraphvizString) to
 FILE and does not simulate.
 
 The last line printed is the run's verdict. Exit codes: 0 settled; 4 the run
-completed but did not settle (not_settled, overshoot, bounced, no_contact); 3
-protective stop; 1 diverged or solver failure (what ran is kept in --out); 2
-bad input, found before the simulation starts; 130 (SIGINT, Ctrl-C) or 143
-(SIGTERM) interrupted: the simulation ends at its next chunk and what ran is
-kept in --out (verdict interrupted).
+completed but did not do what was asked (not_settled, overshoot, bounced,
+no_contact, no_map); 3 protective stop; 1 diverged or solver failure (what ran
+is kept in --out); 2 bad input, found before the simulation starts; 130
+(SIGINT) or 143 (SIGTERM) interrupted: the simulation ends at its next chunk
+and what ran is kept in --out (verdict interrupted).
 """
 
 import time

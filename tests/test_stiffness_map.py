@@ -354,6 +354,25 @@ def test_the_verdict_judges_the_held_press_and_the_overshoot_off_the_lines(short
     assert verdict == "not_settled" and "held press" in reason
 
 
+def test_a_raster_without_an_estimate_while_it_scanned_is_no_map(short_map):
+    """The held press may settle on the prior's k, but a raster is a map:
+    without an estimate over its lines the run did not do what was asked."""
+    from diagrams.results import VERDICTS, judge
+    summary, logs, out = short_map
+    scenario = load_scenario(str(out / "scenario.yaml"))
+    detection = int(np.flatnonzero(np.linalg.norm(logs["measured_force"], axis=1) > 0)[0])
+    assert judge(scenario, logs, ["n"], detection, [0])[0] == "settled"
+    blind = dict(logs)
+    scanned = logs["path_progress"][:, 0] > 0.0
+    blind["task_has_estimate"] = np.where(scanned[:, None], 0.0, logs["task_has_estimate"])
+    verdict, reason = judge(scenario, blind, ["n"], detection, [0])
+    assert verdict == "no_map" and VERDICTS[verdict] == 4
+    assert "estimator.max_stiffness_error" in reason
+    # One estimated sample on the lines is enough for the press to be judged.
+    blind["task_has_estimate"][np.flatnonzero(scanned)[-1], 0] = 1.0
+    assert judge(scenario, blind, ["n"], detection, [0])[0] == "settled"
+
+
 def test_a_raster_that_never_began_writes_no_map(tmp_path):
     from diagrams.run import run
     summary = run(load_scenario("point_mass_stiffness_map", "{simulation_duration: 0.3}"),
