@@ -757,7 +757,9 @@ def stiffness_map_measures(task, station, logs) -> dict:
     than BOUNDARY_FORCE_BAND from the outline and TURN_MARGIN from the
     lines' ends, its mean against F_d and its
     extremes against the commanded band F_d +- force_amplitude widened by
-    MAP_FORCE_TOLERANCE F_d."""
+    MAP_FORCE_TOLERANCE F_d, and outside_band_within_m: the largest distance
+    from the outline of a line sample (away from the turns) whose force
+    leaves that band."""
     field = station.stiffness_field
     cfg, scenario = task.config, task.scenario
     fd = float(np.linalg.norm(scenario.controller.desired_force))
@@ -810,6 +812,13 @@ def stiffness_map_measures(task, station, logs) -> dict:
                         "extremes_n": [float(fn.min()), float(fn.max())], "band_n": band,
                         "within_band": bool(fn.min() >= band[0] and fn.max() <= band[1]),
                         "desired_n": fd, "amplitude_n": amplitude}
+        # How far from the outline the force leaves the band (a face meets
+        # a step in k over its width): the largest such distance.
+        along = on_line & (into > TURN_MARGIN) & (into < cfg.slide_distance - TURN_MARGIN)
+        fn_all = logs["task_force"][:, 0]
+        outside = along & ((fn_all < band[0]) | (fn_all > band[1]))
+        out["force"]["outside_band_within_m"] = (
+            float(field.boundary_distance(probe)[outside].max()) if outside.any() else 0.0)
     # Each line's start and direction (plane coordinates), from the probe's path.
     lines = []
     for j in np.unique(leg[on_line]):

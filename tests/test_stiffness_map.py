@@ -391,3 +391,14 @@ def test_a_smooth_bump_is_mapped_within_ten_percent_of_the_local_truth(tmp_path)
     assert summary["verdict"] == "settled", summary["verdict_reason"]
     assert m["k_within_tolerance"] >= 0.9 and m["std_coverage"] >= 0.9
     assert m["force"]["within_band"] and "located" not in m  # no patch to locate
+
+
+def test_the_study_rows_fill_the_pages_columns(short_map):
+    from campaigns.studies.stiffness_map import row_text
+    summary, _, _ = short_map
+    cells = row_text(summary).split(" | ")
+    assert len(cells) == 15 and cells[-1] == summary["verdict"]
+    # The force leaves its band only near the outline (a point probe meets
+    # the step in k as a step in force).
+    within = summary["stiffness_map"]["force"]["outside_band_within_m"]
+    assert 0.0 <= within <= 0.005 and cells[10] == f"{1e3 * within:.2g}"

@@ -110,6 +110,7 @@ def row_text(summary) -> str:
         _pct(m.get("std_coverage")), _pct(force.get("mean_error")),
         (f"{extremes[0]:.3g}-{extremes[1]:.3g} N in {band[0]:.3g}-{band[1]:.3g}"
          if extremes else "-"),
+        _mm(force.get("outside_band_within_m")),
         f"{1e3 * m['scan_speed_m_s']:.3g}" if m.get("scan_speed_m_s") else "-",
         _pct(summary["force_overshoot"][0]), str(summary["contact_losses"][0]),
         summary["verdict"]])
@@ -165,12 +166,15 @@ def study(out="out/stiffness_map", doc=None, figures=None, command="scripts/stif
             "error; the share whose truth is within 3 standard errors; the true normal "
             "force along the lines more than 5 mm from the outline and 2 mm from the lines' "
             "ends: its mean against F_d and its extremes against F_d +- the modulation's "
-            "amplitude + 5 %; the scan speed (median, in the plane); the first and held "
+            "amplitude + 5 %, and the largest distance from the outline at which it leaves "
+            "that band (anywhere along the lines but the turns); the scan speed (median, in "
+            "the plane); the first and held "
             "presses' overshoot; contact losses; the verdict.", "",
             "| case | levels' ratio | located | boundary max [mm] | centre [mm] | area / "
             "truth | k within 10 % | k error (median) | truth within 3 sigma | force mean "
-            "error | force extremes | speed [mm/s] | overshoot | losses | verdict |",
-            "|---|" + "---|" * 14]
+            "error | force extremes | force off the band within [mm] | speed [mm/s] | "
+            "overshoot | losses | verdict |",
+            "|---|" + "---|" * 15]
         for label, summary in results.items():
             if label not in UR10_CASES:
                 lines.append(f"| {label} | {row_text(summary)} |")
@@ -207,6 +211,7 @@ def ur10_section(results) -> list[str]:
         f"press {e.hold_time:g} s.", "",
         "| case | levels' ratio | located | boundary max [mm] | centre [mm] | area / "
         "truth | k within 10 % | k error (median) | truth within 3 sigma | force mean "
-        "error | force extremes | speed [mm/s] | overshoot | losses | verdict |",
-        "|---|" + "---|" * 14,
+        "error | force extremes | force off the band within [mm] | speed [mm/s] | "
+        "overshoot | losses | verdict |",
+        "|---|" + "---|" * 15,
         *[f"| {label} | {row_text(summary)} |" for label, summary in results.items()], ""]
