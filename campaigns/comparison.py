@@ -805,6 +805,9 @@ def markdown(rows: Mapping, config: Mapping, info: Mapping, command: str) -> str
                f"{h['date']}: {h['ran']} tasks run, {h['resumed']} reused, "
                f"code {h.get('code')}, "
                f"{h['wall_time_s']:.0f} s" for h in info["invocations"])))
+        + ("" if not info["invocations"][0].get("resumed") else
+           " ({} of the tasks reused from interrupted invocations before them, whose time is "
+           "not counted)".format(info["invocations"][0]["resumed"]))
         + "; code: commit " + ", ".join(dict.fromkeys(
             h.get("code") or "unknown" for h in info["invocations"] if h.get("ran")
         ) or [info.get("code") or "unknown"]) + f"; generated {info['date']}.",
