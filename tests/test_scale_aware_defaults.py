@@ -56,7 +56,12 @@ def test_an_unfilled_scale_aware_field_is_named():
         make_estimator(Ekf())
     assert isinstance(make_estimator(Ekf(), threshold=5.0), EkfImpedanceEstimator)
     with pytest.raises(ScenarioError, match=r"^sensor\.threshold: "):
-        Ekf().scale_aware(0.0)
+        Ekf().scale_aware(-1.0)
+    # An ideal sensor (beta = 0) marks the surface at its first reading: p_e's
+    # prior standard deviation is the floor, not zero.
+    ideal = Ekf().scale_aware(0.0)
+    assert ideal.initial_covariance[2] == Ekf.MIN_P_E_STD ** 2 > 0.0
+    assert ideal.process_noise[2] == Ekf.PROCESS_SCALE * Ekf.MIN_P_E_STD ** 2
 
 
 def _final(name, estimator):

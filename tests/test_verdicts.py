@@ -112,9 +112,11 @@ def test_first_touch_chatter_is_no_bounce(plate):
 
 def test_every_verdict_has_an_exit_code():
     assert set(VERDICTS) == {"settled", "not_settled", "overshoot", "bounced", "no_contact",
-                             "protective_stop", "diverged", "solver_failure", "interrupted"}
+                             "no_map", "protective_stop", "diverged", "solver_failure",
+                             "interrupted"}
     assert VERDICTS["settled"] == 0 and VERDICTS["protective_stop"] == 3
-    assert {VERDICTS[v] for v in ("not_settled", "overshoot", "bounced", "no_contact")} == {4}
+    assert {VERDICTS[v] for v in ("not_settled", "overshoot", "bounced", "no_contact",
+                                  "no_map")} == {4}
     assert VERDICTS["interrupted"] == 130  # SIGINT's; SIGTERM's 143 (SimulationError.exit_code)
     assert {VERDICTS[v] for v in ("diverged", "solver_failure")} == {1}
 
