@@ -10,7 +10,8 @@ and the cumulative estimator or the plane estimator. The UR10 station
 (`compiled_station_systems`): the tool frame's state, the tared wrist
 force, speedl's sampler, the gravity compensation and, beside it for the
 logs, the contact force on the probe; its loop runs the symbolic sensor and
-controller evaluated in C++ and the Python estimator. The systems they
+controller evaluated in C++, the compiled cumulative estimator
+(`compiled_estimators`) and the Python plane estimator. The systems they
 mirror are their references: the Python LeafSystems, and the symbolic
 sensor and controller. `python_references()` makes every loop built while
 it lasts run those instead; tests/test_compiled_loop.py and
@@ -31,6 +32,17 @@ _compiled = True
 def compiled_systems(scenario) -> bool:
     """Whether the loop of `scenario` runs the compiled systems."""
     return _compiled and isinstance(scenario.station, PointMass)
+
+
+def compiled_estimators(scenario) -> bool:
+    """Whether the loop of `scenario` runs the compiled per-axis estimators
+    (on every station: their ports are the station's measured signals, and
+    their logs are the Python ones' to the bit on the UR10 too). The plane
+    estimator is compiled where compiled_systems says (the point mass): on
+    the UR10 its rounding-level difference after the normal's acceptance
+    grows in the closed loop to 0.3 % of b on ur10_tilted_plate."""
+    del scenario
+    return _compiled
 
 
 def compiled_station_systems(scenario) -> bool:

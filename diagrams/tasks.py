@@ -45,7 +45,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from diagrams.controllers import approach_speed, schedule_model, schedule_options
 from diagrams.estimators import make_estimator
 from diagrams.force_sensor import VALID_PAST_END
-from diagrams.implementations import compiled_systems
+from diagrams.implementations import compiled_estimators, compiled_systems
 from diagrams.scenario import AXES, BfgsCumulative, PressAndSlide, RasterScan, Trajectory
 from diagrams.schema import as_variant
 from systems import compiled
@@ -113,7 +113,7 @@ class AxisTask:
 
     def make_estimator(self, offset):
         return make_estimator(self.scenario.estimator, offset,
-                              use_compiled=compiled_systems(self.scenario))
+                              use_compiled=compiled_estimators(self.scenario))
 
     def make_controller(self, offset):
         cc = self.scenario.controller
@@ -367,7 +367,7 @@ class PlaneTask:
             axis_estimator = builder.AddNamedSystem(
                 "axis_estimator", make_estimator(
                     as_variant(self.scenario.estimator, BfgsCumulative), loop.offset,
-                    use_compiled=compiled_systems(self.scenario)))
+                    use_compiled=compiled_estimators(self.scenario)))
             for name, port in measured.items():
                 builder.Connect(port, axis_estimator.GetInputPort(name))
             builder.Connect(loop.desired_force.get_output_port(),

@@ -61,16 +61,18 @@ def is_compiled(s):
 
 
 @pytest.mark.parametrize("name", ["paper_sim1", "point_mass_tilted_plane",
-                                  "ur10_aluminium_plate"])
+                                  "ur10_aluminium_plate", "ur10_tilted_plate"])
 def test_a_point_mass_loop_runs_the_compiled_systems_by_default(name):
     """The plant (not the tilted plane's), the sensor, the controller, the
     stop's monitor and the estimator (the cumulative one, the plane one) on
-    the point-mass station; on the UR10 the station's own systems (its
-    loop's sensor, controller, monitor and estimator as they were)."""
+    the point-mass station; on the UR10 the station's own systems and the
+    cumulative estimator (its loop's sensor, controller, monitor and plane
+    estimator as they were)."""
     scenario = load_scenario(name)
     point_mass = name.startswith(("paper", "point_mass"))
     ur10 = not point_mass
-    expected = {"estimator": point_mass, "controller": point_mass,
+    expected = {"estimator": point_mass or name == "ur10_aluminium_plate",
+                "controller": point_mass,
                 "protective_stop/monitor": point_mass,
                 "station/plant": name == "paper_sim1", "station/force_sensor": point_mass}
     if ur10:
