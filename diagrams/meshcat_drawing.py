@@ -58,7 +58,7 @@ DRAWN_PLANE = (0.08, 0.001)
 # (s; each appears in the recording when its last sample is scanned) and
 # the colour map (the stiffness map figure's).
 SCAN_POINT_EVERY = 5
-SCAN_POINT_SIZE = 0.0015
+SCAN_POINT_SIZE = 0.004
 SCAN_PIECE_TIME = 0.5
 SCAN_COLOUR_MAP = "viridis"
 # The camera on the station (frame_tool_and_surface): its elevation above

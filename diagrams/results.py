@@ -720,10 +720,11 @@ def map_samples(path, logs) -> np.ndarray:
 
 
 def map_colour_range(k) -> list[float]:
-    """The k range (N/m) a map's colours span: the 1st and 99th percentiles
-    of the map samples' estimates `k` (a few samples at a restart do not
-    stretch it), widened to at least 1 % about their middle."""
-    lo, hi = (float(q) for q in np.percentile(k, [1.0, 99.0]))
+    """The k range (N/m) a map's colours span: the map samples' two levels
+    (two_levels of their estimates `k`: the base's and the patch's; the
+    estimates a restart publishes on its way do not stretch it), widened to
+    at least 1 % about their middle."""
+    lo, hi = two_levels(k)
     middle, half = 0.5 * (lo + hi), max(0.5 * (hi - lo), 0.005 * abs(lo + hi) / 2.0)
     return [middle - half, middle + half]
 

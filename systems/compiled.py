@@ -512,11 +512,13 @@ def _plane_layout_mismatch():
     plane estimator holds, against systems.plane_impedance_estimator's: the
     names that differ (impedance_fit's constants it shares are cumulative.c's,
     checked above)."""
+    layout = getattr(_native, "PLANE_LAYOUT", None)
+    if layout is None:  # a build of older sources
+        return ["PLANE_LAYOUT"]
     expected = {name: (value.start if isinstance(value, slice) else value)
                 for name, value in vars(plane_estimator).items()
-                if name in dict(_native.PLANE_LAYOUT)}
-    return sorted(name for name, value in _native.PLANE_LAYOUT
-                  if expected.get(name) != value)
+                if name in dict(layout)}
+    return sorted(name for name, value in layout if expected.get(name) != value)
 
 
 if _plane_layout_mismatch():
