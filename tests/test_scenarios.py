@@ -15,7 +15,7 @@ def test_named_scenario_runs_briefly(name):
     assert s["sim_time_s"] == 0.05
 
 
-# How every named scenario ends, whole (the README's scenario table): settled,
+# How every named scenario ends, whole (docs/named_scenarios.md): settled,
 # or with the paper's fixed gains their overshoot, never not_settled,
 # no_contact or bounced.
 EXPECTED_VERDICTS = {
