@@ -58,6 +58,31 @@ class FloatError : public std::runtime_error {
 // the first system is made. Returns false with the Python error set.
 inline bool InitializeCumulativeArithmetic() { return cumulative_c::cumulative_init() == 0; }
 
+// The contact sample the estimators' update reads (the base's _read_sample):
+// the force f, the state x = [p, p'] and the desired force fd from their
+// ports; whether every entry is finite (else the sample changes nothing but
+// the rejected counter).
+inline bool ReadSample(const drake::systems::Context<double>& context,
+                       const drake::systems::InputPort<double>& force_port,
+                       const drake::systems::InputPort<double>& state_port,
+                       const drake::systems::InputPort<double>& desired_port, double f[3],
+                       double x[6], double fd[3]) {
+  const auto& force = force_port.Eval(context);
+  const auto& state = state_port.Eval(context);
+  const auto& desired = desired_port.Eval(context);
+  bool finite = true;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = force[i];
+    fd[i] = desired[i];
+    finite = finite && std::isfinite(f[i]) && std::isfinite(fd[i]);
+  }
+  for (int j = 0; j < 6; ++j) {
+    x[j] = state[j];
+    finite = finite && std::isfinite(x[j]);
+  }
+  return finite;
+}
+
 class CumulativeImpedanceEstimator final : public drake::systems::LeafSystem<double> {
  public:
   // Samples every `period` from `offset`, starting from the prior
@@ -253,20 +278,8 @@ class CumulativeImpedanceEstimator final : public drake::systems::LeafSystem<dou
       FreeMotion(context, next);
       return drake::systems::EventStatus::Succeeded();
     }
-    const auto& force = force_->Eval(context);
-    const auto& state = state_->Eval(context);
-    const auto& desired = desired_force_->Eval(context);
     double f[3], x[6], fd[3];
-    bool finite = true;
-    for (int i = 0; i < 3; ++i) {
-      f[i] = force[i];
-      fd[i] = desired[i];
-      finite = finite && std::isfinite(f[i]) && std::isfinite(fd[i]);
-    }
-    for (int j = 0; j < 6; ++j) {
-      x[j] = state[j];
-      finite = finite && std::isfinite(x[j]);
-    }
+    const bool finite = ReadSample(context, *force_, *state_, *desired_force_, f, x, fd);
     double* cnt = next->get_mutable_value(kCounters).data();
     if (!finite) {
       cnt[c::REJECTED] += 1.0;  // a bad sample changes nothing but that counter

@@ -877,20 +877,8 @@ class PlaneImpedanceEstimator final : public drake::systems::LeafSystem<double> 
       FreeMotion(context, next);
       return drake::systems::EventStatus::Succeeded();
     }
-    const auto& force = force_->Eval(context);
-    const auto& state = state_->Eval(context);
-    const auto& desired = desired_force_->Eval(context);
     double f[3], xs[6], fd[3];
-    bool finite = true;
-    for (int i = 0; i < 3; ++i) {
-      f[i] = force[i];
-      fd[i] = desired[i];
-      finite = finite && std::isfinite(f[i]) && std::isfinite(fd[i]);
-    }
-    for (int j = 0; j < 6; ++j) {
-      xs[j] = state[j];
-      finite = finite && std::isfinite(xs[j]);
-    }
+    const bool finite = ReadSample(context, *force_, *state_, *desired_force_, f, xs, fd);
     double* cnt = next->get_mutable_value(kCounters).data();
     if (!finite) {
       cnt[c::REJECTED] += 1.0;  // a bad sample changes nothing but that counter
