@@ -215,7 +215,8 @@ def scan_colours(k, k_range) -> np.ndarray:
     """The colours (3 x N, uint8 RGB) of estimates `k` on SCAN_COLOUR_MAP
     over k_range = [low, high] (N/m), clipped to its ends."""
     low, high = k_range
-    t = np.clip((np.asarray(k, float) - low) / (high - low), 0.0, 1.0)
+    span = high - low if high > low else 1.0  # (a range of one value: its colour)
+    t = np.clip((np.asarray(k, float) - low) / span, 0.0, 1.0)
     rgba = matplotlib.colormaps[SCAN_COLOUR_MAP](t)
     return np.round(255.0 * rgba[:, :3]).astype(np.uint8).T
 

@@ -172,6 +172,12 @@ def test_a_raster_overlay_carries_its_colour_scale():
     assert "colour" not in " ".join(parse(replay_overlay(SUMMARY))[1])
 
 
+def test_a_map_of_one_value_has_finite_colours():
+    assert map_colour_range([0.0, 0.0]) == [0.0, 0.0]
+    colours = scan_colours([0.0, 0.0], [0.0, 0.0])
+    assert colours.shape == (3, 2) and (colours == colours[:, :1]).all()
+
+
 def test_scan_colours_span_the_range_and_clip():
     colours = scan_colours([0.0, 1.0e4, 2.0e4, 3.0e4, 9.0e4], [1.0e4, 3.0e4])
     assert colours.shape == (3, 5) and colours.dtype == np.uint8
